@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -48,12 +49,15 @@ Eigen::Vector2d two_link_tip_torques(double l1, double l2, double theta1, double
   return dir;
 }
 
-json grade(const std::string& dir) {
+/// Grades dir's statics.cpp against the visible cases; `plain`: without bubblewrap.
+json grade(const std::string& dir, bool plain = false) {
   fs::remove_all(out_dir);
   fs::create_directories(out_dir);
   ::chmod(out_dir.c_str(), 0777);  // only the sandbox keeps the (unprivileged) harness out
+  if (plain) ::setenv("DYNLAB_SANDBOX", "plain", 1);
   const auto r = run("grade", "--assignment statics --cases visible --wall 1 --cpu 1 --json --out " + out_dir +
                                   " --submission " + dir);
+  ::unsetenv("DYNLAB_SANDBOX");
   INFO("stderr: " << r.err);
   REQUIRE(r.exit_code == 0);
   fs::remove_all(dir);
@@ -167,4 +171,36 @@ TEST_CASE("a submission cannot read the hidden cases or write outside its scratc
   fs::remove(tmp_marker);
   fs::remove(tree_marker);
   fs::remove_all(out_dir);
+}
+
+TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]") {
+  // The cases' own words: none of them may reach the feedback, whatever the compiler says.
+  const std::string secret = "set=\"hidden\" generator=\"make-cases\"";
+  const auto check_sealed = [&](const json& r) {
+    const std::string text = r.dump();
+    CHECK(text.find(secret) == std::string::npos);
+    CHECK(text.find("set=\\\"hidden\\\"") == std::string::npos);
+    CHECK(text.find("got 1234") == std::string::npos);
+  };
+  // By path, relative to the exercise's official header (an -iquote folder) and absolute.
+  // Also without bubblewrap, where the compiler may read the file and gcc's list of what it read
+  // is what refuses the submission.
+  for (const bool plain : {false, true})
+    for (const std::string& path : {std::string("../../autograder/cases/statics/hidden.xml"), hidden_cases}) {
+      INFO((plain ? "without bubblewrap: " : "") << path);
+      const json r = grade(submission("include", "#include \"" + path + "\"\n", "return right();"), plain);
+      check_sealed(r);
+      CHECK(r["score"].get<double>() == 0);
+      CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("did not build (compile)"));
+    }
+  // Assembled into the object: right only when the assembler could not read the file.
+  const json r = grade(submission(
+      "incbin", "#include <cstring>\nasm(\".section .rodata\\n.globl dynlab_peek\\ndynlab_peek:\\n.incbin \\\"" +
+                    hidden_cases + "\\\"\\n.byte 0\\n.text\\n\");\nextern \"C\" const char dynlab_peek[];\n",
+      "return std::strstr(dynlab_peek, \"<cases\") ? Eigen::Vector2d(1234, 5678) : right();"));
+  check_sealed(r);
+  for (const json& t : r["tests"]) {
+    INFO(t["name"] << ": " << t["output"]);
+    CHECK(t["status"] == "failed");  // the assembler found no file, so nothing was built
+  }
 }

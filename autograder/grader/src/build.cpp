@@ -1,9 +1,11 @@
 #include "dynlab/grader/build.hpp"
 
 #include <fmt/format.h>
+#include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -13,6 +15,7 @@
 #include <sstream>
 
 #include "dynlab/grader/sandbox.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
 #include "grader_config.hpp"
 
@@ -88,8 +91,8 @@ const Toolchain& toolchain() {
 
 namespace {
 
-/// Runs a build tool (trusted, but fed untrusted input) with generous limits, output captured.
-RunResult run_tool(const std::vector<std::string>& argv, const std::string& dir) {
+/// Generous limits for a build tool (trusted, but fed untrusted input).
+Limits tool_limits() {
   Limits limits;
   limits.cpu_seconds = 60;
   limits.wall_seconds = 90;
@@ -97,7 +100,79 @@ RunResult run_tool(const std::vector<std::string>& argv, const std::string& dir)
   limits.file_bytes = std::size_t(512) << 20;
   limits.output_bytes = std::size_t(256) << 10;
   limits.drop_privileges = false;
-  return run_sandboxed(argv, "", dir, limits);
+  return limits;
+}
+
+/// Runs a build tool on files the grader made (nm on an object), output captured.
+RunResult run_tool(const std::vector<std::string>& argv, const std::string& dir) {
+  return run_sandboxed(argv, "", dir, tool_limits());
+}
+
+/// What a submission's compile and link may read besides the system's headers and libraries: the
+/// exercise's official headers, lib's and the harness's headers, the precompiled header and the
+/// archives it is linked with, each file by name. Never the cases, the solutions (whose archives
+/// lie beside the harness's) or the rest of the tree.
+std::vector<std::string> toolchain_folders(const Toolchain& t, const Assignment& a) {
+  std::vector<std::string> folders = {t.exercises_dir + "/" + a.name, t.harness_main_library,
+                                      t.harness_library(a.stem)};
+  folders.insert(folders.end(), t.include_dirs.begin(), t.include_dirs.end());
+  if (!t.precompiled_header.empty()) folders.push_back(fs::path(t.precompiled_header).parent_path().string());
+  for (const std::string& l : t.link_libraries)
+    if (!l.empty() && l[0] == '/' && l.rfind("/usr/", 0) != 0) folders.push_back(l);
+  return folders;
+}
+
+/// How the compiler and linker run on a submission, decided once per toolchain: inside
+/// bubblewrap, seeing only the toolchain's folders and the work folder, where bubblewrap works
+/// (an #include "../../autograder/cases/..." or an asm(".incbin ...") then finds nothing); else as
+/// nobody when nobody can read the toolchain (file permissions keep the cases away, as on a
+/// Gradescope image set up by setup.sh); else as the grader's own user.
+Limits compiler_limits(const std::vector<std::string>& folders) {
+  Limits limits = tool_limits();
+  limits.isolate = true;
+  limits.read_only = folders;
+  static const bool as_nobody = [&] {
+    if (bubblewrap_usable(false)) return false;
+    std::vector<std::string> needed = folders;
+    needed.push_back(toolchain().compiler);
+    return reachable_by_nobody(needed);
+  }();
+  limits.drop_privileges = as_nobody;
+  return limits;
+}
+
+/// Hands a file or folder the grader made to nobody, when the compiler runs as nobody.
+void share_with_compiler(const std::string& path, const Limits& limits) {
+  if (!limits.drop_privileges || ::geteuid() != 0) return;
+  const passwd* nobody = ::getpwnam("nobody");
+  if (::chown(path.c_str(), nobody ? nobody->pw_uid : 65534, nobody ? nobody->pw_gid : 65534) != 0)
+    throw std::runtime_error("cannot hand " + path + " to nobody for compiling");
+}
+
+/// The files a compile read (gcc's -MD list) that lie outside the system's folders, the
+/// toolchain's and the work folder: a submission that includes a case file by path is refused
+/// before any compiler message could show the file's lines.
+std::vector<std::string> foreign_includes(const std::string& deps_file, const std::string& work_dir,
+                                          const std::vector<std::string>& folders) {
+  std::vector<std::string> allowed = {"/usr/", fs::weakly_canonical(work_dir).string() + "/"};
+  for (const std::string& f : folders) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(f, ec);
+    allowed.push_back(canonical.string() + (fs::is_directory(canonical, ec) ? "/" : ""));
+  }
+  std::vector<std::string> foreign;
+  std::istringstream in(read_file(deps_file));
+  for (std::string token; in >> token;) {
+    if (token == "\\" || token.back() == ':') continue;
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(fs::path(work_dir) / token, ec);
+    const std::string path = p.string();
+    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const std::string& root) {
+      return root.back() == '/' ? path.rfind(root, 0) == 0 : path == root;
+    });
+    if (!ok && std::find(foreign.begin(), foreign.end(), path) == foreign.end()) foreign.push_back(path);
+  }
+  return foreign;
 }
 
 /// The compiler's message cut to what matters: the error lines with a little context, paths
@@ -198,6 +273,25 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file) {
   return found;
 }
 
+namespace {
+
+/// The harness's own copy of the shipped models, beside it: the unprivileged case runs must
+/// reach them even when the source tree lies in a folder only its owner may enter (a clone in
+/// `mktemp -d`, a home directory).
+void copy_models_beside_harness(const std::string& work_dir) {
+  const fs::path dest = fs::path(work_dir) / "models";
+  fs::create_directories(dest);
+  for (const auto& entry : fs::directory_iterator(models_dir()))
+    if (entry.path().extension() == ".xml") {
+      const std::string copy = (dest / entry.path().filename()).string();
+      write_file_atomically(copy, read_file(entry.path().string()));
+      ::chmod(copy.c_str(), 0644);
+    }
+  ::chmod(dest.c_str(), 0755);
+}
+
+}  // namespace
+
 BuildResult build_submission(const Assignment& a, const std::string& submission_dir, const std::string& work_dir) {
   const auto start = std::chrono::steady_clock::now();
   const Toolchain& t = toolchain();
@@ -206,6 +300,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
+  const std::vector<std::string> folders = toolchain_folders(t, a);
+  const Limits compiling = compiler_limits(folders);
+  share_with_compiler(work_dir, compiling);
   std::vector<std::string> objects;
   for (const std::string& file : a.files()) {
     const fs::path source = fs::path(submission_dir) / file;
@@ -217,6 +314,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     }
     const std::string copy = (fs::path(work_dir) / file).string();
     write_file_atomically(copy, read_file(source.string()));
+    ::chmod(copy.c_str(), 0644);
     std::vector<std::string> cmd = {t.compiler};
     cmd.insert(cmd.end(), t.compile_flags.begin(), t.compile_flags.end());
     cmd.push_back("-iquote");
@@ -230,8 +328,19 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       cmd.push_back(t.precompiled_header);
     }
     const std::string object = copy + ".o";
-    cmd.insert(cmd.end(), {"-c", copy, "-o", object});
-    const RunResult r = run_tool(cmd, work_dir);
+    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", "-c", copy, "-o", object});
+    const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
+    std::error_code ec_deps;
+    if (fs::exists(copy + ".d", ec_deps)) {
+      const std::vector<std::string> foreign = foreign_includes(copy + ".d", work_dir, folders);
+      if (!foreign.empty()) {
+        b.stage = "compile";
+        b.message = file + " includes files an exercise may not read (only its own header, lib's, Eigen's and "
+                           "the standard library's):\n";
+        for (const std::string& f : foreign) b.message += "  - " + f + "\n";
+        return done(b);
+      }
+    }
     if (r.exit_code != 0) {
       b.stage = "compile";
       b.message = r.timed_out || r.cpu_exceeded ? "the compiler ran out of time" : trim_diagnostics(r.output, work_dir);
@@ -251,7 +360,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   cmd.push_back(t.harness_main_library);  // main first: it pulls in the adapters
   cmd.push_back(t.harness_library(a.stem));
   cmd.insert(cmd.end(), t.link_libraries.begin(), t.link_libraries.end());
-  const RunResult r = run_tool(cmd, work_dir);
+  const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
   if (r.exit_code != 0) {
     b.stage = "link";
     b.message = trim_diagnostics(r.output, work_dir);
@@ -261,7 +370,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   }
   b.ok = true;
   b.binary = (fs::path(work_dir) / "harness").string();
+  copy_models_beside_harness(work_dir);
   ::chmod(b.binary.c_str(), 0755);
+  ::chmod(work_dir.c_str(), 0755);  // the unprivileged case runs execute the harness from here
   return done(b);
 }
 

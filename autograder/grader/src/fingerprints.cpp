@@ -64,10 +64,7 @@ struct FingerprintCache::State {
     if (built) return;
     built = true;
     builds.resize(variants.size());
-    for (std::size_t k = 0; k < variants.size(); ++k) {
-      work_dirs.push_back(make_scratch_dir("dynlab-fingerprint", false));
-      ::chmod(work_dirs.back().c_str(), 0755);  // the unprivileged case runs execute the harness from here
-    }
+    for (std::size_t k = 0; k < variants.size(); ++k) work_dirs.push_back(make_scratch_dir("dynlab-fingerprint", false));
     // Two builders: the variants are independent, and the machine is usually shared.
     std::atomic<std::size_t> next{0};
     const auto worker = [&] {

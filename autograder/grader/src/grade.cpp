@@ -144,11 +144,16 @@ json run_case(const std::string& harness, const Case& c, const Limits& limits, s
   const std::string scratch = make_scratch_dir("dynlab-case", limits.drop_privileges);
   // Inside bubblewrap the harness sees its own folder and the robot models, read-only, and its
   // scratch folder; not the cases, the solutions or anything else.
+  // A built submission carries its own copy of the models (build_submission); the trusted
+  // solution harness of the build tree reads the shipped ones.
+  const fs::path beside = fs::path(harness).parent_path() / "models";
+  std::error_code ec;
+  const std::string models = fs::is_directory(beside, ec) ? beside.string() : models_dir();
   Limits isolated = limits;
   isolated.isolate = true;
   isolated.read_only.push_back(fs::path(harness).parent_path().string());
-  isolated.read_only.push_back(models_dir());
-  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + models_dir());
+  isolated.read_only.push_back(models);
+  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + models);
   RunResult r;
   try {
     r = run_sandboxed({harness}, request.dump(), scratch, isolated);
@@ -214,9 +219,13 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
                                      "and solutions invisible"
                                    : "bubblewrap unavailable: the network, /tmp and the file system (as far as file "
                                      "permissions allow) are reachable"),
+                   std::string(bubblewrap_usable(false)
+                                   ? "compiled and linked inside bubblewrap, seeing only the exercise's headers, lib "
+                                     "and the harness; includes from anywhere else refused"
+                                   : "compiled without bubblewrap; includes from outside the exercise's headers, lib "
+                                     "and the system refused"),
                    "no system(), fork(), exec*(), syscall(), sockets or file deletion (refused at link time)"};
   const std::string work = make_scratch_dir("dynlab-build", false);
-  ::chmod(work.c_str(), 0755);  // the unprivileged case runs execute the harness from here
   g.build = build_submission(a, submission_dir, work);
   for (const CaseSet& s : sets) {
     for (const Case& c : s.cases) {

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -77,7 +78,9 @@ std::vector<std::string> bubblewrap_command(const std::vector<std::string>& argv
       cmd.insert(cmd.end(), {"--ro-bind", top, top});
     }
   }
-  cmd.insert(cmd.end(), {"--ro-bind-try", "/etc/ld.so.cache", "/etc/ld.so.cache", "--proc", "/proc", "--dev", "/dev",
+  // /etc/alternatives: /usr/bin/c++ and friends are links through it.
+  cmd.insert(cmd.end(), {"--ro-bind-try", "/etc/ld.so.cache", "/etc/ld.so.cache", "--ro-bind-try",
+                         "/etc/alternatives", "/etc/alternatives", "--proc", "/proc", "--dev", "/dev",
                          "--tmpfs", "/tmp"});
   for (const std::string& folder : limits.read_only)
     if (!folder.empty()) cmd.insert(cmd.end(), {"--ro-bind", folder, folder});
@@ -119,8 +122,28 @@ bool bubblewrap_usable(bool drop_privileges) {
   static std::optional<bool> as_nobody, as_self;
   const std::lock_guard<std::mutex> lock(mutex);
   std::optional<bool>& known = drop_privileges && ::geteuid() == 0 ? as_nobody : as_self;
+  // DYNLAB_SANDBOX=plain: without bubblewrap, as where the kernel forbids namespaces (tests of
+  // the degraded sandbox, or a machine whose bubblewrap misbehaves).
+  const char* mode = std::getenv("DYNLAB_SANDBOX");
+  if (mode && std::string(mode) == "plain") return false;
   if (!known) known = probe_bubblewrap(drop_privileges);
   return *known;
+}
+
+bool reachable_by_nobody(const std::vector<std::string>& paths) {
+  if (::geteuid() != 0) return false;
+  const pid_t pid = ::fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    if (!become_nobody()) _exit(1);
+    for (const std::string& p : paths)
+      if (::access(p.c_str(), R_OK | X_OK) != 0 && ::access(p.c_str(), R_OK) != 0) _exit(1);
+    _exit(0);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 std::string RunResult::describe() const {

@@ -41,8 +41,13 @@ struct RunResult {
 };
 
 /// Whether /usr/bin/bwrap exists and runs (probed once per process, as the user the child runs
-/// as). When false, `isolate` falls back to the plain sandbox.
+/// as). When false, `isolate` falls back to the plain sandbox. DYNLAB_SANDBOX=plain in the
+/// environment makes it false.
 bool bubblewrap_usable(bool drop_privileges);
+
+/// Whether the unprivileged user (nobody) can read every one of these files and folders (false
+/// when the grader does not run as root, so that nothing is dropped to).
+bool reachable_by_nobody(const std::vector<std::string>& paths);
 
 /// Runs argv[0] with the arguments, stdin_data on its stdin, in scratch_dir.
 RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string& stdin_data,
