@@ -35,12 +35,26 @@ class Panels : public plot2d::Figure {
   std::vector<std::shared_ptr<plot2d::Figure>> cells_;
 };
 
+/// A 3D figure: rendered image(s) with labels, painted by `paint` on a page of `size` points
+/// (1 px per pt) and scaled, aspect kept, to whatever rectangle it is drawn into.
+class Page : public plot2d::Figure {
+ public:
+  Page(plot2d::Size size, std::function<void(plot2d::Canvas&)> paint)
+      : size_(size), paint_(std::move(paint)) {}
+  void draw(plot2d::Canvas& canvas, const plot2d::Rect& area) const override;
+
+ private:
+  plot2d::Size size_;
+  std::function<void(plot2d::Canvas&)> paint_;
+};
+
+using FigurePtr = std::shared_ptr<const plot2d::Figure>;
+
 /// A 2D figure to a file (the format from the extension).
 void save_plot(const plot2d::Figure& figure, const fs::path& path, plot2d::Size size_pt);
 
-/// A page of `size` points for 3D figures (PNG at 72 dpi: 1 px per pt), drawn by `draw`.
-void save_page(const fs::path& path, plot2d::Size size,
-               const std::function<void(plot2d::Canvas&)>& draw);
+/// A page of `size` points for 3D figures (PNG at 72 dpi: 1 px per pt), drawn by `figure`.
+void save_page(const fs::path& path, plot2d::Size size, const plot2d::Figure& figure);
 /// A rendered image painted with its top-left corner at (x, y) (points).
 void paint_image(plot2d::Canvas& canvas, const render3d::Image& image, double x, double y);
 /// A caption strip of markup at the bottom-left of a page, on a translucent white backdrop.
@@ -56,22 +70,22 @@ VecX puma_config(const Context& ctx, const std::string& name);
 /// "%.4f"-style number with a real minus sign.
 std::string num(double value, const char* format = "%.2f");
 
-// The figures (one function each; fig_*.cpp).
-void fig_rigid_body(Context&, const fs::path&);
-void fig_box_inertia(Context&, const fs::path&);
-void fig_newton_euler_flow(Context&, const fs::path&);
-void fig_puma_pose(Context&, const fs::path&, const std::string& configuration);
-void fig_puma_poses(Context&, const fs::path&);
-void fig_jtraj(Context&, const fs::path&);
-void fig_gravity_torques(Context&, const fs::path&);
-void fig_gravity_path(Context&, const fs::path&);
-void fig_inertia_qn(Context&, const fs::path&);
-void fig_payload_effect(Context&, const fs::path&);
-void fig_inertia_grid(Context&, const fs::path&);
-void fig_coriolis(Context&, const fs::path&);
-void fig_friction(Context&, const fs::path&);
-void fig_base_wrench(Context&, const fs::path&);
-void fig_two_link_statics(Context&, const fs::path&);
-void fig_ne_vs_lagrange(Context&, const fs::path&);
+// The figures (one builder each; fig_*.cpp): the data computed, the 3D views rendered.
+FigurePtr fig_rigid_body(Context&);
+FigurePtr fig_box_inertia(Context&);
+FigurePtr fig_newton_euler_flow(Context&);
+FigurePtr fig_puma_pose(Context&, const std::string& configuration);
+FigurePtr fig_puma_poses(Context&);
+FigurePtr fig_jtraj(Context&);
+FigurePtr fig_gravity_torques(Context&);
+FigurePtr fig_gravity_path(Context&);
+FigurePtr fig_inertia_qn(Context&);
+FigurePtr fig_payload_effect(Context&);
+FigurePtr fig_inertia_grid(Context&);
+FigurePtr fig_coriolis(Context&);
+FigurePtr fig_friction(Context&);
+FigurePtr fig_base_wrench(Context&);
+FigurePtr fig_two_link_statics(Context&);
+FigurePtr fig_ne_vs_lagrange(Context&);
 
 }  // namespace dynlab::figures::detail

@@ -46,23 +46,23 @@ r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int w
 
 namespace detail {
 
-void fig_puma_pose(Context& ctx, const fs::path& path, const std::string& configuration) {
+FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   r3::Image image = render_puma_pose(ctx, configuration, w, h);
-  save_page(path, {double(w), double(h)}, [&](plot2d::Canvas& c) {
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     page_label(c, "Puma 560 at " + pose_markup(configuration) + ";  tool point ●", {w * 0.03, h * 0.97},
                plot2d::Anchor::bottom_left, h * 0.03);
   });
 }
 
-void fig_puma_poses(Context& ctx, const fs::path& path) {
+FigurePtr fig_puma_poses(Context& ctx) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   const int cw = w / 2, ch = h / 2;
   std::vector<r3::Image> images;
   const std::vector<std::string> names{"qz", "qr", "qn", "qs"};
   for (const auto& n : names) images.push_back(render_puma_pose(ctx, n, cw, ch));
-  save_page(path, {double(w), double(h)}, [&](plot2d::Canvas& c) {
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     for (std::size_t i = 0; i < images.size(); ++i) {
       const double x = (i % 2) * cw, y = (i / 2) * ch;
       paint_image(c, images[i], x, y);
@@ -74,7 +74,7 @@ void fig_puma_poses(Context& ctx, const fs::path& path) {
   });
 }
 
-void fig_gravity_path(Context& ctx, const fs::path& path) {
+FigurePtr fig_gravity_path(Context& ctx) {
   const Model& puma = ctx.puma();
   const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
   r3::Scene scene;
@@ -85,14 +85,14 @@ void fig_gravity_path(Context& ctx, const fs::path& path) {
   r3::RenderOptions o = options(w, h);
   o.view = r3::ViewPreset::front;
   r3::Image image = ctx.renderer().render(scene, o);
-  save_page(path, {double(w), double(h)}, [&](plot2d::Canvas& c) {
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     page_label(c, "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): ghosts along the path, q<sub>r</sub> solid",
                {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.03);
   });
 }
 
-void fig_base_wrench(Context& ctx, const fs::path& path) {
+FigurePtr fig_base_wrench(Context& ctx) {
   const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
   const VecX qn = puma_config(ctx, "qn");
   const VecX zero = VecX::Zero(loaded.n());
@@ -109,7 +109,7 @@ void fig_base_wrench(Context& ctx, const fs::path& path) {
   r3::Image image = ctx.renderer().render(scene, options(w, h));
   const double mass = loaded.total_mass();
   const double g = loaded.robot().gravity.norm();
-  save_page(path, {double(w), double(h)}, [&](plot2d::Canvas& c) {
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     const std::string text = fmt::format(
         "Base wrench at q<sub>n</sub>, payload(2.5, [0 0 0.1]):\n"
@@ -122,7 +122,7 @@ void fig_base_wrench(Context& ctx, const fs::path& path) {
   });
 }
 
-void fig_box_inertia(Context& ctx, const fs::path& path) {
+FigurePtr fig_box_inertia(Context& ctx) {
   const double mass = 8, a = 0.4, b = 0.2, cz = 0.1;
   const MassProperties box = solid_box(mass, a, b, cz);
   const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;
@@ -146,7 +146,7 @@ void fig_box_inertia(Context& ctx, const fs::path& path) {
   o.fit = r3::FitTo::scene;
   r3::Image image = ctx.renderer().render(scene, o);
   const r3::EquivalentEllipsoid e = r3::equivalent_ellipsoid(box.I_com, mass);
-  save_page(path, {double(w), double(h)}, [&](plot2d::Canvas& c) {
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     const std::string text = fmt::format(
         "Solid box {} kg, {} × {} × {} m:  I<sub>xx</sub> = {}, I<sub>yy</sub> = {}, "

@@ -30,7 +30,7 @@ std::string vec2(const Vec3& v, const char* format = "%.2f") {
 }
 }  // namespace
 
-void fig_rigid_body(Context&, const fs::path& path) {
+FigurePtr fig_rigid_body(Context&) {
   FrameMotion body;
   body.omega = Vec3(0, 0, 2);
   body.omegadot = Vec3(0, 0, 3);
@@ -72,10 +72,10 @@ void fig_rigid_body(Context&, const fs::path& path) {
           total);
   d.line(pq + sa * xy(a.tangential), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   d.line(pq + sa * xy(a.centripetal), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
-  save_plot(d, path, {360, 270});
+  return std::make_shared<Diagram>(std::move(d));
 }
 
-void fig_newton_euler_flow(Context&, const fs::path& path) {
+FigurePtr fig_newton_euler_flow(Context&) {
   // A small planar 3R arm built in code: links along x (standard DH), rods of uniform mass,
   // gravity in the plane (−y pulls).
   Robot robot;
@@ -141,10 +141,10 @@ void fig_newton_euler_flow(Context&, const fs::path& path) {
          "inward: forces and moments f<sub>i</sub>, n<sub>i</sub> exerted on link i by link i−1; "
          "τ<sub>i</sub> = n<sub>i</sub>·Ẑ<sub>i</sub>",
          Anchor::top, 0);
-  save_plot(d, path, {520, 210});
+  return std::make_shared<Diagram>(std::move(d));
 }
 
-void fig_two_link_statics(Context&, const fs::path& path) {
+FigurePtr fig_two_link_statics(Context&) {
   const double l1 = 1, l2 = 1, t1 = 0, t2 = 0, mass = 10, g = 9.81;
   const V2 force(0, -mass * g);
   const Eigen::Vector2d tau = planar_2r_statics(l1, l2, t1, t2, force);
@@ -173,7 +173,7 @@ void fig_two_link_statics(Context&, const fs::path& path) {
   d.dimension(p0, p1, fmt::format("l<sub>1</sub> = {} m", num(l1, "%.1f")), dim);
   d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%.1f")), dim);
   d.frame(V2(-0.45, 0.25), 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
-  save_plot(d, path, {360, 240});
+  return std::make_shared<Diagram>(std::move(d));
 }
 
 }  // namespace dynlab::figures::detail

@@ -41,7 +41,7 @@ HeatMap matrix_map(const MatX& values, std::string title, std::string unit, cons
 
 }  // namespace
 
-void fig_jtraj(Context& ctx, const fs::path& path) {
+FigurePtr fig_jtraj(Context& ctx) {
   const int n = ctx.puma().n();
   const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
   Panels panels(1, 3);
@@ -65,10 +65,10 @@ void fig_jtraj(Context& ctx, const fs::path& path) {
     plot.title = k == 0 ? "joints 1, 4, 5, 6 stay at 0" : "";
     panels.add(std::move(plot));
   }
-  save_plot(panels, path, {360, 480});
+  return std::make_shared<Panels>(std::move(panels));
 }
 
-void fig_gravity_torques(Context& ctx, const fs::path& path) {
+FigurePtr fig_gravity_torques(Context& ctx) {
   const Model& puma = ctx.puma();
   const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
   const MatX zero = MatX::Zero(traj.q.rows(), traj.q.cols());
@@ -80,16 +80,16 @@ void fig_gravity_torques(Context& ctx, const fs::path& path) {
   plot.add_eigen("τ<sub>2</sub>", traj.t, tau.col(1), SeriesStyle{series_color(0), Dash::solid, Marker::circle});
   plot.add_eigen("τ<sub>3</sub>", traj.t, tau.col(2), SeriesStyle{series_color(1), Dash::dashed, Marker::square});
   plot.legend = LegendPlace::top_right;
-  save_plot(plot, path, {360, 230});
+  return std::make_shared<LinePlot>(std::move(plot));
 }
 
-void fig_inertia_qn(Context& ctx, const fs::path& path) {
+FigurePtr fig_inertia_qn(Context& ctx) {
   const MatX M = inertia(ctx.puma(), puma_config(ctx, "qn"));
   HeatMap map = matrix_map(M, "M(q<sub>n</sub>), Puma 560", "kg·m²", "%.4f");
-  save_plot(map, path, {360, 300});
+  return std::make_shared<HeatMap>(std::move(map));
 }
 
-void fig_payload_effect(Context& ctx, const fs::path& path) {
+FigurePtr fig_payload_effect(Context& ctx) {
   const VecX qn = puma_config(ctx, "qn");
   const MatX M = inertia(ctx.puma(), qn);
   const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
@@ -105,10 +105,10 @@ void fig_payload_effect(Context& ctx, const fs::path& path) {
   panels.add(std::move(a));
   panels.add(std::move(b));
   panels.add(std::move(d));
-  save_plot(panels, path, {760, 280});
+  return std::make_shared<Panels>(std::move(panels));
 }
 
-void fig_inertia_grid(Context& ctx, const fs::path& path) {
+FigurePtr fig_inertia_grid(Context& ctx) {
   const Model& puma = ctx.puma();
   VecX q = puma_config(ctx, "qn");
   const int steps = 13;  // −180° ... 180° in 30° steps
@@ -144,18 +144,18 @@ void fig_inertia_grid(Context& ctx, const fs::path& path) {
     map.theme = Theme::print().scaled(0.8);
     panels.add(std::move(map));
   }
-  save_plot(panels, path, {640, 320});
+  return std::make_shared<Panels>(std::move(panels));
 }
 
-void fig_coriolis(Context& ctx, const fs::path& path) {
+FigurePtr fig_coriolis(Context& ctx) {
   VecX qd = VecX::Zero(ctx.puma().n());
   qd(2) = 1;
   const MatX C = coriolis(ctx.puma(), puma_config(ctx, "qn"), qd);
   HeatMap map = matrix_map(C, "C(q<sub>n</sub>, q̇), q̇ = [0 0 1 0 0 0] rad/s", "N·m·s", "%.4f");
-  save_plot(map, path, {360, 300});
+  return std::make_shared<HeatMap>(std::move(map));
 }
 
-void fig_friction(Context& ctx, const fs::path& path) {
+FigurePtr fig_friction(Context& ctx) {
   const Body& body = ctx.puma().body(0);
   Body viscous = body;
   viscous.Tc_pos_link = viscous.Tc_neg_link = 0;
@@ -182,10 +182,10 @@ void fig_friction(Context& ctx, const fs::path& path) {
   plot.add(fmt::format("Coulomb ({} / {} N·m)", num(coulomb.Tc_pos_link), num(coulomb.Tc_neg_link)),
            x, cou, SeriesStyle{series_color(2), Dash::dotted});
   plot.legend = LegendPlace::top_right;
-  save_plot(plot, path, {360, 230});
+  return std::make_shared<LinePlot>(std::move(plot));
 }
 
-void fig_ne_vs_lagrange(Context& ctx, const fs::path& path) {
+FigurePtr fig_ne_vs_lagrange(Context& ctx) {
   const Model& puma = ctx.puma();
   const int n = puma.n();
   std::mt19937 rng(14);
@@ -227,7 +227,7 @@ void fig_ne_vs_lagrange(Context& ctx, const fs::path& path) {
   plot.add("joint 2", times, err_2, SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
   plot.add("joint 3", times, err_3, SeriesStyle{series_color(2), Dash::dotted, Marker::square});
   plot.legend = LegendPlace::outside_right;
-  save_plot(plot, path, {420, 230});
+  return std::make_shared<LinePlot>(std::move(plot));
 }
 
 }  // namespace dynlab::figures::detail

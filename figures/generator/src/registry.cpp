@@ -26,46 +26,63 @@ render3d::Renderer& Context::renderer() {
 }
 const Model& Context::puma() const { return *puma_; }
 
+namespace {
+
+// A spec whose file is its built figure drawn on a page of its natural size.
+FigureSpec spec(std::string name, std::string caption, Kind kind, plot2d::Size size, Builder build) {
+  FigureSpec s{std::move(name), std::move(caption), kind, size, std::move(build), {}};
+  s.draw = [build = s.build, kind, size](Context& ctx, const fs::path& path) {
+    const FigurePtr figure = build(ctx);
+    if (kind == Kind::plot)
+      save_plot(*figure, path, size);
+    else
+      save_page(path, {double(scaled(ctx, size.width)), double(scaled(ctx, size.height))}, *figure);
+  };
+  return s;
+}
+
+}  // namespace
+
 const std::vector<FigureSpec>& registry() {
   static const std::vector<FigureSpec> specs = [] {
     using K = Kind;
     std::vector<FigureSpec> s;
-    s.push_back({"rigid-body", "A point on a rotating body: velocity, tangential and centripetal acceleration",
-                 K::plot, {360, 270}, fig_rigid_body});
-    s.push_back({"box-inertia", "A solid box, its equivalent inertia ellipsoid and principal axes",
-                 K::render, {800, 600}, fig_box_inertia});
-    s.push_back({"newton-euler-flow", "Newton-Euler on a 3-link arm: ω, ω̇, v̇ outward, f, n inward",
-                 K::plot, {520, 210}, fig_newton_euler_flow});
+    s.push_back(spec("rigid-body", "A point on a rotating body: velocity, tangential and centripetal acceleration",
+                     K::plot, {360, 270}, fig_rigid_body));
+    s.push_back(spec("box-inertia", "A solid box, its equivalent inertia ellipsoid and principal axes",
+                     K::render, {800, 600}, fig_box_inertia));
+    s.push_back(spec("newton-euler-flow", "Newton-Euler on a 3-link arm: ω, ω̇, v̇ outward, f, n inward",
+                     K::plot, {520, 210}, fig_newton_euler_flow));
     for (const char* c : {"qz", "qr", "qn", "qs"}) {
       std::string name = std::string("puma-") + c;
       std::string config = c;
-      s.push_back({name, "The Puma 560 at " + config, K::render, {1024, 768},
-                   [config](Context& ctx, const fs::path& p) { fig_puma_pose(ctx, p, config); }});
+      s.push_back(spec(name, "The Puma 560 at " + config, K::render, {1024, 768},
+                       [config](Context& ctx) { return fig_puma_pose(ctx, config); }));
     }
-    s.push_back({"puma-poses", "The Puma 560 at qz, qr, qn and qs (2 x 2 sheet)", K::render,
-                 {1024, 768}, fig_puma_poses});
-    s.push_back({"jtraj", "jtraj(qz, qr, 10): joint angles, velocities and accelerations",
-                 K::plot, {360, 480}, fig_jtraj});
-    s.push_back({"gravity-torques", "Gravity torques of joints 2 and 3 along jtraj(qz, qr, 10)",
-                 K::plot, {360, 230}, fig_gravity_torques});
-    s.push_back({"gravity-path", "The Puma ghosted along jtraj(qz, qr, 10), tool path", K::render,
-                 {1024, 768}, fig_gravity_path});
-    s.push_back({"inertia-qn", "The joint-space inertia matrix M(qn)", K::plot, {360, 300},
-                 fig_inertia_qn});
-    s.push_back({"payload-effect", "M(qn) before and after payload(2.5, [0 0 0.1]), and the difference",
-                 K::plot, {760, 280}, fig_payload_effect});
-    s.push_back({"inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
-                 fig_inertia_grid});
-    s.push_back({"coriolis-qn", "The Coriolis matrix C(qn, q̇) for q̇ = [0 0 1 0 0 0]", K::plot,
-                 {360, 300}, fig_coriolis});
-    s.push_back({"friction-joint1", "Friction torque of joint 1: viscous plus asymmetric Coulomb",
-                 K::plot, {360, 230}, fig_friction});
-    s.push_back({"base-wrench", "The base wrench on the Puma at qn with payload(2.5, [0 0 0.1])",
-                 K::render, {1024, 768}, fig_base_wrench});
-    s.push_back({"two-link-statics", "The two-link arm holding 10 kg: tip force and joint torques",
-                 K::plot, {360, 240}, fig_two_link_statics});
-    s.push_back({"ne-vs-lagrange", "|τ_NE − τ_Lagrange| along a random trajectory", K::plot,
-                 {420, 230}, fig_ne_vs_lagrange});
+    s.push_back(spec("puma-poses", "The Puma 560 at qz, qr, qn and qs (2 x 2 sheet)", K::render,
+                     {1024, 768}, fig_puma_poses));
+    s.push_back(spec("jtraj", "jtraj(qz, qr, 10): joint angles, velocities and accelerations",
+                     K::plot, {360, 480}, fig_jtraj));
+    s.push_back(spec("gravity-torques", "Gravity torques of joints 2 and 3 along jtraj(qz, qr, 10)",
+                     K::plot, {360, 230}, fig_gravity_torques));
+    s.push_back(spec("gravity-path", "The Puma ghosted along jtraj(qz, qr, 10), tool path", K::render,
+                     {1024, 768}, fig_gravity_path));
+    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(qn)", K::plot, {360, 300},
+                     fig_inertia_qn));
+    s.push_back(spec("payload-effect", "M(qn) before and after payload(2.5, [0 0 0.1]), and the difference",
+                     K::plot, {760, 280}, fig_payload_effect));
+    s.push_back(spec("inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
+                     fig_inertia_grid));
+    s.push_back(spec("coriolis-qn", "The Coriolis matrix C(qn, q̇) for q̇ = [0 0 1 0 0 0]", K::plot,
+                     {360, 300}, fig_coriolis));
+    s.push_back(spec("friction-joint1", "Friction torque of joint 1: viscous plus asymmetric Coulomb",
+                     K::plot, {360, 230}, fig_friction));
+    s.push_back(spec("base-wrench", "The base wrench on the Puma at qn with payload(2.5, [0 0 0.1])",
+                     K::render, {1024, 768}, fig_base_wrench));
+    s.push_back(spec("two-link-statics", "The two-link arm holding 10 kg: tip force and joint torques",
+                     K::plot, {360, 240}, fig_two_link_statics));
+    s.push_back(spec("ne-vs-lagrange", "|τ_NE − τ_Lagrange| along a random trajectory", K::plot,
+                     {420, 230}, fig_ne_vs_lagrange));
     return s;
   }();
   return specs;
@@ -102,6 +119,22 @@ std::pair<int, int> png_pixel_size(const FigureSpec& spec, const Context& ctx) {
     return {static_cast<int>(std::ceil(spec.size.width * 2 - 1e-9)),
             static_cast<int>(std::ceil(spec.size.height * 2 - 1e-9))};
   return {scaled(ctx, spec.size.width), scaled(ctx, spec.size.height)};
+}
+
+plot2d::Size natural_size(const FigureSpec& spec, const Context& ctx) {
+  if (spec.kind == Kind::plot) return spec.size;
+  const auto [w, h] = png_pixel_size(spec, ctx);
+  return {double(w), double(h)};
+}
+
+std::shared_ptr<const plot2d::Figure> build(Context& ctx, const std::string& name) {
+  const FigureSpec& spec = find(name);
+  try {
+    return spec.build(ctx);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const render3d::RenderError*>(&e)) throw;
+    throw FigureError(spec.name + ": " + e.what());
+  }
 }
 
 void prepare_output_folder(const fs::path& out_dir) {
@@ -162,12 +195,25 @@ void save_plot(const plot2d::Figure& figure, const fs::path& path, plot2d::Size 
   plot2d::save_figure(figure, path, size_pt);
 }
 
-void save_page(const fs::path& path, plot2d::Size size,
-               const std::function<void(plot2d::Canvas&)>& draw) {
+void Page::draw(plot2d::Canvas& canvas, const plot2d::Rect& area) const {
+  // The page scaled uniformly into the area and centred in it.
+  const double s = std::min(area.width / size_.width, area.height / size_.height);
+  cairo_t* cr = canvas.cairo();
+  cairo_save(cr);
+  cairo_translate(cr, area.x + (area.width - s * size_.width) / 2,
+                  area.y + (area.height - s * size_.height) / 2);
+  cairo_scale(cr, s, s);
+  cairo_rectangle(cr, 0, 0, size_.width, size_.height);
+  cairo_clip(cr);
+  paint_(canvas);
+  cairo_restore(cr);
+}
+
+void save_page(const fs::path& path, plot2d::Size size, const plot2d::Figure& figure) {
   plot2d::CanvasOptions options;
   options.dpi = 72;
   plot2d::Canvas canvas(plot2d::format_from_path(path), size, options);
-  draw(canvas);
+  figure.draw(canvas, {0, 0, size.width, size.height});
   canvas.save(path);
 }
 

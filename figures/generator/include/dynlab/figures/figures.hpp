@@ -5,6 +5,8 @@
 //   figures::Context ctx;                                   // one Renderer, shared by all figures
 //   figures::generate(ctx, "puma-qn", "figures-out", plot2d::Format::pdf);
 //   for (const auto& f : figures::registry()) std::cout << f.name << "  " << f.caption << "\n";
+//   auto fig = figures::build(ctx, "jtraj");                // or into a rectangle of any page:
+//   plot2d::draw_into(page_cr, {72, 90, 360, 480}, *fig);   // 2D as vectors, 3D as its image
 #pragma once
 
 #include <filesystem>
@@ -16,6 +18,7 @@
 
 #include "dynlab/model/model.hpp"
 #include "dynlab/plot2d/canvas.hpp"
+#include "dynlab/plot2d/figure.hpp"
 #include "dynlab/render3d/renderer.hpp"
 
 namespace dynlab::figures {
@@ -47,12 +50,18 @@ class Context {
 /// (render3d; the page is the image's pixel size in points, PNG at 72 dpi: 1 px per pt).
 enum class Kind { plot, render };
 
+/// A figure's data computed (and, for a render, its 3D views rendered) once, ready to draw into
+/// any rectangle of any canvas or Cairo context: plots as vectors; renders as their image(s), 1
+/// pixel per point of natural_size(), with the labels as text on top, scaled to the rectangle.
+using Builder = std::function<std::shared_ptr<const plot2d::Figure>(Context&)>;
+
 struct FigureSpec {
   std::string name;     ///< file stem, e.g. "puma-qn"
   std::string caption;  ///< one line, plain text
   Kind kind = Kind::plot;
   plot2d::Size size{};  ///< points (plot), or pixels at scale 1 (render)
-  std::function<void(Context&, const std::filesystem::path&)> draw;  ///< writes the file
+  Builder build;        ///< computes the figure (see build() below)
+  std::function<void(Context&, const std::filesystem::path&)> draw;  ///< builds and writes the file
 };
 
 /// Every figure, in lecture order.
@@ -67,6 +76,17 @@ std::string extension(plot2d::Format format);
 
 /// The PNG pixel size that generate() produces for `spec` in this context.
 std::pair<int, int> png_pixel_size(const FigureSpec& spec, const Context& ctx);
+
+/// The size a built figure is designed for, in points: `spec.size` for a plot; for a render its
+/// pixel size in this context (png_pixel_size), so printed W points wide it has
+/// natural_size().width × 72 / W pixels per inch.
+plot2d::Size natural_size(const FigureSpec& spec, const Context& ctx);
+
+/// The figure of that name, built (numbers from lib, 3D views rendered by the context's
+/// renderer). Draw it into a rectangle with plot2d::draw_into or Figure::draw; a rectangle of
+/// natural_size() gives what generate() writes. Throws FigureError for an unknown name.
+/// Example: `auto f = figures::build(ctx, "friction-joint1"); plot2d::draw_into(cr, r, *f);`
+std::shared_ptr<const plot2d::Figure> build(Context& ctx, const std::string& name);
 
 /// Creates `out_dir` if needed and checks it is writable (FigureError otherwise).
 void prepare_output_folder(const std::filesystem::path& out_dir);
