@@ -2,6 +2,7 @@
 #include <cairo-pdf.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,7 @@
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/plot2d/figure.hpp"
 #include "dynlab/workbook/workbook.hpp"
 #ifdef DYNLAB_WORKBOOK_HAVE_ETHICS
 #include "dynlab/ethics/catalogue.hpp"
@@ -42,38 +44,49 @@ const char* to_string(Edition edition) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Figures: PNGs rendered once into a private temporary folder.
+// Figures: each built once (data from lib, 3D views rendered) and drawn into the pages.
 
 struct Figures::Impl {
   std::unique_ptr<figures::Context> ctx;
-  fs::path dir;
-  std::map<std::string, fs::path> done;
+  std::map<std::string, FigureArt> arts;
+  int built = 0;
 };
 
 Figures::Figures() : impl_(std::make_unique<Impl>()) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-  std::string templ = (fs::temp_directory_path() / "dynlab-workbook-XXXXXX").string();
-  if (mkdtemp(templ.data()) == nullptr) throw OutputError("cannot create a temporary folder");
-  impl_->dir = templ;
 }
 
-Figures::~Figures() {
-  std::error_code ec;
-  fs::remove_all(impl_->dir, ec);
-}
+Figures::~Figures() = default;
 
-fs::path Figures::png(const std::string& name) {
-  auto found = impl_->done.find(name);
-  if (found != impl_->done.end()) return found->second;
-  fs::path path;
+int Figures::built() const { return impl_->built; }
+
+const FigureArt& Figures::art(const std::string& name) {
+  auto found = impl_->arts.find(name);
+  if (found != impl_->arts.end()) return found->second;
+  FigureArt art;
   try {
-    if (!impl_->ctx) impl_->ctx = std::make_unique<figures::Context>(0.75);
-    path = figures::generate(*impl_->ctx, name, impl_->dir, plot2d::Format::png);
+    const figures::FigureSpec& spec = figures::find(name);
+    if (!impl_->ctx) impl_->ctx = std::make_unique<figures::Context>(print_scale_3d);
+    const plot2d::Size size = figures::natural_size(spec, *impl_->ctx);
+    art.width = size.width;
+    art.height = size.height;
+    art.raster = spec.kind == figures::Kind::render;
+    std::shared_ptr<const plot2d::Figure> figure = figures::build(*impl_->ctx, name);
+    ++impl_->built;
+    art.draw = [figure, size](cairo_t* cr, double x, double y, double w, double h) {
+      // A figure printed narrower than it was designed is laid out in a rectangle up to 1/0.8
+      // of the printed one and scaled down into it: its type shrinks by at most 20 %.
+      const double s = std::clamp(w / size.width, 0.8, 1.0);
+      cairo_save(cr);
+      cairo_translate(cr, x, y);
+      cairo_scale(cr, s, s);
+      plot2d::draw_into(cr, plot2d::Rect{0, 0, w / s, h / s}, *figure);
+      cairo_restore(cr);
+    };
   } catch (const std::exception&) {
-    path.clear();  // drawn as a marked placeholder
+    art.draw = nullptr;  // drawn as a marked placeholder
   }
-  impl_->done[name] = path;
-  return path;
+  return impl_->arts.emplace(name, std::move(art)).first->second;
 }
 
 std::string Figures::caption(const std::string& name) const {
@@ -179,12 +192,13 @@ struct Writer {
   Edition edition;
   const Numbers& n;
   std::map<std::string, int>& pages;  ///< dest -> page (filled by the dry pass, read by the real one)
-  int chapter = 0, fig = 0, eq = 0, question = 0;
+  int chapter = 0, fig = 0, eq = 0, question = 0, sections = 0;
   int outline_parent = 0;
 
   bool instructor() const { return edition == Edition::instructor; }
 
   void begin_chapter(const std::string& title, const std::string& dest) {
+    write_questions(0);
     ++chapter;
     fig = eq = question = 0;
     d.set_header("Chapter " + std::to_string(chapter) + " · " + title);
@@ -196,8 +210,7 @@ struct Writer {
           ("dest='" + dest + "'").c_str(), CAIRO_PDF_OUTLINE_FLAG_OPEN);
   }
   void section(const std::string& title) {
-    static int counter = 0;
-    const std::string dest = "s" + std::to_string(++counter);
+    const std::string dest = "s" + std::to_string(++sections);
     d.section(title, dest);
     if (!d.dry() && outline_parent)
       cairo_pdf_surface_add_outline(d.surface(), outline_parent, title.c_str(),
@@ -206,20 +219,39 @@ struct Writer {
   std::string next_eq() { return std::to_string(chapter) + "." + std::to_string(++eq); }
   std::string next_fig() { return "Figure " + std::to_string(chapter) + "." + std::to_string(++fig); }
   void figure(const std::string& label, const std::string& name, double w = 0.8) {
-    d.figure(figs.png(name), "<b>" + label + "</b>  " + esc(figs.caption(name)), w);
+    d.figure(figs.art(name), "<b>" + label + "</b>  " + esc(figs.caption(name)), w);
   }
   void goals(const std::vector<std::string>& items) {
     d.box("Learning goals", items, 0.92, 0.95, 1.0);
   }
+  struct Question {
+    std::string text, answer;
+    int lines;
+  };
+  std::vector<Question> questions{};  ///< written by check_yourself, the last kept with its box
+
   void paper_question(const std::string& q, const std::string& answer, int lines = 4) {
-    ++question;
-    d.paragraph("<b>Q" + std::to_string(chapter) + "." + std::to_string(question) + "</b>  " + q);
-    if (instructor()) {
-      d.box("Answer Q" + std::to_string(chapter) + "." + std::to_string(question), {answer}, 0.93,
-            0.98, 0.92);
-    } else {
-      d.answer_lines(lines);
+    questions.push_back({q, answer, lines});
+  }
+  /// Each question stays on one page with its answer space (or answer); the last one also with
+  /// the `keep_last` points that follow it.
+  void write_questions(double keep_last) {
+    for (std::size_t i = 0; i < questions.size(); ++i) {
+      const Question& q = questions[i];
+      const std::string id = std::to_string(chapter) + "." + std::to_string(++question);
+      const std::string text = "<b>Q" + id + "</b>  " + q.text;
+      double need = d.paragraph_height(text);
+      need += instructor() ? d.box_height("Answer Q" + id, {q.answer})
+                           : q.lines * Document::answer_line_step + 10;
+      if (i + 1 == questions.size()) need += keep_last;
+      d.ensure(need);
+      d.paragraph(text);
+      if (instructor())
+        d.box("Answer Q" + id, {q.answer}, 0.93, 0.98, 0.92);
+      else
+        d.answer_lines(q.lines);
     }
+    questions.clear();
   }
   void exercises(const std::string& assignment,
                  const std::map<std::string, std::string>& expected) {
@@ -260,6 +292,7 @@ struct Writer {
     }
   }
   void check_yourself(const std::vector<std::string>& items) {
+    write_questions(d.box_height("Check yourself", items));
     d.box("Check yourself", items, 1.0, 0.97, 0.88);
   }
 };
@@ -502,7 +535,7 @@ void chapter_newton_euler(Writer& w) {
               w.next_eq());
   const std::string f1 = w.next_fig();
   d.paragraph("The data flow of both passes is drawn in " + f1 + ".");
-  w.figure(f1, "newton-euler-flow", 0.85);
+  w.figure(f1, "newton-euler-flow", 1.0);
   w.section("Worked example: the Puma 560 at qn");
   d.paragraph("At rest (q̇ = q̈ = 0) only gravity loads the joints. lib's <tt>rne</tt> gives, as the "
               "toolbox's <tt>p560.rne(qn, qz, qz)</tt>:");
@@ -553,7 +586,8 @@ void chapter_eom(Writer& w) {
   d.math_row({MathItem::t("M(q<sub>n</sub>) = "), MathItem::m(matrix_cells(n.M_qn))}, w.next_eq());
   const std::string f1 = w.next_fig(), f2 = w.next_fig();
   d.paragraph(f1 + " shows M(q<sub>n</sub>) as an image; " + f2 + " the joint trajectory "
-              "<tt>jtraj(qz, qr, 10)</tt> whose gravity torques are tabulated below.");
+              "<tt>jtraj(qz, qr, 10)</tt> whose gravity torques are listed in Table " +
+              std::to_string(w.chapter) + ".1.");
   w.figure(f1, "inertia-qn", 0.55);
   w.figure(f2, "jtraj", 0.75);
   std::vector<std::vector<std::string>> rows;
@@ -579,6 +613,7 @@ void chapter_eom(Writer& w) {
   d.paragraph("The vertical force " + num(n.base_wrench(2)) + " N equals the total mass " +
               num(n.loaded_mass, 2) + " kg times g = 9.81 m/s²: at rest the base carries the whole arm.");
   const std::string f4 = w.next_fig();
+  d.paragraph(f4 + " draws this wrench at the base of the loaded arm.");
   w.figure(f4, "base-wrench", 0.7);
   w.exercises("equations-of-motion",
               {{"inertia_matrix", "diag M(qn) = " + row_text(n.M_qn.diagonal()) + "."},
@@ -682,11 +717,11 @@ void chapter_statics(Writer& w) {
               MathItem::m({{"0"}, {"−98"}}), MathItem::t(" = "),
               MathItem::m({{"−98(l<sub>1</sub> + l<sub>2</sub>)"}, {"−98 l<sub>2</sub>"}})},
              w.next_eq());
+  const std::string f = w.next_fig();
   d.paragraph("Result: τ<sub>1</sub> = −98(l1+l2) and τ<sub>2</sub> = −98 l2. With l<sub>1</sub> = "
               "l<sub>2</sub> = 1 m lib's <tt>planar_2r_statics</tt> gives τ = (" +
               num(n.statics_tau(0), 0) + ", " + num(n.statics_tau(1), 0) + ") N m, i.e. −98(l1+l2) = " +
-              num(n.statics_tau(0), 0) + ".");
-  const std::string f = w.next_fig();
+              num(n.statics_tau(0), 0) + " (" + f + ").");
   w.figure(f, "two-link-statics", 0.65);
   w.exercises("statics", {{"two_link_tip_torques", "l1 = l2 = 1, θ = 0, F = (0, −98): τ = (" +
                                                         num(n.statics_tau(0), 0) + ", " +
@@ -714,7 +749,8 @@ void chapter_ethics(Writer& w) {
   w.section("Understanding the impact");
   d.paragraph("Ethics in robotics refers to the moral principles that govern the design, development, "
               "deployment and use of robots and autonomous systems. It involves considering the "
-              "societal, environmental and individual implications of these technologies.");
+              "societal, environmental and individual implications of these technologies. Table 7.1 "
+              "lists the areas the lecture names, with the question each raises.");
   d.table({"Impact area", "Question to ask"},
           {{"Safety", "Can the robot harm people around it? What forces can it exert? (Chapter 4–6)"},
            {"Privacy", "What does it sense and record, and who sees it?"},
@@ -841,6 +877,7 @@ void render(Writer& w) {
   chapter_statics(w);
   chapter_ethics(w);
   appendix(w);
+  w.d.flush_floats();
 }
 
 cairo_status_t discard(void*, const unsigned char*, unsigned int) { return CAIRO_STATUS_SUCCESS; }

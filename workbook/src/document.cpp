@@ -35,7 +35,6 @@ Document::Document(cairo_surface_t* surface, bool dry, std::string edition_label
 }
 
 Document::~Document() {
-  for (auto& [name, image] : images_) cairo_surface_destroy(image);
   g_object_unref(pango_);
   cairo_destroy(cr_);
 }
@@ -76,7 +75,25 @@ void Document::new_page(bool plain) {
   if (page_ > 0) cairo_show_page(cr_);
   ++page_;
   y_ = margin_t;
-  if (!plain) decorate();
+  if (plain) return;
+  decorate();
+  // Figures that floated open the page, in their order, as many as fit.
+  while (!floats_.empty() && y_ + figure_block_height(floats_.front().h, floats_.front().caption) <= bottom()) {
+    place_figure(floats_.front());
+    floats_.pop_front();
+  }
+}
+
+void Document::flush_floats() {
+  place_leads(0);
+  while (!floats_.empty()) {
+    if (y_ + figure_block_height(floats_.front().h, floats_.front().caption) <= bottom()) {
+      place_figure(floats_.front());
+      floats_.pop_front();
+    } else {
+      new_page();  // places the next ones; each fits an empty page
+    }
+  }
 }
 
 void Document::decorate() {
@@ -96,11 +113,16 @@ void Document::decorate() {
 }
 
 void Document::ensure(double height) {
-  if (y_ + height > bottom()) new_page();
+  if (!leads_.empty()) return place_leads(height);
+  if (y_ + height <= bottom()) return;
+  new_page();
+  // Floating figures opened the page and left too little room: they get the page to themselves.
+  if (y_ + height > bottom() && height <= bottom() - margin_t) new_page();
 }
 
 void Document::chapter_heading(const std::string& number, const std::string& title,
                                const std::string& dest) {
+  flush_floats();  // a chapter's figures stay in the chapter
   new_page();
   y_ += 30;
   cairo_save(cr_);
@@ -122,9 +144,40 @@ void Document::chapter_heading(const std::string& number, const std::string& tit
 }
 
 void Document::section(const std::string& title, const std::string& dest) {
+  place_leads(0);
+  leads_.push_back({true, title, dest, 0});  // drawn with the block that follows it
+}
+
+double Document::leads_height() {
+  double h = 0;
+  for (const auto& l : leads_) {
+    if (l.heading) {
+      LayoutPtr t(layout(esc(l.text), "DejaVu Sans Bold 12.5", width()));
+      h += 8 + height_of(t.get()) + 6;
+    } else {
+      h += paragraph_height(l.text, l.dest_or_font, l.indent);
+    }
+  }
+  return h;
+}
+
+void Document::place_leads(double following) {
+  if (leads_.empty()) return;
+  // Never a heading or a lead-in alone at the foot of a page: they go where the next block goes.
+  const double h = leads_height();
+  const std::vector<Lead> leads = std::move(leads_);
+  leads_.clear();
+  ensure(h + std::max(following, 30.0));
+  for (const auto& l : leads) {
+    if (l.heading)
+      draw_heading(l.text, l.dest_or_font);
+    else
+      draw_paragraph(l.text, l.dest_or_font, l.indent);
+  }
+}
+
+void Document::draw_heading(const std::string& title, const std::string& dest) {
   LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 12.5", width()));
-  const double h = height_of(t.get());
-  ensure(h + 70);  // never a heading alone at the foot of a page
   y_ += 8;
   cairo_save(cr_);
   if (!dest.empty() && !dry_) cairo_tag_begin(cr_, CAIRO_TAG_DEST, ("name='" + dest + "'").c_str());
@@ -132,12 +185,41 @@ void Document::section(const std::string& title, const std::string& dest) {
   show(t.get(), left(), y_);
   if (!dest.empty() && !dry_) cairo_tag_end(cr_, CAIRO_TAG_DEST);
   cairo_restore(cr_);
-  y_ += h + 6;
+  y_ += height_of(t.get()) + 6;
+}
+
+double Document::paragraph_height(const std::string& markup, const std::string& font,
+                                  double indent) {
+  LayoutPtr l(layout(markup, font, width() - indent));
+  pango_layout_set_spacing(l.get(), 2 * PANGO_SCALE);
+  double h = 0;
+  PangoLayoutIter* it = pango_layout_get_iter(l.get());
+  do {
+    PangoRectangle logical;
+    pango_layout_iter_get_line_extents(it, nullptr, &logical);
+    h += static_cast<double>(logical.height) / PANGO_SCALE + 2;
+  } while (pango_layout_iter_next_line(it));
+  pango_layout_iter_free(it);
+  return h + 5;
 }
 
 void Document::paragraph(const std::string& markup, const std::string& font, double indent) {
+  const auto last = markup.find_last_not_of(" \n");
+  if (last != std::string::npos && markup[last] == ':') {
+    leads_.push_back({false, markup, font, indent});
+    return;
+  }
+  draw_paragraph(markup, font, indent);
+}
+
+void Document::draw_paragraph(const std::string& markup, const std::string& font, double indent) {
   LayoutPtr l(layout(markup, font, width() - indent));
   pango_layout_set_spacing(l.get(), 2 * PANGO_SCALE);
+  {  // at least two lines (or the whole paragraph) together at the foot of a page
+    const int lines = pango_layout_get_line_count(l.get());
+    const double line_h = height_of(l.get()) / std::max(1, lines);
+    ensure(std::min(lines, 2) * (line_h + 2));
+  }
   PangoLayoutIter* it = pango_layout_get_iter(l.get());
   do {
     PangoRectangle logical;
@@ -161,7 +243,7 @@ void Document::bullets(const std::vector<std::string>& items, const std::string&
     ensure(std::min(height_of(l.get()), 40.0));
     LayoutPtr dot(layout("•", font, 0));
     show(dot.get(), left() + 4, y_);
-    paragraph(item, font, 16);
+    draw_paragraph(item, font, 16);
     y_ -= 3;
   }
   y_ += 3;
@@ -351,59 +433,71 @@ void Document::table(const std::vector<std::string>& header,
   y_ += 10;
 }
 
-void Document::figure(const std::filesystem::path& png, const std::string& caption,
-                      double width_fraction) {
-  cairo_surface_t* image = nullptr;
-  if (!png.empty()) {
-    auto found = images_.find(png.string());
-    if (found == images_.end()) {
-      cairo_surface_t* s = cairo_image_surface_create_from_png(png.string().c_str());
-      if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(s);
-        s = nullptr;
-      }
-      found = images_.emplace(png.string(), s).first;
-    }
-    image = found->second;
-  }
-  const double w = width() * width_fraction;
-  double h = w * 0.6;
-  if (image) {
-    const int iw = cairo_image_surface_get_width(image), ih = cairo_image_surface_get_height(image);
-    if (iw > 0) h = w * ih / iw;
-  }
-  const double max_h = (bottom() - margin_t) * 0.55;
-  double draw_w = w;
-  if (h > max_h) {
-    draw_w = w * max_h / h;
-    h = max_h;
-  }
+double Document::figure_block_height(double h, const std::string& caption) {
   LayoutPtr cap(layout(caption, "DejaVu Sans 8.5", width() * 0.9, PANGO_ALIGN_CENTER));
-  const double ch = height_of(cap.get());
-  ensure(h + ch + 18);
-  const double x = left() + (width() - draw_w) / 2;
-  y_ += 4;
-  if (image && !dry_) {
-    cairo_save(cr_);
-    cairo_translate(cr_, x, y_);
-    const double s = draw_w / cairo_image_surface_get_width(image);
-    cairo_scale(cr_, s, s);
-    cairo_set_source_surface(cr_, image, 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_GOOD);
-    cairo_paint(cr_);
-    cairo_restore(cr_);
-  } else if (!image) {
-    cairo_save(cr_);
-    cairo_set_source_rgb(cr_, 0.6, 0.6, 0.6);
-    cairo_rectangle(cr_, x, y_, draw_w, h);
-    cairo_stroke(cr_);
-    LayoutPtr m(layout("(figure not available)", sans_font, 0));
-    show(m.get(), x + 10, y_ + 10);
-    cairo_restore(cr_);
+  return 4 + h + 6 + height_of(cap.get()) + 12;
+}
+
+void Document::figure(const FigureArt& art, const std::string& caption, double width_fraction) {
+  double w = width() * width_fraction;
+  const double aspect = art.width > 0 && art.height > 0 ? art.height / art.width : 0.6;
+  if (art.raster && art.width > 0) w = std::min(w, art.width * 72 / min_dpi);
+  double h = w * aspect;
+  if (h > max_figure_height()) {
+    h = max_figure_height();
+    w = h / aspect;
   }
-  y_ += h + 6;
+  Float f{&art, caption, w, h};
+  const double block = figure_block_height(h, caption);
+  const double heading = leads_height();  // a waiting heading or lead-in goes first
+  if (floats_.empty()) {
+    const double room = bottom() - y_ - heading;
+    double s = 1;
+    if (block > room) s = (room - (block - h)) / h;  // shrink to the rest of the page?
+    if (s >= figure_shrink_limit) {
+      place_leads(block * s);
+      f.w *= s;
+      f.h *= s;
+      place_figure(f);
+      return;
+    }
+  }
+  floats_.push_back(std::move(f));  // the text goes on; the figure opens the next page
+}
+
+void Document::place_figure(const Float& f) {
+  LayoutPtr cap(layout(f.caption, "DejaVu Sans 8.5", width() * 0.9, PANGO_ALIGN_CENTER));
+  const double ch = height_of(cap.get());
+  const double x = left() + (width() - f.w) / 2;
+  y_ += 4;
+  if (!dry_) {
+    if (f.art->draw) {
+      f.art->draw(cr_, x, y_, f.w, f.h);
+    } else {
+      cairo_save(cr_);
+      cairo_set_source_rgb(cr_, 0.6, 0.6, 0.6);
+      cairo_rectangle(cr_, x, y_, f.w, f.h);
+      cairo_stroke(cr_);
+      LayoutPtr m(layout("(figure not available)", sans_font, 0));
+      show(m.get(), x + 10, y_ + 10);
+      cairo_restore(cr_);
+    }
+  }
+  y_ += f.h + 6;
   show(cap.get(), left() + width() * 0.05, y_);
   y_ += ch + 12;
+}
+
+double Document::box_height(const std::string& title, const std::vector<std::string>& paragraphs) {
+  const double pad = 9, inner = width() - 2 * pad;
+  LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 10", inner));
+  double h = height_of(t.get()) + 5 + 2 * pad;
+  for (const auto& p : paragraphs) {
+    LayoutPtr l(layout(p, sans_font, inner));
+    pango_layout_set_spacing(l.get(), 1 * PANGO_SCALE);
+    h += height_of(l.get()) + 4;
+  }
+  return h + 10;
 }
 
 void Document::box(const std::string& title, const std::vector<std::string>& paragraphs, double r,

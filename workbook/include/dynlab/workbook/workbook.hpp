@@ -3,7 +3,7 @@
 //
 // Example:
 //   workbook::Options o;  o.edition = workbook::Edition::instructor;
-//   workbook::Figures figs;                       // renders the figures once, reused per edition
+//   workbook::Figures figs;                       // builds the figures once, reused per edition
 //   workbook::write_workbook(o, figs, "workbook-instructor.pdf");
 #pragma once
 
@@ -27,18 +27,27 @@ class OutputError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// The lecture's figures as PNG files in a temporary folder, rendered on first use and kept for
-/// the lifetime of this object (so both editions share them).
+struct FigureArt;  // document.hpp: a figure's size and how to draw it into a page
+
+/// The lecture's figures, each built once on first use (its numbers computed by lib, its 3D views
+/// rendered at print resolution) and kept for the lifetime of this object, so both editions share
+/// one build of each: 2D figures are drawn as vectors into every page that shows them, 3D renders
+/// are embedded as images.
 class Figures {
  public:
+  /// Pixels of a 3D render per point of its registry size (1024 × 768 at 1): 1.25 gives the
+  /// Puma's 1280 px, over 220 dpi at up to 5.8 inches (the text is 6.4 inches wide).
+  static constexpr double print_scale_3d = 1.25;
   Figures();
   ~Figures();
   Figures(const Figures&) = delete;
   Figures& operator=(const Figures&) = delete;
-  /// The PNG of that figure (rendering it if needed); empty path if it could not be rendered.
-  std::filesystem::path png(const std::string& name);
+  /// That figure, built if needed; its `draw` is empty if it could not be built.
+  const FigureArt& art(const std::string& name);
   /// The registry's caption of that figure.
   std::string caption(const std::string& name) const;
+  /// How many figures have been built so far (each at most once).
+  int built() const;
 
  private:
   struct Impl;
