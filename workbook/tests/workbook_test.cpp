@@ -4,10 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -61,10 +65,90 @@ std::string squeeze(const std::string& s) {
   return out;
 }
 
+std::string lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
 int page_count(const fs::path& pdf) {
   const std::string info = run("pdfinfo " + pdf.string());
   const auto at = info.find("Pages:");
   return at == std::string::npos ? -1 : std::atoi(info.c_str() + at + 6);
+}
+
+/// The text of page `page` (1-based).
+std::string page_text(const fs::path& pdf, int page) {
+  const std::string n = std::to_string(page);
+  return run("pdftotext -layout -f " + n + " -l " + n + " " + pdf.string() + " -");
+}
+
+struct TocEntry {
+  std::string title;  ///< as printed, e.g. "3. The iterative Newton-Euler formulation"
+  int page = 0;
+};
+
+/// The contents page's entries: "<title> ...... <page>" lines of page 2.
+std::vector<TocEntry> toc(const fs::path& pdf) {
+  std::vector<TocEntry> out;
+  std::istringstream in(page_text(pdf, 2));
+  const std::regex line(R"(^\s*((?:[0-9]+\. |Appendix: ).*?)[ .]+([0-9]+)\s*$)");
+  std::string l;
+  std::smatch m;
+  while (std::getline(in, l))
+    if (std::regex_match(l, m, line)) out.push_back({m[1].str(), std::stoi(m[2].str())});
+  return out;
+}
+
+/// The running header a page of that TOC entry carries: "Chapter 3 · The iterative ..." or
+/// "Appendix".
+std::string header_of(const TocEntry& e) {
+  if (e.title.rfind("Appendix", 0) == 0) return "Appendix";
+  const auto dot = e.title.find(". ");
+  return "Chapter " + e.title.substr(0, dot) + " · " + e.title.substr(dot + 2);
+}
+
+/// The first line of a page's text (its running header), spaces squeezed.
+std::string first_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string l;
+  while (std::getline(in, l))
+    if (l.find_first_not_of(" \f") != std::string::npos) break;
+  std::string out;
+  bool space = false;
+  for (char c : l) {
+    if (c == ' ' || c == '\f') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
+/// pdfimages -list: one row per embedded image (soft masks excluded).
+struct ImageRow {
+  int page = 0, width = 0, height = 0;
+  double x_ppi = 0, y_ppi = 0;
+};
+std::vector<ImageRow> images(const fs::path& pdf) {
+  std::vector<ImageRow> rows;
+  std::istringstream in(run("pdfimages -list " + pdf.string()));
+  std::string l;
+  while (std::getline(in, l)) {
+    std::istringstream f(l);
+    ImageRow r;
+    int num = 0;
+    std::string type, color, enc, interp;
+    int comp = 0, bpc = 0, object = 0, gen = 0;
+    if (!(f >> r.page >> num >> type >> r.width >> r.height >> color >> comp >> bpc >> enc >> interp >>
+          object >> gen >> r.x_ppi >> r.y_ppi))
+      continue;  // the two header lines
+    if (type == "image") rows.push_back(r);
+  }
+  return rows;
 }
 
 }  // namespace
@@ -142,4 +226,104 @@ TEST_CASE("bad input gives exit 2 with one line", "[workbook]") {
   CHECK(rc == 2);
   run(binary + " --help 2>&1", &rc);
   CHECK(rc == 0);
+}
+
+TEST_CASE("the contents' page numbers are the pages the chapters start on", "[workbook]") {
+  for (const auto& pdf : {built().student(), built().instructor()}) {
+    const std::vector<TocEntry> entries = toc(pdf);
+    REQUIRE(entries.size() == 8);  // seven chapters and the appendix
+    const int pages = page_count(pdf);
+    // Each page's running header (its left part, before the edition's label on the right).
+    std::vector<std::string> headers{""};
+    for (int p = 1; p <= pages; ++p) {
+      const std::string line = first_line(page_text(pdf, p));
+      headers.push_back(line.substr(0, line.find(" dynlab workbook")));
+    }
+    int previous = 2;
+    for (const auto& e : entries) {
+      INFO(pdf.filename().string() << ": " << e.title << " listed on page " << e.page);
+      // The first page that carries the chapter's running header.
+      const auto found = std::find(headers.begin(), headers.end(), header_of(e));
+      REQUIRE(found != headers.end());
+      CHECK(found - headers.begin() == e.page);
+      CHECK(e.page > previous);
+      previous = e.page;
+      // The chapter's title is on that page as its heading (which may wrap), not only in the
+      // header; the appendix's heading is "Model parameters and notation".
+      const std::string text = lower(squeeze(page_text(pdf, e.page)));
+      const std::string title = lower(squeeze(e.title.substr(e.title.find(' ') + 1)));
+      CHECK(text.find(title, lower(squeeze(header_of(e))).size()) != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]") {
+  const fs::path pdf = built().student();
+  const std::vector<TocEntry> entries = toc(pdf);
+  REQUIRE(entries.size() == 8);
+  // pdftohtml resolves every link annotation on the page to the page it goes to.
+  const std::string xml = run("pdftohtml -xml -i -stdout -q -f 2 -l 2 " + pdf.string());
+  const std::regex link(R"re(<a href="[^"#]*#([0-9]+)">([^<]*)</a>)re");
+  std::map<std::string, int> targets;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), link); it != std::sregex_iterator(); ++it)
+    targets[(*it)[2].str()] = std::stoi((*it)[1].str());
+  for (const auto& e : entries) {
+    INFO(e.title);
+    const auto t = targets.find(e.title);
+    REQUIRE(t != targets.end());
+    CHECK(t->second == e.page);
+  }
+  // The named destinations exist on those pages too (pdfinfo -dests: "page [ XYZ ...] name").
+  const std::string dests = run("pdfinfo -dests " + pdf.string());
+  const std::vector<std::string> names{"ch1", "ch2", "ch3", "ch4", "ch5", "ch6", "ch7", "appendix"};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::regex dest("(^|\\n)\\s*" + std::to_string(entries[i].page) + " \\[[^\\]]*\\] \"" +
+                          names[i] + "\"");
+    INFO(names[i]);
+    CHECK(std::regex_search(dests, dest));
+  }
+}
+
+TEST_CASE("2D figures are vectors, only the 3D renders are images, at print resolution", "[workbook]") {
+  // The 3D figures of the workbook: box-inertia (2), puma-qn (3), base-wrench (4).
+  const int renders = 3;
+  for (const auto& pdf : {built().student(), built().instructor()}) {
+    INFO(pdf.filename().string());
+    const std::vector<ImageRow> rows = images(pdf);
+    CHECK(rows.size() == renders);
+    for (const auto& r : rows) {
+      INFO("image on page " << r.page << ": " << r.width << " x " << r.height << " at " << r.x_ppi << " ppi");
+      CHECK(r.x_ppi >= 200);
+      CHECK(r.y_ppi >= 200);
+      CHECK(r.width >= 1000);  // rendered for print, not the generator's screen size
+    }
+  }
+  // The plots' own words are text in the PDF: axis labels, legends, titles, tick labels.
+  const std::string t = squeeze(built().student_text);
+  for (const char* words : {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints",
+                            "viscous", "Coulomb(", "PointQonabodyrotating", "outward,i=1→3",
+                            "(10kg·g)"})
+    CHECK(t.find(words) != std::string::npos);
+  // 3D figures' labels are text over their image as well.
+  CHECK(t.find("Basewrenchatq") != std::string::npos);
+}
+
+TEST_CASE("no text outside the page's text block", "[workbook]") {
+  // Every word's box (pdftotext -bbox) lies within the margins (66 pt left and right), except on
+  // the title page, which has its own layout.
+  const std::string html = run("pdftotext -bbox -f 2 " + built().instructor().string() + " -");
+  const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">([^<]*)</word>)re");
+  int words = 0;
+  std::vector<std::string> outside;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it) {
+    ++words;
+    const double x0 = std::stod((*it)[1].str()), y0 = std::stod((*it)[2].str()),
+                 x1 = std::stod((*it)[3].str()), y1 = std::stod((*it)[4].str());
+    if (x0 < 66 - 2 || x1 > 595.276 - 66 + 2 || y0 < 30 || y1 > 841.89 - 30)
+      outside.push_back("'" + (*it)[5].str() + "' at x " + std::to_string(x0) + "–" + std::to_string(x1) +
+                        ", y " + std::to_string(y0) + "–" + std::to_string(y1));
+  }
+  CHECK(words > 3000);
+  if (outside.size() > 10) outside.resize(10);
+  CHECK(outside == std::vector<std::string>{});
 }
