@@ -59,3 +59,9 @@ if(TARGET dynlab_grader AND TARGET dynlab_render3d)
   target_link_libraries(dynlab-bench-presentation PRIVATE dynlab_grader dynlab_render3d benchmark::benchmark
                                                           dynlab_warnings)
 endif()
+
+# The workbook, both editions end to end (issue 8: under 20 s on this 2-core machine).
+if(TARGET dynlab_workbook)
+  add_executable(dynlab-bench-workbook workbook_bench.cpp)
+  target_link_libraries(dynlab-bench-workbook PRIVATE dynlab_workbook benchmark::benchmark dynlab_warnings)
+endif()
