@@ -39,9 +39,8 @@ echo "${bold}The lecture's figures (build/figures-out/)${reset}"
 if [[ -x "$bin/workbook" ]]; then
   echo
   echo "${bold}The workbook${reset}"
-  "$bin/workbook" --out build/workbook/workbook-student.pdf --edition student >/dev/null
-  "$bin/workbook" --out build/workbook/workbook-instructor.pdf --edition instructor >/dev/null
-  echo "  build/workbook/workbook-student.pdf, build/workbook/workbook-instructor.pdf"
+  # One run for both editions: each figure is built (and each 3D view rendered) once for both.
+  "$bin/workbook" --both build/workbook | sed 's/^/  /'
 fi
 
 echo
