@@ -94,9 +94,9 @@ foreach(name ${DYNLAB_ASSIGNMENTS})
 endforeach()
 
 file(GLOB autograder_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(autograder_tests)
+if(autograder_tests AND DYNLAB_TESTS)
   dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
-                   LIBS dynlab_grader)
+                   LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   add_dependencies(autograder_tests grade make-cases exercises)
 endif()

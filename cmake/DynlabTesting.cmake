@@ -1,12 +1,17 @@
-# dynlab_add_tests(NAME SOURCES ... LIBS ...): one Catch2 test binary per component, registered with
+# dynlab_add_tests(NAME SOURCES ... LIBS ... [TIMEOUT seconds]): one Catch2 test binary per component, registered with
 # ctest through catch_discover_tests. Catch2's main is Debian's precompiled Catch2WithMain, and the
 # heavy headers (Eigen, Catch2) are precompiled per test binary (a PCH cannot be shared between a
 # -fPIC library and -fPIE executables).
-include(Catch)
+if(DYNLAB_TESTS)
+  include(Catch)
+endif()
 
 
 function(dynlab_add_tests name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain Eigen3::Eigen dynlab_warnings)
   target_compile_definitions(${name} PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -17,5 +22,5 @@ function(dynlab_add_tests name)
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
-                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT ${ARG_TIMEOUT})
 endfunction()

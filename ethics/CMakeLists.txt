@@ -19,7 +19,7 @@ add_executable(ethics-reflection tools/main.cpp)
 target_link_libraries(ethics-reflection PRIVATE dynlab_ethics dynlab_cli dynlab_warnings)
 
 file(GLOB ethics_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(ethics_tests)
+if(ethics_tests AND DYNLAB_TESTS)
   dynlab_add_tests(ethics_tests SOURCES ${ethics_tests} tests/support.cpp LIBS dynlab_ethics)
   add_dependencies(ethics_tests ethics-reflection)
 endif()

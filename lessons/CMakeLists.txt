@@ -19,7 +19,7 @@ endforeach()
 add_custom_target(lessons DEPENDS ${lesson_targets})
 
 file(GLOB lesson_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(lesson_tests)
+if(lesson_tests AND DYNLAB_TESTS)
   dynlab_add_tests(lessons_tests SOURCES ${lesson_tests} ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS nlohmann_json::nlohmann_json)
   target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)

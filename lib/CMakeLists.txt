@@ -29,7 +29,7 @@ add_library(dynlab::dynlab ALIAS dynlab_lib)
 
 foreach(layer model kinematics dynamics)
   file(GLOB tests CONFIGURE_DEPENDS tests/${layer}/*_test.cpp)
-  if(tests)
+  if(tests AND DYNLAB_TESTS)
     dynlab_add_tests(${layer}_tests SOURCES ${tests} tests/support/test_support.cpp
                      LIBS dynlab_${layer})
     target_include_directories(${layer}_tests PRIVATE tests/support)

@@ -12,7 +12,7 @@ foreach(name ${DYNLAB_ASSIGNMENTS})
 endforeach()
 
 file(GLOB solution_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(solution_tests)
+if(solution_tests AND DYNLAB_TESTS)
   set(solution_libs dynlab::dynlab)
   foreach(name ${DYNLAB_ASSIGNMENTS})
     dynlab_assignment_stem(${name} stem)

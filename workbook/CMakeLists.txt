@@ -19,6 +19,8 @@ target_compile_definitions(dynlab_workbook PRIVATE ${workbook_defs})
 add_executable(workbook src/main.cpp)
 target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli dynlab_warnings)
 
-dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp
-                 LIBS PkgConfig::CAIRO)
-add_dependencies(workbook_tests workbook)
+if(DYNLAB_TESTS)
+  dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp
+                   LIBS PkgConfig::CAIRO)
+  add_dependencies(workbook_tests workbook)
+endif()

@@ -4,6 +4,7 @@
 //   grade --assignment newton-euler --submission DIR      # a submission, visible + hidden cases
 //   grade --assignment newton-euler --solution            # the model answer
 //   grade --batch SUBMISSIONS --assignment newton-euler --out DIR [--jobs N] [--force]
+//   grade package --gradescope newton-euler --out autograder.zip  # for Gradescope's fleet
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "dynlab/grader/batch.hpp"
 #include "dynlab/grader/ethics_assignment.hpp"
 #include "dynlab/grader/grade.hpp"
+#include "dynlab/grader/gradescope_package.hpp"
 #include "dynlab/grader/report.hpp"
 
 namespace fs = std::filesystem;
@@ -28,7 +30,25 @@ struct Args {
   double cpu = 5, wall = 10;
   int jobs = 1;
   bool force = false;
+  std::string gradescope;  ///< with the package subcommand: the assignment to package
 };
+
+/// grade package --gradescope NAME --out FILE
+int run_package(const Args& args) {
+  if (args.gradescope.empty()) throw cli::UsageError("package needs --gradescope NAME (grade --list shows them)");
+  const std::string out = args.out.empty() ? "autograder.zip" : args.out;
+  std::size_t files = 0;
+  try {
+    files = write_gradescope_package(args.gradescope, out, source_tree());
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+  if (!args.quiet)
+    std::cout << fmt::format("{}: {} files for Gradescope's {} autograder (base image Ubuntu 24.04 or newer).\n"
+                             "  Upload it as the assignment's autograder; setup.sh builds the grader there.\n",
+                             out, files, args.gradescope);
+  return 0;
+}
 
 std::vector<CaseSet> load_sets(const Assignment& a, const std::string& which) {
   std::vector<CaseSet> sets;
@@ -130,6 +150,10 @@ int run(const Args& args) {
   }
   if (args.solution && !args.submission.empty()) throw cli::UsageError("give --solution or --submission, not both");
   std::string submission = args.submission;
+  if (!submission.empty()) {  // the files may sit in a subfolder (an unpacked zip, Gradescope's upload)
+    const std::string found = find_submission_folder(submission, a->files().front());
+    if (!found.empty()) submission = found;
+  }
   if (args.solution) submission = toolchain().solutions_dir + "/" + a->name;
   const bool student_mode = submission.empty();
   if (student_mode) submission = toolchain().exercises_dir + "/" + a->name;
@@ -175,6 +199,11 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", a.jobs, "with --batch: students graded in parallel")->capture_default_str();
   app.add_flag("--force", a.force, "with --batch: regrade students already graded");
   app.add_flag("--quiet", a.quiet, "print nothing; only write the files");
+  CLI::App* package = app.add_subcommand(
+      "package", "write the zip Gradescope's autograder takes: setup.sh, run_autograder and the grader's sources");
+  package->add_option("--gradescope", a.gradescope, "the assignment to package (e.g. newton-euler)")->required();
+  package->add_option("--out", a.out, "the zip to write (default autograder.zip)");
+  package->add_flag("--quiet", a.quiet, "print nothing");
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
-  return cli::guarded("grade", [&] { return run(a); });
+  return cli::guarded("grade", [&] { return package->parsed() ? run_package(a) : run(a); });
 }

@@ -10,7 +10,7 @@ target_link_libraries(dynlab_plot2d PUBLIC PkgConfig::CAIRO Eigen3::Eigen
                       PRIVATE PkgConfig::PANGOCAIRO fmt::fmt dynlab_warnings)
 
 file(GLOB plot2d_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(plot2d_tests)
+if(plot2d_tests AND DYNLAB_TESTS)
   dynlab_add_tests(plot2d_tests SOURCES ${plot2d_tests} tests/image_checks.cpp LIBS dynlab_plot2d)
   target_link_libraries(plot2d_tests PRIVATE PkgConfig::PANGOCAIRO)
 endif()

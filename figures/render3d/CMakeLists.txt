@@ -13,6 +13,6 @@ target_link_libraries(dynlab_render3d
 target_compile_definitions(dynlab_render3d PRIVATE GL_GLEXT_PROTOTYPES=1)
 
 file(GLOB render3d_tests CONFIGURE_DEPENDS tests/*_test.cpp)
-if(render3d_tests)
+if(render3d_tests AND DYNLAB_TESTS)
   dynlab_add_tests(render3d_tests SOURCES ${render3d_tests} LIBS dynlab_render3d)
 endif()
