@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -56,7 +57,9 @@ struct FingerprintCache::State {
   bool built = false;
   std::vector<BuildResult> builds;  // parallel to variants
   std::vector<std::string> work_dirs;
-  std::map<std::pair<std::size_t, std::string>, json> outputs;  // (variant, case id) -> outputs or null
+  // (variant, function, case id) -> outputs or null: an assignment's functions share case ids
+  // ("puma560-qn" is an outward_pass, an inward_pass and an rne case).
+  std::map<std::tuple<std::size_t, std::string, std::string>, json> outputs;
 
   State(const Assignment& a, const Limits& l) : assignment(a), limits(l), variants(fingerprints(a)) {}
 
@@ -82,7 +85,7 @@ struct FingerprintCache::State {
   }
 
   const json& outputs_of(std::size_t k, const Case& c) {
-    const auto key = std::make_pair(k, c.id);
+    const auto key = std::make_tuple(k, c.function, c.id);
     const auto it = outputs.find(key);
     if (it != outputs.end()) return it->second;
     json out;  // null when the variant cannot run this case
