@@ -1,7 +1,13 @@
-// Mistake fingerprints: each stored wrong variant of the Newton-Euler model answer, graded as a
-// submission, is recognised by its own sentence; the model answer is never flagged; a sample with
-// several mistakes at once gets no wrong single-mistake claim.
+// Mistake fingerprints: for every assignment with stored wrong variants, each variant graded as a
+// submission is recognised by its own sentence, once, and by no other variant's; the model
+// answer's outputs never match a variant; a sample with several mistakes at once gets no wrong
+// single-mistake claim. Each assignment's variants are built once for the whole test binary.
+// Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
+// term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
 #include <catch2/catch.hpp>
+#include <map>
+#include <memory>
+#include <set>
 #include <string>
 
 #include "dynlab/grader/assignment.hpp"
@@ -16,16 +22,38 @@ namespace {
 
 const std::string source = DYNLAB_SOURCE_DIR;
 
-/// Every case's details, one after another.
-std::string graded_details(const std::string& submission) {
-  const Assignment& a = find_assignment("newton-euler");
-  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml")};
+Limits test_limits() {
+  Limits limits;
+  limits.drop_privileges = false;
+  return limits;
+}
+
+CaseSet case_set(const Assignment& a, const std::string& set) {
+  return read_cases(toolchain().cases_dir + "/" + a.name + "/" + set + ".xml");
+}
+
+/// One cache per assignment for the whole test binary: its variants are built once, not once per grading.
+FingerprintCache& shared_cache(const Assignment& a) {
+  static std::map<std::string, std::unique_ptr<FingerprintCache>> caches;
+  std::unique_ptr<FingerprintCache>& cache = caches[a.name];
+  if (!cache) cache = std::make_unique<FingerprintCache>(a, test_limits());
+  return *cache;
+}
+
+/// The assignments that keep variants, with them.
+std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> with_variants() {
+  std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> out;
+  for (const Assignment& a : assignments())
+    if (auto v = fingerprints(a); !v.empty()) out.emplace_back(&a, std::move(v));
+  return out;
+}
+
+/// Every case's details, one after another, of submission graded on the visible cases.
+std::string graded_details(const Assignment& a, const std::string& submission) {
   GradeOptions options;
-  options.limits.drop_privileges = false;
-  // One cache for the whole test binary: the variants are built once, not once per grading.
-  static FingerprintCache shared(a, options.limits);
-  options.fingerprints = &shared;
-  const GradeResult g = grade_submission(a, submission, sets, options);
+  options.limits = test_limits();
+  options.fingerprints = &shared_cache(a);
+  const GradeResult g = grade_submission(a, submission, {case_set(a, "visible")}, options);
   REQUIRE(g.build.ok);
   std::string all;
   for (const CaseResult& r : g.cases) all += r.details;
@@ -40,38 +68,73 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-TEST_CASE("every Newton-Euler variant names one mistake and has a sentence", "[fingerprints]") {
-  const auto variants = fingerprints(find_assignment("newton-euler"));
-  REQUIRE(variants.size() >= 7);
-  for (const Fingerprint& f : variants) {
-    INFO(f.name);
-    CHECK(f.message.rfind("Your ", 0) == 0);
-    CHECK(f.message.back() == '.');
+TEST_CASE("every exercise keeps variants that each name one mistake in a sentence", "[fingerprints]") {
+  for (const Assignment& a : assignments()) {
+    INFO(a.name);
+    const auto variants = fingerprints(a);
+    CHECK(variants.size() >= 2);
+    for (const Fingerprint& f : variants) {
+      INFO(f.name);
+      CHECK(f.message.rfind("Your ", 0) == 0);
+      CHECK(f.message.back() == '.');
+    }
   }
 }
 
-TEST_CASE("each variant, graded as a submission, is recognised by its own sentence", "[fingerprints]") {
-  const auto variants = fingerprints(find_assignment("newton-euler"));
-  for (const Fingerprint& f : variants) {
-    INFO(f.name);
-    const std::string details = graded_details(f.dir);
+TEST_CASE("the issue's named mistakes all have a variant", "[fingerprints]") {
+  const std::map<std::string, std::set<std::string>> named = {
+      {"newton-euler", {"gravity-sign", "missing-centripetal", "r-not-transpose", "com-wrong-frame", "degrees",
+                        "motor-inertia"}},
+      {"statics", {"j-not-transpose", "planar-j-not-transpose"}},  // the row/column swap of J
+  };
+  for (const auto& [assignment, names] : named) {
+    std::set<std::string> kept;
+    for (const Fingerprint& f : fingerprints(find_assignment(assignment))) kept.insert(f.name);
+    for (const std::string& name : names) {
+      INFO(assignment << "/" << name);
+      CHECK(kept.count(name) == 1);
+    }
+  }
+}
+
+// One test case with sections, so that ctest runs them in one process and each assignment's
+// variants are built once (the visible cases' outputs too), not once per section.
+TEST_CASE("the fingerprints recognise each variant and never the model answer", "[fingerprints]") {
+  SECTION("each variant graded as a submission is recognised by its own sentence") {
+    for (const auto& [a, variants] : with_variants()) {
+      for (const Fingerprint& f : variants) {
+        INFO(a->name << "/" << f.name);
+        const std::string details = graded_details(*a, f.dir);
+        INFO(details);
+        CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
+        for (const Fingerprint& other : variants)
+          if (other.name != f.name) CHECK(details.find(other.message) == std::string::npos);
+      }
+    }
+  }
+  SECTION("the model answer's outputs match no variant on any case") {
+    // What add_likely_mistakes would ask of a failed case, asked of every case with the model
+    // answer's outputs (its harness, built with the grader): no variant may claim them.
+    for (const auto& [a, variants] : with_variants()) {
+      const std::string harness = toolchain().bin_dir + "/harness-" + a->name + "-solution";
+      for (const char* set : {"visible", "hidden"}) {
+        for (const Case& c : case_set(*a, set).cases) {
+          INFO(a->name << " " << set << " " << c.function << ": " << c.id);
+          const json outputs = run_case(harness, c, test_limits());
+          std::string claimed;
+          for (const Fingerprint* f : shared_cache(*a).matches(c, outputs)) claimed += f->name + " ";
+          CHECK(claimed.empty());
+        }
+      }
+    }
+  }
+  SECTION("a sample with three mistakes gets no false single-mistake claim") {
+    const Assignment& a = find_assignment("newton-euler");
+    const std::string details = graded_details(a, source + "/autograder/samples/newton-euler/typical-mistakes");
     INFO(details);
-    CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
-    for (const Fingerprint& other : variants)
-      if (other.name != f.name) CHECK(details.find(other.message) == std::string::npos);
+    // Its mistakes: gravity's sign, the missing ω×(ω×P) term, R for Rᵀ in the inward pass. Only the
+    // first two have variants (the R variant is the outward pass's), so any claim must be one of them.
+    for (const Fingerprint& f : fingerprints(a))
+      if (f.name != "gravity-sign" && f.name != "missing-centripetal") CHECK(details.find(f.message) == std::string::npos);
   }
-}
-
-TEST_CASE("the model answer is never flagged", "[fingerprints]") {
-  const std::string details = graded_details(source + "/solutions/newton-euler");
-  CHECK(details.find("Likely mistake") == std::string::npos);
-}
-
-TEST_CASE("a sample with three mistakes gets no false single-mistake claim", "[fingerprints]") {
-  const std::string details = graded_details(source + "/autograder/samples/newton-euler/typical-mistakes");
-  INFO(details);
-  // Its mistakes: gravity's sign, the missing ω×(ω×P) term, R for Rᵀ in the inward pass. Only the
-  // first two have variants (the R variant is the outward pass's), so any claim must be one of them.
-  for (const Fingerprint& f : fingerprints(find_assignment("newton-euler")))
-    if (f.name != "gravity-sign" && f.name != "missing-centripetal") CHECK(details.find(f.message) == std::string::npos);
 }

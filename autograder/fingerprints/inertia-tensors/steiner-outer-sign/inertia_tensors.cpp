@@ -1,0 +1,16 @@
+// Mistake fingerprint (steiner-outer-sign): the model answer with one mistake: + m P_C P_Cᵀ where − m P_C P_Cᵀ belongs.
+// Message: Your results match a solution that adds m P_C P_Cᵀ where it is subtracted: ᴬI = ᶜI + m (P_Cᵀ P_C 1 − P_C P_Cᵀ), so that ᴬIxx = ᶜIxx + m (y² + z²) and the products of inertia gain −m x y.
+#include "inertia_tensors.hpp"
+
+namespace dynlab::exercise {
+
+Mat3 box_inertia(double m, double a, double b, double c) {
+  // Ixx = ∭(y² + z²) ρ dV = m (b² + c²) / 12, ...; by symmetry every product of inertia is zero.
+  return Vec3(m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12).asDiagonal();
+}
+
+Mat3 parallel_axis(const Mat3& I_C, double m, const Vec3& P_C) {
+  return I_C + m * (P_C.dot(P_C) * Mat3::Identity() + P_C * P_C.transpose());
+}
+
+}  // namespace dynlab::exercise

@@ -1,0 +1,20 @@
+// Mistake fingerprint (point-wrong-frame): the model answer with one mistake: ᴮQ used in {A} without the rotation ᴬ_BR.
+// Message: Your results match a solution that uses ᴮQ as if it were in {A}: rotate it first, ᴬV̇_Q = ᴬV̇_BORG + ᴬΩ_B × (ᴬΩ_B × ᴬ_BR ᴮQ) + ᴬΩ̇_B × ᴬ_BR ᴮQ.
+#include "rigid_body_acceleration.hpp"
+
+namespace dynlab::exercise {
+
+Vec3 point_acceleration(const Vec3& A_vdot_BORG, const Vec3& A_omega_B, const Vec3& A_omegadot_B,
+                        const Mat3& A_R_B, const Vec3& B_Q) {
+  const Vec3 r = B_Q;                           // ^A_B R ^B Q: Q relative to B's origin, in {A}
+  return A_vdot_BORG                            // ^A V̇_BORG
+         + A_omega_B.cross(A_omega_B.cross(r))  // centripetal: Ω × (Ω × R Q)
+         + A_omegadot_B.cross(r);               // tangential: Ω̇ × R Q
+}
+
+Vec3 angular_acceleration(const Vec3& A_omega_B, const Vec3& A_omegadot_B, const Mat3& A_R_B,
+                          const Vec3& B_omega_C, const Vec3& B_omegadot_C) {
+  return A_omegadot_B + A_R_B * B_omegadot_C + A_omega_B.cross(A_R_B * B_omega_C);
+}
+
+}  // namespace dynlab::exercise
