@@ -1,7 +1,6 @@
 #include "dynlab/grader/build.hpp"
 
 #include <fmt/format.h>
-#include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -143,10 +142,7 @@ Limits compiler_limits(const std::vector<std::string>& folders) {
 
 /// Hands a file or folder the grader made to nobody, when the compiler runs as nobody.
 void share_with_compiler(const std::string& path, const Limits& limits) {
-  if (!limits.drop_privileges || ::geteuid() != 0) return;
-  const passwd* nobody = ::getpwnam("nobody");
-  if (::chown(path.c_str(), nobody ? nobody->pw_uid : 65534, nobody ? nobody->pw_gid : 65534) != 0)
-    throw std::runtime_error("cannot hand " + path + " to nobody for compiling");
+  if (limits.drop_privileges && ::geteuid() == 0) hand_to_nobody(path);
 }
 
 /// The files a compile read (gcc's -MD list) that lie outside the system's folders, the

@@ -31,16 +31,30 @@ void set_limit(int resource, rlim_t value, rlim_t hard_extra = 0) {
 
 constexpr const char* bwrap_path = "/usr/bin/bwrap";
 
-/// setgroups/setgid/setuid to nobody; false when that fails.
-bool become_nobody() {
-  const passwd* nobody = ::getpwnam("nobody");
-  const uid_t uid = nobody ? nobody->pw_uid : 65534;
-  const gid_t gid = nobody ? nobody->pw_gid : 65534;
-  return ::setgroups(0, nullptr) == 0 && ::setgid(gid) == 0 && ::setuid(uid) == 0;
+struct Ids {
+  uid_t uid;
+  gid_t gid;
+};
+
+/// nobody's user and group, looked up once, before any fork: getpwnam after a fork in a process
+/// with other threads can wait forever on a lock one of them held (seen with the fingerprint
+/// builders and `grade --batch`).
+const Ids& nobody_ids() {
+  static const Ids ids = [] {
+    const passwd* nobody = ::getpwnam("nobody");
+    return Ids{nobody ? nobody->pw_uid : 65534, nobody ? nobody->pw_gid : 65534};
+  }();
+  return ids;
+}
+
+/// setgroups/setgid/setuid to nobody (in a forked child: no lookups, system calls only).
+bool become_nobody(const Ids& ids) {
+  return ::setgroups(0, nullptr) == 0 && ::setgid(ids.gid) == 0 && ::setuid(ids.uid) == 0;
 }
 
 bool probe_bubblewrap(bool drop_privileges) {
   if (::access(bwrap_path, X_OK) != 0) return false;
+  const Ids& ids = nobody_ids();
   const pid_t pid = ::fork();
   if (pid < 0) return false;
   if (pid == 0) {
@@ -50,7 +64,7 @@ bool probe_bubblewrap(bool drop_privileges) {
       ::dup2(null, 1);
       ::dup2(null, 2);
     }
-    if (drop_privileges && ::geteuid() == 0 && !become_nobody()) _exit(126);
+    if (drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) _exit(126);
     const char* args[] = {bwrap_path, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "/bin/true", nullptr};
     const char* env[] = {"PATH=/usr/bin:/bin", nullptr};
     ::execve(bwrap_path, const_cast<char* const*>(args), const_cast<char* const*>(env));
@@ -90,7 +104,7 @@ std::vector<std::string> bubblewrap_command(const std::vector<std::string>& argv
 }
 
 [[noreturn]] void child(const std::vector<std::string>& argv, const std::vector<std::string>& envp, int in_fd,
-                        int out_fd, int channel_fd, const std::string& dir, const Limits& limits) {
+                        int out_fd, int channel_fd, const std::string& dir, const Limits& limits, const Ids& ids) {
   ::setsid();
   ::dup2(in_fd, 0);
   ::dup2(out_fd, 1);
@@ -103,9 +117,9 @@ std::vector<std::string> bubblewrap_command(const std::vector<std::string>& argv
   set_limit(RLIMIT_AS, limits.memory_bytes);
   set_limit(RLIMIT_FSIZE, limits.file_bytes);
   set_limit(RLIMIT_CORE, 0);
-  if (limits.drop_privileges && ::geteuid() == 0 && !become_nobody()) _exit(126);
+  if (limits.drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) _exit(126);
   set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
-  // Built before the fork (the grader may run threads): only pointers are taken here.
+  // No lookups after the fork (see nobody_ids); glibc's malloc stays usable in a forked child.
   std::vector<char*> args, env;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -132,10 +146,11 @@ bool bubblewrap_usable(bool drop_privileges) {
 
 bool reachable_by_nobody(const std::vector<std::string>& paths) {
   if (::geteuid() != 0) return false;
+  const Ids& ids = nobody_ids();
   const pid_t pid = ::fork();
   if (pid < 0) return false;
   if (pid == 0) {
-    if (!become_nobody()) _exit(1);
+    if (!become_nobody(ids)) _exit(1);
     for (const std::string& p : paths)
       if (::access(p.c_str(), R_OK | X_OK) != 0 && ::access(p.c_str(), R_OK) != 0) _exit(1);
     _exit(0);
@@ -178,10 +193,11 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
   const std::vector<std::string> command = isolated ? bubblewrap_command(argv, scratch_dir, limits) : argv;
   std::vector<std::string> envp = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "MESA_SHADER_CACHE_DISABLE=true"};
   envp.insert(envp.end(), limits.environment.begin(), limits.environment.end());
+  const Ids& ids = nobody_ids();
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
-  if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits);
+  if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits, ids);
   ::close(in[0]);
   ::close(out[1]);
   ::close(channel[1]);
@@ -293,13 +309,16 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
   return r;
 }
 
+void hand_to_nobody(const std::string& path) {
+  if (::chown(path.c_str(), nobody_ids().uid, nobody_ids().gid) != 0)
+    throw std::runtime_error("cannot hand " + path + " to the unprivileged user nobody");
+}
+
 std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_child) {
   std::string tmpl = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a scratch folder: " + std::string(std::strerror(errno)));
   if (for_unprivileged_child && ::geteuid() == 0) {
-    const passwd* nobody = ::getpwnam("nobody");
-    if (::chown(tmpl.c_str(), nobody ? nobody->pw_uid : 65534, nobody ? nobody->pw_gid : 65534) != 0)
-      throw std::runtime_error("cannot hand the scratch folder to nobody");
+    hand_to_nobody(tmpl);
   }
   return tmpl;
 }

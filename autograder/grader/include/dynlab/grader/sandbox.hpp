@@ -58,6 +58,9 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
 std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_child);
 void remove_tree(const std::string& path);
 
+/// chown to nobody (the grader runs as root); throws std::runtime_error when that fails.
+void hand_to_nobody(const std::string& path);
+
 /// 32 random hex characters from the kernel's generator (the per-run token).
 std::string random_token();
 
