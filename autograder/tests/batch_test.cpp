@@ -34,7 +34,7 @@ void add_student(const fs::path& cls, const std::string& student, const std::str
   fs::copy_file(fs::path(from) / "newton_euler.cpp", cls / student / "newton_euler.cpp");
 }
 
-/// The class: the model answer, four samples, and one sample as a .zip.
+/// The class: the model answer, four samples, one sample as a .zip, and one known wrong variant.
 fs::path make_class(const std::string& name) {
   const fs::path cls = fresh(name);
   const std::string samples = source + "/autograder/samples/newton-euler/";
@@ -43,6 +43,7 @@ fs::path make_class(const std::string& name) {
   add_student(cls, "carol", samples + "does-not-compile");
   add_student(cls, "dave", samples + "crashes");
   add_student(cls, "erin", samples + "loops-forever");
+  add_student(cls, "gina", source + "/autograder/fingerprints/newton-euler/gravity-sign");
   const std::string cmd = "cd " + samples + "calls-lib-rne && /usr/bin/zip -q " + (cls / "frank.zip").string() +
                           " newton_euler.cpp";
   REQUIRE(std::system(cmd.c_str()) == 0);
@@ -78,33 +79,39 @@ TEST_CASE("grade --batch grades a class, resumes, and --force regrades", "[batch
   auto r = run("grade", args + " --jobs 2");
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(count(r.out, "] ") == 6);  // one progress line per student (stdout is not a terminal)
+  CHECK(count(r.out, "] ") == 7);  // one progress line per student (stdout is not a terminal)
   auto rows = gradebook(out);
-  REQUIRE(rows.size() == 6);
+  REQUIRE(rows.size() == 7);
   CHECK(std::stod(rows["alice"][1]) == Approx(std::stod(rows["alice"][2])).margin(0.01));
   CHECK(rows["alice"].back() == "all passed");
   CHECK(std::stod(rows["bob"][1]) < std::stod(rows["bob"][2]));
   CHECK(rows["carol"].back() == "did not build");
   CHECK(rows["frank"].back() == "did not build");  // the .zip: unpacked, then refused (lib's rne)
   CHECK(std::stod(rows["dave"][1]) < std::stod(rows["alice"][1]));
-  for (const char* s : {"alice", "bob", "carol", "dave", "erin", "frank"}) {
+  for (const char* s : {"alice", "bob", "carol", "dave", "erin", "frank", "gina"}) {
     CHECK(fs::exists(out / s / "results.json"));
     CHECK(fs::exists(out / s / "report.html"));
   }
+  // The variants, built once for the class before the students were forked, still name gina's mistake.
+  std::ifstream gina(out / "gina" / "results.json");
+  const std::string results((std::istreambuf_iterator<char>(gina)), std::istreambuf_iterator<char>());
+  CHECK(count(results, "Likely mistake: ") >= 1);
+  CHECK(count(results, "gravity") >= 1);
+  CHECK(r.out.find("building the known mistakes") != std::string::npos);
   std::ifstream report(out / "class-report.html");
   const std::string html((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   CHECK(count(html, "data:image/png;base64,") >= 3);
 
   r = run("grade", args);  // everything graded: all skipped
   CHECK(r.exit_code == 0);
-  CHECK(count(r.out, "skipped (already graded)") == 6);
+  CHECK(count(r.out, "skipped (already graded)") == 7);
 
   fs::remove(out / "bob" / "results.json");
   r = run("grade", args);
-  CHECK(count(r.out, "skipped (already graded)") == 5);
+  CHECK(count(r.out, "skipped (already graded)") == 6);
   CHECK(r.out.find("bob: ") != std::string::npos);
   CHECK(r.out.find("bob: skipped") == std::string::npos);
-  CHECK(gradebook(out).size() == 6);
+  CHECK(gradebook(out).size() == 7);
   fs::remove_all(cls);
   fs::remove_all(out);
 }

@@ -85,6 +85,9 @@ int run_batch(const Args& args, const Assignment& a) {
   o.grade.limits.cpu_seconds = args.cpu;
   o.grade.limits.wall_seconds = args.wall;
   const bool tty = ::isatty(1) != 0;
+  o.message = [&](const std::string& what) {
+    if (!args.quiet) std::cout << what << "..." << std::endl;
+  };
   o.progress = [&](const BatchProgress& p) {
     if (args.quiet) return;
     if (!tty) {

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/report.hpp"
 #include "dynlab/grader/sandbox.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
@@ -296,6 +297,15 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
   }
   write_class_files(students, o.out_dir, a.title);
   const int jobs = std::max(1, o.jobs);
+  // The known wrong variants, built and run once here, before the fork: every grading process
+  // inherits them rather than rebuilding them for its first failing case.
+  FingerprintCache shared_fingerprints(a, o.grade.limits);
+  BatchOptions run = o;
+  if (todo.size() > 1 && !o.grade.fingerprints) {
+    if (o.message) o.message("building the known mistakes to compare against, once for the class");
+    shared_fingerprints.prepare(sets);
+    run.grade.fingerprints = &shared_fingerprints;
+  }
   std::map<pid_t, const Student*> running;
   std::size_t next = 0, finished = 0;
   const double grading_start = elapsed();
@@ -307,7 +317,7 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
       if (pid == 0) {
         int code = 2;
         try {
-          code = grade_one(a, sets, *s, o);
+          code = grade_one(a, sets, *s, run);
         } catch (...) {
         }
         ::_exit(code);

@@ -99,6 +99,17 @@ struct FingerprintCache::State {
   }
 };
 
+void FingerprintCache::prepare(const std::vector<CaseSet>& sets) {
+  State& s = *state_;
+  if (s.variants.empty()) return;
+  s.build_all();
+  // One case at a time: sandboxed runs from two threads of one process made bubblewrap fail
+  // with EAGAIN (fork and namespace creation) now and then; the students are parallel anyway.
+  for (std::size_t k = 0; k < s.variants.size(); ++k)
+    for (const CaseSet& set : sets)
+      for (const Case& c : set.cases) s.outputs_of(k, c);
+}
+
 FingerprintCache::FingerprintCache(const Assignment& a, const Limits& limits)
     : state_(std::make_unique<State>(a, limits)) {}
 

@@ -45,6 +45,7 @@ struct BatchOptions {
   bool force = false;
   GradeOptions grade;
   std::function<void(const BatchProgress&)> progress;  ///< called after each student
+  std::function<void(const std::string&)> message;    ///< what the batch does between students
 };
 
 struct BatchSummary {

@@ -37,13 +37,17 @@ class FingerprintCache {
   /// differ from the expected outputs).
   std::vector<const Fingerprint*> matches(const Case& c, const json& actual);
 
+  /// Builds every variant and runs it on every case now: a batch does this once before it forks
+  /// its grading processes, which then share the results instead of each rebuilding the
+  /// variants for its first failing case.
+  void prepare(const std::vector<CaseSet>& sets);
+
  private:
   struct State;
   std::unique_ptr<State> state_;
 };
 
-/// Appends "Likely mistake: ..." to the details of each failed case of a Newton-Euler-style
-/// function whose outputs match a variant's, each sentence at most once per report. Does
+/// Appends "Likely mistake: ..." to the details of each failed case whose outputs match a variant's, each sentence at most once per report. Does
 /// nothing (builds nothing) when every case passed, the build failed or there are no variants.
 /// shared: a cache of the same assignment's variants to reuse (null: a fresh one).
 void add_likely_mistakes(const Assignment& assignment, const std::vector<CaseSet>& sets, const Limits& limits,
