@@ -3,11 +3,20 @@
 //   grade/newton-euler  — grading the model answer end to end: compile + link + 18 sandboxed cases
 //                         + report (issue goal: under 3 s on a 2-core machine)
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
+//   grade/class-of-30    — `grade --batch --jobs 2` on a class of 30 newton-euler submissions (the
+//                         model answer, the samples that build, crash or are refused, and every
+//                         known wrong variant, in turn; not the endless loop, whose CPU limit alone
+//                         would set the time); its peer, grade/one-of-the-class, grades the model
+//                         answer alone in the same process: the ratio is batch time per student
+//                         against one student graded alone (issue 9: submissions per minute)
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 
 #include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/batch.hpp"
+#include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/build.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/report.hpp"
@@ -29,6 +38,62 @@ void grade_newton_euler(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 BENCHMARK(grade_newton_euler)->Name("grade/newton-euler")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// The class: 30 folders under dir, cycling through the model answer, the samples and the variants.
+std::size_t make_class(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  using namespace dynlab::grader;
+  const Assignment& a = find_assignment("newton-euler");
+  std::vector<fs::path> pool = {fs::path(toolchain().solutions_dir) / a.name};
+  const fs::path samples = fs::path(toolchain().cases_dir).parent_path() / "samples" / a.name;
+  for (const auto& e : fs::directory_iterator(samples))
+    if (e.path().filename() != "loops-forever") pool.push_back(e.path());
+  for (const Fingerprint& f : fingerprints(a)) pool.push_back(f.dir);
+  fs::remove_all(dir);
+  for (std::size_t k = 0; k < 30; ++k) {
+    const fs::path student = dir / ("student-" + std::to_string(100 + k));
+    fs::create_directories(student);
+    fs::copy(pool[k % pool.size()], student, fs::copy_options::recursive);
+  }
+  return 30;
+}
+
+void grade_class(benchmark::State& state) {
+  using namespace dynlab::grader;
+  namespace fs = std::filesystem;
+  const Assignment& a = find_assignment("newton-euler");
+  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
+                                     read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+  const fs::path root = fs::temp_directory_path() / "dynlab-bench-class";
+  const std::size_t students = make_class(root / "submissions");
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    BatchOptions o;
+    o.submissions_dir = (root / "submissions").string();
+    o.out_dir = (root / "out").string();
+    o.jobs = 2;
+    o.force = true;
+    const BatchSummary s = grade_batch(a, sets, o);
+    if (s.graded != students) state.SkipWithError("not every student was graded");
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  state.counters["per_minute"] = static_cast<double>(students * state.iterations()) * 60.0 / seconds;
+  fs::remove_all(root);
+}
+BENCHMARK(grade_class)->Name("grade/class-of-30")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+void grade_one_of_the_class(benchmark::State& state) {
+  using namespace dynlab::grader;
+  const Assignment& a = find_assignment("newton-euler");
+  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
+                                     read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+  for (auto _ : state) {
+    const GradeResult r = grade_submission(a, toolchain().solutions_dir + "/newton-euler", sets, {});
+    if (r.score < r.max_score - 1e-6) state.SkipWithError("the model answer did not get full marks");
+  }
+}
+BENCHMARK(grade_one_of_the_class)->Name("grade/one-of-the-class")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 void render_puma(benchmark::State& state) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
