@@ -103,8 +103,9 @@ void FingerprintCache::prepare(const std::vector<CaseSet>& sets) {
   State& s = *state_;
   if (s.variants.empty()) return;
   s.build_all();
-  // One case at a time: sandboxed runs from two threads of one process made bubblewrap fail
-  // with EAGAIN (fork and namespace creation) now and then; the students are parallel anyway.
+  // One case at a time: bubblewrap's inner process outlives its monitor as a zombie that the
+  // machine's init reaps (slowly, in a container), and those zombies count against nobody's
+  // process limit; from two threads they piled up until bubblewrap failed with EAGAIN.
   for (std::size_t k = 0; k < s.variants.size(); ++k)
     for (const CaseSet& set : sets)
       for (const Case& c : set.cases) s.outputs_of(k, c);

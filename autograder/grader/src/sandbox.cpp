@@ -184,8 +184,35 @@ std::string RunResult::describe_end() const {
   return fmt::format("exited with code {}", exit_code);
 }
 
+namespace {
+
+RunResult run_once(const std::vector<std::string>& argv, const std::string& stdin_data,
+                   const std::string& scratch_dir, const Limits& limits);
+
+/// bubblewrap could not set the sandbox up for a passing reason (EAGAIN when it forked or made a
+/// namespace: nobody's process count was at its limit, e.g. with earlier sandboxes' zombies not
+/// yet reaped by init): nothing of the submission ran, so it is run again.
+bool transient_setup_failure(const RunResult& r) {
+  return r.exit_code == 1 && r.output.rfind("bwrap: ", 0) == 0 &&
+         r.output.find("Resource temporarily unavailable") != std::string::npos;
+}
+
+}  // namespace
+
 RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string& stdin_data,
                         const std::string& scratch_dir, const Limits& limits) {
+  RunResult r = run_once(argv, stdin_data, scratch_dir, limits);
+  for (int retry = 1; retry <= 3 && transient_setup_failure(r); ++retry) {
+    ::usleep(static_cast<useconds_t>(20000 * retry));
+    r = run_once(argv, stdin_data, scratch_dir, limits);
+  }
+  return r;
+}
+
+namespace {
+
+RunResult run_once(const std::vector<std::string>& argv, const std::string& stdin_data,
+                   const std::string& scratch_dir, const Limits& limits) {
   int in[2], out[2], channel[2];
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(channel, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("cannot create pipes: ") + std::strerror(errno));
@@ -308,6 +335,8 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
   if (r.timed_out) r.signal = 0;
   return r;
 }
+
+}  // namespace
 
 void hand_to_nobody(const std::string& path) {
   if (::chown(path.c_str(), nobody_ids().uid, nobody_ids().gid) != 0)
