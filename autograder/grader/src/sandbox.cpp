@@ -5,6 +5,7 @@
 #include <grp.h>
 #include <pwd.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 namespace dynlab::grader {
@@ -52,10 +54,54 @@ bool become_nobody(const Ids& ids) {
   return ::setgroups(0, nullptr) == 0 && ::setgid(ids.gid) == 0 && ::setuid(ids.uid) == 0;
 }
 
+// bubblewrap's inner process can outlive its monitor (our child) as a zombie. Left to the
+// machine's init it is reaped late in a container, and meanwhile it counts against nobody's
+// process limit. So the grader is a child subreaper: those orphans become its children, and
+// reap_orphans() collects each zombie bwrap that is not a sandbox some thread still waits for.
+std::mutex children_mutex;
+std::set<pid_t> in_flight;  // forked sandboxes whose own waitpid has not returned yet
+
+/// fork() with the child registered as in flight before any other thread can look.
+pid_t fork_registered() {
+  static std::once_flag subreaper;
+  std::call_once(subreaper, [] { ::prctl(PR_SET_CHILD_SUBREAPER, 1); });
+  const std::lock_guard<std::mutex> lock(children_mutex);
+  const pid_t pid = ::fork();
+  if (pid > 0) in_flight.insert(pid);
+  return pid;
+}
+
+void unregister(pid_t pid) {
+  const std::lock_guard<std::mutex> lock(children_mutex);
+  in_flight.erase(pid);
+}
+
+/// The state letter and command name of a process from /proc/PID/stat ('?' when gone).
+std::pair<char, std::string> process_state(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto open = text.find('('), close = text.rfind(')');
+  if (open == std::string::npos || close == std::string::npos || close + 2 >= text.size()) return {'?', ""};
+  return {text[close + 2], text.substr(open + 1, close - open - 1)};
+}
+
+void reap_orphans() {
+  const std::lock_guard<std::mutex> lock(children_mutex);
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+    std::ifstream children(task.path() / "children");
+    for (pid_t pid; children >> pid;) {
+      if (in_flight.count(pid)) continue;
+      const auto [state, name] = process_state(pid);
+      if (state == 'Z' && name == "bwrap") ::waitpid(pid, nullptr, WNOHANG);
+    }
+  }
+}
+
 bool probe_bubblewrap(bool drop_privileges) {
   if (::access(bwrap_path, X_OK) != 0) return false;
   const Ids& ids = nobody_ids();
-  const pid_t pid = ::fork();
+  const pid_t pid = fork_registered();
   if (pid < 0) return false;
   if (pid == 0) {
     const int null = ::open("/dev/null", O_RDWR);
@@ -73,6 +119,7 @@ bool probe_bubblewrap(bool drop_privileges) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  unregister(pid);
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
@@ -189,6 +236,7 @@ namespace {
 RunResult run_once(const std::vector<std::string>& argv, const std::string& stdin_data,
                    const std::string& scratch_dir, const Limits& limits);
 
+
 /// bubblewrap could not set the sandbox up for a passing reason (EAGAIN when it forked or made a
 /// namespace: nobody's process count was at its limit, e.g. with earlier sandboxes' zombies not
 /// yet reaped by init): nothing of the submission ran, so it is run again.
@@ -202,9 +250,11 @@ bool transient_setup_failure(const RunResult& r) {
 RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string& stdin_data,
                         const std::string& scratch_dir, const Limits& limits) {
   RunResult r = run_once(argv, stdin_data, scratch_dir, limits);
+  reap_orphans();
   for (int retry = 1; retry <= 3 && transient_setup_failure(r); ++retry) {
     ::usleep(static_cast<useconds_t>(20000 * retry));
     r = run_once(argv, stdin_data, scratch_dir, limits);
+    reap_orphans();
   }
   return r;
 }
@@ -222,7 +272,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   envp.insert(envp.end(), limits.environment.begin(), limits.environment.end());
   const Ids& ids = nobody_ids();
   const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
+  const pid_t pid = fork_registered();
   if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
   if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits, ids);
   ::close(in[0]);
@@ -307,6 +357,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
         ::close(fd);
       }
       if (in_fd >= 0) ::close(in_fd);
+      unregister(pid);
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       decode(status);
       return r;
@@ -328,6 +379,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   } else {
     ::waitpid(pid, &status, 0);
   }
+  unregister(pid);
   if (in_fd >= 0) ::close(in_fd);
   ::kill(-pid, SIGKILL);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
