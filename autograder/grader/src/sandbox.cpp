@@ -98,29 +98,35 @@ void reap_orphans() {
   }
 }
 
+/// Runs body in a forked child (system calls only there) and says whether it exited with 0.
+template <typename Body>
+bool child_succeeds(const Body& body) {
+  const pid_t pid = fork_registered();
+  if (pid < 0) return false;
+  if (pid == 0) _exit(body());
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  unregister(pid);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 bool probe_bubblewrap(bool drop_privileges) {
   if (::access(bwrap_path, X_OK) != 0) return false;
   const Ids& ids = nobody_ids();
-  const pid_t pid = fork_registered();
-  if (pid < 0) return false;
-  if (pid == 0) {
+  return child_succeeds([&]() -> int {
     const int null = ::open("/dev/null", O_RDWR);
     if (null >= 0) {
       ::dup2(null, 0);
       ::dup2(null, 1);
       ::dup2(null, 2);
     }
-    if (drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) _exit(126);
+    if (drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) return 126;
     const char* args[] = {bwrap_path, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "/bin/true", nullptr};
     const char* env[] = {"PATH=/usr/bin:/bin", nullptr};
     ::execve(bwrap_path, const_cast<char* const*>(args), const_cast<char* const*>(env));
-    _exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  unregister(pid);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    return 127;
+  });
 }
 
 /// The bubblewrap command line around argv: the system's libraries, the given folders read-only
@@ -194,18 +200,12 @@ bool bubblewrap_usable(bool drop_privileges) {
 bool reachable_by_nobody(const std::vector<std::string>& paths) {
   if (::geteuid() != 0) return false;
   const Ids& ids = nobody_ids();
-  const pid_t pid = ::fork();
-  if (pid < 0) return false;
-  if (pid == 0) {
-    if (!become_nobody(ids)) _exit(1);
+  return child_succeeds([&]() -> int {
+    if (!become_nobody(ids)) return 1;
     for (const std::string& p : paths)
-      if (::access(p.c_str(), R_OK | X_OK) != 0 && ::access(p.c_str(), R_OK) != 0) _exit(1);
-    _exit(0);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (::access(p.c_str(), R_OK | X_OK) != 0 && ::access(p.c_str(), R_OK) != 0) return 1;
+    return 0;
+  });
 }
 
 std::string RunResult::describe() const {
@@ -301,6 +301,14 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
     if (r.signal == SIGXCPU || (r.signal == SIGKILL && !killed)) r.cpu_exceeded = true;  // hard RLIMIT_CPU
   };
   char buf[65536];
+  // What was read from fd goes to the output (cut at the output limit) or the result channel.
+  const auto keep = [&](int fd, ssize_t got) {
+    std::string& dest = fd == out_fd ? r.output : r.channel;
+    const std::size_t cap = fd == out_fd ? limits.output_bytes : std::size_t(8) << 20;
+    const std::size_t room = dest.size() < cap ? cap - dest.size() : 0;
+    dest.append(buf, std::min(room, static_cast<std::size_t>(got)));
+    if (static_cast<std::size_t>(got) > room && fd == out_fd) r.output_truncated = true;
+  };
   while (out_fd >= 0 || ch_fd >= 0) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (elapsed > limits.wall_seconds && !killed) {
@@ -333,11 +341,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
         (fds[k].fd == out_fd ? out_fd : ch_fd) = -1;
         continue;
       }
-      std::string& dest = fds[k].fd == out_fd ? r.output : r.channel;
-      const std::size_t cap = fds[k].fd == out_fd ? limits.output_bytes : std::size_t(8) << 20;
-      const std::size_t room = dest.size() < cap ? cap - dest.size() : 0;
-      dest.append(buf, std::min(room, static_cast<std::size_t>(got)));
-      if (static_cast<std::size_t>(got) > room && fds[k].fd == out_fd) r.output_truncated = true;
+      keep(fds[k].fd, got);
     }
     // A child whose descendants keep the pipes open: stop reading once it has exited.
     int status = 0;
@@ -348,11 +352,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
         ::fcntl(fd, F_SETFL, O_NONBLOCK);
         ssize_t got;
         while ((got = ::read(fd, buf, sizeof buf)) > 0) {
-          std::string& dest = fd == out_fd ? r.output : r.channel;
-          const std::size_t cap = fd == out_fd ? limits.output_bytes : std::size_t(8) << 20;
-          const std::size_t room = dest.size() < cap ? cap - dest.size() : 0;
-          dest.append(buf, std::min(room, static_cast<std::size_t>(got)));
-          if (static_cast<std::size_t>(got) > room && fd == out_fd) r.output_truncated = true;
+          keep(fd, got);
         }
         ::close(fd);
       }
