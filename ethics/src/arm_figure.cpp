@@ -39,7 +39,7 @@ plot2d::Diagram arm_diagram(const Catalogue& catalogue, const SafetyExercise& ex
   std::string q;
   for (Eigen::Index i = 0; i < degrees.size(); ++i)
     q += (i ? ", " : "") + plot2d::format_number(degrees(i), "%.0f°");
-  d.title = fmt::format("{} at q = ({})\nside view: {} to the right, {} up", escape(exercise.robot),
+  d.title = fmt::format("{} at q = ({})\nside view: {} to the right, {} up", escape_markup(exercise.robot),
                         q, axes[a], axes[b]);
   d.theme.base_size = 8.5;
   d.theme.title_size = 9;
@@ -60,11 +60,11 @@ plot2d::Diagram arm_diagram(const Catalogue& catalogue, const SafetyExercise& ex
   const Vector2d u(exercise.direction(a), exercise.direction(b));
   const ForceThreshold* threshold = catalogue.thresholds.find(exercise.region);
   const std::string region =
-      threshold ? fmt::format("{}\n{:g} N threshold", escape(threshold->title), threshold->force)
+      threshold ? fmt::format("{}\n{:g} N threshold", escape_markup(threshold->title), threshold->force)
                 : std::string();
   const std::string label = trim(stated_force).empty()
                                 ? std::string("<i>u</i>")
-                                : fmt::format("F = {}", escape(trim(stated_force)));
+                                : fmt::format("F = {}", escape_markup(trim(stated_force)));
   plot2d::ArrowStyle arrow;
   arrow.color = plot2d::okabe_ito::vermillion;
   arrow.width = 2;

@@ -16,7 +16,7 @@
 
 namespace dynlab::ethics {
 
-using detail::escape;
+using detail::escape_markup;
 using detail::Font;
 using detail::markdown_inline;
 using detail::PdfWriter;
@@ -171,19 +171,19 @@ std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
   const Font question{10.2, true, false, 0.12, 0.12, 0.12};
 
   pdf.text("ETHICS IN ROBOTICS · REFLECTION", kicker, 3);
-  pdf.text(escape(scenario.title), title, 4);
-  std::string who = "Scenario <tt>" + escape(scenario.id) + "</tt>";
-  if (!reflection.student.empty()) who += "  ·  " + escape(reflection.student);
-  who += "  ·  Impact areas: " + escape(area_list(catalogue, scenario));
+  pdf.text(escape_markup(scenario.title), title, 4);
+  std::string who = "Scenario <tt>" + escape_markup(scenario.id) + "</tt>";
+  if (!reflection.student.empty()) who += "  ·  " + escape_markup(reflection.student);
+  who += "  ·  Impact areas: " + escape_markup(area_list(catalogue, scenario));
   pdf.text(who, meta, 10);
 
   // The situation in a tinted box, with the principles and related themes below it.
   {
     const double pad = 8, inner = pdf.width() - 2 * pad;
-    std::string notes = "<b>Principles:</b> " + escape(principle_list(catalogue, scenario));
+    std::string notes = "<b>Principles:</b> " + escape_markup(principle_list(catalogue, scenario));
     if (const std::string related = related_line(catalogue, scenario); !related.empty())
-      notes += "\n" + escape(related);
-    const double h = pdf.measure(escape(scenario.situation), small, inner);
+      notes += "\n" + escape_markup(related);
+    const double h = pdf.measure(escape_markup(scenario.situation), small, inner);
     const double nh = pdf.measure(notes, small, inner);
     const double box = h + 0.6 * pad + nh + 2 * pad;
     pdf.need(box);
@@ -196,7 +196,7 @@ std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
     cairo_rectangle(cr, pdf.left(), top, 2.2, box);
     cairo_fill(cr);
     pdf.skip(pad);
-    pdf.text(escape(scenario.situation), small, pad * 0.6, pad, inner);
+    pdf.text(escape_markup(scenario.situation), small, pad * 0.6, pad, inner);
     pdf.text(notes, small, 0, pad, inner);
     pdf.skip(std::max(0.0, top + box - pdf.y()) + 12);
   }
@@ -216,11 +216,11 @@ std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
       if (line.rfind("Thresholds:", 0) == 0) continue;
       const bool item =
           line.size() > 2 && std::isdigit(static_cast<unsigned char>(line[0])) && line[1] == '.';
-      pdf.text(escape(item ? line.substr(3) : line), small, 2.5, item ? 12 : 0,
+      pdf.text(escape_markup(item ? line.substr(3) : line), small, 2.5, item ? 12 : 0,
                item ? col - 12 : col);
       if (item)
-        pdf.place(escape(line.substr(0, 2)), small, pdf.left(),
-                  pdf.y() - 2.5 - pdf.measure(escape(line.substr(3)), small, col - 12), 12);
+        pdf.place(escape_markup(line.substr(0, 2)), small, pdf.left(),
+                  pdf.y() - 2.5 - pdf.measure(escape_markup(line.substr(3)), small, col - 12), 12);
     }
     pdf.skip(std::max(0.0, top + fig_h - pdf.y()) + 8);
     // The values the student stated, with the automatic check's verdict.
@@ -258,28 +258,28 @@ std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
         check.r = 0.80, check.g = 0.33, check.b = 0.0;
       else
         check.r = check.g = check.b = 0.5;
-      pdf.place(escape(f.key), small, pdf.left() + 5, y + 3, pdf.width() * 0.36);
-      pdf.place(escape(v.empty() ? "—" : v), value, pdf.left() + pdf.width() * 0.38, y + 3,
+      pdf.place(escape_markup(f.key), small, pdf.left() + 5, y + 3, pdf.width() * 0.36);
+      pdf.place(escape_markup(v.empty() ? "—" : v), value, pdf.left() + pdf.width() * 0.38, y + 3,
                 pdf.width() * 0.22);
       const std::string why =
           !c || v.empty()
               ? std::string("not stated")
               : (c->passed.value_or(false) ? "agrees with dynlab" : "does not agree with dynlab");
-      pdf.place("<b>" + mark + "</b>  " + escape(why), check, pdf.left() + pdf.width() * 0.62,
+      pdf.place("<b>" + mark + "</b>  " + escape_markup(why), check, pdf.left() + pdf.width() * 0.62,
                 y + 3, pdf.width() * 0.38);
     }
     pdf.skip(row * (n_rows + 1) + 6);
     for (const std::string& p : paragraphs(reflection.safety_notes))
       pdf.text(markdown_inline(p), small, 4);
     pdf.skip(2);
-    pdf.text(escape("The reference numbers are not shown. Thresholds: " +
+    pdf.text(escape_markup("The reference numbers are not shown. Thresholds: " +
                     catalogue.thresholds.caveat + " Source: " + catalogue.thresholds.source),
              tiny, 14);
   }
 
   for (std::size_t i = 0; i < scenario.questions.size(); ++i) {
     pdf.need(60);
-    pdf.text(fmt::format("Q{}  {}", i + 1, escape(scenario.questions[i])), question, 5);
+    pdf.text(fmt::format("Q{}  {}", i + 1, escape_markup(scenario.questions[i])), question, 5);
     if (!reflection.answered(i)) {
       pdf.text("(no answer)", Font{9.8, false, true, 0.5, 0.5, 0.5}, 10);
       continue;
@@ -306,15 +306,15 @@ std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
     if (!c.passed.has_value()) continue;
     const std::string color = *c.passed ? "#009E73" : "#D55E00";
     pdf.text(fmt::format("<span foreground=\"{}\"><b>{}</b></span>  <b>{}</b>  {}/{}  —  {}", color,
-                         *c.passed ? "✓" : "✗", escape(c.name), points(c.points), points(c.max),
-                         escape(c.message)),
+                         *c.passed ? "✓" : "✗", escape_markup(c.name), points(c.points), points(c.max),
+                         escape_markup(c.message)),
              small, 2);
   }
   pdf.skip(4);
   std::vector<std::string> criteria;
   for (const RubricCriterion& c : catalogue.rubric.criteria) criteria.push_back(lower(c.title));
   pdf.text(
-      escape(fmt::format("The remaining {} points are graded by the instructor with the rubric: "
+      escape_markup(fmt::format("The remaining {} points are graded by the instructor with the rubric: "
                          "{}.",
                          points(report.manual_max()), fmt::join(criteria, "; "))),
       tiny, 0);

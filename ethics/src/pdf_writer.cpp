@@ -17,32 +17,6 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 
 }  // namespace
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 bool valid_markup(const std::string& markup) {
   GError* error = nullptr;
   const gboolean ok = pango_parse_markup(markup.c_str(), static_cast<int>(markup.size()), 0,
@@ -53,7 +27,7 @@ bool valid_markup(const std::string& markup) {
 
 std::string markdown_inline(const std::string& text) {
   // Pairs of **, *, _ and ` on the escaped text; anything unpaired is left as typed.
-  std::string s = escape(text);
+  std::string s = escape_markup(text);
   const auto pair = [&](const std::string& mark, const char* open, const char* close) {
     std::string out;
     std::size_t pos = 0;
@@ -71,7 +45,7 @@ std::string markdown_inline(const std::string& text) {
   pair("**", "<b>", "</b>");
   pair("`", "<tt>", "</tt>");
   pair("*", "<i>", "</i>");
-  return valid_markup(s) ? s : escape(text);
+  return valid_markup(s) ? s : escape_markup(text);
 }
 
 PdfWriter::PdfWriter(const std::string& title, std::string footer_text)
@@ -193,7 +167,7 @@ void PdfWriter::block(double height, const std::function<void(cairo_t*, double, 
 void PdfWriter::footer() {
   const double saved = y_;
   Font f{7, false, false, 0.45, 0.45, 0.45};
-  PangoLayout* l = layout(escape(fmt::format("{}  ·  page {}", footer_, page_)), f, width());
+  PangoLayout* l = layout(escape_markup(fmt::format("{}  ·  page {}", footer_, page_)), f, width());
   pango_layout_set_alignment(l, PANGO_ALIGN_RIGHT);
   cairo_set_source_rgb(cr_, f.r, f.g, f.b);
   cairo_move_to(cr_, margin_x, page_height - margin_bottom + 24);

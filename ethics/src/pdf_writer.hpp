@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/plot2d/ticks.hpp"
+
 namespace dynlab::ethics::detail {
 
 struct Font {
@@ -69,8 +71,8 @@ class PdfWriter {
   bool finished_ = false;
 };
 
-/// Plain text escaped for Pango markup.
-std::string escape(const std::string& text);
+/// Plain text escaped for Pango markup: plot2d's, the one escape of the presentation layer.
+using plot2d::escape_markup;
 /// A paragraph of Markdown (**bold**, *italic*, `code`) as Pango markup; unpaired marks stay text.
 std::string markdown_inline(const std::string& text);
 /// True when Pango accepts the markup.

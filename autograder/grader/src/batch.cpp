@@ -25,24 +25,14 @@ namespace dynlab::grader {
 
 namespace {
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+using plot2d::escape_markup;
 
 std::string image(const plot2d::Figure& figure, plot2d::Size size, const std::string& alt) {
   try {
-    return "<img alt=\"" + html_escape(alt) + "\" src=\"data:image/png;base64," +
+    return "<img alt=\"" + escape_markup(alt) + "\" src=\"data:image/png;base64," +
            base64(plot2d::render_figure(figure, plot2d::Format::png, size)) + "\">";
   } catch (const std::exception& e) {
-    return "<p>(" + html_escape(alt) + ": " + html_escape(e.what()) + ")</p>";
+    return "<p>(" + escape_markup(alt) + ": " + escape_markup(e.what()) + ")</p>";
   }
 }
 
@@ -210,10 +200,10 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
   for (const std::string& c : columns) header += "," + csv_field(c);
   write_file_atomically((fs::path(out_dir) / "gradebook.csv").string(), header + ",status\n" + rows);
 
-  std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
+  std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + escape_markup(title) +
                   " — class report</title><style>body{font-family:\"DejaVu Sans\",sans-serif;max-width:960px;"
                   "margin:2em auto;color:#222}img{max-width:100%}td,th{padding:.2em .6em;text-align:left}</style>"
-                  "</head><body><h1>" + html_escape(title) + " — class report</h1>";
+                  "</head><body><h1>" + escape_markup(title) + " — class report</h1>";
   h += fmt::format("<p>{} of {} students graded.</p>", graded, students.size());
   if (!percents.empty()) {
     plot2d::Histogram hist;
@@ -230,7 +220,7 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
     rate.title = "Pass rate per test";
     std::vector<double> values;
     for (const std::string& c : columns) {
-      rate.categories.push_back(plot2d::escape_markup(std::to_string(rate.categories.size() + 1)));
+      rate.categories.push_back(escape_markup(std::to_string(rate.categories.size() + 1)));
       values.push_back(pass_rate[c].second ? 100.0 * pass_rate[c].first / pass_rate[c].second : 0);
     }
     rate.add("passed (%)", values);
@@ -239,7 +229,7 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
     h += "<h2>Pass rate per test</h2>" + image(rate, {620, 240}, "pass rate per test");
     h += "<table><tr><th>#</th><th>test</th><th>passed</th></tr>";
     for (std::size_t i = 0; i < columns.size(); ++i)
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{} / {}</td></tr>", i + 1, html_escape(columns[i]),
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{} / {}</td></tr>", i + 1, escape_markup(columns[i]),
                        pass_rate[columns[i]].first, pass_rate[columns[i]].second);
     h += "</table>";
     std::vector<std::pair<std::string, int>> common(reasons.begin(), reasons.end());
@@ -258,13 +248,13 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
       why.value_format = "%.0f";
       h += "<h2>Most common failure reasons</h2>" + image(why, {620, 240}, "most common failure reasons") + "<ol>";
       for (const auto& [reason, count] : common)
-        h += fmt::format("<li>{} <span style=\"color:#666\">({} cases)</span></li>", html_escape(reason), count);
+        h += fmt::format("<li>{} <span style=\"color:#666\">({} cases)</span></li>", escape_markup(reason), count);
       h += "</ol>";
     }
   }
   h += "<h2>Students</h2><table><tr><th>student</th><th>report</th></tr>";
   for (const Student& s : students)
-    h += "<tr><td>" + html_escape(s.name) + "</td><td><a href=\"" + html_escape(s.name) + "/report.html\">report</a></td></tr>";
+    h += "<tr><td>" + escape_markup(s.name) + "</td><td><a href=\"" + escape_markup(s.name) + "/report.html\">report</a></td></tr>";
   h += "</table></body></html>\n";
   write_file_atomically((fs::path(out_dir) / "class-report.html").string(), h);
 }

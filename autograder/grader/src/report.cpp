@@ -21,22 +21,10 @@ namespace dynlab::grader {
 
 namespace {
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using plot2d::escape_markup;
 
 std::string png_img(const std::vector<unsigned char>& png, const std::string& alt) {
-  return "<img alt=\"" + escape(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
+  return "<img alt=\"" + escape_markup(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
 }
 
 std::string case_name(const CaseResult& c) { return c.function + ": " + c.id; }
@@ -145,23 +133,23 @@ json gradescope_results(const GradeResult& g) {
 }
 
 std::string html_report(const GradeResult& g) {
-  std::string h = R"(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>)" + escape(g.title) +
+  std::string h = R"(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>)" + escape_markup(g.title) +
                   R"( — dynlab report</title><style>
 body{font-family:"DejaVu Sans",sans-serif;max-width:960px;margin:2em auto;color:#222;line-height:1.45}
 h1{font-size:1.5em}h2{font-size:1.15em;margin-top:1.6em}.case{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:.8em 0}
 .passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}pre{background:#f6f6f6;padding:.6em;white-space:pre-wrap}
 .score{font-size:1.3em;font-weight:bold}.meta{color:#666;font-size:.9em}img{max-width:100%}</style></head><body>)";
-  h += "<h1>" + escape(g.title) + " <span class=\"meta\">(" + escape(g.assignment) + ")</span></h1>";
+  h += "<h1>" + escape_markup(g.title) + " <span class=\"meta\">(" + escape_markup(g.assignment) + ")</span></h1>";
   h += fmt::format("<p class=\"score\">{:.2f} / {:.2f}</p>", g.score, g.max_score);
   h += summary_chart(g);
-  if (!g.build.ok) h += "<h2>The submission did not build (" + escape(g.build.stage) + ")</h2><pre>" + escape(g.build.message) + "</pre>";
+  if (!g.build.ok) h += "<h2>The submission did not build (" + escape_markup(g.build.stage) + ")</h2><pre>" + escape_markup(g.build.message) + "</pre>";
   bool pictured = false;
   for (const CaseResult& c : g.cases) {
-    h += "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape(case_name(c)) + "</b> ";
-    h += fmt::format("<span class=\"meta\">{:.2f} / {:.2f} · {}</span>", c.score, c.max_score, escape(c.set));
-    if (!c.note.empty()) h += "<div class=\"meta\">" + escape(c.note) + "</div>";
-    h += "<div>" + escape(c.passed ? "correct" : c.reason) + "</div>";
-    if (!c.details.empty()) h += "<pre>" + escape(c.details) + "</pre>";
+    h += "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
+    h += fmt::format("<span class=\"meta\">{:.2f} / {:.2f} · {}</span>", c.score, c.max_score, escape_markup(c.set));
+    if (!c.note.empty()) h += "<div class=\"meta\">" + escape_markup(c.note) + "</div>";
+    h += "<div>" + escape_markup(c.passed ? "correct" : c.reason) + "</div>";
+    if (!c.details.empty()) h += "<pre>" + escape_markup(c.details) + "</pre>";
     if (!c.passed && !c.actual.is_null()) {
       h += comparison_chart(c);
       if (!pictured) {
@@ -175,7 +163,7 @@ h1{font-size:1.5em}h2{font-size:1.15em;margin-top:1.6em}.case{border:1px solid #
     h += "</div>";
   }
   h += "<h2>How this was graded</h2><ul>";
-  for (const std::string& p : g.protections) h += "<li>" + escape(p) + "</li>";
+  for (const std::string& p : g.protections) h += "<li>" + escape_markup(p) + "</li>";
   h += "</ul></body></html>\n";
   return h;
 }
