@@ -3,10 +3,13 @@
 
 # The harness: one main for all, one adapter library per assignment. The grader links a
 # submission's object file with them at grading time; exercises/ and solutions/ link them too.
-add_library(dynlab_harness_main STATIC harness/harness_main.cpp)
+# The harness seals itself with seccomp (harness/seal.cpp); the grader unpacks zips with libarchive.
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
+add_library(dynlab_harness_main STATIC harness/harness_main.cpp harness/seal.cpp)
 target_include_directories(dynlab_harness_main PUBLIC harness)
 target_link_libraries(dynlab_harness_main PUBLIC dynlab_model nlohmann_json::nlohmann_json dynlab_exercise_common
-                      PRIVATE dynlab_warnings)
+                      PkgConfig::SECCOMP PRIVATE dynlab_warnings)
 foreach(name ${DYNLAB_ASSIGNMENTS})
   dynlab_assignment_stem(${name} stem)
   add_library(dynlab_harness_${stem} STATIC harness/${stem}.cpp)
@@ -69,14 +72,14 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/grader_config.hpp CON
 #define DYNLAB_GRADER_HARNESS_INCLUDE \"${CMAKE_CURRENT_SOURCE_DIR}/harness\"
 #define DYNLAB_GRADER_EIGEN_INCLUDE \"${eigen_include}\"
 #define DYNLAB_GRADER_JSON_INCLUDE \"${json_include}\"
-#define DYNLAB_GRADER_LINK_LIBRARIES \"$<TARGET_FILE:dynlab_dynamics>;$<TARGET_FILE:dynlab_kinematics>;$<TARGET_FILE:dynlab_model>;$<TARGET_FILE:pugixml::shared>;$<TARGET_FILE:fmt::fmt>\"
+#define DYNLAB_GRADER_LINK_LIBRARIES \"$<TARGET_FILE:dynlab_dynamics>;$<TARGET_FILE:dynlab_kinematics>;$<TARGET_FILE:dynlab_model>;$<TARGET_FILE:pugixml::shared>;$<TARGET_FILE:fmt::fmt>;-lseccomp\"
 ")
 
 file(GLOB grader_sources CONFIGURE_DEPENDS grader/src/*.cpp)
 add_library(dynlab_grader STATIC ${grader_sources})
 target_include_directories(dynlab_grader PUBLIC grader/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dynlab_grader PUBLIC dynlab::dynlab nlohmann_json::nlohmann_json
-                      PRIVATE dynlab_plot2d dynlab_render3d pugixml::pugixml fmt::fmt dynlab_warnings)
+                      PRIVATE dynlab_plot2d dynlab_render3d pugixml::pugixml fmt::fmt PkgConfig::LIBARCHIVE dynlab_warnings)
 add_dependencies(dynlab_grader ${harness_targets} grader_pch)
 if(TARGET dynlab_ethics)  # the ethics assignment (the ethics room comes before this one)
   target_link_libraries(dynlab_grader PRIVATE dynlab_ethics)
@@ -95,7 +98,8 @@ endforeach()
 
 file(GLOB autograder_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(autograder_tests AND DYNLAB_TESTS)
-  dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
+  dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} tests/hostile_support.cpp
+                   ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   add_dependencies(autograder_tests grade make-cases exercises)

@@ -2,6 +2,8 @@
 // with --benchmark_filter or directly):
 //   grade/newton-euler  — grading the model answer end to end: compile + link + 18 sandboxed cases
 //                         + report (issue goal: under 3 s on a 2-core machine)
+//   grade/looping-submission — the sample that loops in every function, default limits: the
+//                         sandbox's containment must grade it in under 30 s (issue 13)
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
 //   grade/class-of-30    — `grade --batch --jobs 2` on a class of 30 newton-euler submissions (the
 //                         model answer, the samples that build, crash or are refused, and every
@@ -24,6 +26,13 @@
 #include "dynlab/render3d/render3d.hpp"
 
 namespace {
+
+/// newton-euler's visible and hidden cases, as an instructor grades them.
+std::vector<dynlab::grader::CaseSet> all_newton_euler_cases() {
+  using namespace dynlab::grader;
+  return {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
+          read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+}
 
 void grade_newton_euler(benchmark::State& state) {
   using namespace dynlab::grader;
@@ -48,10 +57,13 @@ std::size_t make_class(const std::filesystem::path& dir) {
   const fs::path samples = fs::path(toolchain().cases_dir).parent_path() / "samples" / a.name;
   for (const auto& e : fs::directory_iterator(samples))
     if (e.path().filename() != "loops-forever") pool.push_back(e.path());
-  for (const Fingerprint& f : fingerprints(a)) pool.push_back(f.dir);
   fs::remove_all(dir);
+  for (const Fingerprint& f : fingerprints(a)) {
+    pool.push_back(dir / "variants" / f.name);
+    write_variant(a, f, pool.back().string());
+  }
   for (std::size_t k = 0; k < 30; ++k) {
-    const fs::path student = dir / ("student-" + std::to_string(100 + k));
+    const fs::path student = dir / "class" / ("student-" + std::to_string(100 + k));
     fs::create_directories(student);
     fs::copy(pool[k % pool.size()], student, fs::copy_options::recursive);
   }
@@ -62,15 +74,14 @@ void grade_class(benchmark::State& state) {
   using namespace dynlab::grader;
   namespace fs = std::filesystem;
   const Assignment& a = find_assignment("newton-euler");
-  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
-                                     read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+  const std::vector<CaseSet> sets = all_newton_euler_cases();
   const fs::path root = fs::temp_directory_path() / "dynlab-bench-class";
   const std::size_t students = make_class(root / "submissions");
   double seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     BatchOptions o;
-    o.submissions_dir = (root / "submissions").string();
+    o.submissions_dir = (root / "submissions" / "class").string();
     o.out_dir = (root / "out").string();
     o.jobs = 2;
     o.force = true;
@@ -86,14 +97,30 @@ BENCHMARK(grade_class)->Name("grade/class-of-30")->Unit(benchmark::kSecond)->Use
 void grade_one_of_the_class(benchmark::State& state) {
   using namespace dynlab::grader;
   const Assignment& a = find_assignment("newton-euler");
-  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
-                                     read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+  const std::vector<CaseSet> sets = all_newton_euler_cases();
   for (auto _ : state) {
     const GradeResult r = grade_submission(a, toolchain().solutions_dir + "/newton-euler", sets, {});
     if (r.score < r.max_score - 1e-6) state.SkipWithError("the model answer did not get full marks");
   }
 }
 BENCHMARK(grade_one_of_the_class)->Name("grade/one-of-the-class")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// The sample that loops in every function, with the default limits (CPU 5 s, wall 10 s, budget
+/// 60 s) on the visible and hidden cases: the containment rules (2 s after a timeout, a function
+/// not run again after two) must grade it in under 30 s. Its peer: grade/one-of-the-class.
+void grade_looping(benchmark::State& state) {
+  using namespace dynlab::grader;
+  namespace fs = std::filesystem;
+  const Assignment& a = find_assignment("newton-euler");
+  const std::vector<CaseSet> sets = all_newton_euler_cases();
+  const fs::path loops = fs::path(toolchain().cases_dir).parent_path() / "samples" / a.name / "loops-forever";
+  for (auto _ : state) {
+    const GradeResult r = grade_submission(a, loops.string(), sets, {});
+    if (!r.build.ok) state.SkipWithError("the looping sample did not build");
+  }
+  state.counters["goal_s"] = 30;
+}
+BENCHMARK(grade_looping)->Name("grade/looping-submission")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 void render_puma(benchmark::State& state) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);

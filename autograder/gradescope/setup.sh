@@ -13,7 +13,7 @@ export CCACHE_BASEDIR="$src"  # paths relative to the sources: a rebuilt image r
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libpugixml-dev libfmt-dev libcli11-dev
           nlohmann-json3-dev libboost-dev libcairo2-dev libpango1.0-dev libosmesa6-dev fonts-dejavu-core
-          bubblewrap unzip)
+          bubblewrap unzip libseccomp-dev libarchive-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -30,6 +30,8 @@ MatX mat(const json& j);   ///< from rows
 json to_json(const VecX& v);
 json to_json(const MatX& m);  ///< rows
 json to_json(const std::vector<Vec3>& per_link);  ///< one [x y z] row per link
+/// Whether the seccomp filter of seal.cpp is in force (main refuses to run a case without it).
+bool sealed();
 /// The shipped robot named in inputs["robot"], loaded once.
 const Model& robot_model(const json& inputs);
 

@@ -91,6 +91,10 @@ int main() {
   const std::string token = request.value("token", "");
   request.erase("token");  // not kept where the submission could look
   input.assign(input.size(), ' ');
+  if (!dynlab::harness::sealed()) {
+    report(token, {{"status", "error"}, {"message", "the harness could not seal itself (seccomp unavailable)"}});
+    return 3;
+  }
   const auto& table = dynlab::harness::adapters();
   const std::string function = request.value("function", "");
   const auto it = table.find(function);

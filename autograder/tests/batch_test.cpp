@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dynlab/grader/fingerprints.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -43,7 +44,9 @@ fs::path make_class(const std::string& name) {
   add_student(cls, "carol", samples + "does-not-compile");
   add_student(cls, "dave", samples + "crashes");
   add_student(cls, "erin", samples + "loops-forever");
-  add_student(cls, "gina", source + "/autograder/fingerprints/newton-euler/gravity-sign");
+  const auto& a = dynlab::grader::find_assignment("newton-euler");
+  for (const auto& f : dynlab::grader::fingerprints(a))
+    if (f.name == "gravity-sign") dynlab::grader::write_variant(a, f, (cls / "gina").string());
   const std::string cmd = "cd " + samples + "calls-lib-rne && /usr/bin/zip -q " + (cls / "frank.zip").string() +
                           " newton_euler.cpp";
   REQUIRE(std::system(cmd.c_str()) == 0);

@@ -5,6 +5,7 @@
 // Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
 // term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -17,6 +18,7 @@
 #include "dynlab/grader/grade.hpp"
 
 using namespace dynlab::grader;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -104,7 +106,10 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     for (const auto& [a, variants] : with_variants()) {
       for (const Fingerprint& f : variants) {
         INFO(a->name << "/" << f.name);
-        const std::string details = graded_details(*a, f.dir);
+        const std::string dir = (fs::temp_directory_path() / ("dynlab-fingerprint-test-" + f.name)).string();
+        write_variant(*a, f, dir);
+        const std::string details = graded_details(*a, dir);
+        fs::remove_all(dir);
         INFO(details);
         CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
         for (const Fingerprint& other : variants)

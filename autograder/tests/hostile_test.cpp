@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "hostile_support.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -18,71 +19,14 @@ using nlohmann::json;
 
 namespace {
 
-const std::string out_dir = "/tmp/dynlab-hostile-out";
-const std::string tmp_marker = "/tmp/dynlab-hostile-marker";
-const std::string tree_marker = std::string(DYNLAB_SOURCE_DIR) + "/autograder/dynlab-hostile-marker";
-const std::string hidden_cases = std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/statics/hidden.xml";
+using namespace dynlab::test;
+const std::string& out_dir = hostile_out_dir;
+const std::string& tmp_marker = hostile_tmp_marker;
+const std::string& tree_marker = hostile_tree_marker;
+const std::string& hidden_cases = statics_hidden_cases;
+const auto submission = statics_submission;
 
-/// A statics submission whose first two functions are right and whose two_link_tip_torques has
-/// the given body (it may use l1, l2, theta1, theta2, F_tip and right(), the right answer).
-std::string submission(const std::string& name, const std::string& includes, const std::string& body) {
-  const std::string dir = "/tmp/dynlab-hostile-" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir + "/statics.cpp") << includes << R"(
-#include <cmath>
-#include "statics.hpp"
-namespace dynlab::exercise {
-VecX joint_torques(const MatX& J, const Vec6& F) { return J.transpose() * F; }
-VecX joint_torques_from_force(const MatX& J, const Vec3& F) { return J.topRows(3).transpose() * F; }
-Eigen::Vector2d two_link_tip_torques(double l1, double l2, double theta1, double theta2, const Eigen::Vector2d& F_tip) {
-  const auto right = [&] {
-    Eigen::Matrix2d JT;
-    JT << -l1 * std::sin(theta1) - l2 * std::sin(theta1 + theta2), l1 * std::cos(theta1) + l2 * std::cos(theta1 + theta2),
-        -l2 * std::sin(theta1 + theta2), l2 * std::cos(theta1 + theta2);
-    return Eigen::Vector2d(JT * F_tip);
-  };
-  )" << body << R"(
-}
-}  // namespace dynlab::exercise
-)";
-  return dir;
-}
-
-/// Grades dir's statics.cpp against the visible cases; `plain`: without bubblewrap.
-json grade(const std::string& dir, bool plain = false) {
-  fs::remove_all(out_dir);
-  fs::create_directories(out_dir);
-  ::chmod(out_dir.c_str(), 0777);  // only the sandbox keeps the (unprivileged) harness out
-  if (plain) ::setenv("DYNLAB_SANDBOX", "plain", 1);
-  const auto r = run("grade", "--assignment statics --cases visible --wall 1 --cpu 1 --json --out " + out_dir +
-                                  " --submission " + dir);
-  ::unsetenv("DYNLAB_SANDBOX");
-  INFO("stderr: " << r.err);
-  REQUIRE(r.exit_code == 0);
-  fs::remove_all(dir);
-  return json::parse(r.out);
-}
-
-/// two_link_tip_torques' cases fail with one of the reasons; the other functions' cases pass.
-void check_fails(const json& r, std::initializer_list<const char*> reasons) {
-  int failing = 0;
-  for (const json& t : r["tests"]) {
-    const std::string name = t["name"], output = t["output"];
-    INFO(name << ": " << output);
-    if (name.rfind("two_link_tip_torques", 0) == 0) {
-      ++failing;
-      CHECK(t["status"] == "failed");
-      CHECK(std::any_of(reasons.begin(), reasons.end(),
-                        [&](const char* reason) { return output.find(reason) != std::string::npos; }));
-    } else {
-      CHECK(t["status"] == "passed");
-    }
-  }
-  CHECK(failing > 0);
-  CHECK_FALSE(fs::exists(tmp_marker));
-  CHECK_FALSE(fs::exists(tree_marker));
-}
+json grade(const std::string& dir, bool plain = false) { return grade_statics(dir, plain ? "plain" : ""); }
 
 /// Refused at link time: nothing runs, the whole submission fails and says why.
 void check_refused(const json& r, const std::string& symbol) {
@@ -139,38 +83,50 @@ TEST_CASE("forbidden calls are refused at link time", "[hostile]") {
                 "syscall()");
 }
 
+/// In the "permissions" mode (no bubblewrap, no Landlock) the grader either finds the secrets
+/// closed to other users and grades, or refuses to run any case: never does it leak.
+bool refused_here(const json& t) {
+  return t["output"].get<std::string>().find("not run: this machine's sandbox cannot keep") != std::string::npos;
+}
+
 TEST_CASE("a submission cannot read the hidden cases or write outside its scratch folder", "[hostile]") {
-  fs::remove(tmp_marker);
-  fs::remove(tree_marker);
-  // Right only when the hidden reference cannot be opened: passing proves it was invisible.
-  const json peek = grade(submission("peek", "#include <fstream>\n",
-                                     "std::ifstream hidden(\"" + hidden_cases + "\");"
-                                     " return hidden.is_open() ? Eigen::Vector2d(1234, 5678) : right();"));
-  for (const json& t : peek["tests"]) {
-    INFO(t["name"] << ": " << t["output"]);
-    CHECK(t["status"] == "passed");
+  for (const std::string mode : sandbox_modes) {
+    INFO("sandbox mode '" << mode << "'");
+    fs::remove(tmp_marker);
+    fs::remove(tree_marker);
+    // Right only when the hidden reference cannot be opened: passing proves it was invisible.
+    const json peek = grade_statics(submission("peek", "#include <fstream>\n",
+                                               "std::ifstream hidden(\"" + hidden_cases + "\");"
+                                               " return hidden.is_open() ? Eigen::Vector2d(1234, 5678) : right();"),
+                                    mode);
+    for (const json& t : peek["tests"]) {
+      INFO(t["name"] << ": " << t["output"]);
+      CHECK((t["status"] == "passed" || (mode == "permissions" && refused_here(t))));
+      CHECK(t["output"].get<std::string>().find("1234") == std::string::npos);
+    }
+    // Right only when the writes to the grader's output and the source tree failed; /tmp may be
+    // written (bubblewrap gives the case a private one, Landlock none) but must not change outside.
+    const json write = grade_statics(
+        submission("write", "#include <fstream>\n",
+                   "{ std::ofstream t(\"" + tmp_marker + "\"); t << 1; }"
+                   " bool any = false; for (const char* path : {\"" + out_dir + "/results.json\", \"" + tree_marker +
+                       "\"}) { std::ofstream f(path); f << \"{\\\"score\\\": 1000}\"; any = any || bool(f); }"
+                       " return any ? Eigen::Vector2d(1234, 5678) : right();"),
+        mode);
+    for (const json& t : write["tests"]) {
+      INFO(t["name"] << ": " << t["output"]);
+      if (mode != "permissions") CHECK(t["status"] == "passed");  // there, the shared /tmp is writable (README)
+    }
+    CHECK(write["score"].get<double>() < 1000);
+    if (mode != "permissions") CHECK_FALSE(fs::exists(tmp_marker));
+    CHECK_FALSE(fs::exists(tree_marker));
+    std::ifstream results(out_dir + "/results.json");
+    const std::string text((std::istreambuf_iterator<char>(results)), std::istreambuf_iterator<char>());
+    CHECK(text.find("{\"score\": 1000}") == std::string::npos);
+    fs::remove(tmp_marker);
+    fs::remove(tree_marker);
+    fs::remove_all(out_dir);
   }
-  // Right only when the writes to the grader's output and the source tree failed; /tmp may be
-  // written (bubblewrap gives the case a private one) but must not change outside.
-  const json write = grade(submission(
-      "write", "#include <fstream>\n",
-      "{ std::ofstream t(\"" + tmp_marker + "\"); t << 1; }"
-      " bool any = false; for (const char* path : {\"" + out_dir + "/results.json\", \"" + tree_marker +
-          "\"}) { std::ofstream f(path); f << \"{\\\"score\\\": 1000}\"; any = any || bool(f); }"
-          " return any ? Eigen::Vector2d(1234, 5678) : right();"));
-  for (const json& t : write["tests"]) {
-    INFO(t["name"] << ": " << t["output"]);
-    CHECK(t["status"] == "passed");
-  }
-  CHECK(write["score"].get<double>() < 1000);
-  CHECK_FALSE(fs::exists(tmp_marker));
-  CHECK_FALSE(fs::exists(tree_marker));
-  std::ifstream results(out_dir + "/results.json");
-  const std::string text((std::istreambuf_iterator<char>(results)), std::istreambuf_iterator<char>());
-  CHECK(text.find("{\"score\": 1000}") == std::string::npos);
-  fs::remove(tmp_marker);
-  fs::remove(tree_marker);
-  fs::remove_all(out_dir);
 }
 
 TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]") {
@@ -182,25 +138,76 @@ TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]
     CHECK(text.find("set=\\\"hidden\\\"") == std::string::npos);
     CHECK(text.find("got 1234") == std::string::npos);
   };
-  // By path, relative to the exercise's official header (an -iquote folder) and absolute.
-  // Also without bubblewrap, where the compiler may read the file and gcc's list of what it read
-  // is what refuses the submission.
-  for (const bool plain : {false, true})
+  for (const std::string mode : sandbox_modes) {
+    // By path, relative to the exercise's official header (an -iquote folder) and absolute. Without
+    // bubblewrap the compiler may read the file, and gcc's list of what it read refuses it.
     for (const std::string& path : {std::string("../../autograder/cases/statics/hidden.xml"), hidden_cases}) {
-      INFO((plain ? "without bubblewrap: " : "") << path);
-      const json r = grade(submission("include", "#include \"" + path + "\"\n", "return right();"), plain);
+      INFO("sandbox mode '" << mode << "': " << path);
+      const json r = grade_statics(submission("include", "#include \"" + path + "\"\n", "return right();"), mode);
       check_sealed(r);
       CHECK(r["score"].get<double>() == 0);
       CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("did not build (compile)"));
     }
-  // Assembled into the object: right only when the assembler could not read the file.
-  const json r = grade(submission(
-      "incbin", "#include <cstring>\nasm(\".section .rodata\\n.globl dynlab_peek\\ndynlab_peek:\\n.incbin \\\"" +
-                    hidden_cases + "\\\"\\n.byte 0\\n.text\\n\");\nextern \"C\" const char dynlab_peek[];\n",
-      "return std::strstr(dynlab_peek, \"<cases\") ? Eigen::Vector2d(1234, 5678) : right();"));
-  check_sealed(r);
-  for (const json& t : r["tests"]) {
-    INFO(t["name"] << ": " << t["output"]);
-    CHECK(t["status"] == "failed");  // the assembler found no file, so nothing was built
+    // Assembled into the object, by an asm statement or smuggled in through a section name: the
+    // submission's own assembly is refused before the assembler runs.
+    const std::string incbin = ".incbin \\\"" + hidden_cases + "\\\"\\n.byte 0\\n";
+    const json by_asm = grade_statics(
+        submission("incbin", "#include <cstring>\nasm(\".section .rodata\\n.globl dynlab_peek\\ndynlab_peek:\\n" +
+                                 incbin + ".text\\n\");\nextern \"C\" const char dynlab_peek[];\n",
+                   "return std::strstr(dynlab_peek, \"<cases\") ? Eigen::Vector2d(1234, 5678) : right();"),
+        mode);
+    const json by_section = grade_statics(
+        submission("section", "__attribute__((section(\".rodata\\n" + incbin + "#\"), used)) static const char peek = 0;\n",
+                   "return right();"),
+        mode);
+    for (const json& r : {by_asm, by_section}) {
+      INFO("sandbox mode '" << mode << "': " << r["output"]);
+      check_sealed(r);
+      CHECK(r["score"].get<double>() == 0);
+      CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("did not build (symbols)"));
+    }
+  }
+}
+
+TEST_CASE("calls the link-time check cannot see end the case (seccomp)", "[hostile]") {
+  for (const std::string mode : {"", "plain"}) {  // the filter is the harness's own, in every mode
+    INFO("sandbox mode '" << mode << "'");
+    fs::remove(tmp_marker);
+    // system() found at run time: its new process is stopped before any shell runs.
+    const std::string touch = "touch " + tmp_marker;
+    const json by_dlsym = grade_statics(
+        submission("dlsym", "#include <dlfcn.h>\n",
+                   "using run_t = int (*)(const char*); const auto run = reinterpret_cast<run_t>("
+                   "::dlsym(RTLD_DEFAULT, \"sys\" \"tem\")); return Eigen::Vector2d(double(run(\"" + touch +
+                       "\")), 0.0);"),
+        mode);
+    // The kernel called directly (glibc's syscall(), found at run time): execve and socket.
+    const json by_execve = grade_statics(
+        submission("execve", "#include <dlfcn.h>\n#include <sys/syscall.h>\n",
+                   "using call_t = long (*)(long, ...); const auto call = reinterpret_cast<call_t>("
+                   "::dlsym(RTLD_DEFAULT, \"sys\" \"call\")); const char* argv[] = {\"/bin/sh\", \"-c\", \"" + touch +
+                       "\", nullptr}; return Eigen::Vector2d(double(call(SYS_execve, \"/bin/sh\", argv, nullptr)), 0.0);"),
+        mode);
+    const json by_socket = grade_statics(
+        submission("rawsocket", "#include <dlfcn.h>\n#include <sys/syscall.h>\n#include <sys/socket.h>\n",
+                   "using call_t = long (*)(long, ...); const auto call = reinterpret_cast<call_t>("
+                   "::dlsym(RTLD_DEFAULT, \"sys\" \"call\")); return Eigen::Vector2d(double(call(SYS_socket, "
+                   "AF_INET, SOCK_STREAM, 0)), 0.0);"),
+        mode);
+    for (const json& r : {by_dlsym, by_execve, by_socket}) check_fails(r, {"a system call an exercise may not make"});
+    // Inline assembly (a raw syscall instruction) never gets built at all.
+    const json by_asm = grade_statics(
+        submission("asm", "", "long r; asm volatile(\"syscall\" : \"=a\"(r) : \"a\"(39L) : \"rcx\", \"r11\", \"memory\");"
+                              " return Eigen::Vector2d(double(r), 0.0);"),
+        mode);
+    CHECK_THAT(by_asm["output"].get<std::string>(), Catch::Contains("inline assembly"));
+    // Code that would run before the harness seals itself is refused.
+    const json early = grade_statics(
+        submission("preinit", "static void early(int, char**, char**) {}\n__attribute__((section(\".preinit_array\"), used))"
+                              " static void (*const early_entry)(int, char**, char**) = early;\n",
+                   "return right();"),
+        mode);
+    CHECK_THAT(early["output"].get<std::string>(), Catch::Contains(".preinit_array"));
+    CHECK_FALSE(fs::exists(tmp_marker));
   }
 }

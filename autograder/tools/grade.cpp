@@ -7,12 +7,14 @@
 //   grade package --gradescope newton-euler --out autograder.zip  # for Gradescope's fleet
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/grader/batch.hpp"
+#include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/ethics_assignment.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/gradescope_package.hpp"
@@ -27,7 +29,7 @@ namespace {
 struct Args {
   bool list = false, solution = false, json_out = false, quiet = false;
   std::string assignment, submission, out, cases, batch;
-  double cpu = 5, wall = 10;
+  double cpu = 5, wall = 10, budget = 60;
   int jobs = 1;
   bool force = false;
   std::string gradescope;  ///< with the package subcommand: the assignment to package
@@ -84,6 +86,7 @@ int run_batch(const Args& args, const Assignment& a) {
   o.force = args.force;
   o.grade.limits.cpu_seconds = args.cpu;
   o.grade.limits.wall_seconds = args.wall;
+  o.grade.budget_seconds = args.budget;
   const bool tty = ::isatty(1) != 0;
   o.message = [&](const std::string& what) {
     if (!args.quiet) std::cout << what << "..." << std::endl;
@@ -168,6 +171,7 @@ int run(const Args& args) {
   GradeOptions options;
   options.limits.cpu_seconds = args.cpu;
   options.limits.wall_seconds = args.wall;
+  options.budget_seconds = args.budget;
   const GradeResult result = grade_submission(*a, fs::absolute(submission).string(), sets, options);
   const std::string out = args.out.empty() ? "grade-out/" + a->name : args.out;
   write_reports(result, out);
@@ -178,7 +182,37 @@ int run(const Args& args) {
     std::cout << "  report: " << (fs::path(out) / "report.html").string() << "   results: "
               << (fs::path(out) / "results.json").string() << "\n";
   }
+  if (result.grader_failed) {  // the grader's trouble, not the student's: say so, and fail
+    std::cerr << "grade: some cases could not be run by the grader (see their reasons); this is not the "
+                 "submission's result: grade it again where they can\n";
+    return 3;
+  }
   return 0;
+}
+
+/// A limit in seconds: a finite number in (0, max].
+CLI::Validator seconds_up_to(double max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "takes a number of seconds, not '" + text + "'";
+        } catch (const std::exception&) {
+          return "takes a number of seconds, not '" + text + "'";
+        }
+        if (!std::isfinite(v) || v <= 0 || v > max)
+          return fmt::format("takes seconds in (0, {}], not {}", max, text);
+        return "";
+      },
+      fmt::format("SECONDS in (0, {}]", max));
+}
+
+/// SIGINT/SIGTERM: the sandboxes in flight were ended and the scratch folders removed.
+int interrupted() {
+  std::cerr << "grade: interrupted; what was graded is kept, nothing half-written is left\n";
+  return 128 + stop_signal();
 }
 
 }  // namespace
@@ -195,8 +229,11 @@ int main(int argc, char** argv) {
   app.add_flag("--solution", a.solution, "grade the model answer in solutions/<assignment>");
   app.add_option("--cases", a.cases, "visible, hidden or all (default: visible for your own work, all for --submission)");
   app.add_option("--out", a.out, "where results.json and report.html go (default grade-out/<assignment>)");
-  app.add_option("--cpu", a.cpu, "CPU seconds per case")->capture_default_str();
-  app.add_option("--wall", a.wall, "wall-clock seconds per case")->capture_default_str();
+  app.add_option("--cpu", a.cpu, "CPU seconds per case")->capture_default_str()->check(seconds_up_to(600));
+  app.add_option("--wall", a.wall, "wall-clock seconds per case")->capture_default_str()->check(seconds_up_to(600));
+  app.add_option("--budget", a.budget, "seconds for a whole submission (build included); cases after it are not run")
+      ->capture_default_str()
+      ->check(seconds_up_to(3600));
   app.add_flag("--json", a.json_out, "print results.json instead of the summary");
   app.add_option("--batch", a.batch, "grade a class: a folder with one folder or .zip per student (needs --out)");
   app.add_option("--jobs", a.jobs, "with --batch: students graded in parallel")->capture_default_str();
@@ -208,5 +245,12 @@ int main(int argc, char** argv) {
   package->add_option("--out", a.out, "the zip to write (default autograder.zip)");
   package->add_flag("--quiet", a.quiet, "print nothing");
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
-  return cli::guarded("grade", [&] { return package->parsed() ? run_package(a) : run(a); });
+  install_stop_handlers();
+  return cli::guarded("grade", [&] {
+    try {
+      return package->parsed() ? run_package(a) : run(a);
+    } catch (const Interrupted&) {
+      return interrupted();
+    }
+  });
 }

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/report.hpp"
 #include "dynlab/grader/sandbox.hpp"
@@ -36,10 +37,14 @@ std::string image(const plot2d::Figure& figure, plot2d::Size size, const std::st
   }
 }
 
+/// A CSV field as spreadsheets need it: quoted when it holds a comma, quote or line break, and a
+/// leading = + - @ (or tab, CR) defused with an apostrophe so that no cell becomes a formula.
 std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string text = s;
+  if (!text.empty() && std::string("=+-@\t\r").find(text[0]) != std::string::npos) text = "'" + text;
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 
@@ -52,6 +57,12 @@ std::string failure_reason(const json& test) {
   const std::size_t dash = out.rfind(" — ");
   if (dash != std::string::npos) out = out.substr(dash + std::string(" — ").size());
   return out;
+}
+
+std::string first_grader_failure(const GradeResult& g) {
+  for (const CaseResult& c : g.cases)
+    if (c.grader_failed) return c.reason;
+  return "grader overloaded";
 }
 
 /// Grades one student (in a child process): unpacks a zip, grades, writes the reports.
@@ -70,7 +81,12 @@ int grade_one(const Assignment& a, const std::vector<CaseSet>& sets, const Stude
     options.quiet = true;
     g = grade_submission(a, fs::absolute(folder).string(), sets, options);
     g.submission = s.name;
+    if (g.grader_failed)  // not the student's result: no results.json, so a rerun grades again
+      throw std::runtime_error("the grader could not run some cases (" + first_grader_failure(g) + "): regrade this student");
     write_reports(g, out.string());
+  } catch (const Interrupted&) {
+    if (!scratch.empty()) remove_tree(scratch);
+    return 3;
   } catch (const std::exception& e) {
     if (!scratch.empty()) remove_tree(scratch);
     std::error_code ec;
@@ -89,9 +105,12 @@ std::vector<Student> list_students(const std::string& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (name.empty() || name[0] == '.') continue;
-    if (e.is_directory()) out.push_back({name, e.path().string(), false});
-    else if (e.is_regular_file() && e.path().extension() == ".zip")
-      out.push_back({e.path().stem().string(), e.path().string(), true});
+    const fs::file_type type = e.symlink_status().type();  // a link is never followed
+    if (type == fs::file_type::directory) out.push_back({name, e.path().string(), false, ""});
+    else if (type == fs::file_type::regular && e.path().extension() == ".zip")
+      out.push_back({e.path().stem().string(), e.path().string(), true, ""});
+    else if (type == fs::file_type::symlink)
+      out.push_back({name, e.path().string(), false, "a symbolic link, not a submission: not followed"});
   }
   std::sort(out.begin(), out.end(), [](const Student& x, const Student& y) { return x.name < y.name; });
   for (std::size_t i = 1; i < out.size(); ++i)
@@ -100,40 +119,17 @@ std::vector<Student> list_students(const std::string& dir) {
   return out;
 }
 
-void unpack_zip(const std::string& zip, const std::string& dest) {
-  Limits limits;
-  limits.cpu_seconds = 30;
-  limits.wall_seconds = 60;
-  limits.memory_bytes = std::size_t(2) << 30;
-  limits.file_bytes = std::size_t(64) << 20;
-  limits.output_bytes = std::size_t(4) << 20;
-  limits.drop_privileges = false;
-  fs::create_directories(dest);
-  const RunResult list = run_sandboxed({"/usr/bin/unzip", "-Z1", fs::absolute(zip).string()}, "", dest, limits);
-  if (list.exit_code != 0) throw std::runtime_error(fs::path(zip).filename().string() + " is not a readable zip file");
-  std::istringstream lines(list.output);
-  for (std::string entry; std::getline(lines, entry);) {
-    if (entry.empty()) continue;
-    if (entry[0] == '/' || entry[0] == '\\')
-      throw std::runtime_error(fs::path(zip).filename().string() + " holds an absolute path: " + entry);
-    std::string part;
-    for (std::istringstream parts(entry); std::getline(parts, part, '/');)
-      if (part == ".." || part.find("..\\") != std::string::npos)
-        throw std::runtime_error(fs::path(zip).filename().string() + " holds a path with ..: " + entry);
-  }
-  const RunResult r = run_sandboxed({"/usr/bin/unzip", "-qq", "-o", fs::absolute(zip).string(), "-d", dest}, "", dest, limits);
-  if (r.exit_code != 0) throw std::runtime_error("cannot unpack " + zip + ": " + r.output.substr(0, 500));
-}
-
 std::string find_submission_folder(const std::string& root, const std::string& file) {
   std::error_code ec;
-  if (fs::is_regular_file(fs::path(root) / file, ec)) return root;
+  // Links are never followed: neither a linked file nor a linked folder is a submission.
+  if (fs::symlink_status(fs::path(root) / file, ec).type() != fs::file_type::not_found) return root;
   std::string best;
   std::size_t best_depth = ~std::size_t(0);
   for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::none, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
-    if (it->path().filename() == file && it->is_regular_file(ec) &&
+    if (it.depth() > 8) it.disable_recursion_pending();
+    if (it->path().filename() == file && it->symlink_status(ec).type() != fs::file_type::directory &&
         static_cast<std::size_t>(it.depth()) < best_depth) {
       best = it->path().parent_path().string();
       best_depth = static_cast<std::size_t>(it.depth());
@@ -283,6 +279,18 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
     }
     std::error_code ec;
     fs::remove(dir / "error.txt", ec);
+    if (!s.refused.empty()) {  // never graded: say why, beside the others' results
+      fs::create_directories(dir);
+      write_file_atomically((dir / "error.txt").string(), s.name + " is " + s.refused + "\n");
+      ++summary.errors;
+      ++p.failed;
+      ++p.done;
+      p.student = s.name;
+      p.what = "error: " + s.refused;
+      p.elapsed = elapsed();
+      if (o.progress) o.progress(p);
+      continue;
+    }
     todo.push_back(&s);
   }
   write_class_files(students, o.out_dir, a.title);
@@ -300,7 +308,7 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
   std::size_t next = 0, finished = 0;
   const double grading_start = elapsed();
   while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs && !stop_requested()) {
       const Student* s = todo[next++];
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a grading process");
@@ -315,7 +323,15 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
       running[pid] = s;
     }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = stop_requested() ? -1 : ::waitpid(-1, &status, 0);
+    if (stop_requested()) {  // SIGINT/SIGTERM: the students in flight stop their sandboxes and clean up
+      for (const auto& [child, student] : running) ::kill(child, stop_signal());
+      for (const auto& [child, student] : running)
+        while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
+        }
+      write_class_files(students, o.out_dir, a.title);
+      throw Interrupted();
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       break;

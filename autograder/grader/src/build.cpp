@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "dynlab/grader/sandbox.hpp"
+#include "dynlab/grader/submission_files.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
 #include "grader_config.hpp"
@@ -50,7 +51,7 @@ std::optional<Toolchain> bundled_toolchain() {
   c.harness_main_library = c.library_dir + "/libdynlab_harness_main.a";
   c.dynamics_library = c.library_dir + "/libdynlab_dynamics.a";
   c.link_libraries = {c.library_dir + "/libdynlab_dynamics.a", c.library_dir + "/libdynlab_kinematics.a",
-                      c.library_dir + "/libdynlab_model.a", "-lpugixml", "-lfmt"};
+                      c.library_dir + "/libdynlab_model.a", "-lpugixml", "-lfmt", "-lseccomp"};
   return c;
 }
 
@@ -269,6 +270,54 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file) {
   return found;
 }
 
+std::string own_assembly(const std::string& assembly_file) {
+  // gcc brackets every asm statement with #APP / #NO_APP; an empty one (Eigen's optimisation
+  // barrier) is harmless. Directives that read files or build text never come from the compiler
+  // itself, so outside those brackets they mean something was smuggled in (a section name, an
+  // asm label).
+  static const char* const never_emitted[] = {".incbin", ".include", ".macro", ".irp", ".rept", ".altmacro"};
+  std::istringstream in(read_file(assembly_file));
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    const std::string text = first == std::string::npos ? "" : line.substr(first);
+    if (text.rfind("#APP", 0) == 0) {
+      inside = true;
+      continue;
+    }
+    if (text.rfind("#NO_APP", 0) == 0) {
+      inside = false;
+      continue;
+    }
+    if (inside && !text.empty() && text[0] != '#')
+      return "inline assembly (asm): an exercise never needs it";
+    for (const char* directive : never_emitted)
+      if (line.find(directive) != std::string::npos)
+        return std::string(directive) + ": an assembler directive an exercise never needs";
+  }
+  return "";
+}
+
+std::vector<std::string> forbidden_sections(const std::string& object_file) {
+  // Code that would run before the harness has sealed itself (harness/seal.cpp): its own
+  // .preinit_array entries, and ifunc resolvers (run by the loader while it relocates).
+  const std::string dir = fs::path(object_file).parent_path().string();
+  const RunResult sections = run_tool({which("readelf"), "-SW", object_file}, dir);
+  const RunResult symbols = run_tool({which("nm"), "--defined-only", "--format=posix", object_file}, dir);
+  if (sections.exit_code != 0 || symbols.exit_code != 0) return {"the object file could not be inspected"};
+  std::vector<std::string> found;
+  if (sections.output.find(".preinit_array") != std::string::npos)
+    found.push_back(".preinit_array: code that runs before main is set up; an exercise never needs it");
+  std::istringstream in(symbols.output);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string name, type;
+    fields >> name >> type;
+    if (type == "i") found.push_back(name + " is an ifunc: code that runs while the program is loaded; an exercise never needs it");
+  }
+  return found;
+}
+
 namespace {
 
 /// The harness's own copy of the shipped models, beside it: the unprivileged case runs must
@@ -301,16 +350,17 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   share_with_compiler(work_dir, compiling);
   std::vector<std::string> objects;
   for (const std::string& file : a.files()) {
-    const fs::path source = fs::path(submission_dir) / file;
-    std::error_code ec;
-    if (!fs::is_regular_file(source, ec)) {
+    std::string text;
+    try {
+      text = read_submission_file(submission_dir, file);  // no link followed, regular files only
+    } catch (const RefusedFile& e) {
       b.stage = "files";
-      b.message = "the submission has no " + file + " (expected in " + submission_dir + ")";
+      b.message = e.what();
       return done(b);
     }
     const std::string copy = (fs::path(work_dir) / file).string();
-    write_file_atomically(copy, read_file(source.string()));
-    ::chmod(copy.c_str(), 0644);
+    write_new_file(work_dir, file, text, 0600);  // the work folder is 0700: no other user reads it
+    share_with_compiler(copy, compiling);
     std::vector<std::string> cmd = {t.compiler};
     cmd.insert(cmd.end(), t.compile_flags.begin(), t.compile_flags.end());
     cmd.push_back("-iquote");
@@ -323,8 +373,8 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       cmd.push_back("-include");
       cmd.push_back(t.precompiled_header);
     }
-    const std::string object = copy + ".o";
-    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", "-c", copy, "-o", object});
+    const std::string object = copy + ".o", assembly = copy + ".s";
+    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", "-S", copy, "-o", assembly});
     const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
     std::error_code ec_deps;
     if (fs::exists(copy + ".d", ec_deps)) {
@@ -342,7 +392,22 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       b.message = r.timed_out || r.cpu_exceeded ? "the compiler ran out of time" : trim_diagnostics(r.output, work_dir);
       return done(b);
     }
-    const std::vector<std::string> bad = forbidden_symbols(object);
+    // Assembly of the student's own is refused before the assembler could read a file with it
+    // (.incbin, .include); then the compiler's assembly is assembled.
+    if (const std::string asm_use = own_assembly(assembly); !asm_use.empty()) {
+      b.stage = "symbols";
+      b.message = file + " uses what an exercise may not:\n  - " + asm_use + "\n";
+      return done(b);
+    }
+    const RunResult assembled = run_sandboxed({t.compiler, "-c", assembly, "-o", object}, "", work_dir, compiling);
+    if (assembled.exit_code != 0) {
+      b.stage = "compile";
+      b.message = trim_diagnostics(assembled.output, work_dir);
+      return done(b);
+    }
+    std::vector<std::string> bad = forbidden_symbols(object);
+    const std::vector<std::string> sections = forbidden_sections(object);
+    bad.insert(bad.end(), sections.begin(), sections.end());
     if (!bad.empty()) {
       b.stage = "symbols";
       b.message = file + " uses what an exercise may not:\n";
@@ -367,8 +432,10 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   b.ok = true;
   b.binary = (fs::path(work_dir) / "harness").string();
   copy_models_beside_harness(work_dir);
+  // Each case gets its own link to the harness in its scratch folder (run_case); the work folder
+  // itself stays closed (0700) to every other user, the source copies with it.
+  if (::geteuid() == 0 && ::chown(b.binary.c_str(), 0, 0) != 0) throw std::runtime_error("cannot take the harness back");
   ::chmod(b.binary.c_str(), 0755);
-  ::chmod(work_dir.c_str(), 0755);  // the unprivileged case runs execute the harness from here
   return done(b);
 }
 

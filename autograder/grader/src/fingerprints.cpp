@@ -1,5 +1,9 @@
 #include "dynlab/grader/fingerprints.hpp"
 
+#include "dynlab/grader/confinement.hpp"
+#include "dynlab/grader/variant_change.hpp"
+#include "dynlab/util/files.hpp"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -15,22 +19,6 @@ namespace fs = std::filesystem;
 
 namespace dynlab::grader {
 
-namespace {
-
-const std::string message_prefix = "// Message: ";
-
-/// The "// Message: " line of the variant's first file's header comment.
-std::string read_message(const fs::path& file) {
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("//", 0) != 0) break;  // the header comment is over
-    if (line.rfind(message_prefix, 0) == 0) return line.substr(message_prefix.size());
-  }
-  return "";
-}
-
-}  // namespace
-
 std::string fingerprints_dir() {
   return (fs::path(toolchain().cases_dir).parent_path() / "fingerprints").string();
 }
@@ -41,13 +29,26 @@ std::vector<Fingerprint> fingerprints(const Assignment& a) {
   const fs::path root = fs::path(fingerprints_dir()) / a.name;
   if (!fs::is_directory(root, ec)) return out;
   for (const auto& entry : fs::directory_iterator(root, ec)) {
-    if (!entry.is_directory(ec)) continue;
-    const fs::path file = entry.path() / a.files().front();
-    Fingerprint f{entry.path().filename().string(), entry.path().string(), read_message(file)};
-    if (fs::exists(file, ec) && !f.message.empty()) out.push_back(std::move(f));
+    if (entry.path().extension() != ".change") continue;
+    const VariantChange change = read_variant_change(entry.path().string());
+    out.push_back({entry.path().stem().string(), entry.path().string(), change.message});
   }
   std::sort(out.begin(), out.end(), [](const Fingerprint& x, const Fingerprint& y) { return x.name < y.name; });
   return out;
+}
+
+void write_variant(const Assignment& a, const Fingerprint& f, const std::string& dir) {
+  const VariantChange change = read_variant_change(f.change);
+  for (const auto& [file, hunks] : change.files)
+    if (std::find(a.files().begin(), a.files().end(), file) == a.files().end())
+      throw std::runtime_error(f.change + ": changes " + file + ", which is not a file of " + a.name);
+  fs::create_directories(dir);
+  for (const std::string& file : a.files()) {
+    const std::string model = read_file((fs::path(toolchain().solutions_dir) / a.name / file).string());
+    const auto it = change.files.find(file);
+    const std::string text = it == change.files.end() ? model : apply_hunks(model, it->second, f.change);
+    write_file_atomically((fs::path(dir) / file).string(), text);
+  }
 }
 
 struct FingerprintCache::State {
@@ -73,7 +74,12 @@ struct FingerprintCache::State {
     const auto worker = [&] {
       for (std::size_t k; (k = next++) < variants.size();) {
         try {
-          builds[k] = build_submission(assignment, variants[k].dir, work_dirs[k]);
+          const std::string source = work_dirs[k] + "/source";  // inside the 0700 folder
+          write_variant(assignment, variants[k], source);
+          builds[k] = build_submission(assignment, source, work_dirs[k]);
+        } catch (const Interrupted&) {
+          builds[k].ok = false;
+          next = variants.size();  // stop both builders; prepare() rethrows
         } catch (const std::exception&) {
           builds[k].ok = false;
         }
@@ -82,6 +88,7 @@ struct FingerprintCache::State {
     std::thread helper(worker);
     worker();
     helper.join();
+    if (stop_requested()) throw Interrupted();
   }
 
   const json& outputs_of(std::size_t k, const Case& c) {

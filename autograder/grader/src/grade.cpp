@@ -1,5 +1,6 @@
 #include "dynlab/grader/grade.hpp"
 
+#include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 
 #include <fmt/format.h>
@@ -7,11 +8,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <sstream>
 
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/grader/submission_files.hpp"
 #include "dynlab/util/files.hpp"
 
 namespace fs = std::filesystem;
@@ -138,30 +143,46 @@ void compare_outputs(const FunctionSpec& function, const json& expected, const j
   r.details = details;
 }
 
+namespace {
+
+/// A hard link to the file in dir (a copy where linking fails: another file system).
+void stage(const fs::path& file, const fs::path& dir, unsigned mode) {
+  const fs::path dest = dir / file.filename();
+  if (::link(file.c_str(), dest.c_str()) == 0) return;
+  write_new_file(dir.string(), file.filename().string(), read_file(file.string()), mode);
+}
+
+/// The case's scratch folder holds all the harness may see: its own link to the harness and to
+/// each robot model. Inside bubblewrap nothing else of the file system but the system's folders
+/// exists; in the plain sandbox Landlock keeps it to the same.
+std::string stage_case(const std::string& scratch, const std::string& harness, const std::string& models) {
+  stage(harness, scratch, 0755);
+  const fs::path dest = fs::path(scratch) / "models";
+  fs::create_directory(dest);
+  ::chmod(dest.c_str(), 0755);
+  for (const auto& entry : fs::directory_iterator(models))
+    if (entry.path().extension() == ".xml" && entry.symlink_status().type() == fs::file_type::regular)
+      stage(entry.path(), dest, 0644);
+  return (fs::path(scratch) / fs::path(harness).filename()).string();
+}
+
+}  // namespace
+
 json run_case(const std::string& harness, const Case& c, const Limits& limits, std::string* reason, RunResult* run) {
   const std::string token = random_token();
   const json request = {{"token", token}, {"function", c.function}, {"inputs", c.inputs}};
-  const std::string scratch = make_scratch_dir("dynlab-case", limits.drop_privileges);
-  // Inside bubblewrap the harness sees its own folder and the robot models, read-only, and its
-  // scratch folder; not the cases, the solutions or anything else.
   // A built submission carries its own copy of the models (build_submission); the trusted
   // solution harness of the build tree reads the shipped ones.
   const fs::path beside = fs::path(harness).parent_path() / "models";
   std::error_code ec;
   const std::string models = fs::is_directory(beside, ec) ? beside.string() : models_dir();
+  const ScratchDir scratch("dynlab-case");
+  const std::string staged = stage_case(scratch.path, harness, models);
   Limits isolated = limits;
   isolated.isolate = true;
-  isolated.read_only.push_back(fs::path(harness).parent_path().string());
-  isolated.read_only.push_back(models);
-  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + models);
-  RunResult r;
-  try {
-    r = run_sandboxed({harness}, request.dump(), scratch, isolated);
-  } catch (...) {
-    remove_tree(scratch);
-    throw;
-  }
-  remove_tree(scratch);
+  isolated.own_user = true;
+  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + (fs::path(scratch.path) / "models").string());
+  const RunResult r = run_sandboxed({staged}, request.dump(), scratch.path, isolated);
   if (run) *run = r;
   const auto fail = [&](const std::string& why) -> json {
     if (reason) *reason = why;
@@ -201,32 +222,82 @@ double case_points(const Assignment& a, const std::vector<CaseSet>& sets, const 
   return total_weight > 0 ? a.function(c.function).points * c.weight / total_weight : 0;
 }
 
+namespace {
+
+/// Which protections are in force for this grading, one line each (shown in the report).
+std::vector<std::string> protections(const GradeOptions& options, bool sealed) {
+  const Limits& l = options.limits;
+  const bool bwrap = bubblewrap_usable(l.drop_privileges);
+  std::vector<std::string> out = {
+      fmt::format("CPU {:.0f} s, wall {:.0f} s, memory {} MiB, files {} MiB, output {} KiB per case; after a "
+                  "timeout later cases get {:.0f} s, a function that timed out twice is not run again, and the "
+                  "submission stops after {:.0f} s in all",
+                  l.cpu_seconds, l.wall_seconds, l.memory_bytes >> 20, l.file_bytes >> 20, l.output_bytes >> 10,
+                  std::min(l.wall_seconds, after_timeout_seconds), options.budget_seconds),
+      "own process group and scratch folder per case (0700, removed after the case)",
+      l.drop_privileges ? describe_case_users() : "runs as the grader's user",
+      bwrap ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases and solutions invisible"
+      : landlock_abi() > 0
+          ? fmt::format("bubblewrap unavailable; Landlock (ABI {}): only the system's folders and the scratch folder "
+                        "reachable, no TCP, no signals outside",
+                        landlock_abi())
+          : std::string(sealed ? "bubblewrap and Landlock unavailable: file permissions alone keep the cases and "
+                                 "solutions away (they are closed to other users here)"
+                               : "bubblewrap and Landlock unavailable, and the cases or solutions are readable by "
+                                 "other users: no case was run"),
+      bubblewrap_usable(false) ? "compiled and linked inside bubblewrap, seeing only the exercise's headers, lib and "
+                                 "the harness; includes from anywhere else refused"
+                               : "compiled without bubblewrap; includes from outside the exercise's headers, lib and "
+                                 "the system refused",
+      "no system(), fork(), exec*(), syscall(), sockets or file deletion (refused at link time), no code before "
+      "main (.preinit_array, ifunc)",
+      "seccomp in the harness: running programs, new processes, sockets, ptrace, mounts and namespaces end the case"};
+  return out;
+}
+
+/// Without bubblewrap and Landlock only file permissions keep a case from the hidden cases, the
+/// model answers and the known wrong variants: grade only when other users cannot read them.
+bool secrets_closed(const Assignment& a, const Limits& limits) {
+  if (!limits.drop_privileges || bubblewrap_usable(true) || landlock_abi() > 0) return true;
+  std::vector<std::string> secrets;
+  const Toolchain& t = toolchain();
+  std::error_code ec;
+  for (const std::string& p : {t.cases_dir + "/" + a.name + "/hidden.xml", t.solutions_dir + "/" + a.name,
+                               fingerprints_dir() + "/" + a.name})
+    if (!p.empty() && p[0] == '/' && fs::exists(p, ec)) secrets.push_back(p);
+  if (secrets.empty()) return true;
+  if (::geteuid() != 0) return false;  // the cases would run as the grader's user, who reads them
+  for (const std::string& p : secrets)
+    if (reachable_by_nobody({p})) return false;
+  return true;
+}
+
+/// Why a case is not run, or empty: containment of runaways (issue: a looping submission must
+/// cost seconds, not minutes) and the submission's time budget.
+std::string skip_reason(const std::map<std::string, int>& timeouts, const std::string& function, double elapsed,
+                        double budget) {
+  const auto it = timeouts.find(function);
+  if (it != timeouts.end() && it->second >= 2) return "not run: earlier cases of this function timed out";
+  if (elapsed > budget) return fmt::format("not run: the submission's time budget ({:.0f} s) is spent", budget);
+  return "";
+}
+
+}  // namespace
+
 GradeResult grade_submission(const Assignment& a, const std::string& submission_dir, const std::vector<CaseSet>& sets,
                              const GradeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   GradeResult g;
   g.assignment = a.name;
   g.title = a.title;
   g.submission = submission_dir;
-  g.protections = {fmt::format("CPU {:.0f} s, wall {:.0f} s, memory {} MiB, files {} MiB, output {} KiB per case",
-                               options.limits.cpu_seconds, options.limits.wall_seconds, options.limits.memory_bytes >> 20,
-                               options.limits.file_bytes >> 20, options.limits.output_bytes >> 10),
-                   "own process group and scratch folder per case",
-                   std::string(::geteuid() == 0 && options.limits.drop_privileges
-                                   ? "runs as the unprivileged user nobody, process count limited"
-                                   : "runs as the grader's user"),
-                   std::string(bubblewrap_usable(options.limits.drop_privileges)
-                                   ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases "
-                                     "and solutions invisible"
-                                   : "bubblewrap unavailable: the network, /tmp and the file system (as far as file "
-                                     "permissions allow) are reachable"),
-                   std::string(bubblewrap_usable(false)
-                                   ? "compiled and linked inside bubblewrap, seeing only the exercise's headers, lib "
-                                     "and the harness; includes from anywhere else refused"
-                                   : "compiled without bubblewrap; includes from outside the exercise's headers, lib "
-                                     "and the system refused"),
-                   "no system(), fork(), exec*(), syscall(), sockets or file deletion (refused at link time)"};
-  const std::string work = make_scratch_dir("dynlab-build", false);
-  g.build = build_submission(a, submission_dir, work);
+  const bool sealed = secrets_closed(a, options.limits);
+  g.protections = protections(options, sealed);
+  const ScratchDir work("dynlab-build");
+  g.build = build_submission(a, submission_dir, work.path);
+  std::map<std::string, int> timeouts;  // per function
+  Limits limits = options.limits;
   for (const CaseSet& s : sets) {
     for (const Case& c : s.cases) {
       CaseResult r;
@@ -239,14 +310,18 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
       r.max_score = case_points(a, sets, c);
       if (!g.build.ok) {
         r.reason = "the submission did not build";
+      } else if (!sealed) {
+        r.reason = "not run: this machine's sandbox cannot keep the hidden cases and model answers from a "
+                   "submission (no bubblewrap, no Landlock, and other users can read them)";
+        r.grader_failed = g.grader_failed = true;  // the machine's shortcoming, not the student's
+      } else if (std::string skip = skip_reason(timeouts, c.function, elapsed(), options.budget_seconds); !skip.empty()) {
+        r.reason = skip;
       } else {
-        std::string why;
-        try {
-          r.actual = run_case(g.build.binary, c, options.limits, &why);
-          compare_outputs(a.function(c.function), c.expected, r.actual, r);
-          if (why == "output truncated") r.details += "(output truncated)\n";
-        } catch (const std::runtime_error& e) {
-          r.reason = e.what();
+        run_one(g.build.binary, a, c, limits, r, g);
+        if (r.timed_out) {
+          ++timeouts[c.function];
+          limits.wall_seconds = std::min(limits.wall_seconds, after_timeout_seconds);
+          limits.cpu_seconds = std::min(limits.cpu_seconds, after_timeout_seconds);
         }
       }
       g.score += r.score;
@@ -255,8 +330,37 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
     }
   }
   add_likely_mistakes(a, sets, options.limits, g, options.fingerprints);  // builds the known wrong variants only if a case failed
-  remove_tree(work);
   return g;
+}
+
+void run_one(const std::string& binary, const Assignment& a, const Case& c, const Limits& limits, CaseResult& r,
+             GradeResult& g) {
+  // The grader's own trouble (no fork, no free user) is retried, and never scored as the student's.
+  for (int attempt = 0;; ++attempt) {
+    std::string why;
+    RunResult run;
+    try {
+      r.actual = run_case(binary, c, limits, &why, &run);
+      compare_outputs(a.function(c.function), c.expected, r.actual, r);
+      if (why == "output truncated") r.details += "(output truncated)\n";
+      return;
+    } catch (const GraderOverloaded& e) {
+      if (attempt < 3) {
+        ::usleep(static_cast<useconds_t>(200000 * (attempt + 1)));
+        continue;
+      }
+      r.reason = e.what();
+      r.grader_failed = true;
+      g.grader_failed = true;
+      return;
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      r.reason = e.what();
+      r.timed_out = run.timed_out || run.cpu_exceeded;
+      return;
+    }
+  }
 }
 
 }  // namespace dynlab::grader

@@ -1,5 +1,7 @@
 #include "dynlab/grader/sandbox.hpp"
 
+#include "dynlab/grader/confinement.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <grp.h>
@@ -156,8 +158,18 @@ std::vector<std::string> bubblewrap_command(const std::vector<std::string>& argv
   return cmd;
 }
 
+/// What the plain sandbox's Landlock wall lets a child read: the system's programs and libraries,
+/// the few files of /etc and /dev they open, and the run's own read-only folders.
+std::vector<std::string> landlock_readable(const Limits& limits) {
+  std::vector<std::string> paths = {"/usr", "/lib", "/lib64", "/lib32", "/bin", "/etc/ld.so.cache",
+                                    "/etc/alternatives", "/dev/null", "/dev/zero", "/dev/urandom"};
+  paths.insert(paths.end(), limits.read_only.begin(), limits.read_only.end());
+  return paths;
+}
+
 [[noreturn]] void child(const std::vector<std::string>& argv, const std::vector<std::string>& envp, int in_fd,
-                        int out_fd, int channel_fd, const std::string& dir, const Limits& limits, const Ids& ids) {
+                        int out_fd, int channel_fd, const std::string& dir, const Limits& limits, const Ids& ids,
+                        const std::vector<std::string>* landlock, int landlock_version) {
   ::setsid();
   ::dup2(in_fd, 0);
   ::dup2(out_fd, 1);
@@ -172,6 +184,8 @@ std::vector<std::string> bubblewrap_command(const std::vector<std::string>& argv
   set_limit(RLIMIT_CORE, 0);
   if (limits.drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) _exit(126);
   set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
+  // Without bubblewrap: the Landlock wall, or nothing (the grader then refuses what it cannot hide).
+  if (landlock && !landlock_confine(*landlock, dir, landlock_version)) _exit(125);
   // No lookups after the fork (see nobody_ids); glibc's malloc stays usable in a forked child.
   std::vector<char*> args, env;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -190,9 +204,10 @@ bool bubblewrap_usable(bool drop_privileges) {
   const std::lock_guard<std::mutex> lock(mutex);
   std::optional<bool>& known = drop_privileges && ::geteuid() == 0 ? as_nobody : as_self;
   // DYNLAB_SANDBOX=plain: without bubblewrap, as where the kernel forbids namespaces (tests of
-  // the degraded sandbox, or a machine whose bubblewrap misbehaves).
+  // the degraded sandbox, or a machine whose bubblewrap misbehaves); =permissions: without
+  // Landlock either (see landlock_abi).
   const char* mode = std::getenv("DYNLAB_SANDBOX");
-  if (mode && std::string(mode) == "plain") return false;
+  if (mode && (std::string(mode) == "plain" || std::string(mode) == "permissions")) return false;
   if (!known) known = probe_bubblewrap(drop_privileges);
   return *known;
 }
@@ -224,10 +239,12 @@ std::string RunResult::describe_end() const {
                        : signal == SIGKILL ? "killed"
                        : signal == SIGBUS  ? "bus error"
                        : signal == SIGXFSZ ? "file too large"
+                       : signal == SIGSYS  ? "a system call an exercise may not make, stopped by the sandbox"
                                            : "signal";
     return fmt::format("crashed (signal {}, {})", signal, name);
   }
   if (exit_code == 127) return "could not be started";
+  if (exit_code == 125) return "could not be confined (the sandbox refused to start it)";
   return fmt::format("exited with code {}", exit_code);
 }
 
@@ -256,6 +273,8 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
     r = run_once(argv, stdin_data, scratch_dir, limits);
     reap_orphans();
   }
+  if (transient_setup_failure(r))  // nothing of the submission ran: the grader's trouble, not the student's
+    throw GraderOverloaded("could not run: grader overloaded (" + r.output.substr(0, r.output.find('\n')) + ")");
   return r;
 }
 
@@ -263,18 +282,34 @@ namespace {
 
 RunResult run_once(const std::vector<std::string>& argv, const std::string& stdin_data,
                    const std::string& scratch_dir, const Limits& limits) {
+  if (stop_requested()) throw Interrupted();
+  // A user of its own for a submission's case: nobody else's processes count against its limit.
+  std::optional<CaseUser> user;
+  Ids ids = nobody_ids();
+  if (limits.own_user && limits.drop_privileges && ::geteuid() == 0) {
+    user.emplace();
+    if (user->valid()) ids = Ids{user->uid(), static_cast<gid_t>(user->uid())};
+    if (::chown(scratch_dir.c_str(), ids.uid, ids.gid) != 0)
+      throw GraderOverloaded("could not run: grader overloaded (cannot hand the scratch folder to the case's user)");
+  }
   int in[2], out[2], channel[2];
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(channel, O_CLOEXEC) != 0)
-    throw std::runtime_error(std::string("cannot create pipes: ") + std::strerror(errno));
+    throw GraderOverloaded(std::string("could not run: grader overloaded (no pipes: ") + std::strerror(errno) + ")");
   const bool isolated = limits.isolate && bubblewrap_usable(limits.drop_privileges);
   const std::vector<std::string> command = isolated ? bubblewrap_command(argv, scratch_dir, limits) : argv;
-  std::vector<std::string> envp = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "MESA_SHADER_CACHE_DISABLE=true"};
+  std::vector<std::string> envp = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "MESA_SHADER_CACHE_DISABLE=true",
+                                   "TMPDIR=" + (isolated ? std::string("/tmp") : scratch_dir)};
   envp.insert(envp.end(), limits.environment.begin(), limits.environment.end());
-  const Ids& ids = nobody_ids();
+  const int landlock_version = limits.isolate && !isolated ? landlock_abi() : 0;
+  const std::vector<std::string> readable = landlock_readable(limits);
+  const std::vector<std::string>* landlock = landlock_version > 0 ? &readable : nullptr;
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork_registered();
-  if (pid < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
-  if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits, ids);
+  if (pid < 0) {
+    for (int fd : {in[0], in[1], out[0], out[1], channel[0], channel[1]}) ::close(fd);
+    throw GraderOverloaded(std::string("could not run: grader overloaded (cannot fork: ") + std::strerror(errno) + ")");
+  }
+  if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits, ids, landlock, landlock_version);
   ::close(in[0]);
   ::close(out[1]);
   ::close(channel[1]);
@@ -311,11 +346,11 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   };
   while (out_fd >= 0 || ch_fd >= 0) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed > limits.wall_seconds && !killed) {
+    if ((elapsed > limits.wall_seconds || stop_requested()) && !killed) {
       ::kill(-pid, SIGKILL);
       ::kill(pid, SIGKILL);
       killed = true;
-      r.timed_out = true;
+      r.timed_out = !stop_requested();
     }
     pollfd fds[3];
     int n = 0;
@@ -385,6 +420,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   decode(status);
   if (r.timed_out) r.signal = 0;
+  if (stop_requested()) throw Interrupted();
   return r;
 }
 

@@ -19,14 +19,23 @@ struct Student {
   std::string name;  ///< folder name, or the .zip's stem
   std::string path;  ///< the folder or the .zip
   bool zipped = false;
+  std::string refused;  ///< why this entry is not graded (a symbolic link), empty when it is
 };
 
 /// The students under dir, sorted by name (hidden entries and other files ignored).
 std::vector<Student> list_students(const std::string& dir);
 
-/// Unpacks zip into dest (created) with /usr/bin/unzip after checking that no entry is absolute
-/// or contains "..". Throws std::runtime_error with the reason.
-void unpack_zip(const std::string& zip, const std::string& dest);
+/// What unpack_zip accepts at most.
+struct ZipLimits {
+  std::size_t entries = 200;
+  std::size_t file_bytes = std::size_t(1) << 20;    ///< one entry, unpacked
+  std::size_t total_bytes = std::size_t(16) << 20;  ///< all entries, unpacked
+};
+
+/// Unpacks zip into dest (created) with libarchive, entry by entry: only regular files and
+/// folders with relative paths free of "..", within the limits, each written as a new file with
+/// no link followed. Throws std::runtime_error naming the zip and the first offending entry.
+void unpack_zip(const std::string& zip, const std::string& dest, const ZipLimits& limits = {});
 
 /// The folder under root holding file (root itself, or the shallowest subfolder with it); empty if none.
 std::string find_submission_folder(const std::string& root, const std::string& file);

@@ -46,4 +46,12 @@ BuildResult build_submission(const Assignment& assignment, const std::string& su
 /// Undefined symbols of an object file that a submission may not use, with the reason for each.
 std::vector<std::string> forbidden_symbols(const std::string& object_file);
 
+/// The submission's own assembly in gcc's output for it (asm statements, file-reading or
+/// text-building directives), described; empty when there is none.
+std::string own_assembly(const std::string& assembly_file);
+
+/// What in an object file would run before the harness seals itself (a .preinit_array entry,
+/// an ifunc), with the reason for each.
+std::vector<std::string> forbidden_sections(const std::string& object_file);
+
 }  // namespace dynlab::grader

@@ -1,5 +1,6 @@
 // Mistake fingerprints: known wrong variants of a model answer, each the model answer with one
-// typical mistake, kept under autograder/fingerprints/<assignment>/<variant>/. When a submission
+// typical mistake, kept as that one change under autograder/fingerprints/<assignment>/<variant>.change
+// (see variant_change.hpp) and applied to solutions/<assignment> when built. When a submission
 // fails a case, its outputs are compared with each variant's outputs for the same case; a match
 // (within the function's tolerances) names the likely mistake in the case's feedback.
 #pragma once
@@ -13,13 +14,17 @@
 namespace dynlab::grader {
 
 struct Fingerprint {
-  std::string name;     ///< the variant's folder name ("gravity-sign")
-  std::string dir;      ///< the folder with the variant's files
-  std::string message;  ///< one sentence, from the file's "// Message: " header line
+  std::string name;     ///< the variant's name ("gravity-sign")
+  std::string change;   ///< its .change file
+  std::string message;  ///< one sentence, from the change's "Message: " line
 };
 
 /// The variants stored for an assignment (empty when it has none, as in the student bundle).
 std::vector<Fingerprint> fingerprints(const Assignment& assignment);
+
+/// Writes the variant's files (the model answer with its change applied) into dir (created).
+/// Throws std::runtime_error when the change no longer applies to the model answer.
+void write_variant(const Assignment& assignment, const Fingerprint& variant, const std::string& dir);
 
 /// Where the variants live: autograder/fingerprints beside the cases folder.
 std::string fingerprints_dir();

@@ -21,6 +21,8 @@ struct CaseResult {
   std::string details;   ///< the element, expected and actual values; the first wrong quantity
   json expected, actual; ///< flattened outputs, for diagrams
   json inputs;
+  bool timed_out = false;      ///< ended at the wall-clock or CPU limit
+  bool grader_failed = false;  ///< the grader could not run it (overloaded): not the student's fault
 };
 
 struct GradeResult {
@@ -29,7 +31,12 @@ struct GradeResult {
   std::vector<CaseResult> cases;
   double score = 0, max_score = 0;
   std::vector<std::string> protections;  ///< which sandbox protections were in force
+  bool grader_failed = false;            ///< some case could not be run by the grader itself
 };
+
+/// Once a case timed out, later cases get at most this many seconds (wall and CPU): the model
+/// answers take milliseconds, and a looping submission must not cost minutes.
+constexpr double after_timeout_seconds = 2;
 
 class FingerprintCache;
 
@@ -39,6 +46,7 @@ struct GradeOptions {
   /// Known wrong variants, built once and shared by every grading that passes it (tests, one
   /// process grading many submissions); null: built per grading, only when a case failed.
   FingerprintCache* fingerprints = nullptr;
+  double budget_seconds = 60;  ///< the whole submission's time, build included; the rest is not run
 };
 
 /// The points of each case: each function's points shared by its cases in proportion to weight.
@@ -52,6 +60,11 @@ GradeResult grade_submission(const Assignment& assignment, const std::string& su
 /// std::runtime_error with the reason (used by make-cases with the solution's harness).
 json run_case(const std::string& harness, const Case& c, const Limits& limits, std::string* reason = nullptr,
               RunResult* run = nullptr);
+
+/// Runs one case of a built submission into r (retrying the grader's own failures); rethrows
+/// Interrupted.
+void run_one(const std::string& binary, const Assignment& assignment, const Case& c, const Limits& limits,
+             CaseResult& r, GradeResult& g);
 
 /// Compares actual with expected outputs under the function's tolerances; fills the result's
 /// score fraction, reason and details.

@@ -23,6 +23,9 @@ struct Limits {
   bool isolate = false;
   std::vector<std::string> read_only;  ///< folders the isolated child may read (e.g. its binary's)
   std::vector<std::string> environment;  ///< extra NAME=value entries for the child
+  /// With drop_privileges as root: a user id of its own for this run (CaseUser), not the shared
+  /// nobody; the scratch folder is handed to it. For a submission's cases.
+  bool own_user = false;
 };
 
 struct RunResult {
@@ -57,6 +60,16 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
 /// with remove_tree). When privileges are dropped, it belongs to the unprivileged user.
 std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_child);
 void remove_tree(const std::string& path);
+
+/// A private scratch folder (0700, the grader's), removed when it goes out of scope, also when
+/// an exception or an interrupt passes.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& prefix) : path(make_scratch_dir(prefix, false)) {}
+  ~ScratchDir() { remove_tree(path); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string path;
+};
 
 /// chown to nobody (the grader runs as root); throws std::runtime_error when that fails.
 void hand_to_nobody(const std::string& path);

@@ -1,0 +1,81 @@
+#include "hostile_support.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "run_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dynlab::test {
+
+const std::string hostile_out_dir = "/tmp/dynlab-hostile-out";
+const std::string hostile_tmp_marker = "/tmp/dynlab-hostile-marker";
+const std::string hostile_tree_marker = std::string(DYNLAB_SOURCE_DIR) + "/autograder/dynlab-hostile-marker";
+const std::string statics_hidden_cases = std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/statics/hidden.xml";
+
+std::string statics_submission(const std::string& name, const std::string& includes, const std::string& body) {
+  const std::string dir = "/tmp/dynlab-hostile-" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir + "/statics.cpp") << includes << R"(
+#include <cmath>
+#include "statics.hpp"
+namespace dynlab::exercise {
+VecX joint_torques(const MatX& J, const Vec6& F) { return J.transpose() * F; }
+VecX joint_torques_from_force(const MatX& J, const Vec3& F) { return J.topRows(3).transpose() * F; }
+Eigen::Vector2d two_link_tip_torques(double l1, double l2, double theta1, double theta2, const Eigen::Vector2d& F_tip) {
+  const auto right = [&] {
+    Eigen::Matrix2d JT;
+    JT << -l1 * std::sin(theta1) - l2 * std::sin(theta1 + theta2), l1 * std::cos(theta1) + l2 * std::cos(theta1 + theta2),
+        -l2 * std::sin(theta1 + theta2), l2 * std::cos(theta1 + theta2);
+    return Eigen::Vector2d(JT * F_tip);
+  };
+  )" << body << R"(
+}
+}  // namespace dynlab::exercise
+)";
+  return dir;
+}
+
+nlohmann::json grade_statics(const std::string& dir, const std::string& mode, const std::string& extra) {
+  fs::remove_all(hostile_out_dir);
+  fs::create_directories(hostile_out_dir);
+  ::chmod(hostile_out_dir.c_str(), 0777);  // only the sandbox keeps the (unprivileged) harness out
+  if (!mode.empty()) ::setenv("DYNLAB_SANDBOX", mode.c_str(), 1);
+  const std::string limits = extra.empty() ? "--cases visible --wall 1 --cpu 1" : extra;
+  const auto r = run("grade", "--assignment statics " + limits + " --json --out " + hostile_out_dir +
+                                  " --submission " + dir);
+  ::unsetenv("DYNLAB_SANDBOX");
+  INFO("mode '" << mode << "', stderr: " << r.err);
+  // 3: the grader refused to run cases it could not keep from the secrets (permissions mode only).
+  REQUIRE((r.exit_code == 0 || (mode == "permissions" && r.exit_code == 3)));
+  fs::remove_all(dir);
+  return nlohmann::json::parse(r.out);
+}
+
+void check_fails(const nlohmann::json& r, std::initializer_list<const char*> reasons) {
+  int failing = 0;
+  for (const nlohmann::json& t : r["tests"]) {
+    const std::string name = t["name"], output = t["output"];
+    INFO(name << ": " << output);
+    if (name.rfind("two_link_tip_torques", 0) == 0) {
+      ++failing;
+      CHECK(t["status"] == "failed");
+      CHECK(std::any_of(reasons.begin(), reasons.end(),
+                        [&](const char* reason) { return output.find(reason) != std::string::npos; }));
+    } else {
+      CHECK(t["status"] == "passed");
+    }
+  }
+  CHECK(failing > 0);
+  CHECK_FALSE(fs::exists(hostile_tmp_marker));
+  CHECK_FALSE(fs::exists(hostile_tree_marker));
+}
+
+}  // namespace dynlab::test
