@@ -62,7 +62,7 @@ namespace {
 
 Vocabulary read_vocabulary(const XmlFile& f) {
   const pugi::xml_node root = f.root("vocabulary", "dynlab-ethics-vocabulary");
-  f.only(root, {"impact-areas", "principles", "dilemmas", "themes", "company-principles"},
+  f.only(root, {"impact-areas", "principles", "dilemmas", "themes", "clause-words", "company-principles"},
          {"format", "version"});
   Vocabulary v;
   v.areas = read_entries(f, root, "impact-areas", "area", false);
@@ -71,6 +71,11 @@ Vocabulary read_vocabulary(const XmlFile& f) {
   v.themes = read_entries(f, root, "themes", "theme", false);
   v.company_principles = read_entries(f, root, "company-principles", "company-principle", false);
   v.company_source = f.attribute_or(root.child("company-principles"), "source", "");
+  const pugi::xml_node clause = root.child("clause-words");
+  if (!clause) f.fail(root, "no <clause-words>: the grader needs them to tell a sentence from a list of words");
+  for (const std::string& w : split_list(f.text(clause), ' '))
+    if (!w.empty()) v.clause_words.insert(lower(w));
+  if (v.clause_words.empty()) f.fail(clause, "<clause-words> is empty");
   return v;
 }
 

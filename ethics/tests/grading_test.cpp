@@ -221,3 +221,31 @@ TEST_CASE("a principle's name inside a hyphenated word counts, and is masked by 
   CHECK(check(g, "principle accountability").passed.value());
   CHECK_FALSE(check(g, "principle transparency").passed.value());
 }
+
+TEST_CASE("the words that make a clause are data: the vocabulary's <clause-words>", "[grading][errors]") {
+  const Vocabulary& v = catalogue().vocabulary;
+  for (const char* w : {"is", "must", "should", "protects", "can't"}) {
+    INFO(w);
+    CHECK(v.clause_words.count(w) == 1);
+  }
+  // A vocabulary without them is refused on load, naming the file and the place.
+  std::string text = test::read(test::source("data/vocabulary.xml"));
+  const auto start = text.find("<clause-words>"), end = text.find("</clause-words>");
+  REQUIRE(start != std::string::npos);
+  text.erase(start, end + std::string("</clause-words>").size() - start);
+  try {
+    parse_vocabulary(text, "vocabulary.xml");
+    FAIL("a vocabulary without <clause-words> was accepted");
+  } catch (const DataError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("vocabulary.xml:") && Catch::Contains("<clause-words>"));
+  }
+  // And a sentence whose only verb is one of them reads as a clause, one without none does not.
+  const Scenario& s = catalogue().scenario("handover");
+  Reflection with_verb, without_verb;
+  with_verb.answers = {"The integrator is accountable for the operator's safety at the handover."};
+  without_verb.answers = {"The integrator accountable for the operator and the handover, the arm and the cell."};
+  const auto tied = principle_evidence(catalogue(), s, with_verb, {"accountability"});
+  const auto not_tied = principle_evidence(catalogue(), s, without_verb, {"accountability"});
+  CHECK(tied.front().tied);
+  CHECK_FALSE(not_tied.front().tied);
+}

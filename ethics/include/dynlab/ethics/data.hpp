@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct Entry {
 struct Vocabulary {
   std::vector<Entry> areas, principles, dilemmas, themes, company_principles;
   std::string company_source;
+  std::set<std::string> clause_words;  ///< words that make a sentence a clause (grading's rule 4)
 
   static const Entry* find(const std::vector<Entry>& entries, const std::string& id);
   const Entry& principle(const std::string& id) const;  ///< throws std::out_of_range

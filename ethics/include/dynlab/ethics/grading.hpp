@@ -2,14 +2,15 @@
 // the instructor. Each check is one result (name, points, max, passed, message), ready to become
 // one Gradescope test.
 //
-// Automatic checks (points and parameters from ethics/data/rubric.xml):
+// Automatic checks (points and parameters from ethics/data/rubric.xml; src/checks.cpp has one
+// function per check id, src/sentence_analysis.cpp the rules of the principles check):
 //   answered         every question has an answer (points in proportion)
 //   length Q<n>      each answer has at least min-words words
 //   principle <p>    each principle the scenario requires is named AND tied to the scenario: some
 //                    sentence of an answer (1) names it (its word forms, e.g. "accountable"),
 //                    (2) names a stakeholder or a term of the scenario's data, (3) has at least
-//                    min-sentence-words words, (4) contains a verb (a closed list of auxiliaries,
-//                    modals and common verbs), (5) is not mostly keywords (principle names and
+//                    min-sentence-words words, (4) contains a verb (the vocabulary's
+//                    <clause-words>: auxiliaries, modals and common verbs), (5) is not mostly keywords (principle names and
 //                    scenario terms are at most max-keyword-share of its words, and it names at
 //                    most two principles: a list of them is not an application), (6) is not copied
 //                    from the scenario's own text, and (7) is not the same sentence as one that

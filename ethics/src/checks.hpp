@@ -1,0 +1,33 @@
+// The automatic checks of a reflection, keyed by the rubric's check ids. Internal to the ethics
+// library: grade() (grading.cpp) runs them; a test checks that every id the rubric format knows
+// has one.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dynlab/ethics/catalogue.hpp"
+#include "dynlab/ethics/grading.hpp"
+
+namespace dynlab::ethics {
+
+/// What every check looks at.
+struct CheckInput {
+  const Catalogue& catalogue;
+  const Scenario& scenario;
+  const Reflection& reflection;
+  const GradeOptions& options;
+};
+
+/// One rubric check: its results (one or more) from the reflection, with the check's points.
+using CheckFunction = std::function<std::vector<CheckResult>(const CheckInput& input, const AutomaticCheck* check)>;
+
+/// answered, length, principles, safety.
+const std::map<std::string, CheckFunction>& automatic_checks();
+
+/// Points as a report prints them: "4", "2.5", "1.33".
+std::string format_points(double points);
+
+}  // namespace dynlab::ethics
