@@ -1,14 +1,22 @@
-# lib/: the one home of the mathematics, in three layers whose arrows point down only:
-#   dynlab_model  <-  dynlab_kinematics  <-  dynlab_dynamics
+# lib/: the one home of the mathematics, in three layers whose arrows point down only, on the
+# support layer:
+#   dynlab_support  <-  dynlab_model  <-  dynlab_kinematics  <-  dynlab_dynamics
 # Each layer's sources are the files under src/<layer>/ (one algorithm per file); its tests are
 # tests/<layer>/*_test.cpp, one test binary per layer.
 
 set(DYNLAB_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 
-file(GLOB model_sources CONFIGURE_DEPENDS src/types.cpp src/util/*.cpp src/model/*.cpp)
+# The support layer under them all (no mathematics): files and the one atomic write, base64,
+# number parsing. Every room that writes or reads files uses it.
+file(GLOB support_sources CONFIGURE_DEPENDS src/util/*.cpp)
+add_library(dynlab_support STATIC ${support_sources})
+target_include_directories(dynlab_support PUBLIC include)
+target_link_libraries(dynlab_support PRIVATE dynlab_warnings)
+
+file(GLOB model_sources CONFIGURE_DEPENDS src/types.cpp src/model/*.cpp)
 add_library(dynlab_model STATIC ${model_sources})
 target_include_directories(dynlab_model PUBLIC include)
-target_link_libraries(dynlab_model PUBLIC Eigen3::Eigen PRIVATE pugixml::pugixml fmt::fmt dynlab_warnings)
+target_link_libraries(dynlab_model PUBLIC Eigen3::Eigen dynlab_support PRIVATE pugixml::pugixml fmt::fmt dynlab_warnings)
 target_compile_definitions(dynlab_model PRIVATE DYNLAB_DEFAULT_MODELS_DIR="${DYNLAB_MODELS_DIR}")
 
 file(GLOB kinematics_sources CONFIGURE_DEPENDS src/kinematics/*.cpp)

@@ -7,7 +7,7 @@ add_library(dynlab_plot2d STATIC ${plot2d_sources})
 target_include_directories(dynlab_plot2d PUBLIC include)
 # Cairo and Eigen appear in the public headers (cairo_t*, Eigen::MatrixXd); Pango and fmt do not.
 target_link_libraries(dynlab_plot2d PUBLIC PkgConfig::CAIRO Eigen3::Eigen
-                      PRIVATE PkgConfig::PANGOCAIRO fmt::fmt dynlab_warnings)
+                      PRIVATE dynlab_support PkgConfig::PANGOCAIRO fmt::fmt dynlab_warnings)
 
 file(GLOB plot2d_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(plot2d_tests AND DYNLAB_TESTS)

@@ -64,27 +64,19 @@ void copy_into(const std::string& staging, const std::string& relative, const st
   ::chmod(dest.c_str(), mode);
 }
 
-/// zip -r of the staging folder into out_zip, through a temporary file beside it.
+/// zip -r of the staging folder into out_zip, through the support layer's atomic write.
 void zip_folder(const std::string& staging, const std::string& out_zip) {
-  const fs::path out = fs::absolute(out_zip);
-  const std::string partial = out.string() + ".partial-" + std::to_string(::getpid());
   Limits limits;
   limits.drop_privileges = false;
   limits.cpu_seconds = 120;
   limits.wall_seconds = 300;
   limits.memory_bytes = std::size_t(2) << 30;
   limits.file_bytes = std::size_t(1) << 30;
-  const RunResult r = run_sandboxed({"/usr/bin/zip", "-q", "-r", "-X", partial, "."}, "", staging, limits);
-  std::error_code ec;
-  if (r.exit_code != 0) {
-    fs::remove(partial, ec);
-    throw std::runtime_error("zip failed (" + r.describe() + "): " + r.output.substr(0, 400));
-  }
-  fs::rename(partial, out, ec);
-  if (ec) {
-    fs::remove(partial, ec);
-    throw std::runtime_error("cannot write " + out.string() + ": " + ec.message());
-  }
+  write_file_atomically_with(fs::absolute(out_zip).string(), [&](const std::string& temp) {
+    fs::remove(temp);  // zip adds to an existing archive: start from none
+    const RunResult r = run_sandboxed({"/usr/bin/zip", "-q", "-r", "-X", temp, "."}, "", staging, limits);
+    if (r.exit_code != 0) throw std::runtime_error("zip failed (" + r.describe() + "): " + r.output.substr(0, 400));
+  });
 }
 
 }  // namespace

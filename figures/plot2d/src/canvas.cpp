@@ -2,6 +2,8 @@
 // and Pango text at 72 units per inch.
 #include "dynlab/plot2d/canvas.hpp"
 
+#include "dynlab/util/files.hpp"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <fcntl.h>
@@ -197,48 +199,9 @@ const char* format_name(Format format) {
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::vector<unsigned char>& bytes) {
-  std::filesystem::path folder = path.parent_path();
-  if (folder.empty()) folder = ".";
-  std::string name = path.filename().string();
-  if (name.empty() || name == "." || name == "..") {
-    throw std::runtime_error(fmt::format("cannot write '{}': it names no file", path.string()));
-  }
-  std::string temp = (folder / ("." + name + ".tmp-XXXXXX")).string();
-  int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    int err = errno;
-    throw std::runtime_error(fmt::format("cannot write '{}': cannot create a file in '{}': {}",
-                                         path.string(), folder.string(), std::strerror(err)));
-  }
-  auto fail = [&](const char* step, int err) {
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return std::runtime_error(
-        fmt::format("cannot write '{}': {}: {}", path.string(), step, std::strerror(err)));
-  };
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw fail("write failed", errno);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fchmod(fd, 0644) != 0) throw fail("chmod failed", errno);
-  if (::fsync(fd) != 0) throw fail("fsync failed", errno);
-  if (::close(fd) != 0) {
-    int err = errno;
-    ::unlink(temp.c_str());
-    throw std::runtime_error(
-        fmt::format("cannot write '{}': close failed: {}", path.string(), std::strerror(err)));
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    int err = errno;
-    ::unlink(temp.c_str());
-    throw std::runtime_error(
-        fmt::format("cannot write '{}': rename failed: {}", path.string(), std::strerror(err)));
-  }
+  // The support layer's one atomic write (no device, FIFO, link or read-only file replaced).
+  dynlab::write_file_atomically(path.string(),
+                                std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Anchor anchor_facing(Point direction) {

@@ -118,9 +118,9 @@ TEST_CASE("an unwritable or missing folder gives a clear exception", "[canvas][f
     CHECK_THROWS_WITH(c.save(dir / "locked" / "x.png"), Contains("Permission denied"));
     fs::permissions(dir / "locked", fs::perms::owner_all);
   }
-  // Writing over a folder fails at the rename and cleans up.
+  // Writing over a folder is refused before anything is written, and leaves nothing.
   fs::create_directory(dir / "taken.png");
-  CHECK_THROWS_WITH(c.save(dir / "taken.png"), Contains("rename failed"));
+  CHECK_THROWS_WITH(c.save(dir / "taken.png"), Contains("it is a folder"));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 2);
   fs::remove_all(dir);
 }

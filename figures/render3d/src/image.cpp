@@ -1,15 +1,14 @@
 // Image: pixel access, the Cairo conversion (premultiply, pack 0xAARRGGBB) and atomic PNGs.
 #include "dynlab/render3d/image.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+
+#include "dynlab/util/files.hpp"
 
 namespace dynlab::render3d {
 
@@ -54,42 +53,18 @@ CairoSurface Image::to_cairo() const {
   return s;
 }
 
-namespace {
-cairo_status_t write_to_fd(void* closure, const unsigned char* data, unsigned int length) {
-  const int fd = *static_cast<int*>(closure);
-  while (length > 0) {
-    const ssize_t w = ::write(fd, data, length);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return CAIRO_STATUS_WRITE_ERROR;
-    }
-    data += w;
-    length -= static_cast<unsigned int>(w);
-  }
-  return CAIRO_STATUS_SUCCESS;
-}
-}  // namespace
 
 void Image::write_png(const std::string& path) const {
   CairoSurface s = to_cairo();
-  std::string tmp = path + ".tmp-XXXXXX";
-  int fd = ::mkstemp(tmp.data());
-  if (fd < 0)
-    throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
-  const cairo_status_t st = cairo_surface_write_to_png_stream(s.get(), write_to_fd, &fd);
-  const bool chmod_ok = ::fchmod(fd, 0644) == 0;
-  const bool close_ok = ::close(fd) == 0;
-  if (st != CAIRO_STATUS_SUCCESS || !close_ok || !chmod_ok) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write {}: {}", path,
-                                         st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
-                                                                    : std::strerror(errno)));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(e)));
-  }
+  std::string png;  // Cairo's stream writer into memory, then the support layer's one atomic write
+  const auto append = [](void* out, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  const cairo_status_t st = cairo_surface_write_to_png_stream(s.get(), append, &png);
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, cairo_status_to_string(st)));
+  dynlab::write_file_atomically(path, png);
 }
 
 }  // namespace dynlab::render3d

@@ -1,52 +1,200 @@
 #include "dynlab/util/files.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <mutex>
 
 namespace dynlab {
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  const auto fail = [&](const char* what) {
-    return std::runtime_error("cannot write " + path + ": " + what + ": " + std::strerror(errno));
-  };
-  std::string tmp = path + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw fail("cannot create a temporary file beside it");
-  std::size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t w = ::write(fd, contents.data() + done, contents.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw fail("write failed");
-    }
-    done += static_cast<std::size_t>(w);
-  }
-  ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw fail("flush failed");
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    ::unlink(tmp.c_str());
-    throw fail("rename failed");
+namespace {
+
+// The temporary files being written, for the signal handler: fixed slots, no allocation there.
+constexpr int slots = 16;
+char pending[slots][4096];
+std::atomic<bool> in_use[slots];
+std::mutex slot_mutex;
+struct sigaction previous_int, previous_term;
+
+void remove_pending(int sig) {
+  for (int k = 0; k < slots; ++k)
+    if (in_use[k].load()) ::unlink(pending[k]);
+  ::sigaction(sig, sig == SIGINT ? &previous_int : &previous_term, nullptr);
+  ::raise(sig);  // then what the program would have done
+}
+
+/// Installs remove_pending for SIGINT and SIGTERM where they are at their default now (a program
+/// with handlers of its own, such as the grader, cleans up itself).
+void install_handlers() {
+  const std::lock_guard<std::mutex> lock(slot_mutex);
+  struct sigaction sa {};
+  sa.sa_handler = remove_pending;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) {
+    struct sigaction current {};
+    if (::sigaction(sig, nullptr, &current) != 0 || current.sa_handler != SIG_DFL) continue;
+    (sig == SIGINT ? previous_int : previous_term) = current;
+    ::sigaction(sig, &sa, nullptr);
   }
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// A temporary file beside the target, removed by the destructor unless released.
+class Temporary {
+ public:
+  explicit Temporary(const std::string& target) : path_(dir_of(target) + "/." + name_of(target) + ".tmp-XXXXXX") {
+    install_handlers();
+    fd_ = ::mkstemp(path_.data());
+    if (fd_ < 0) throw WriteError("cannot write " + target + ": cannot create a temporary file beside it: " + std::strerror(errno));
+    const std::lock_guard<std::mutex> lock(slot_mutex);
+    for (int k = 0; k < slots && slot_ < 0; ++k)
+      if (!in_use[k].load() && path_.size() < sizeof pending[k]) {
+        std::memcpy(pending[k], path_.c_str(), path_.size() + 1);
+        in_use[k].store(true);
+        slot_ = k;
+      }
+  }
+  ~Temporary() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!renamed_) ::unlink(path_.c_str());
+    if (slot_ >= 0) in_use[slot_].store(false);
+  }
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+  int fd() const { return fd_; }
+  const std::string& path() const { return path_; }
+  void close() {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw std::system_error(errno, std::generic_category());
+  }
+  void renamed() { renamed_ = true; }
+  /// Opens the temporary path anew (no link followed; a regular file only, else fd() < 0).
+  void reopen() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = ::open(path_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    struct stat st {};
+    if (fd_ >= 0 && (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode))) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+
+ private:
+  static std::string dir_of(const std::string& p) {
+    const auto slash = p.rfind('/');
+    return slash == std::string::npos ? "." : slash == 0 ? "" : p.substr(0, slash);
+  }
+  static std::string name_of(const std::string& p) {
+    const auto slash = p.rfind('/');
+    return slash == std::string::npos ? p : p.substr(slash + 1);
+  }
+  std::string path_;
+  int fd_ = -1;
+  int slot_ = -1;
+  bool renamed_ = false;
+};
+
+WriteError fail(const std::string& path, const std::string& why) { return WriteError("cannot write " + path + ": " + why); }
+
+/// The mode the written file gets: the existing file's, else what a new file would get.
+mode_t target_mode(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0) return st.st_mode & 07777;
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  return 0666 & ~mask;
+}
+
+/// Flushes the temporary file, gives it the target's mode and renames it over the target.
+void commit(Temporary& tmp, const std::string& path) {
+  check_writable_target(path);  // again: it may have changed while the contents were made
+  if (::fchmod(tmp.fd(), target_mode(path)) != 0) throw fail(path, std::string("chmod failed: ") + std::strerror(errno));
+  if (::fsync(tmp.fd()) != 0) throw fail(path, std::string("flush failed: ") + std::strerror(errno));
+  try {
+    tmp.close();
+  } catch (const std::system_error& e) {
+    throw fail(path, std::string("flush failed: ") + e.what());
+  }
+  if (::rename(tmp.path().c_str(), path.c_str()) != 0) throw fail(path, std::string("rename failed: ") + std::strerror(errno));
+  tmp.renamed();
+}
+
+}  // namespace
+
+void check_writable_target(const std::string& path) {
+  if (path.empty() || path.back() == '/') throw fail(path, "it names no file");
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return;  // a new file
+    throw fail(path, std::strerror(errno));
+  }
+  if (S_ISLNK(st.st_mode)) throw fail(path, "it is a symbolic link (write to its target itself)");
+  if (S_ISDIR(st.st_mode)) throw fail(path, "it is a folder");
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) throw fail(path, "it is a device, not a file");
+  if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) throw fail(path, "it is a FIFO or socket, not a file");
+  if (!S_ISREG(st.st_mode)) throw fail(path, "it is not a regular file");
+  if ((st.st_mode & 0222) == 0) throw fail(path, "it is read-only");
+}
+
+void write_file_atomically(const std::string& path, std::string_view contents) {
+  check_writable_target(path);
+  Temporary tmp(path);
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t w = ::write(tmp.fd(), contents.data() + done, contents.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      throw fail(path, std::string("write failed: ") + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  commit(tmp, path);
+}
+
+void write_file_atomically_with(const std::string& path, const std::function<void(const std::string&)>& produce) {
+  check_writable_target(path);
+  Temporary tmp(path);
+  produce(tmp.path());
+  tmp.reopen();  // produce may have replaced the file (zip writes a new one): flush what is there now
+  if (tmp.fd() < 0) throw fail(path, "the temporary file was not written as a file");
+  commit(tmp, path);
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  const auto fail_read = [&](const std::string& why) { return std::runtime_error("cannot read " + path + ": " + why); };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw fail_read(std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw fail_read(S_ISDIR(st.st_mode) ? "it is a folder, not a file" : "it is not a regular file (a device or FIFO?)");
+  }
+  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw fail_read("larger than " + std::to_string(max_bytes >> 10) + " KiB");
+  }
+  std::string out;
+  out.reserve(static_cast<std::size_t>(st.st_size));
+  char buf[65536];
+  for (ssize_t got; (got = ::read(fd, buf, sizeof buf)) != 0;) {
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      throw fail_read(std::strerror(errno));
+    }
+    out.append(buf, static_cast<std::size_t>(got));
+    if (out.size() > max_bytes) {
+      ::close(fd);
+      throw fail_read("larger than " + std::to_string(max_bytes >> 10) + " KiB");
+    }
+  }
+  ::close(fd);
+  return out;
 }
 
 }  // namespace dynlab

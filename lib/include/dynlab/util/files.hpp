@@ -1,15 +1,41 @@
-// File helpers every layer uses: atomic output (nothing half-written is ever seen) and reading.
+// The support layer's files: reading with a size cap and no surprises (regular files only), and
+// the one atomic write every room uses. Nothing half-written is ever seen, and nothing that is not
+// ours is replaced: the target must be a new path or a regular file we may write (a device, FIFO,
+// folder, symbolic link or read-only file is refused), its mode is kept, and the temporary file is
+// removed on any failure, a full disk, SIGINT or SIGTERM.
 #pragma once
 
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace dynlab {
 
-/// Writes contents to path atomically: a temporary file in the same folder, flushed, then renamed
-/// over the target. Throws std::runtime_error("cannot write <path>: <reason>") on failure.
-void write_file_atomically(const std::string& path, const std::string& contents);
+/// A file that cannot or must not be written; the message names the path and the reason.
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-/// The whole file as bytes. Throws std::runtime_error("cannot read <path>: <reason>").
-std::string read_file(const std::string& path);
+/// Writes contents to path atomically: a temporary file in the same folder, flushed, then renamed
+/// over the target. Throws WriteError("cannot write <path>: <reason>").
+void write_file_atomically(const std::string& path, std::string_view contents);
+
+/// The same, for output another library writes by file name (a Cairo PDF surface, zip): produce
+/// writes the whole file at the temporary path it is given; then it is flushed and renamed over
+/// path. produce may throw; the temporary file is removed.
+void write_file_atomically_with(const std::string& path, const std::function<void(const std::string& temp_path)>& produce);
+
+/// Throws WriteError when path exists and is not a regular file we may replace (what
+/// write_file_atomically refuses), so that long work can refuse before it starts.
+void check_writable_target(const std::string& path);
+
+/// The largest file read_file reads unless told otherwise.
+constexpr std::size_t default_read_limit = std::size_t(64) << 20;
+
+/// The whole file as bytes. Only a regular file is read (a FIFO, device or folder is refused at
+/// once), and at most max_bytes of it. Throws std::runtime_error("cannot read <path>: <reason>").
+std::string read_file(const std::string& path, std::size_t max_bytes = default_read_limit);
 
 }  // namespace dynlab
