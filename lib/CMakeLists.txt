@@ -1,5 +1,7 @@
 # lib/: the one home of the mathematics, in three layers whose arrows point down only:
-#   dynlab_model  <-  dynlab_kinematics  <-  dynlab_dynamics
+#   dynlab_model  <-  dynlab_kinematics  <-  dynlab_dynamics  <-  dynlab_examples
+# dynlab_examples is the course content above the mathematics: the worked examples, defined once
+# with their provenance, for lessons, figures and the workbook (lib's own layers never use it).
 # Each layer's sources are the files under src/<layer>/ (one algorithm per file); its tests are
 # tests/<layer>/*_test.cpp, one test binary per layer.
 
@@ -19,6 +21,10 @@ file(GLOB dynamics_sources CONFIGURE_DEPENDS src/dynamics/*.cpp)
 add_library(dynlab_dynamics STATIC ${dynamics_sources})
 target_link_libraries(dynlab_dynamics PUBLIC dynlab_kinematics PRIVATE fmt::fmt Boost::boost dynlab_warnings)
 
+file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
+add_library(dynlab_examples STATIC ${examples_sources})
+target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE dynlab_warnings)
+
 foreach(layer model kinematics dynamics)
   target_precompile_headers(dynlab_${layer} PRIVATE <Eigen/Dense> <string> <vector>)
 endforeach()
@@ -27,7 +33,7 @@ add_library(dynlab_lib INTERFACE)
 target_link_libraries(dynlab_lib INTERFACE dynlab_dynamics)
 add_library(dynlab::dynlab ALIAS dynlab_lib)
 
-foreach(layer model kinematics dynamics)
+foreach(layer model kinematics dynamics examples)
   file(GLOB tests CONFIGURE_DEPENDS tests/${layer}/*_test.cpp)
   if(tests AND DYNLAB_TESTS)
     dynlab_add_tests(${layer}_tests SOURCES ${tests} tests/support/test_support.cpp

@@ -1,0 +1,78 @@
+// The courseware's worked examples, each defined once with where its numbers come from. Lessons,
+// figures and the workbook read their parameters from here (a change of mass or g moves all of
+// them at once) and evaluate them with lib's mathematics; nothing here computes anything new.
+// This is teaching data, one layer above lib's dynamics: lib's model, kinematics and dynamics
+// never include it.
+//
+// Example:
+//   const examples::StaticsArm& arm = examples::statics_arm();
+//   arm.tip_force();   // (0, −98) N: the lecture's 10 kg at g = 9.8 m/s²
+//   arm.torques();     // (−196, −98) N·m with the courseware's l₁ = l₂ = 1 m
+#pragma once
+
+#include <string>
+
+#include "dynlab/dynamics/inertia_solids.hpp"
+#include "dynlab/dynamics/rigid_body.hpp"
+#include "dynlab/types.hpp"
+
+namespace dynlab::examples {
+
+/// Where a number of an example comes from.
+enum class Source {
+  lecture,  ///< printed in Lecture 14
+  toolbox,  ///< the Robotics Toolbox (its models or the lecture's toolbox session)
+  ours,     ///< chosen by the courseware; the lecture gives none
+};
+
+/// "the lecture's", "the Robotics Toolbox's", "the courseware's choice".
+const char* to_string(Source source);
+
+/// One group of parameters and its origin, said in a sentence a reader can be shown.
+struct Provenance {
+  Source source = Source::ours;
+  std::string note;  ///< e.g. "the lecture gives the formulas without numbers"
+};
+
+/// A point Q fixed on a rotating body {B} (lecture: "Acceleration of a Rigid Body"): an arm on a
+/// turntable that turns and speeds up, on a cart that accelerates; a wheel {C} spins on the arm.
+struct RotatingBody {
+  Vec3 rpy = Vec3::Zero();  ///< ᴬ_BR as roll, pitch, yaw (rad)
+  FrameMotion body;         ///< {B} in {A}: R = rpy_to_matrix(rpy), Ω, Ω̇, V̇_BORG
+  PointMotion point;        ///< Q in {B} (fixed in the body: no velocity, no acceleration)
+  Vec3 wheel_omega = Vec3::Zero();     ///< ᴮΩ_C (rad/s, in {B})
+  Vec3 wheel_omegadot = Vec3::Zero();  ///< ᴮΩ̇_C (rad/s², in {B})
+  Provenance provenance;
+};
+const RotatingBody& rotating_body();
+
+/// A solid box of uniform density (lecture: "Mass Distribution"), its tensor moved to a corner
+/// (the parallel-axis theorem) and turned by `rpy`.
+struct SolidBox {
+  double mass = 0;          ///< kg
+  Vec3 size = Vec3::Zero(); ///< sides a, b, c along x, y, z (m)
+  Vec3 about = Vec3::Zero();///< the point of the parallel-axis theorem, in the box's centre frame (m)
+  Vec3 rpy = Vec3::Zero();  ///< the axes the tensor is rotated to (rad)
+  Provenance provenance;
+  /// lib's solid_box for these parameters.
+  MassProperties mass_properties() const;
+};
+const SolidBox& box();
+
+/// The planar two-link arm holding a weight at its tip (lecture: "Static Forces - Example").
+struct StaticsArm {
+  double l1 = 0, l2 = 0;  ///< link lengths (m)
+  double link_mass = 0;   ///< each link's own mass (kg); not part of the static example
+  Provenance arm;         ///< where l₁, l₂ and the link masses come from
+  double load_mass = 0;   ///< kg held at the tip
+  double g = 0;           ///< m/s²
+  Eigen::Vector2d theta = Eigen::Vector2d::Zero();  ///< θ₁, θ₂ (rad)
+  Provenance load;        ///< where the mass, g and the pose come from
+  /// F_tip = (0, −m g) (N): the weight, in the arm's plane.
+  Eigen::Vector2d tip_force() const;
+  /// lib's planar_2r_statics: τ = Jᵀ F_tip (N·m) at theta.
+  Eigen::Vector2d torques() const;
+};
+const StaticsArm& statics_arm();
+
+}  // namespace dynlab::examples

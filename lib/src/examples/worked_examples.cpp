@@ -1,0 +1,71 @@
+// The worked examples' one definition (see the header for who reads them).
+#include "dynlab/examples/worked_examples.hpp"
+
+#include <cmath>
+
+#include "dynlab/dynamics/statics.hpp"
+
+namespace dynlab::examples {
+
+const char* to_string(Source source) {
+  switch (source) {
+    case Source::lecture: return "the lecture's";
+    case Source::toolbox: return "the Robotics Toolbox's";
+    case Source::ours: return "the courseware's choice";
+  }
+  return "the courseware's choice";
+}
+
+const RotatingBody& rotating_body() {
+  static const RotatingBody example = [] {
+    RotatingBody e;
+    e.rpy = Vec3(0, 0, M_PI / 6);  // the arm 30° round from {A}'s x axis
+    e.body.R = rpy_to_matrix(e.rpy);
+    e.body.omega = Vec3(0, 0, 2);
+    e.body.omegadot = Vec3(0, 0, 1);
+    e.body.vdot = Vec3(0.3, 0, 0);  // the cart
+    e.point.position = Vec3(0.5, 0, 0);
+    e.wheel_omega = Vec3(3, 0, 0);
+    e.wheel_omegadot = Vec3(0.5, 0, 0);
+    e.provenance = {Source::ours, "the lecture gives the formulas without numbers"};
+    return e;
+  }();
+  return example;
+}
+
+MassProperties SolidBox::mass_properties() const { return solid_box(mass, size.x(), size.y(), size.z()); }
+
+const SolidBox& box() {
+  static const SolidBox example = [] {
+    SolidBox e;
+    e.mass = 12;
+    e.size = Vec3(0.4, 0.2, 0.1);
+    e.about = -e.size / 2;  // a corner: Craig's box-about-its-corner formulas apply
+    e.rpy = Vec3(0, 0, M_PI / 6);
+    e.provenance = {Source::ours, "the lecture defines the integrals without a numeric body"};
+    return e;
+  }();
+  return example;
+}
+
+Eigen::Vector2d StaticsArm::tip_force() const { return Eigen::Vector2d(0, -load_mass * g); }
+
+Eigen::Vector2d StaticsArm::torques() const { return planar_2r_statics(l1, l2, theta(0), theta(1), tip_force()); }
+
+const StaticsArm& statics_arm() {
+  static const StaticsArm example = [] {
+    StaticsArm e;
+    e.l1 = 1;
+    e.l2 = 1;
+    e.link_mass = 1;
+    e.arm = {Source::ours, "the lecture leaves the lengths symbolic; the Robotics Toolbox's mdl_twolink"};
+    e.load_mass = 10;
+    e.g = 9.8;  // 10 kg × 9.8 m/s² = the lecture's 98 N
+    e.theta = Eigen::Vector2d::Zero();
+    e.load = {Source::lecture, "the weight at the tip of the stretched arm; g makes m g the lecture's tip force"};
+    return e;
+  }();
+  return example;
+}
+
+}  // namespace dynlab::examples
