@@ -1,7 +1,7 @@
 # lessons/: one small executable per lesson; each only presents what lib computes.
 add_library(dynlab_lesson STATIC common/lesson.cpp)
 target_include_directories(dynlab_lesson PUBLIC common)
-target_link_libraries(dynlab_lesson PUBLIC dynlab_cli dynlab::dynlab PRIVATE dynlab_warnings)
+target_link_libraries(dynlab_lesson PUBLIC dynlab_cli dynlab::dynlab dynlab_examples PRIVATE dynlab_warnings)
 if(TARGET dynlab_figures)
   target_link_libraries(dynlab_lesson PRIVATE dynlab_figures)
   target_compile_definitions(dynlab_lesson PRIVATE DYNLAB_HAVE_FIGURES=1)
@@ -21,7 +21,10 @@ add_custom_target(lessons DEPENDS ${lesson_targets})
 file(GLOB lesson_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(lesson_tests AND DYNLAB_TESTS)
   dynlab_add_tests(lessons_tests SOURCES ${lesson_tests} ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
-                   LIBS nlohmann_json::nlohmann_json)
+                   LIBS nlohmann_json::nlohmann_json dynlab_examples)
   target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   add_dependencies(lessons_tests lessons)
+  if(TARGET figures)
+    add_dependencies(lessons_tests figures)  # the lessons' figures are compared with the generator's
+  endif()
 endif()

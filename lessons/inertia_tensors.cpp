@@ -13,6 +13,7 @@
 #include "dynlab/dynamics/inertia_tensor.hpp"
 #include "dynlab/dynamics/mesh_inertia.hpp"
 #include "dynlab/dynamics/voxel_inertia.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "lesson.hpp"
 
@@ -20,16 +21,28 @@ using namespace dynlab;
 
 namespace {
 
+/// The worked example (dynlab/examples): the default box, its corner and rotation.
+const examples::SolidBox& example() { return examples::box(); }
+
+/// "x,y,z" as an option takes it (for --help and the headings).
+std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
+
+/// --size, --about and --rpy are empty unless given: then the example's values are used exactly.
 struct Args {
   std::string figures;  ///< --figures DIR
   std::string solid = "box";
-  double mass = 12;
-  std::string size = "0.4,0.2,0.1";
+  double mass = example().mass;
+  std::string size;
   double radius = 0.07, inner_radius = 0.02, height = 0.4, length = 0.4;
   int facets = 6;
-  std::string about = "-0.2,-0.1,-0.05", rpy = "0,0,pi/6";
+  std::string about, rpy;
   bool json = false;
 };
+
+/// The option's vector, or the example's when it was not given.
+Vec3 vec3(const std::string& text, const char* what, const Vec3& example_value) {
+  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
+}
 
 /// The chosen solid: its parameters, its closed form, and how lib models it numerically.
 struct Solid {
@@ -164,7 +177,7 @@ Solid make_solid(const Args& a) {
   Solid s;
   s.kind = a.solid;
   s.mass = positive(a.mass, "--mass");
-  s.size = cli::fixed_vector(a.size, 3, "--size");
+  s.size = vec3(a.size, "--size", example().size);
   for (int i = 0; i < 3; ++i) positive(s.size(i), "--size: every side");
   s.radius = positive(a.radius, "--radius");
   s.inner = positive(a.inner_radius, "--inner-radius");
@@ -216,8 +229,8 @@ void six_table(lesson::Page& page, const std::vector<std::string>& heads, const 
 
 int run(const Args& a) {
   const Solid s = make_solid(a);
-  const Vec3 about = cli::fixed_vector(a.about, 3, "--about");
-  const Vec3 rpy = cli::fixed_vector(a.rpy, 3, "--rpy");
+  const Vec3 about = vec3(a.about, "--about", example().about);
+  const Vec3 rpy = vec3(a.rpy, "--rpy", example().rpy);
   const MassProperties closed = closed_form(s);
   const Mat3& I_c = closed.I_com;
   const bool is_mesh = s.kind == "mesh";
@@ -310,7 +323,7 @@ int run(const Args& a) {
   doc["numeric_N64"] = {{"midpoint", rows_or_null(mid64)}, {"exact_cells", rows_or_null(exact64)},
                         {"mesh", rows_or_null(mesh64)}};
 
-  page.section(fmt::format("Parallel-axis theorem: about the point --about = ({})", a.about));
+  page.section(fmt::format("Parallel-axis theorem: about the point --about = ({})", csv(about)));
   page.equation("ᴬI = ᶜI + m (Pᵀ P 1₃ − P Pᵀ)      P: the centre of mass seen from the point");
   page.text("  Same axes, another point. (The default point is the corner of the default box.)");
   page.vector("point", about, "m", "in {C}; P = −point (its sign does not matter)");
@@ -351,7 +364,7 @@ int run(const Args& a) {
               "  Iyz = m b c/4.");
   doc["six_about"] = six_json(six);
 
-  page.section(fmt::format("Rotation: the same body along axes turned by --rpy = ({})", a.rpy));
+  page.section(fmt::format("Rotation: the same body along axes turned by --rpy = ({})", csv(rpy)));
   page.equation("ᴬI = ᴬ_CR ᶜI ᴬ_CRᵀ      (about the centre of mass still)");
   const Mat3 R = rpy_to_matrix(rpy);
   const Mat3 I_rot = rotate_inertia(R, I_c);
@@ -411,29 +424,41 @@ int run(const Args& a) {
 
   page.try_this("--solid cylinder: the voxels' staircase against the prism's 1/N²; --about 0,0,0.2 puts\n"
                 "the axis at the end of a 0.4 m link; --rpy 0.3,0.2,0.1 gives all three products.");
-  lesson::write_figures(a.figures, {"box-inertia"});
+  // The figure draws this run's box; it has no drawing of the other solids.
+  if (!a.figures.empty() && s.kind != "box")
+    throw cli::UsageError("--figures draws the box (figure box-inertia): use it with --solid box");
+  lesson::FigureState drawn;
+  drawn.box = example();
+  drawn.box->mass = s.mass;
+  drawn.box->size = s.size;
+  drawn.box->about = about;
+  drawn.box->rpy = rpy;
+  lesson::write_figures(a.figures, {"box-inertia"}, drawn);
   return page.finish();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 2: the inertia tensor of a solid by its closed form and by the six volume\n"
-               "integrals (voxels, triangle mesh), shifted, rotated, diagonalised and checked.\n"
-               "Default: a 12 kg box 0.4 × 0.2 × 0.1 m; about its corner it gives Craig's example,\n"
-               "Ixx = m(b² + c²)/3, Ixy = m a b / 4 (the tensor holds −Ixy).",
+  const examples::SolidBox& e = example();
+  CLI::App app(fmt::format("Lesson 2: the inertia tensor of a solid by its closed form and by the six volume\n"
+                           "integrals (voxels, triangle mesh), shifted, rotated, diagonalised and checked.\n"
+                           "Default: a {:g} kg box {:g} × {:g} × {:g} m ({}); about its corner it\n"
+                           "gives Craig's example, Ixx = m(b² + c²)/3, Ixy = m a b / 4 (the tensor holds −Ixy).",
+                           e.mass, e.size.x(), e.size.y(), e.size.z(), examples::to_string(e.provenance.source)),
                "lesson-inertia-tensors");
   Args a;
   app.add_option("--solid", a.solid, "box, cylinder, hollow-cylinder, sphere, rod or mesh")->capture_default_str();
   app.add_option("--mass", a.mass, "mass m (kg)")->capture_default_str();
-  app.add_option("--size", a.size, "box sides a,b,c along x,y,z (m)")->capture_default_str();
+  app.add_option("--size", a.size, "box sides a,b,c along x,y,z (m)")->default_str(csv(example().size));
   app.add_option("--radius", a.radius, "radius of cylinder, sphere, tube (outer), mesh prism (m)")->capture_default_str();
   app.add_option("--inner-radius", a.inner_radius, "inner radius of the hollow cylinder (m)")->capture_default_str();
   app.add_option("--height", a.height, "height of cylinder, tube and mesh prism, along z (m)")->capture_default_str();
   app.add_option("--length", a.length, "length of the rod, along z (m)")->capture_default_str();
   app.add_option("--facets", a.facets, "sides of the mesh prism (--solid mesh)")->capture_default_str();
-  app.add_option("--about", a.about, "point X,Y,Z for the parallel-axis theorem (m, solid's frame)")->capture_default_str();
-  app.add_option("--rpy", a.rpy, "roll,pitch,yaw (rad) of the axes the tensor is rotated to")->capture_default_str();
+  app.add_option("--about", a.about, "point X,Y,Z for the parallel-axis theorem (m, solid's frame)")
+      ->default_str(csv(example().about));
+  app.add_option("--rpy", a.rpy, "roll,pitch,yaw (rad) of the axes the tensor is rotated to")->default_str(csv(example().rpy));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dynlab/dynamics/rigid_body.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/motion_sampling.hpp"
 #include "lesson.hpp"
 
@@ -13,19 +14,29 @@ using namespace dynlab;
 
 namespace {
 
+/// The worked example (dynlab/examples): every default of this lesson.
+const examples::RotatingBody& example() { return examples::rotating_body(); }
+
+/// Each option is empty unless given: then the example's value is used exactly.
 struct Args {
   std::string figures;  ///< --figures DIR
-  std::string omega = "0,0,2", omega_dot = "0,0,1", rpy = "0,0,pi/6";
-  std::string point = "0.5,0,0", point_velocity = "0,0,0", point_acceleration = "0,0,0";
-  std::string origin_acceleration = "0.3,0,0";
-  std::string c_omega = "3,0,0", c_omega_dot = "0.5,0,0";
+  std::string omega, omega_dot, rpy;
+  std::string point, point_velocity, point_acceleration;
+  std::string origin_acceleration;
+  std::string c_omega, c_omega_dot;
   double h = 1e-3;
   bool json = false;
 };
 
 nlohmann::json v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-Vec3 vec3(const std::string& text, const char* what) { return cli::fixed_vector(text, 3, what); }
+/// "x,y,z" as an option takes it (for --help and the labels).
+std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
+
+/// The option's vector, or the example's when it was not given.
+Vec3 vec3(const std::string& text, const char* what, const Vec3& example_value) {
+  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
+}
 
 std::string sci(double value) { return fmt::format("{:.1e}", value); }
 
@@ -35,14 +46,17 @@ nlohmann::json fd_json(const FiniteDifference& d, const Vec3& formula) {
 }
 
 int run(const Args& a) {
+  const examples::RotatingBody& e = example();
+  const Vec3 rpy = vec3(a.rpy, "--rpy", e.rpy);
   FrameMotion B;
-  B.R = rpy_to_matrix(vec3(a.rpy, "--rpy"));
-  B.omega = vec3(a.omega, "--omega");
-  B.omegadot = vec3(a.omega_dot, "--omega-dot");
-  B.vdot = vec3(a.origin_acceleration, "--origin-acceleration");
-  const PointMotion Q{vec3(a.point, "--point"), vec3(a.point_velocity, "--point-velocity"),
-                      vec3(a.point_acceleration, "--point-acceleration")};
-  const Vec3 c_omega = vec3(a.c_omega, "--c-omega"), c_omega_dot = vec3(a.c_omega_dot, "--c-omega-dot");
+  B.R = a.rpy.empty() ? e.body.R : rpy_to_matrix(rpy);
+  B.omega = vec3(a.omega, "--omega", e.body.omega);
+  B.omegadot = vec3(a.omega_dot, "--omega-dot", e.body.omegadot);
+  B.vdot = vec3(a.origin_acceleration, "--origin-acceleration", e.body.vdot);
+  const PointMotion Q{vec3(a.point, "--point", e.point.position), vec3(a.point_velocity, "--point-velocity", e.point.velocity),
+                      vec3(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
+  const Vec3 c_omega = vec3(a.c_omega, "--c-omega", e.wheel_omega),
+             c_omega_dot = vec3(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
   if (!(a.h > 0) || !std::isfinite(a.h) || a.h > 0.5)
     throw cli::UsageError("--h must be a positive step of at most 0.5 s");
   const bool fixed = Q.velocity.isZero(0) && Q.acceleration.isZero(0);
@@ -52,8 +66,11 @@ int run(const Args& a) {
   page.title("Lesson 1 — Acceleration of a rigid body");
   page.text("A body {B} moves relative to a frame {A}: its origin accelerates, it turns with ᴬΩ_B and\n"
             "spins up with ᴬΩ̇_B. How fast does a point Q of the body accelerate, seen from {A}?");
-  page.text("Default: an arm on a turntable, 30° round from {A}'s x axis, turning at 2 rad/s and\n"
-            "speeding up at 1 rad/s², on a cart accelerating at 0.3 m/s²; Q sits 0.5 m out on it.");
+  page.text(fmt::format("The worked example (the defaults): an arm on a turntable, {:g}° round from {{A}}'s x axis,\n"
+                        "turning at {:g} rad/s and speeding up at {:g} rad/s², on a cart accelerating at {:g} m/s²;\n"
+                        "Q sits {:g} m out on it. Its numbers are {}:\n{}.",
+                        e.rpy.z() * 180 / M_PI, e.body.omega.norm(), e.body.omegadot.norm(), e.body.vdot.norm(),
+                        e.point.position.norm(), examples::to_string(e.provenance.source), e.provenance.note));
 
   page.section("Definitions: accelerations are the time derivatives of velocities");
   page.equation("ᴮV̇_Q = d/dt ᴮV_Q = lim_{Δt→0} (ᴮV_Q(t + Δt) − ᴮV_Q(t)) / Δt");
@@ -61,7 +78,7 @@ int run(const Args& a) {
   page.text("  For a link i seen from the universe frame {U}: v̇_i = ᵁV̇_iORG and ω̇_i = ᵁΩ̇_i.");
 
   page.section("The motion at this instant");
-  page.matrix("ᴬ_BR = rpy(" + a.rpy + ")", B.R);
+  page.matrix("ᴬ_BR = rpy(" + csv(rpy) + ")", B.R);
   page.vector("ᴬΩ_B", B.omega, "rad/s", "--omega");
   page.vector("ᴬΩ̇_B", B.omegadot, "rad/s²", "--omega-dot");
   page.vector("ᴬV̇_BORG", B.vdot, "m/s²", "--origin-acceleration");
@@ -150,28 +167,39 @@ int run(const Args& a) {
   page.try_this("--point-velocity 0.1,0,0 lets Q slide out along the arm: the Coriolis term appears,\n"
                 "sideways, twice Ω × V. --omega-dot 0,0,0 --origin-acceleration 0,0,0 leaves only the\n"
                 "centripetal −Ω²r.");
-  lesson::write_figures(a.figures, {"rigid-body"});
+  lesson::FigureState drawn;  // the figure draws this run's body and point
+  drawn.rotating_body = e;
+  drawn.rotating_body->rpy = rpy;
+  drawn.rotating_body->body = B;
+  drawn.rotating_body->point = Q;
+  drawn.rotating_body->wheel_omega = c_omega;
+  drawn.rotating_body->wheel_omegadot = c_omega_dot;
+  lesson::write_figures(a.figures, {"rigid-body"}, drawn);
   return page.finish();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 1: the acceleration of a point of a moving body, term by term, and the\n"
-               "composition of angular accelerations, each checked against finite differences.\n"
-               "Default: an arm at 30° turning at Ω = [0 0 2] rad/s, Ω̇ = [0 0 1] rad/s², on a cart\n"
-               "accelerating at 0.3 m/s²; Q = [0.5 0 0] m in the arm; a wheel spinning at 3 rad/s on it.",
+  const examples::RotatingBody& e = example();
+  CLI::App app(fmt::format("Lesson 1: the acceleration of a point of a moving body, term by term, and the\n"
+                           "composition of angular accelerations, each checked against finite differences.\n"
+                           "Default: an arm at {:g}° turning at Ω = [{}] rad/s, Ω̇ = [{}] rad/s², on a cart\n"
+                           "accelerating at {:g} m/s²; Q = [{}] m in the arm; a wheel spinning at {:g} rad/s on it.",
+                           e.rpy.z() * 180 / M_PI, csv(e.body.omega), csv(e.body.omegadot), e.body.vdot.norm(),
+                           csv(e.point.position), e.wheel_omega.norm()),
                "lesson-rigid-body-acceleration");
   Args a;
-  app.add_option("--omega", a.omega, "ᴬΩ_B, X,Y,Z (rad/s, in {A})")->capture_default_str();
-  app.add_option("--omega-dot", a.omega_dot, "ᴬΩ̇_B, X,Y,Z (rad/s², in {A})")->capture_default_str();
-  app.add_option("--rpy", a.rpy, "ᴬ_BR as roll,pitch,yaw (rad)")->capture_default_str();
-  app.add_option("--point", a.point, "ᴮQ, X,Y,Z (m, in {B})")->capture_default_str();
-  app.add_option("--point-velocity", a.point_velocity, "ᴮV_Q (m/s, in {B})")->capture_default_str();
-  app.add_option("--point-acceleration", a.point_acceleration, "ᴮV̇_Q (m/s², in {B})")->capture_default_str();
-  app.add_option("--origin-acceleration", a.origin_acceleration, "ᴬV̇_BORG (m/s², in {A})")->capture_default_str();
-  app.add_option("--c-omega", a.c_omega, "ᴮΩ_C of the wheel {C} (rad/s, in {B})")->capture_default_str();
-  app.add_option("--c-omega-dot", a.c_omega_dot, "ᴮΩ̇_C (rad/s², in {B})")->capture_default_str();
+  app.add_option("--omega", a.omega, "ᴬΩ_B, X,Y,Z (rad/s, in {A})")->default_str(csv(e.body.omega));
+  app.add_option("--omega-dot", a.omega_dot, "ᴬΩ̇_B, X,Y,Z (rad/s², in {A})")->default_str(csv(e.body.omegadot));
+  app.add_option("--rpy", a.rpy, "ᴬ_BR as roll,pitch,yaw (rad)")->default_str(csv(e.rpy));
+  app.add_option("--point", a.point, "ᴮQ, X,Y,Z (m, in {B})")->default_str(csv(e.point.position));
+  app.add_option("--point-velocity", a.point_velocity, "ᴮV_Q (m/s, in {B})")->default_str(csv(e.point.velocity));
+  app.add_option("--point-acceleration", a.point_acceleration, "ᴮV̇_Q (m/s², in {B})")
+      ->default_str(csv(e.point.acceleration));
+  app.add_option("--origin-acceleration", a.origin_acceleration, "ᴬV̇_BORG (m/s², in {A})")->default_str(csv(e.body.vdot));
+  app.add_option("--c-omega", a.c_omega, "ᴮΩ_C of the wheel {C} (rad/s, in {B})")->default_str(csv(e.wheel_omega));
+  app.add_option("--c-omega-dot", a.c_omega_dot, "ᴮΩ̇_C (rad/s², in {B})")->default_str(csv(e.wheel_omegadot));
   app.add_option("--h", a.h, "finite-difference step Δt (s)")->capture_default_str();
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);

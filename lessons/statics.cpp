@@ -6,6 +6,7 @@
 
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "lesson.hpp"
 
@@ -13,10 +14,13 @@ using namespace dynlab;
 
 namespace {
 
+/// The worked example (dynlab/examples): the lecture's 10 kg, the courseware's arm.
+const examples::StaticsArm& example() { return examples::statics_arm(); }
+
 struct Args {
   std::string figures;  ///< --figures DIR
-  double l1 = 1, l2 = 1, mass = 10, g = 9.8;
-  std::string angles = "0,0";
+  double l1 = example().l1, l2 = example().l2, mass = example().load_mass, g = example().g;
+  std::string angles = fmt::format("{},{}", example().theta(0), example().theta(1));
   double payload = 2.5;
   bool json = false;
 };
@@ -28,7 +32,7 @@ int run(const Args& a) {
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
   page.title("Lesson 6 — Static forces: τ = J(q)ᵀ F_tip");
-  page.text("What joint torques hold a 10 kg weight at the tip of the two-link arm?");
+  page.text(fmt::format("What joint torques hold a {:g} kg weight at the tip of the two-link arm?", a.mass));
 
   page.section("Dimensions");
   page.text("  τ is n×1, J is 6×n, F is 6×1: Jᵀ (n×6) times F (6×1) gives n torques.\n"
@@ -40,9 +44,15 @@ int run(const Args& a) {
   page.equation("Jᵀ = [ −l₁s₁ − l₂s₁₂   l₁c₁ + l₂c₁₂ ;  −l₂s₁₂   l₂c₁₂ ]");
   const double weight = a.mass * a.g;
   page.text(fmt::format("  F_tip = [0, −m g] = [0, −{:g}] N   (m = {:g} kg, g = {:g} m/s²)", weight, a.mass, a.g));
+  const examples::StaticsArm& e = example();
+  page.text(fmt::format("  Where the example's numbers come from:\n"
+                        "    m = {:g} kg, θ₁ = {:g}, θ₂ = {:g}, g = {:g} m/s² (m g = {:g} N): {}\n      ({})\n"
+                        "    l₁ = {:g} m, l₂ = {:g} m, links of {:g} kg: {}\n      ({})",
+                        e.load_mass, e.theta(0), e.theta(1), e.g, -e.tip_force()(1), examples::to_string(e.load.source),
+                        e.load.note, e.l1, e.l2, e.link_mass, examples::to_string(e.arm.source), e.arm.note));
 
   page.section("At θ₁ = θ₂ = 0");
-  page.equation("τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −98] = [ −98 (l₁ + l₂) ; −98 l₂ ]");
+  page.equation(fmt::format("τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0:g}] = [ −{0:g} (l₁ + l₂) ; −{0:g} l₂ ]", weight));
   const Eigen::Vector2d F(0, -weight);
   const Eigen::Vector2d tau0 = planar_2r_statics(a.l1, a.l2, 0, 0, F);
   page.text(fmt::format("  with l₁ = {:g} m, l₂ = {:g} m:  τ = [ {:.4f}, {:.4f} ] N·m", a.l1, a.l2, tau0(0), tau0(1)));
@@ -72,21 +82,31 @@ int run(const Args& a) {
   page.section(fmt::format("The Puma 560 at qn holding {:g} kg: the tool pushes up, F = [0 0 +m g]", a.payload));
   const Model puma(load_robot("puma560").robot);
   const VecX qn = *puma.robot().configuration("qn");
-  const VecX tau_puma = statics_force(puma, qn, Vec3(0, 0, a.payload * 9.81));
+  const VecX tau_puma = statics_force(puma, qn, Vec3(0, 0, a.payload * puma.robot().gravity.norm()));
   page.vector("τ = J_pᵀ F", tau_puma, "N·m", "what the motors add to hold the load");
   page.vector("G(qn)", gravload(puma, qn), "N·m", "the arm's own weight, for scale");
   doc["puma_payload_tau"] = cli::json_vector(tau_puma);
   page.try_this("--angles 0,1.5708 bends the elbow up: τ₂ drops to zero. Which pose needs the least torque?");
   doc["lesson"] = "statics";
-  lesson::write_figures(a.figures, {"two-link-statics"});
+  lesson::FigureState drawn;  // the figure draws this run's arm, load and pose
+  drawn.statics = e;
+  drawn.statics->l1 = a.l1;
+  drawn.statics->l2 = a.l2;
+  drawn.statics->load_mass = a.mass;
+  drawn.statics->g = a.g;
+  drawn.statics->theta = Eigen::Vector2d(theta(0), theta(1));
+  lesson::write_figures(a.figures, {"two-link-statics"}, drawn);
   return page.finish();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 6: static forces τ = JᵀF — the two-link arm holding 10 kg at its tip.\n"
-               "Default: the lecture's example, l1 = l2 = 1 m, θ1 = θ2 = 0, F_tip = [0 -98] N.",
+  const examples::StaticsArm& e = example();
+  CLI::App app(fmt::format("Lesson 6: static forces τ = JᵀF — the two-link arm holding {0:g} kg at its tip.\n"
+                           "Default: the lecture's example, l1 = {1:g} m, l2 = {2:g} m, θ1 = {3:g}, θ2 = {4:g},\n"
+                           "F_tip = [0 {5:g}] N (g = {6:g} m/s²).",
+                           e.load_mass, e.l1, e.l2, e.theta(0), e.theta(1), e.tip_force()(1), e.g),
                "lesson-statics");
   Args a;
   app.add_option("--l1", a.l1, "length of link 1 (m)")->capture_default_str();

@@ -4,7 +4,7 @@ file(GLOB figures_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(dynlab_figures STATIC ${figures_sources})
 target_include_directories(dynlab_figures PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_figures
-  PUBLIC dynlab_plot2d dynlab_render3d dynlab::dynlab
+  PUBLIC dynlab_plot2d dynlab_render3d dynlab::dynlab dynlab_examples
   PRIVATE PkgConfig::PANGOCAIRO fmt::fmt dynlab_warnings)
 
 add_executable(figures main.cpp)

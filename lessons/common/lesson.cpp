@@ -77,12 +77,15 @@ void add_figures_option(CLI::App& app, std::string& dir) {
 #endif
 }
 
-void write_figures(const std::string& dir, const std::vector<std::string>& names) {
+void write_figures(const std::string& dir, const std::vector<std::string>& names, const FigureState& state) {
   if (dir.empty()) return;
 #ifdef DYNLAB_HAVE_FIGURES
   try {
     figures::prepare_output_folder(dir);
     figures::Context context;
+    if (state.rotating_body) context.state().rotating_body = *state.rotating_body;
+    if (state.box) context.state().box = *state.box;
+    if (state.statics) context.state().statics = *state.statics;
     for (const std::string& name : names)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";
@@ -91,6 +94,7 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
   }
 #else
   (void)names;
+  (void)state;
 #endif
 }
 

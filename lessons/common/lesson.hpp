@@ -4,11 +4,13 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/cli/format.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/types.hpp"
 
 namespace dynlab::lesson {
@@ -52,9 +54,18 @@ class Page {
 /// Adds --figures DIR to a lesson when the figures library is built (the option is absent
 /// otherwise, never a stub).
 void add_figures_option(CLI::App& app, std::string& dir);
-/// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr). Throws
-/// cli::UsageError for a folder that cannot be written. Does nothing when dir is empty.
-void write_figures(const std::string& dir, const std::vector<std::string>& names);
+/// The state a lesson computed, for the figures that draw a worked example: each one set is drawn
+/// instead of the example's own definition (its options changed it), each one unset as defined.
+struct FigureState {
+  std::optional<examples::RotatingBody> rotating_body;  ///< figure "rigid-body"
+  std::optional<examples::SolidBox> box;                ///< figure "box-inertia"
+  std::optional<examples::StaticsArm> statics;          ///< figure "two-link-statics"
+};
+
+/// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing
+/// `state` where it is set. Throws cli::UsageError for a folder that cannot be written. Does
+/// nothing when dir is empty.
+void write_figures(const std::string& dir, const std::vector<std::string>& names, const FigureState& state = {});
 
 /// One numbers-with-4-decimals cell: "-0.0000" style, width 10.
 std::string cell(double value);

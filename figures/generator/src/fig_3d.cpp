@@ -1,6 +1,7 @@
 // The 3D figures: the Puma at its named poses, the ghosted trajectory, the base wrench, and a box
 // with its inertia ellipsoid. Rendered once by the context's shared Renderer, then painted into a
 // page (PNG, or an image inside an SVG/PDF page) with Pango labels on top.
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "common.hpp"
@@ -123,10 +124,13 @@ FigurePtr fig_base_wrench(Context& ctx) {
 }
 
 FigurePtr fig_box_inertia(Context& ctx) {
-  const double mass = 8, a = 0.4, b = 0.2, cz = 0.1;
-  const MassProperties box = solid_box(mass, a, b, cz);
-  const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;
-  const Vec3 centre(0, 0, 0.35);
+  // The box drawn: the worked example (dynlab/examples), or the lesson's mass and sides.
+  const examples::SolidBox& example = ctx.state().box;
+  const double mass = example.mass, a = example.size.x(), b = example.size.y(), cz = example.size.z();
+  const MassProperties box = example.mass_properties();
+  const double largest = example.size.maxCoeff();
+  const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;  // the view's tilt, not the example's rotation
+  const Vec3 centre(0, 0, std::max(0.35, 0.55 * example.size.norm()));
   const Mat3 I_world = R * box.I_com * R.transpose();
   r3::Scene scene;
   scene.set_ground_height(0);
@@ -138,9 +142,9 @@ FigurePtr fig_box_inertia(Context& ctx) {
   };
   for (int i = 0; i < 8; ++i)
     for (int bit : {1, 2, 4})
-      if (!(i & bit)) scene.add_path({corner(i), corner(i | bit)}, 0.004, r3::palette::path);
+      if (!(i & bit)) scene.add_path({corner(i), corner(i | bit)}, 0.01 * largest, r3::palette::path);
   scene.add_inertia_ellipsoid(centre, I_world, mass);
-  scene.add_frame(Transform{R, centre}, 0.16);
+  scene.add_frame(Transform{R, centre}, 0.4 * largest);
   const int w = scaled(ctx, 800), h = scaled(ctx, 600);
   r3::RenderOptions o = options(w, h);
   o.fit = r3::FitTo::scene;
@@ -154,7 +158,7 @@ FigurePtr fig_box_inertia(Context& ctx) {
         "equivalent ellipsoid, semi-axes {} m, {} m, {} m along the principal axes "
         "<span foreground='#DB2121'>x</span> <span foreground='#26A833'>y</span> "
         "<span foreground='#2154E0'>z</span>",
-        num(mass, "%.0f"), num(a, "%.1f"), num(b, "%.1f"), num(cz, "%.1f"),
+        num(mass, "%g"), num(a, "%g"), num(b, "%g"), num(cz, "%g"),
         num(box.I_com(0, 0), "%.4f"), num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"),
         num(e.semi_axes.x(), "%.3f"), num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
     page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);

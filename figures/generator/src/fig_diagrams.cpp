@@ -30,46 +30,68 @@ std::string vec2(const Vec3& v, const char* format = "%.2f") {
 }
 }  // namespace
 
-FigurePtr fig_rigid_body(Context&) {
-  FrameMotion body;
-  body.omega = Vec3(0, 0, 2);
-  body.omegadot = Vec3(0, 0, 3);
-  PointMotion q;
-  q.position = Vec3(0.6, 0.35, 0);
+FigurePtr fig_rigid_body(Context& ctx) {
+  // The state drawn: the worked example (dynlab/examples), or what a lesson computed. The sketch
+  // is the plane of {A}'s x and y axes; a motion out of it is shown projected.
+  const examples::RotatingBody& e = ctx.state().rotating_body;
+  const FrameMotion& body = e.body;
+  const PointMotion& q = e.point;
   const PointVelocityTerms v = point_velocity(body, q);
   const PointAccelerationTerms a = point_acceleration(body, q);
+  const Vec3 r = body.R * q.position;  // Q from O, along {A}'s axes
+  const bool planar = body.omega.head<2>().isZero(0) && body.omegadot.head<2>().isZero(0) && r.z() == 0 &&
+                      body.vdot.z() == 0 && v.total.z() == 0;
 
   Diagram d;
-  d.title = "Point Q on a body rotating about O: ω = 2 rad/s, ω̇ = 3 rad/s²";
-  // The body: an outline around O and Q.
-  const std::vector<V2> outline{{-0.25, -0.2}, {0.45, -0.15}, {0.85, 0.3},
-                                {0.7, 0.6},    {0.1, 0.5},    {-0.3, 0.15}};
+  d.title = fmt::format("Point Q on a body rotating about O: ω = {} rad/s, ω̇ = {} rad/s²{}",
+                        num(planar ? body.omega.z() : body.omega.norm(), "%g"),
+                        num(planar ? body.omegadot.z() : body.omegadot.norm(), "%g"),
+                        planar ? "" : " (projected on x–y)");
+  // The body: an outline around O and Q, drawn for Q at (0.6, 0.35) and carried to where Q is.
+  const std::vector<V2> outline0{{-0.25, -0.2}, {0.45, -0.15}, {0.85, 0.3}, {0.7, 0.6}, {0.1, 0.5}, {-0.3, 0.15}};
+  const V2 q0(0.6, 0.35), pq = xy(r);
+  const double length = std::max(pq.norm(), 1e-9);
+  const V2 u0 = q0.normalized(), n0(-u0.y(), u0.x());
+  const V2 u = pq.norm() > 0 ? V2(pq / length) : V2(1, 0), n(-u.y(), u.x());
+  std::vector<V2> outline;
+  for (const V2& p : outline0) outline.push_back(length / q0.norm() * (p.dot(u0) * u + p.dot(n0) * n));
   for (std::size_t i = 0; i < outline.size(); ++i)
     d.line(outline[i], outline[(i + 1) % outline.size()], Stroke{Color::hex(0x2B2B2B), 1.2});
-  const V2 o(0, 0), pq = xy(q.position);
+  const V2 o(0, 0);
   d.pivot(o);
   d.line(o, pq, Stroke{Color::hex(0x777777), 0.8, Dash::dashed});
-  d.text((o + pq) / 2 + V2(-0.02, 0.05), "r<sub>Q</sub>", Anchor::bottom_right);
+  d.text((o + pq) / 2 + V2(-0.02, 0.05) * length, "r<sub>Q</sub>", Anchor::bottom_right);
   d.center_of_mass(pq, 3.5);
-  d.text(pq + V2(-0.03, 0.03), "Q", Anchor::bottom_right);
+  d.text(pq + V2(-0.03, 0.03) * length, "Q", Anchor::bottom_right);
   ArcStyle arc;
   arc.radius = 16;
   d.angle_arc(o, 1.7, 3.3, "ω, ω̇", arc);
-  d.frame(V2(-0.6, -0.35), 0, "x̂<sub>A</sub>", "ŷ<sub>A</sub>");
-  const double sv = 0.22, sa = 0.12;  // m of sketch per m/s and per m/s²
-  d.arrow(pq, pq + sv * xy(v.total),
-          fmt::format("v<sub>Q</sub> = ω × r = {} m/s", num(v.total.norm())),
+  d.frame(V2(-0.6, -0.35) * length / q0.norm(), 0, "x̂<sub>A</sub>", "ŷ<sub>A</sub>");
+  // Arrows scaled to the sketch: the longest acceleration term reaches half of |r_Q|.
+  double largest = 0;
+  for (const Vec3* t : {&a.origin, &a.tangential, &a.centripetal, &a.coriolis, &a.relative, &a.total})
+    largest = std::max(largest, xy(*t).norm());
+  const double sa = largest > 0 ? 0.5 * length / largest : 0;
+  const double sv = v.total.norm() > 0 ? 0.6 * length / xy(v.total).norm() : 0;
+  d.arrow(pq, pq + sv * xy(v.total), fmt::format("v<sub>Q</sub> = {} m/s", num(v.total.norm())),
           arrow_style(okabe_ito::bluish_green));
-  d.arrow(pq, pq + sa * xy(a.tangential),
-          fmt::format("ω̇ × r = {} m/s²", num(a.tangential.norm())),
+  if (!a.origin.isZero(0))
+    d.arrow(pq, pq + sa * xy(a.origin), fmt::format("V̇<sub>BORG</sub> = {} m/s²", num(a.origin.norm())),
+            arrow_style(okabe_ito::sky_blue));
+  d.arrow(pq, pq + sa * xy(a.tangential), fmt::format("ω̇ × r = {} m/s²", num(a.tangential.norm())),
           arrow_style(okabe_ito::orange));
   ArrowStyle centripetal = arrow_style(okabe_ito::vermillion);
   centripetal.label_place = LabelPlace::middle;
-  d.arrow(pq, pq + sa * xy(a.centripetal),
-          fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())), centripetal);
+  d.arrow(pq, pq + sa * xy(a.centripetal), fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())),
+          centripetal);
+  if (!a.coriolis.isZero(0))
+    d.arrow(pq, pq + sa * xy(a.coriolis), fmt::format("2 ω × V = {} m/s²", num(a.coriolis.norm())),
+            arrow_style(okabe_ito::reddish_purple));
+  if (!a.relative.isZero(0))
+    d.arrow(pq, pq + sa * xy(a.relative), fmt::format("R V̇<sub>Q</sub> = {} m/s²", num(a.relative.norm())),
+            arrow_style(okabe_ito::black));
   ArrowStyle total = arrow_style(okabe_ito::blue, 2.2);
-  d.arrow(pq, pq + sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())),
-          total);
+  d.arrow(pq, pq + sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())), total);
   d.line(pq + sa * xy(a.tangential), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   d.line(pq + sa * xy(a.centripetal), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   return std::make_shared<Diagram>(std::move(d));
@@ -144,17 +166,22 @@ FigurePtr fig_newton_euler_flow(Context&) {
   return std::make_shared<Diagram>(std::move(d));
 }
 
-FigurePtr fig_two_link_statics(Context&) {
-  const double l1 = 1, l2 = 1, t1 = 0, t2 = 0, mass = 10, g = 9.81;
-  const V2 force(0, -mass * g);
-  const Eigen::Vector2d tau = planar_2r_statics(l1, l2, t1, t2, force);
+FigurePtr fig_two_link_statics(Context& ctx) {
+  // The state drawn: the worked example (dynlab/examples), or the lesson's arm, load and pose.
+  const examples::StaticsArm& arm = ctx.state().statics;
+  const double l1 = arm.l1, l2 = arm.l2, t1 = arm.theta(0), t2 = arm.theta(1);
+  const V2 force = arm.tip_force();
+  const Eigen::Vector2d tau = arm.torques();
   const V2 p0(0, 0), p1(l1 * std::cos(t1), l1 * std::sin(t1)),
       p2 = p1 + V2(l2 * std::cos(t1 + t2), l2 * std::sin(t1 + t2));
   Diagram d;
-  d.title = "Two-link arm holding 10 kg at θ<sub>1</sub> = θ<sub>2</sub> = 0: τ = J<sup>T</sup>F";
+  d.title = fmt::format("Two-link arm holding {} kg at θ<sub>1</sub> = {}, θ<sub>2</sub> = {}: τ = J<sup>T</sup>F",
+                        num(arm.load_mass, "%g"), num(t1, "%g"), num(t2, "%g"));
   d.pivot(p0).link(p0, p1).link(p1, p2).joint(p1);
   d.center_of_mass(p2, 4);
-  d.arrow(p2, p2 + V2(0, -0.6), fmt::format("F = {} N  (10 kg · g)", num(force.norm(), "%.1f")),
+  d.arrow(p2, p2 + V2(0, -0.6) * (l1 + l2) / 2,
+          fmt::format("F = {} N  ({} kg · g, g = {} m/s²)", num(force.norm(), "%.1f"), num(arm.load_mass, "%g"),
+                      num(arm.g, "%g")),
           arrow_style(okabe_ito::vermillion, 2));
   ArcStyle arc;
   arc.radius = 22;
@@ -170,9 +197,9 @@ FigurePtr fig_two_link_statics(Context&) {
   arc_for(p1, tau(1), fmt::format("τ<sub>2</sub> = {} N·m", num(tau(1), "%.1f")));
   DimensionStyle dim;
   dim.offset = 30;
-  d.dimension(p0, p1, fmt::format("l<sub>1</sub> = {} m", num(l1, "%.1f")), dim);
-  d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%.1f")), dim);
-  d.frame(V2(-0.45, 0.25), 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
+  d.dimension(p0, p1, fmt::format("l<sub>1</sub> = {} m", num(l1, "%g")), dim);
+  d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%g")), dim);
+  d.frame(V2(-0.45, 0.25) * (l1 + l2) / 2, 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
   return std::make_shared<Diagram>(std::move(d));
 }
 

@@ -79,7 +79,9 @@ const std::vector<FigureSpec>& registry() {
                      K::plot, {360, 230}, fig_friction));
     s.push_back(spec("base-wrench", "The base wrench on the Puma at qn with payload(2.5, [0 0 0.1])",
                      K::render, {1024, 768}, fig_base_wrench));
-    s.push_back(spec("two-link-statics", "The two-link arm holding 10 kg: tip force and joint torques",
+    s.push_back(spec("two-link-statics",
+                     "The two-link arm holding " + num(examples::statics_arm().load_mass, "%g") +
+                         " kg: tip force and joint torques",
                      K::plot, {360, 240}, fig_two_link_statics));
     s.push_back(spec("ne-vs-lagrange", "|τ_NE − τ_Lagrange| along a random trajectory", K::plot,
                      {420, 230}, fig_ne_vs_lagrange));

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/plot2d/canvas.hpp"
 #include "dynlab/plot2d/figure.hpp"
@@ -29,6 +30,15 @@ class FigureError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// What the figures of the worked examples draw: by default each example's one definition
+/// (dynlab/examples); a lesson puts the state it computed here before it writes its figures, so
+/// `lesson-statics --angles 0.5,0.5 --figures DIR` draws the arm at those angles.
+struct FigureState {
+  examples::RotatingBody rotating_body = examples::rotating_body();  ///< figure "rigid-body"
+  examples::SolidBox box = examples::box();                          ///< figure "box-inertia"
+  examples::StaticsArm statics = examples::statics_arm();            ///< figure "two-link-statics"
+};
+
 /// Shared state of one generator run: the 3D renderer (made on first use; its first frame is
 /// slow), the Puma model, and the size factor of 3D renders (tests use small ones).
 class Context {
@@ -39,9 +49,13 @@ class Context {
   render3d::Renderer& renderer();
   const Model& puma() const;
   double scale_3d() const { return scale_3d_; }
+  /// What the worked examples' figures draw (the examples themselves unless a lesson sets it).
+  FigureState& state() { return state_; }
+  const FigureState& state() const { return state_; }
 
  private:
   double scale_3d_ = 1;
+  FigureState state_;
   std::unique_ptr<render3d::Renderer> renderer_;
   std::unique_ptr<Model> puma_;
 };

@@ -1,0 +1,121 @@
+// The worked examples' figures draw the one definition of each example (dynlab/examples) by
+// default, and whatever state a lesson puts into the context instead: read back from the text of
+// the figure written as PDF.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "dynlab/dynamics/rigid_body.hpp"
+#include "dynlab/dynamics/statics.hpp"
+#include "dynlab/examples/worked_examples.hpp"
+#include "dynlab/figures/figures.hpp"
+#include "dynlab/plot2d/ticks.hpp"
+
+namespace fs = std::filesystem;
+using namespace dynlab;
+
+namespace {
+
+fs::path folder() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+/// The figure's text (pdftotext of its PDF), every space and line break removed.
+std::string figure_text(figures::Context& ctx, const std::string& name) {
+  const fs::path pdf = figures::generate(ctx, name, folder(), plot2d::Format::pdf);
+  std::string out;
+  FILE* p = popen(("pdftotext " + pdf.string() + " -").c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  std::string squeezed;
+  for (char c : out)
+    if (c != ' ' && c != '\n' && c != '\f') squeezed += c;
+  return squeezed;
+}
+
+std::string num(double value, const char* format) { return plot2d::format_number(value, format); }
+
+figures::Context& fresh_context() {
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  static figures::Context* ctx = nullptr;
+  delete ctx;
+  ctx = new figures::Context(0.3);
+  return *ctx;
+}
+
+}  // namespace
+
+TEST_CASE("a new context draws the worked examples as defined", "[figures][examples]") {
+  figures::Context& ctx = fresh_context();
+  const figures::FigureState& s = ctx.state();
+  CHECK(s.statics.l1 == examples::statics_arm().l1);
+  CHECK(s.statics.l2 == examples::statics_arm().l2);
+  CHECK(s.statics.load_mass == examples::statics_arm().load_mass);
+  CHECK(s.statics.g == examples::statics_arm().g);
+  CHECK(s.statics.theta == examples::statics_arm().theta);
+  CHECK(s.box.mass == examples::box().mass);
+  CHECK(s.box.size == examples::box().size);
+  CHECK(s.rotating_body.body.omega == examples::rotating_body().body.omega);
+  CHECK(s.rotating_body.body.omegadot == examples::rotating_body().body.omegadot);
+  CHECK(s.rotating_body.point.position == examples::rotating_body().point.position);
+
+  // What the figures print is the example's: the lecture's 98 N and its torques, with g = 9.8.
+  const examples::StaticsArm& arm = examples::statics_arm();
+  const std::string statics = figure_text(ctx, "two-link-statics");
+  INFO(statics);
+  CHECK(statics.find("F=" + num(-arm.tip_force()(1), "%.1f") + "N") != std::string::npos);
+  CHECK(statics.find("98.0N") != std::string::npos);  // the lecture's tip force, not 98.1
+  CHECK(statics.find("=" + num(arm.torques()(0), "%.1f") + "N·m") != std::string::npos);
+  CHECK(statics.find("−196.0N·m") != std::string::npos);
+  CHECK(statics.find("g=9.8m/s²") != std::string::npos);
+
+  const examples::RotatingBody& body = examples::rotating_body();
+  const std::string rigid = figure_text(ctx, "rigid-body");
+  INFO(rigid);
+  CHECK(rigid.find("ω=" + num(body.body.omega.z(), "%g") + "rad/s") != std::string::npos);
+  CHECK(rigid.find("ω̇=" + num(body.body.omegadot.z(), "%g") + "rad/s²") != std::string::npos);
+  const PointAccelerationTerms t = point_acceleration(body.body, body.point);
+  CHECK(rigid.find("=" + num(t.total.norm(), "%.2f") + "m/s²") != std::string::npos);
+
+  const examples::SolidBox& box = examples::box();
+  const std::string solid = figure_text(ctx, "box-inertia");
+  INFO(solid);
+  CHECK(solid.find("Solidbox" + num(box.mass, "%g") + "kg," + num(box.size.x(), "%g") + "×" +
+                   num(box.size.y(), "%g") + "×" + num(box.size.z(), "%g") + "m") != std::string::npos);
+  CHECK(solid.find("=" + num(box.mass_properties().I_com(0, 0), "%.4f") + ",") != std::string::npos);
+}
+
+TEST_CASE("a figure draws the state put into its context", "[figures][examples]") {
+  figures::Context& ctx = fresh_context();
+  ctx.state().statics.theta = Eigen::Vector2d(0.5, 0.5);
+  ctx.state().statics.load_mass = 4;
+  const Eigen::Vector2d tau = planar_2r_statics(1, 1, 0.5, 0.5, Eigen::Vector2d(0, -4 * 9.8));
+  const std::string statics = figure_text(ctx, "two-link-statics");
+  INFO(statics);
+  CHECK(statics.find("holding4kgatθ1=0.5,θ2=0.5") != std::string::npos);
+  CHECK(statics.find("τ1=" + num(tau(0), "%.1f") + "N·m") != std::string::npos);
+  CHECK(statics.find("τ2=" + num(tau(1), "%.1f") + "N·m") != std::string::npos);
+  CHECK(statics.find("−196.0") == std::string::npos);
+
+  ctx.state().rotating_body.body.omega = Vec3(0, 0, 3);
+  const std::string rigid = figure_text(ctx, "rigid-body");
+  INFO(rigid);
+  CHECK(rigid.find("ω=3rad/s") != std::string::npos);
+
+  ctx.state().box.mass = 8;
+  const std::string solid = figure_text(ctx, "box-inertia");
+  INFO(solid);
+  CHECK(solid.find("Solidbox8kg") != std::string::npos);
+}
