@@ -9,10 +9,10 @@ if(TARGET dynlab_ethics)
 endif()
 
 # The exercise list comes from the grader's assignment table (dynlab_grader).
-add_library(dynlab_workbook STATIC src/document.cpp src/content.cpp)
+add_library(dynlab_workbook STATIC src/document.cpp src/content.cpp src/expected.cpp)
 target_include_directories(dynlab_workbook PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_workbook PUBLIC dynlab::dynlab
-                      PRIVATE dynlab_grader dynlab_figures ${workbook_extra_libs}
+                      PRIVATE dynlab_grader dynlab_figures dynlab_examples ${workbook_extra_libs}
                               PkgConfig::CAIRO PkgConfig::PANGOCAIRO dynlab_warnings)
 target_compile_definitions(dynlab_workbook PRIVATE ${workbook_defs})
 
@@ -21,6 +21,6 @@ target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli dynlab_warning
 
 if(DYNLAB_TESTS)
   dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp
-                   LIBS PkgConfig::CAIRO)
+                   LIBS PkgConfig::CAIRO dynlab_workbook dynlab_grader dynlab_examples)
   add_dependencies(workbook_tests workbook)
 endif()

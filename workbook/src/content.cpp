@@ -18,12 +18,14 @@
 #include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/figure.hpp"
+#include "dynlab/workbook/expected.hpp"
 #include "dynlab/workbook/workbook.hpp"
 #ifdef DYNLAB_WORKBOOK_HAVE_ETHICS
 #include "dynlab/ethics/catalogue.hpp"
@@ -101,12 +103,21 @@ std::string Figures::caption(const std::string& name) const {
 
 namespace {
 
-std::string num(double x, int digits = 4) {
-  if (std::abs(x) < 0.5 * std::pow(10.0, -digits)) x = 0;  // no "-0.0000"
+std::string num(double x, int digits = 4) { return number(x, digits); }
+
+/// A parameter of a worked example as typed in prose: its shortest form, a true minus sign.
+std::string par(double x) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
+  std::snprintf(buf, sizeof buf, "%g", x == 0 ? 0.0 : x);
+  const std::string t = buf;
+  return t[0] == '-' ? "−" + t.substr(1) : t;
 }
+
+/// "(x, y, z)" of a worked example's parameters.
+std::string par3(const Vec3& v) { return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")"; }
+
+/// Where an example's numbers come from, as a clause: "the courseware's choice: ...".
+std::string origin(const examples::Provenance& p) { return std::string(examples::to_string(p.source)) + ": " + p.note; }
 
 std::string row_text(const VecX& v, int digits = 4) {
   std::string s;
@@ -132,15 +143,18 @@ struct Numbers {
   Model puma, two;
   VecX qn, qz, qr;
   VecX tau_qn, tau_qn_nograv, G_qn, tau_qd1;
-  MatX M_qn, M_loaded, C_qn, q_traj, tau_traj;
+  MatX M_qn, M_rigid_qn, M_loaded, C_qn, q_traj, tau_traj;
   Vec6 base_wrench;
   double loaded_mass = 0;
+  double puma_g = 0;  ///< |g| of the Puma model (m/s²)
   Eigen::Vector2d statics_tau;
+  const examples::StaticsArm& arm = examples::statics_arm();
+  const examples::RotatingBody& body = examples::rotating_body();
+  const examples::SolidBox& solid = examples::box();
   Planar2rParameters p2;
   Planar2rTerms lag;
   MassProperties box;
   PointAccelerationTerms acc;
-  Vec3 Q{1, 0, 0};
 
   static Model load(const std::string& name) { return Model(load_robot(name).robot); }
   static VecX config(const Model& m, const char* name) {
@@ -162,6 +176,9 @@ struct Numbers {
     tau_qd1 = rne(puma, qn, qd1, zero, nog);
     G_qn = gravload(puma, qn);
     M_qn = inertia(puma, qn);
+    InertiaOptions rigid;
+    rigid.motor_inertia = false;
+    M_rigid_qn = inertia(puma, qn, rigid);
     VecX qd3 = zero;
     qd3(2) = 1;
     C_qn = coriolis(puma, qn, qd3);
@@ -171,20 +188,41 @@ struct Numbers {
     rne(loaded, qn, zero, zero, {}, data);
     base_wrench = data.base_wrench;
     loaded_mass = loaded.total_mass();
+    puma_g = loaded.robot().gravity.norm();
     const auto traj = jtraj(qz, qr, 10);
     q_traj = traj.q;
     tau_traj = rne_trajectory(puma, q_traj, MatX::Zero(q_traj.rows(), q_traj.cols()),
                               MatX::Zero(q_traj.rows(), q_traj.cols()));
-    statics_tau = planar_2r_statics(1, 1, 0, 0, Eigen::Vector2d(0, -98));
+    statics_tau = arm.torques();
     p2 = planar_2r_parameters(two);
     lag = planar_2r_dynamics(p2, {M_PI / 6, -M_PI / 6}, {1, 0}, {0, 0});
-    box = solid_box(2, 0.3, 0.2, 0.1);
-    FrameMotion B;
-    B.omega = Vec3(0, 0, 2);
-    B.omegadot = Vec3(0, 0, 1);
-    acc = point_acceleration(B, {Q});
+    box = solid.mass_properties();
+    acc = point_acceleration(body.body, body.point);
   }
 };
+
+/// The cases file from the source tree's top ("autograder/cases/..."), or as given.
+std::string short_path(const std::string& path) {
+  const auto at = path.find("autograder/");
+  return at == std::string::npos ? path : path.substr(at);
+}
+
+/// The grader's tolerances of an assignment's outputs, as "|a − e| ≤ abs + rel |e|" (each
+/// distinct pair once).
+std::string tolerances(const grader::Assignment& a) {
+  std::vector<std::pair<double, double>> seen;
+  std::string out;
+  for (const auto& f : a.functions)
+    for (const auto& o : f.outputs) {
+      const std::pair<double, double> t{o.abs_tol, o.rel_tol};
+      if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
+      seen.push_back(t);
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "|a − e| ≤ %g + %g |e|", t.first, t.second);
+      out += (out.empty() ? "" : ", or ") + std::string(buf);
+    }
+  return out;
+}
 
 struct Writer {
   Document& d;
@@ -253,8 +291,10 @@ struct Writer {
     }
     questions.clear();
   }
-  void exercises(const std::string& assignment,
-                 const std::map<std::string, std::string>& expected) {
+  /// The assignment's functions; the instructor edition adds, per function, the grader's own
+  /// reference outputs for its first visible case (expected_answers: read from the cases the
+  /// grader uses, not recomputed), then the grading notes.
+  void exercises(const std::string& assignment) {
     section("Programming exercises");
     const grader::Assignment* a = nullptr;
     try {
@@ -278,18 +318,28 @@ struct Writer {
       rows.push_back({"<tt>" + esc(f.name) + "</tt>", num(f.points, 0), outs});
     }
     d.table({"Function", "Points", "Outputs and the lecture equation"}, rows, {0.28, 0.1, 0.62});
-    if (instructor()) {
+    if (!instructor()) return;
+    for (const ExpectedAnswer& e : expected_answers(a->name)) {
       std::vector<std::string> lines;
-      for (const auto& f : a->functions) {
-        auto e = expected.find(f.name);
-        if (e != expected.end()) lines.push_back("<tt>" + esc(f.name) + "</tt>: " + e->second);
+      lines.push_back("Case <tt>" + esc(e.case_id) + "</tt>" + (e.note.empty() ? "" : " — " + esc(e.note)) + ".");
+      std::string inputs;
+      for (const CaseValue& v : e.inputs) {
+        const bool shown = v.values.size() <= 9;
+        inputs += (inputs.empty() ? "" : "; ") + esc(v.name) + " = " +
+                  (shown ? esc(v.text) : std::to_string(v.rows) + "×" + std::to_string(v.cols) + " matrix (in the cases file)");
       }
-      lines.push_back("<i>Grading notes:</i> the grader compares every output with |a − e| ≤ 1e−6 + 1e−6 |e| "
-                      "on its own cases (not only the lecture's examples); points are shared by the "
-                      "cases in proportion to their weights. Check that the student's code does "
-                      "not special-case the examples above.");
-      d.box("Expected outputs (computed by lib) and grading notes", lines, 0.93, 0.98, 0.92);
+      lines.push_back("<i>Inputs:</i> " + inputs + ".");
+      for (const CaseValue& v : e.outputs) lines.push_back("<i>Expected</i> " + esc(v.name) + " = " + esc(v.text));
+      d.box("Expected outputs of " + e.function + " (the grader's reference)", lines, 0.93, 0.98, 0.92);
     }
+    d.box("Grading notes",
+          {"The expected outputs above are the grader's own references for its first visible case of "
+           "each function (<tt>" + esc(short_path(visible_cases_path(a->name))) +
+               "</tt>, written by <tt>make-cases</tt> from the model answers).",
+           "The grader compares every output with " + tolerances(*a) + " on its own cases (not only the "
+           "lecture's examples); points are shared by the cases in proportion to their weights. Check that "
+           "the student's code does not special-case the examples above."},
+          0.93, 0.98, 0.92);
   }
   void check_yourself(const std::vector<std::string>& items) {
     write_questions(d.box_height("Check yourself", items));
@@ -417,18 +467,21 @@ void chapter_rigid_body(Writer& w) {
   d.paragraph("The terms are drawn in " + f1 + ".");
   w.figure(f1, "rigid-body", 0.7);
   w.section("Worked example");
-  d.paragraph("Frame {B} spins about z with Ω = (0, 0, 2) rad/s and Ω̇ = (0, 0, 1) rad/s²; its origin "
-              "is at rest. The point Q = (1, 0, 0) m is fixed in {B}. lib's "
-              "<tt>point_acceleration</tt> gives, term by term:");
+  const examples::RotatingBody& e = n.body;
+  d.paragraph("An arm {B} on a turntable is turned by ᴬ<sub>B</sub>R = rpy" + par3(e.rpy) + " (" +
+              par(e.rpy.z() * 180 / M_PI) + "° about z) from {A}; it turns with Ω = " + par3(e.body.omega) +
+              " rad/s and speeds up with Ω̇ = " + par3(e.body.omegadot) + " rad/s², on a cart whose "
+              "acceleration is <sup>A</sup>V̇<sub>BORG</sub> = " + par3(e.body.vdot) + " m/s². The point Q = " +
+              par3(e.point.position) + " m is fixed in {B}. (The numbers are " + esc(origin(e.provenance)) +
+              "; the lesson and the figure use the same.) lib's <tt>point_acceleration</tt> gives, term by term:");
   auto v3 = [](const Vec3& v) { return "(" + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + ")"; };
   d.table({"Term", "Expression", "Value (m/s²)"},
-          {{"tangential", "Ω̇ × R Q", v3(n.acc.tangential)},
+          {{"origin", "<sup>A</sup>V̇<sub>BORG</sub>", v3(n.acc.origin)},
+           {"tangential", "Ω̇ × R Q", v3(n.acc.tangential)},
            {"centripetal", "Ω × (Ω × R Q)", v3(n.acc.centripetal)},
            {"total", "<sup>A</sup>V̇<sub>Q</sub>", v3(n.acc.total)}},
           {0.25, 0.35, 0.4});
-  w.exercises("rigid-body-acceleration",
-              {{"point_acceleration", "for the example above, total = " + v3(n.acc.total) + " m/s²."},
-               {"angular_acceleration", "with {C} not rotating in {B}, <sup>A</sup>Ω̇<sub>C</sub> = <sup>A</sup>Ω̇<sub>B</sub>."}});
+  w.exercises("rigid-body-acceleration");
   w.section("Paper questions");
   w.paper_question("Why does a point fixed in a frame that rotates at constant angular velocity "
                    "still accelerate? Name the term and its direction.",
@@ -471,16 +524,14 @@ void chapter_inertia(Writer& w) {
               w.next_eq());
   const std::string f = w.next_fig();
   w.section("Worked example");
-  d.paragraph("A solid box of mass 2 kg with sides a = 0.3, b = 0.2, c = 0.1 m (" + f +
-              "); lib's <tt>solid_box</tt> gives the tensor about its centre:");
+  d.paragraph("A solid box of mass " + par(n.solid.mass) + " kg with sides a = " + par(n.solid.size.x()) +
+              ", b = " + par(n.solid.size.y()) + ", c = " + par(n.solid.size.z()) + " m (" + f + "; " +
+              esc(origin(n.solid.provenance)) + ", as in the lesson); lib's <tt>solid_box</tt> gives the tensor "
+              "about its centre:");
   d.math_row({MathItem::t("<sup>C</sup>I = "), MathItem::m(matrix_cells(n.box.I_com, 5)),
               MathItem::t(" kg m²")});
   w.figure(f, "box-inertia", 0.6);
-  w.exercises("inertia-tensors",
-              {{"box_inertia", "for the box above, diag(<sup>C</sup>I) = " +
-                                   num(n.box.I_com(0, 0), 5) + ", " + num(n.box.I_com(1, 1), 5) + ", " +
-                                   num(n.box.I_com(2, 2), 5) + " kg m²."},
-               {"parallel_axis", "moving the box's tensor to a corner adds m (|p|² 𝟙 − p pᵀ)."}});
+  w.exercises("inertia-tensors");
   w.section("Paper questions");
   w.paper_question("Show that I<sub>xx</sub> of a box with sides a, b, c is m (b² + c²)/12.",
                    "∭ (y² + z²) ρ dV over the box: ρ a c b³/12 + ρ a b c³/12 = m (b² + c²)/12. For "
@@ -547,11 +598,7 @@ void chapter_newton_euler(Writer& w) {
   const std::string f2 = w.next_fig();
   d.paragraph("The pose is shown in " + f2 + ".");
   w.figure(f2, "puma-qn", 0.6);
-  w.exercises("newton-euler", {{"rne", "rne(qn, 0, 0) = " + row_text(n.tau_qn) + " N m."},
-                               {"outward_pass", "at rest every ω, ω̇ is zero and v̇ of the base is the "
-                                                "gravity offset (0, 0, 9.81)."},
-                               {"inward_pass", "τ<sub>i</sub> = n<sub>i</sub> · Z<sub>i</sub>, summing to "
-                                               "the numbers above."}});
+  w.exercises("newton-euler");
   w.section("Paper questions");
   w.paper_question("Why does the algorithm start the outward iterations with v̇<sub>0</sub> = (0, 0, g) "
                    "instead of adding gravity to every link?",
@@ -584,6 +631,9 @@ void chapter_eom(Writer& w) {
   d.math_row({MathItem::t("G(q<sub>n</sub>) = "), MathItem::m({cells(n.G_qn)})});
   d.paragraph("Inertia matrix (<tt>p560.inertia(qn)</tt>), diagonal " + row_text(n.M_qn.diagonal()) + ":");
   d.math_row({MathItem::t("M(q<sub>n</sub>) = "), MathItem::m(matrix_cells(n.M_qn))}, w.next_eq());
+  d.paragraph("Like the toolbox's, this M includes the motors' inertia G²J<sub>m</sub> on the diagonal. "
+              "The rigid-body M of the links alone, which the programming exercise asks for, has diagonal " +
+              row_text(n.M_rigid_qn.diagonal()) + ".");
   const std::string f1 = w.next_fig(), f2 = w.next_fig();
   d.paragraph(f1 + " shows M(q<sub>n</sub>) as an image; " + f2 + " the joint trajectory "
               "<tt>jtraj(qz, qr, 10)</tt> whose gravity torques are listed in Table " +
@@ -611,23 +661,21 @@ void chapter_eom(Writer& w) {
   for (int i = 0; i < 6; ++i) wb.push_back(num(n.base_wrench(i)));
   d.math_row({MathItem::t("W<sub>b</sub><sup>T</sup> = "), MathItem::m({wb})});
   d.paragraph("The vertical force " + num(n.base_wrench(2)) + " N equals the total mass " +
-              num(n.loaded_mass, 2) + " kg times g = 9.81 m/s²: at rest the base carries the whole arm.");
+              num(n.loaded_mass, 2) + " kg times g = " + par(n.puma_g) + " m/s²: at rest the base carries the whole arm.");
   const std::string f4 = w.next_fig();
   d.paragraph(f4 + " draws this wrench at the base of the loaded arm.");
   w.figure(f4, "base-wrench", 0.7);
-  w.exercises("equations-of-motion",
-              {{"inertia_matrix", "diag M(qn) = " + row_text(n.M_qn.diagonal()) + "."},
-               {"gravity_torque", "G(qn) = " + row_text(n.G_qn) + "."},
-               {"velocity_torque", "C(qn, q̇) q̇ for q̇ = e<sub>1</sub> = " + row_text(n.tau_qd1) + "."}});
+  w.exercises("equations-of-motion");
   w.section("Paper questions");
   w.paper_question("Why is the vertical base force " + num(n.base_wrench(2)) + " N, independent of the pose?",
                    "At rest the base must carry the weight of every link: Σ m g = " +
-                       num(n.loaded_mass, 2) + " × 9.81 = " + num(n.loaded_mass * 9.81) + " N.");
+                       num(n.loaded_mass, 2) + " × " + par(n.puma_g) + " = " + num(n.loaded_mass * n.puma_g) + " N.");
   w.paper_question("Which entries of M change most with the payload, and why?",
                    "M<sub>11</sub>, M<sub>22</sub>, M<sub>33</sub> (the big joints) gain most: the payload "
                    "sits far from their axes; M<sub>66</sub> is unchanged because the payload is on joint 6's axis.");
   w.check_yourself({"□ I can obtain each term of the equations of motion from rne.",
-                    "□ I can explain 253.6866 N = 25.86 kg × 9.81 m/s²."});
+                    "□ I can explain " + num(n.base_wrench(2)) + " N = " + num(n.loaded_mass, 2) + " kg × " +
+                        par(n.puma_g) + " m/s²."});
 }
 
 // Chapter 5
@@ -671,11 +719,7 @@ void chapter_lagrange(Writer& w) {
   const std::string f = w.next_fig();
   d.paragraph(f + " compares the Lagrangian torques with Newton-Euler along a motion.");
   w.figure(f, "ne-vs-lagrange", 0.75);
-  w.exercises("lagrange", {{"two_link_inertia", "M at the example = [" + num(n.lag.M(0, 0)) + " " +
-                                                    num(n.lag.M(0, 1)) + "; " + num(n.lag.M(1, 0)) + " " +
-                                                    num(n.lag.M(1, 1)) + "]."},
-                           {"two_link_gravity", "G = " + num(n.lag.G(0)) + ", " + num(n.lag.G(1)) + " N m."},
-                           {"two_link_kinetic_energy", "k = " + num(n.lag.k) + " J."}});
+  w.exercises("lagrange");
   w.section("Paper questions");
   w.paper_question("Show that ∂ℒ/∂θ̇ = M(θ) θ̇ for the two-link arm.",
                    "k = ½ θ̇<sup>T</sup> M(θ) θ̇ with M symmetric and u independent of θ̇, so "
@@ -697,7 +741,7 @@ void chapter_statics(Writer& w) {
   w.begin_chapter("Static forces", "ch6");
   w.goals({"• Relate joint torques and task-space forces: τ = J(q)<sup>T</sup> F<sub>tip</sub>.",
            "• State the dimensions of τ, J and F.",
-           "• Compute the torques that hold a 10 kg weight with a two-link arm."});
+           "• Compute the torques that hold a " + par(n.arm.load_mass) + " kg weight with a two-link arm."});
   w.section("Theory");
   d.paragraph("<b>Kinematics</b> studies motion without the forces causing it; <b>kinetics</b> (dynamics) "
               "studies the forces. Statics tells us the joint torques that counteract external "
@@ -710,38 +754,45 @@ void chapter_statics(Writer& w) {
                             "l<sub>1</sub>c<sub>1</sub> + l<sub>2</sub>c<sub>12</sub>"},
                            {"−l<sub>2</sub>s<sub>12</sub>", "l<sub>2</sub>c<sub>12</sub>"}})},
              w.next_eq());
-  w.section("Worked example: holding 10 kg");
-  d.paragraph("At θ<sub>1</sub> = θ<sub>2</sub> = 0 the tip force is F<sub>tip</sub> = (0, −98) N:");
+  const examples::StaticsArm& arm = n.arm;
+  const std::string F = par(-arm.tip_force()(1));  // the weight m g, printed as the lecture does
+  w.section("Worked example: holding " + par(arm.load_mass) + " kg");
+  d.paragraph("At θ<sub>1</sub> = " + par(arm.theta(0)) + ", θ<sub>2</sub> = " + par(arm.theta(1)) +
+              " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " + par(arm.tip_force()(1)) +
+              ") N with m = " + par(arm.load_mass) + " kg and g = " + par(arm.g) + " m/s² (" + esc(origin(arm.load)) +
+              "):");
   d.math_row({MathItem::t("τ = "),
               MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
-              MathItem::m({{"0"}, {"−98"}}), MathItem::t(" = "),
-              MathItem::m({{"−98(l<sub>1</sub> + l<sub>2</sub>)"}, {"−98 l<sub>2</sub>"}})},
+              MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
+              MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
              w.next_eq());
   const std::string f = w.next_fig();
-  d.paragraph("Result: τ<sub>1</sub> = −98(l1+l2) and τ<sub>2</sub> = −98 l2. With l<sub>1</sub> = "
-              "l<sub>2</sub> = 1 m lib's <tt>planar_2r_statics</tt> gives τ = (" +
-              num(n.statics_tau(0), 0) + ", " + num(n.statics_tau(1), 0) + ") N m, i.e. −98(l1+l2) = " +
-              num(n.statics_tau(0), 0) + " (" + f + ").");
+  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F + " l2. With l<sub>1</sub> = " +
+              par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + esc(origin(arm.arm)) +
+              ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
+              num(n.statics_tau(1), 0) + ") N m, i.e. −" + F + "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
+              "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
-  w.exercises("statics", {{"two_link_tip_torques", "l1 = l2 = 1, θ = 0, F = (0, −98): τ = (" +
-                                                        num(n.statics_tau(0), 0) + ", " +
-                                                        num(n.statics_tau(1), 0) + ")."},
-                          {"joint_torques", "τ = Jᵀ W for any wrench; check the dimensions first."},
-                          {"joint_torques_from_force", "uses only the upper three rows of J."}});
+  w.exercises("statics");
   w.section("Paper questions");
   w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
                    "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
-  w.paper_question("Compute τ for the 10 kg example at θ<sub>1</sub> = 90°, θ<sub>2</sub> = 0. Explain.",
-                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (0, 0) — the weight acts along the "
-                   "vertical arm, no moment about the joints.",
+  const Eigen::Vector2d up = planar_2r_statics(arm.l1, arm.l2, M_PI / 2, 0, arm.tip_force());
+  w.paper_question("Compute τ for the " + par(arm.load_mass) + " kg example at θ<sub>1</sub> = 90°, "
+                   "θ<sub>2</sub> = 0. Explain.",
+                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(up(0), 0) + ", " + num(up(1), 0) +
+                       ") — the weight acts along the vertical arm, no moment about the joints.",
                    5);
-  w.check_yourself({"□ I can write Jᵀ for the two-link arm.", "□ I get −196 N m for l1 = l2 = 1."});
+  w.check_yourself({"□ I can write Jᵀ for the two-link arm.",
+                    "□ I get " + num(n.statics_tau(0), 0) + " N m for l1 = " + par(arm.l1) + " m, l2 = " +
+                        par(arm.l2) + " m."});
 }
 
 // Chapter 7
 
 void chapter_ethics(Writer& w) {
   Document& d = w.d;
+  const Numbers& n = w.n;
   w.begin_chapter("Ethics in robotics", "ch7");
   w.goals({"• Define ethics in robotics and its impact areas.",
            "• Discuss dilemmas of human-robot interaction and autonomous weapons.",
@@ -793,9 +844,9 @@ void chapter_ethics(Writer& w) {
            "Your instructor will hand out the scenarios; note the one you discuss here."},
           1.0, 0.93, 0.93);
   w.section("Paper questions");
-  w.paper_question("A collaborative arm holds a 10 kg part near a worker. Which impact areas and "
-                   "principles apply, and which number from Chapter 6 matters?",
-                   "Safety first (the arm must exert −196 N m at joint 1 just to hold the part; a fault "
+  w.paper_question("A collaborative arm holds a " + par(n.arm.load_mass) + " kg part near a worker. Which impact "
+                   "areas and principles apply, and which number from Chapter 6 matters?",
+                   "Safety first (the arm must exert " + num(n.statics_tau(0), 0) + " N m at joint 1 just to hold the part; a fault "
                    "could release or swing it), then accountability and transparency: the worker must know "
                    "the arm's limits. Look for force limits and a protective stop.",
                    6);

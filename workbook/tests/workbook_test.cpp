@@ -15,6 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/examples/worked_examples.hpp"
+#include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/cases.hpp"
+#include "dynlab/workbook/expected.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -302,7 +307,7 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
   const std::string t = squeeze(built().student_text);
   for (const char* words : {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints",
                             "viscous", "Coulomb(", "PointQonabodyrotating", "outward,i=1→3",
-                            "(10kg·g)"})
+                            "(10kg·g,g=9.8m/s²)"})
     CHECK(t.find(words) != std::string::npos);
   // 3D figures' labels are text over their image as well.
   CHECK(t.find("Basewrenchatq") != std::string::npos);
@@ -326,4 +331,99 @@ TEST_CASE("no text outside the page's text block", "[workbook]") {
   CHECK(words > 3000);
   if (outside.size() > 10) outside.resize(10);
   CHECK(outside == std::vector<std::string>{});
+}
+
+TEST_CASE("the instructor edition's expected answers are the grader's references", "[workbook][expected]") {
+  // The grader's references, read here from the source tree's cases (make-cases wrote them from
+  // the model answers), against what expected_answers() hands the workbook and what the printed
+  // instructor edition shows.
+  const std::string printed = squeeze(built().instructor_text);
+  int outputs = 0;
+  for (const dynlab::grader::Assignment& a : dynlab::grader::assignments()) {
+    const dynlab::grader::CaseSet set =
+        dynlab::grader::read_cases(std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/" + a.name + "/visible.xml");
+    const std::vector<dynlab::workbook::ExpectedAnswer> answers = dynlab::workbook::expected_answers(a.name);
+    REQUIRE(answers.size() == a.functions.size());
+    for (std::size_t f = 0; f < answers.size(); ++f) {
+      const dynlab::workbook::ExpectedAnswer& e = answers[f];
+      INFO(a.name << ": " << e.function << " (case " << e.case_id << ")");
+      CHECK(e.function == a.functions[f].name);
+      const dynlab::grader::Case* reference = nullptr;
+      for (const dynlab::grader::Case& c : set.cases)
+        if (c.function == e.function) {
+          reference = &c;
+          break;
+        }
+      REQUIRE(reference != nullptr);
+      CHECK(reference->id == e.case_id);
+      REQUIRE(e.outputs.size() == a.functions[f].outputs.size());
+      CHECK(printed.find(squeeze("Expected outputs of " + e.function)) != std::string::npos);
+      for (const dynlab::workbook::CaseValue& v : e.outputs) {
+        INFO("output " << v.name);
+        const auto r = reference->expected.find(v.name);
+        REQUIRE(r != reference->expected.end());
+        std::vector<double> values;
+        if (r->is_number()) values.push_back(r->get<double>());
+        if (r->is_array())
+          for (const auto& row : *r) {
+            if (row.is_array())
+              for (const auto& x : row) values.push_back(x.get<double>());
+            else
+              values.push_back(row.get<double>());
+          }
+        REQUIRE(values.size() == v.values.size());
+        for (std::size_t k = 0; k < values.size(); ++k)
+          CHECK(std::abs(v.values[k] - values[k]) <= 1e-12 + 1e-12 * std::abs(values[k]));
+        // Each reference, rounded as the workbook prints it, is in the printed text of its line.
+        for (double x : values) {
+          const std::string shown = dynlab::workbook::number(x);
+          CHECK(v.text.find(shown) != std::string::npos);
+          char independent[64];
+          std::snprintf(independent, sizeof independent, "%.4f", std::abs(x) < 0.5e-4 ? 0.0 : x);
+          CHECK(shown == independent);
+        }
+        CHECK(printed.find(squeeze("Expected " + v.name + " = " + v.text)) != std::string::npos);
+        ++outputs;
+      }
+    }
+  }
+  CHECK(outputs >= 18);
+  // The regression of issue 14: the equations-of-motion box gave the toolbox's M with the motor
+  // inertia (3.6594 …) and joint 1's friction as "Cq̇"; the grader expects the rigid-body M.
+  CHECK(printed.find(squeeze("Expected M = [2.8753")) != std::string::npos);
+  CHECK(printed.find(squeeze("diag M(qn) = 3.6594")) == std::string::npos);
+  CHECK(printed.find(squeeze("Expected Cqd = (-0.0957, 0.3858")) != std::string::npos);
+}
+
+namespace {
+/// A worked example's parameter as the test expects it printed: shortest form, a true minus.
+std::string g_(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  const std::string t = buf;
+  return t[0] == '-' ? "−" + t.substr(1) : t;
+}
+std::string g3(const Eigen::Vector3d& v) { return "(" + g_(v.x()) + "," + g_(v.y()) + "," + g_(v.z()) + ")"; }
+}  // namespace
+
+TEST_CASE("the workbook's worked examples are the examples' one definition", "[workbook][examples]") {
+  // The same struct the lessons' defaults and the figures read (dynlab/examples): if the workbook
+  // typed its own numbers, or another copy drifted, these are not on its pages.
+  const std::string t = squeeze(built().student_text);
+  const dynlab::examples::RotatingBody& body = dynlab::examples::rotating_body();
+  CHECK(t.find("Ω=" + g3(body.body.omega) + "rad/s") != std::string::npos);
+  CHECK(t.find("Ω̇=" + g3(body.body.omegadot) + "rad/s²") != std::string::npos);
+  CHECK(t.find("Q=" + g3(body.point.position) + "m") != std::string::npos);
+  CHECK(t.find("V̇BORG=" + g3(body.body.vdot) + "m/s²") != std::string::npos);
+  const dynlab::examples::SolidBox& box = dynlab::examples::box();
+  CHECK(t.find("Asolidboxofmass" + g_(box.mass) + "kgwithsidesa=" + g_(box.size.x()) + ",b=" + g_(box.size.y()) +
+               ",c=" + g_(box.size.z()) + "m") != std::string::npos);
+  CHECK(t.find("Solidbox" + g_(box.mass) + "kg") != std::string::npos);  // the figure beside it
+  const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
+  CHECK(t.find("Ftip=(0,−mg)=(0," + g_(arm.tip_force()(1)) + ")Nwithm=" + g_(arm.load_mass) + "kgandg=" + g_(arm.g) +
+               "m/s²") != std::string::npos);
+  CHECK(t.find("(0,−98)N") != std::string::npos);  // the lecture's tip force
+  CHECK(t.find("l1=" + g_(arm.l1) + "m,l2=" + g_(arm.l2) + "m(thecourseware'schoice") != std::string::npos);
+  CHECK(t.find("98.1N") == std::string::npos);  // the figure's old g = 9.81
+  CHECK(t.find("holding10kg") != std::string::npos);
 }
