@@ -68,4 +68,21 @@ const StaticsArm& statics_arm() {
   return example;
 }
 
+const ToolboxSession& toolbox_session() {
+  static const ToolboxSession example = [] {
+    ToolboxSession e;
+    e.robot = "puma560";
+    e.configuration = "qn";
+    e.jtraj_from = "qz";
+    e.jtraj_to = "qr";
+    e.jtraj_steps = 10;
+    e.coriolis_joint = 2;  // qd = [0 0 1 0 0 0]
+    e.payload_mass = 2.5;
+    e.payload_offset = Vec3(0, 0, 0.1);
+    e.provenance = {Source::lecture, "the lecture's Robotics Toolbox session on mdl_puma560"};
+    return e;
+  }();
+  return example;
+}
+
 }  // namespace dynlab::examples

@@ -57,3 +57,18 @@ TEST_CASE("each source reads as a phrase", "[examples]") {
   CHECK(std::string(examples::to_string(examples::Source::toolbox)) == "the Robotics Toolbox's");
   CHECK(std::string(examples::to_string(examples::Source::ours)) == "the courseware's choice");
 }
+
+TEST_CASE("the toolbox session names poses and a joint the Puma model has", "[examples]") {
+  const examples::ToolboxSession& s = examples::toolbox_session();
+  const Robot& robot = test::robot(s.robot);
+  for (const std::string& name : {s.configuration, s.jtraj_from, s.jtraj_to}) {
+    INFO(name);
+    CHECK(robot.configuration(name) != nullptr);
+  }
+  CHECK(s.coriolis_joint >= 0);
+  CHECK(s.coriolis_joint < robot.n());
+  CHECK(s.jtraj_steps >= 2);
+  CHECK(s.payload_mass == 2.5);  // the lecture's p560.payload(2.5, [0 0 0.1])
+  CHECK_CLOSE(s.payload_offset, Vec3(0, 0, 0.1), (Tolerance{0, 0}));
+  CHECK(s.provenance.source == examples::Source::lecture);
+}

@@ -75,4 +75,19 @@ struct StaticsArm {
 };
 const StaticsArm& statics_arm();
 
+/// The lecture's toolbox session on the Puma 560 (lecture: "Rigid-Body Equations of Motions"):
+/// the robot, the pose every term is evaluated at, the trajectory, the Coriolis velocity and the
+/// payload of its commands, e.g. p560.inertia(qn), jtraj(qz, qr, 10), p560.payload(2.5, [0 0 0.1]).
+struct ToolboxSession {
+  std::string robot;          ///< lib's model name
+  std::string configuration;  ///< the named pose of rne, gravload, inertia, coriolis
+  std::string jtraj_from, jtraj_to;
+  int jtraj_steps = 0;
+  int coriolis_joint = 0;     ///< q̇ = e_j (0-based) for p560.coriolis(qn, qd)
+  double payload_mass = 0;    ///< kg
+  Vec3 payload_offset = Vec3::Zero();  ///< m, in the last link's frame
+  Provenance provenance;
+};
+const ToolboxSession& toolbox_session();
+
 }  // namespace dynlab::examples
