@@ -7,6 +7,7 @@
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "lesson.hpp"
 
@@ -14,13 +15,26 @@ using namespace dynlab;
 
 namespace {
 
+/// The lecture's toolbox session (dynlab/examples): the defaults of this lesson.
+const examples::ToolboxSession& session() { return examples::toolbox_session(); }
+
 struct Args {
   std::string figures;  ///< --figures DIR
   cli::RobotOptions robot;
-  std::string q, qd_coriolis, payload = "2.5,0,0,0.1";
-  int steps = 10;
+  std::string q, qd_coriolis,
+      payload = fmt::format("{},{},{},{}", session().payload_mass, session().payload_offset.x(),
+                            session().payload_offset.y(), session().payload_offset.z());
+  int steps = session().jtraj_steps;
   bool json = false;
 };
+
+/// How the figures name the pose: a configuration's own name ("q<sub>n</sub>"), or plain q.
+std::string pose_label(const Model& m, const std::string& text) {
+  const std::string name = text.empty() ? (m.robot().configuration("qn") ? "qn" : m.robot().configuration("qz") ? "qz" : "")
+                                        : text;
+  if (name.size() > 1 && name[0] == 'q' && m.robot().configuration(name)) return "q<sub>" + name.substr(1) + "</sub>";
+  return "q";
+}
 
 int run(const Args& a) {
   const Model m = cli::load_model(a.robot);
@@ -110,22 +124,36 @@ int run(const Args& a) {
   NewtonEulerData d;
   rne(loaded, q, zero, zero, {}, d);
   page.vector("Wb", d.base_wrench, "N, N·m", "what the base exerts on link 1, frame {0}");
-  page.text(fmt::format("  sum(m) = {:.4f} kg,  × 9.81 = {:.4f} N = Wb_z", loaded.total_mass(),
-                        loaded.total_mass() * 9.81));
+  const double g = loaded.robot().gravity.norm();
+  page.text(fmt::format("  sum(m) = {:.4f} kg,  × {:g} = {:.4f} N = Wb_z", loaded.total_mass(), g, loaded.total_mass() * g));
   doc["base_wrench"] = cli::json_vector(d.base_wrench);
   doc["total_mass_loaded"] = loaded.total_mass();
 
   page.try_this("--payload-effect 5,0,0,0.2 doubles the payload: watch M₁₁ and the base moment grow;\n"
                 "--q qr shows the arm folded up, where gravity needs almost no torque.");
-  lesson::write_figures(a.figures, {"jtraj", "gravity-torques", "inertia-qn", "payload-effect", "coriolis-qn", "friction-joint1", "base-wrench"});
+  // The figures draw this run: its robot, pose, Coriolis velocity, payload and trajectory.
+  lesson::FigureState drawn;
+  drawn.session = session();
+  drawn.session->robot = m.robot().name;
+  drawn.session->jtraj_steps = a.steps;
+  drawn.session->payload_mass = p(0);
+  drawn.session->payload_offset = Vec3(p(1), p(2), p(3));
+  drawn.robot = std::make_shared<const Model>(m);
+  drawn.q = q;
+  drawn.qd = qd_c;
+  drawn.q_label = pose_label(m, a.q);
+  std::vector<std::string> names{"inertia-qn", "payload-effect", "coriolis-qn", "friction-joint1", "base-wrench"};
+  if (qz && qr) names.insert(names.begin(), {"jtraj", "gravity-torques"});  // a trajectory from qz to qr
+  lesson::write_figures(a.figures, names, drawn);
   return page.finish();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F + G + JᵀW in turn.\n"
-               "Default: the Puma 560 at qn, exactly the lecture's commands.",
+  CLI::App app(fmt::format("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F + G + JᵀW in turn.\n"
+                           "Default: the {} at {}, exactly the lecture's commands.",
+                           session().robot == "puma560" ? "Puma 560" : session().robot, session().configuration),
                "lesson-equations-of-motion");
   Args a;
   cli::add_robot_options(app, a.robot);

@@ -87,15 +87,36 @@ int run(const Args& a) {
                         m.total_mass() * g.norm()));
   if (m.robot().name == "puma560" && a.q.empty() && qd.isZero(0) && qdd.isZero(0))
     page.text("  The lecture's Q = p560.rne(qn, qz, qz):  -0.0000  31.6399  6.0351  0.0000  0.0283  0");
-  page.try_this("--gravity 0,0,0 makes every torque vanish at rest; --qd 1,0,0,0,0,0 shows joint 1's\n"
-                "friction (30.5 N·m) and the centripetal forces it causes in links 2 and 3.");
+  {
+    // Joint 1 spinning at 1 rad/s without gravity: its torque is friction alone (lib's rne).
+    VecX e1 = VecX::Zero(m.n());
+    e1(0) = 1;
+    RneOptions spin;
+    spin.gravity = Vec3::Zero();
+    const double joint1 = rne(m, q, e1, VecX::Zero(m.n()), spin)(0);
+    page.try_this(fmt::format("--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows joint 1's\n"
+                              "friction ({:.1f} N·m here) and the centripetal forces it causes in the links beyond.",
+                              [&] {
+                                std::string t = "1";
+                                for (int i = 1; i < m.n(); ++i) t += ",0";
+                                return t;
+                              }(),
+                              joint1));
+  }
 
   page.doc() = {{"lesson", "newton-euler"}, {"robot", m.robot().name}, {"q", cli::json_vector(q)},
                 {"qd", cli::json_vector(qd)}, {"qdd", cli::json_vector(qdd)}, {"gravity", v3(g)},
                 {"outward", outward}, {"inward", inward}, {"tau_rigid", cli::json_vector(d.tau_rigid)},
                 {"tau", cli::json_vector(d.tau)}, {"base_wrench", cli::json_vector(d.base_wrench)},
                 {"total_mass", m.total_mass()}};
-  lesson::write_figures(a.figures, {"newton-euler-flow", "puma-qn"});
+  // The pose figure draws this run's robot at its q (newton-euler-flow is its own planar sketch).
+  lesson::FigureState drawn;
+  drawn.robot = std::make_shared<const Model>(m);
+  drawn.q = q;
+  drawn.q_label = a.q.empty() || !m.robot().configuration(a.q) || a.q.size() < 2 || a.q[0] != 'q'
+                      ? (a.q.empty() && m.robot().configuration("qn") ? "q<sub>n</sub>" : "q")
+                      : "q<sub>" + a.q.substr(1) + "</sub>";
+  lesson::write_figures(a.figures, {"newton-euler-flow", "puma-qn"}, drawn);
   return page.finish();
 }
 

@@ -86,6 +86,11 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
     if (state.rotating_body) context.state().rotating_body = *state.rotating_body;
     if (state.box) context.state().box = *state.box;
     if (state.statics) context.state().statics = *state.statics;
+    if (state.session) context.state().session = *state.session;
+    if (state.robot) context.state().robot = state.robot;
+    if (state.q) context.state().q = *state.q;
+    if (state.qd) context.state().qd = *state.qd;
+    context.state().q_label = state.q_label;
     for (const std::string& name : names)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";

@@ -3,6 +3,7 @@
 // JSON document that carries the same numbers. Lessons compute nothing: they call lib.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/cli/format.hpp"
 #include "dynlab/examples/worked_examples.hpp"
+#include "dynlab/model/model.hpp"
 #include "dynlab/types.hpp"
 
 namespace dynlab::lesson {
@@ -60,6 +62,13 @@ struct FigureState {
   std::optional<examples::RotatingBody> rotating_body;  ///< figure "rigid-body"
   std::optional<examples::SolidBox> box;                ///< figure "box-inertia"
   std::optional<examples::StaticsArm> statics;          ///< figure "two-link-statics"
+  /// The toolbox session's figures (puma-qn, inertia-qn, coriolis-qn, payload-effect,
+  /// base-wrench, jtraj, gravity-torques, friction-joint1): the lesson's session parameters,
+  /// robot, pose (q, named in titles by q_label, markup) and Coriolis velocity.
+  std::optional<examples::ToolboxSession> session;
+  std::shared_ptr<const Model> robot;
+  std::optional<VecX> q, qd;
+  std::string q_label;
 };
 
 /// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing

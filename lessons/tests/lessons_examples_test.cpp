@@ -111,7 +111,13 @@ TEST_CASE("a lesson's --figures draws the example as the generator does, and the
                           Lesson{"lesson-statics", "two-link-statics", "--l1 0.5 --mass 4"},
                           Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--omega 0,0,3"},
                           Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--point 0.3,0.2,0"},
-                          Lesson{"lesson-inertia-tensors", "box-inertia", "--mass 8 --size 0.4,0.3,0.2"}}) {
+                          Lesson{"lesson-inertia-tensors", "box-inertia", "--mass 8 --size 0.4,0.3,0.2"},
+                          Lesson{"lesson-equations-of-motion", "inertia-qn", "--q qr"},
+                          Lesson{"lesson-equations-of-motion", "inertia-qn", "--robot twolink"},
+                          Lesson{"lesson-equations-of-motion", "coriolis-qn", "--qd 1,0,0,0,0,0"},
+                          Lesson{"lesson-equations-of-motion", "payload-effect", "--payload-effect 5,0,0,0.2"},
+                          Lesson{"lesson-equations-of-motion", "gravity-torques", "--steps 5"},
+                          Lesson{"lesson-newton-euler", "puma-qn", "--q qz"}}) {
     INFO(l.name << " " << l.changed);
     const std::string as_defined = lesson_png(l.name, "", l.figure);
     REQUIRE(as_defined.size() > 1000);

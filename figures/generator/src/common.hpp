@@ -67,6 +67,19 @@ int scaled(const Context& ctx, double pixels);
 /// The Puma's named configuration (throws if missing).
 VecX puma_config(const Context& ctx, const std::string& name);
 
+// The toolbox session's state of the context (FigureState): its robot, pose and velocity.
+const Model& session_robot(const Context& ctx);
+/// "Puma 560" for the Puma, the model's own name otherwise.
+std::string robot_title(const Context& ctx);
+VecX session_q(const Context& ctx);
+/// The pose's name in titles, as markup: "q<sub>n</sub>", or the lesson's label.
+std::string session_q_markup(const Context& ctx);
+VecX session_qd(const Context& ctx);
+/// A named configuration of the session's robot (throws FigureError if it has none of that name).
+VecX session_config(const Context& ctx, const std::string& name);
+/// "[a b c]" of a vector with "%g" numbers and real minus signs.
+std::string bracket(const VecX& v);
+
 /// "%.4f"-style number with a real minus sign.
 std::string num(double value, const char* format = "%.2f");
 

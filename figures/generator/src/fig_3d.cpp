@@ -34,26 +34,39 @@ r3::RenderOptions options(int width, int height) {
 
 }  // namespace
 
-r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int width, int height) {
-  const Model& puma = ctx.puma();
-  const VecX q = puma_config(ctx, configuration);
+namespace {
+
+r3::Image render_pose(Context& ctx, const Model& robot, const VecX& q, int width, int height) {
   r3::Scene scene;
   r3::RobotStyle style;
   style.frames = r3::frames_tool | r3::frames_base;
-  scene.add_robot(puma, q, style);
-  scene.add_marker(fkine(puma, q).p, 0.025, r3::palette::marker, true);
+  scene.add_robot(robot, q, style);
+  scene.add_marker(fkine(robot, q).p, 0.025, r3::palette::marker, true);
   return ctx.renderer().render(scene, options(width, height));
+}
+
+}  // namespace
+
+r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int width, int height) {
+  return render_pose(ctx, ctx.puma(), puma_config(ctx, configuration), width, height);
 }
 
 namespace detail {
 
 FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  r3::Image image = render_puma_pose(ctx, configuration, w, h);
+  // The session's pose (qn) is drawn as the context's state: a lesson's robot and q, if it set them.
+  const FigureState& state = ctx.state();
+  const bool as_named = session_robot(ctx).robot().name == ctx.puma().robot().name &&
+                        session_q(ctx) == puma_config(ctx, configuration);
+  const bool session = configuration == state.session.configuration && !as_named;
+  r3::Image image = session ? render_pose(ctx, session_robot(ctx), session_q(ctx), w, h)
+                            : render_puma_pose(ctx, configuration, w, h);
+  const std::string label = session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
+                                    : "Puma 560 at " + pose_markup(configuration);
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
-    page_label(c, "Puma 560 at " + pose_markup(configuration) + ";  tool point ●", {w * 0.03, h * 0.97},
-               plot2d::Anchor::bottom_left, h * 0.03);
+    page_label(c, label + ";  tool point ●", {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.03);
   });
 }
 
@@ -94,8 +107,11 @@ FigurePtr fig_gravity_path(Context& ctx) {
 }
 
 FigurePtr fig_base_wrench(Context& ctx) {
-  const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
-  const VecX qn = puma_config(ctx, "qn");
+  const examples::ToolboxSession& session = ctx.state().session;
+  const Model loaded(with_payload(session_robot(ctx).robot(), session.payload_mass, session.payload_offset));
+  const VecX qn = session_q(ctx);
+  const std::string pose = session_q_markup(ctx);
+  const std::string payload = fmt::format("payload({}, {})", num(session.payload_mass, "%g"), bracket(session.payload_offset));
   const VecX zero = VecX::Zero(loaded.n());
   NewtonEulerData data;
   rne(loaded, qn, zero, zero, {}, data);
@@ -113,11 +129,11 @@ FigurePtr fig_base_wrench(Context& ctx) {
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     const std::string text = fmt::format(
-        "Base wrench at q<sub>n</sub>, payload(2.5, [0 0 0.1]):\n"
+        "Base wrench at {}, {}:\n"
         "<span foreground='#CC1A1F'>f</span> = [{} {} {}] N,  "
         "<span foreground='#8033AD'>n</span> = [{} {} {}] N·m\n"
         "Σm<sub>i</sub> = {} kg,  Σm<sub>i</sub>·g = {} N",
-        num(f.x()), num(f.y()), num(f.z()), num(m.x()), num(m.y()), num(m.z()),
+        pose, payload, num(f.x()), num(f.y()), num(f.z()), num(m.x()), num(m.y()), num(m.z()),
         num(mass), num(mass * g));
     page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
   });

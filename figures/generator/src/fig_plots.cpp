@@ -41,14 +41,36 @@ HeatMap matrix_map(const MatX& values, std::string title, std::string unit, cons
 
 }  // namespace
 
+// The toolbox session's figures draw the context's session state (FigureState): the Puma at qn
+// with the lecture's payload and trajectory, or a lesson's robot and pose.
+
+namespace {
+
+/// "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10)" for the session's trajectory.
+std::string jtraj_markup(const Context& ctx) {
+  const examples::ToolboxSession& s = ctx.state().session;
+  auto name = [](const std::string& c) { return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c; };
+  return fmt::format("jtraj({}, {}, {})", name(s.jtraj_from), name(s.jtraj_to), s.jtraj_steps);
+}
+
+Trajectory session_jtraj(const Context& ctx) {
+  const examples::ToolboxSession& s = ctx.state().session;
+  return jtraj(session_config(ctx, s.jtraj_from), session_config(ctx, s.jtraj_to), s.jtraj_steps);
+}
+
+}  // namespace
+
 FigurePtr fig_jtraj(Context& ctx) {
-  const int n = ctx.puma().n();
-  const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
+  const int n = session_robot(ctx).n();
+  const Trajectory traj = session_jtraj(ctx);
   Panels panels(1, 3);
-  panels.title = "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10)";
+  panels.title = jtraj_markup(ctx);
   const MatX* data[3] = {&traj.q, &traj.qd, &traj.qdd};
   const char* symbols[3] = {"q", "q̇", "q̈"};
   const char* units[3] = {"[rad]", "[rad/T]", "[rad/T²]"};
+  std::string still;  // the joints that do not move, named in the first panel
+  for (int j = 0; j < n; ++j)
+    if (traj.q.col(j).cwiseAbs().maxCoeff() < 1e-12) still += (still.empty() ? "" : ", ") + std::to_string(j + 1);
   for (int k = 0; k < 3; ++k) {
     LinePlot plot;
     plot.x.label = k == 2 ? "t / T (normalised time)" : "";
@@ -62,40 +84,48 @@ FigurePtr fig_jtraj(Context& ctx) {
       ++series;
     }
     plot.add("", {0.0, 1.0}, {0.0, 0.0}, SeriesStyle{Color::hex(0x999999), Dash::dotted});
-    plot.title = k == 0 ? "joints 1, 4, 5, 6 stay at 0" : "";
+    plot.title = k == 0 && !still.empty() ? (still.find(',') == std::string::npos ? "joint " : "joints ") + still +
+                                                (still.find(',') == std::string::npos ? " stays at 0" : " stay at 0")
+                                          : "";
     panels.add(std::move(plot));
   }
   return std::make_shared<Panels>(std::move(panels));
 }
 
 FigurePtr fig_gravity_torques(Context& ctx) {
-  const Model& puma = ctx.puma();
-  const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
+  const Model& robot = session_robot(ctx);
+  const Trajectory traj = session_jtraj(ctx);
   const MatX zero = MatX::Zero(traj.q.rows(), traj.q.cols());
-  const MatX tau = rne_trajectory(puma, traj.q, zero, zero);
+  const MatX tau = rne_trajectory(robot, traj.q, zero, zero);
   LinePlot plot;
-  plot.title = "Gravity torques along jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): rne(q, 0, 0)";
+  plot.title = "Gravity torques along " + jtraj_markup(ctx) + ": rne(q, 0, 0)";
   plot.x.label = "t / T";
   plot.y.label = "τ [N·m]";
-  plot.add_eigen("τ<sub>2</sub>", traj.t, tau.col(1), SeriesStyle{series_color(0), Dash::solid, Marker::circle});
-  plot.add_eigen("τ<sub>3</sub>", traj.t, tau.col(2), SeriesStyle{series_color(1), Dash::dashed, Marker::square});
+  // The shoulder and elbow of a six-joint arm (the lecture's two); every joint of a smaller one.
+  const std::vector<int> joints = robot.n() >= 3 ? std::vector<int>{1, 2} : std::vector<int>{0, 1};
+  for (std::size_t k = 0; k < joints.size() && joints[k] < robot.n(); ++k)
+    plot.add_eigen(fmt::format("τ<sub>{}</sub>", joints[k] + 1), traj.t, tau.col(joints[k]),
+                   SeriesStyle{series_color(static_cast<int>(k)), k ? Dash::dashed : Dash::solid,
+                               k ? Marker::square : Marker::circle});
   plot.legend = LegendPlace::top_right;
   return std::make_shared<LinePlot>(std::move(plot));
 }
 
 FigurePtr fig_inertia_qn(Context& ctx) {
-  const MatX M = inertia(ctx.puma(), puma_config(ctx, "qn"));
-  HeatMap map = matrix_map(M, "M(q<sub>n</sub>), Puma 560", "kg·m²", "%.4f");
+  const MatX M = inertia(session_robot(ctx), session_q(ctx));
+  HeatMap map = matrix_map(M, "M(" + session_q_markup(ctx) + "), " + robot_title(ctx), "kg·m²", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
 FigurePtr fig_payload_effect(Context& ctx) {
-  const VecX qn = puma_config(ctx, "qn");
-  const MatX M = inertia(ctx.puma(), qn);
-  const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
-  const MatX ML = inertia(loaded, qn);
+  const examples::ToolboxSession& s = ctx.state().session;
+  const VecX q = session_q(ctx);
+  const MatX M = inertia(session_robot(ctx), q);
+  const Model loaded(with_payload(session_robot(ctx).robot(), s.payload_mass, s.payload_offset));
+  const MatX ML = inertia(loaded, q);
   Panels panels(3, 1);
-  panels.title = "Payload effect at q<sub>n</sub>: payload(2.5, [0 0 0.1])";
+  panels.title = fmt::format("Payload effect at {}: payload({}, {})", session_q_markup(ctx), num(s.payload_mass, "%g"),
+                             bracket(s.payload_offset));
   const double limit = std::max(M.cwiseAbs().maxCoeff(), ML.cwiseAbs().maxCoeff());
   HeatMap a = matrix_map(M, "M", "kg·m²", "%.3f");
   HeatMap b = matrix_map(ML, "M<sub>loaded</sub>", "kg·m²", "%.3f");
@@ -148,15 +178,14 @@ FigurePtr fig_inertia_grid(Context& ctx) {
 }
 
 FigurePtr fig_coriolis(Context& ctx) {
-  VecX qd = VecX::Zero(ctx.puma().n());
-  qd(2) = 1;
-  const MatX C = coriolis(ctx.puma(), puma_config(ctx, "qn"), qd);
-  HeatMap map = matrix_map(C, "C(q<sub>n</sub>, q̇), q̇ = [0 0 1 0 0 0] rad/s", "N·m·s", "%.4f");
+  const VecX qd = session_qd(ctx);
+  const MatX C = coriolis(session_robot(ctx), session_q(ctx), qd);
+  HeatMap map = matrix_map(C, "C(" + session_q_markup(ctx) + ", q̇), q̇ = " + bracket(qd) + " rad/s", "N·m·s", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
 FigurePtr fig_friction(Context& ctx) {
-  const Body& body = ctx.puma().body(0);
+  const Body& body = session_robot(ctx).body(0);
   Body viscous = body;
   viscous.Tc_pos_link = viscous.Tc_neg_link = 0;
   Body coulomb = body;
@@ -174,7 +203,7 @@ FigurePtr fig_friction(Context& ctx) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] == 0) total[i] = cou[i] = std::nan("");
   LinePlot plot;
-  plot.title = "Friction of Puma joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
+  plot.title = "Friction of " + robot_title(ctx) + " joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
   plot.x.label = "q̇<sub>1</sub> [rad/s]";
   plot.y.label = "τ<sub>f</sub> [N·m]";
   plot.add("total", x, total, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});

@@ -47,6 +47,12 @@ const std::vector<FigureSpec>& registry() {
   static const std::vector<FigureSpec> specs = [] {
     using K = Kind;
     std::vector<FigureSpec> s;
+    // The captions name the worked examples' own numbers (dynlab/examples).
+    const examples::ToolboxSession& tb = examples::toolbox_session();
+    const std::string jtraj_call = "jtraj(" + tb.jtraj_from + ", " + tb.jtraj_to + ", " + std::to_string(tb.jtraj_steps) + ")";
+    const std::string payload_call = "payload(" + num(tb.payload_mass, "%g") + ", " + bracket(tb.payload_offset) + ")";
+    VecX coriolis_qd = VecX::Zero(6);
+    coriolis_qd(tb.coriolis_joint) = 1;
     s.push_back(spec("rigid-body", "A point on a rotating body: velocity, tangential and centripetal acceleration",
                      K::plot, {360, 270}, fig_rigid_body));
     s.push_back(spec("box-inertia", "A solid box, its equivalent inertia ellipsoid and principal axes",
@@ -61,23 +67,23 @@ const std::vector<FigureSpec>& registry() {
     }
     s.push_back(spec("puma-poses", "The Puma 560 at qz, qr, qn and qs (2 x 2 sheet)", K::render,
                      {1024, 768}, fig_puma_poses));
-    s.push_back(spec("jtraj", "jtraj(qz, qr, 10): joint angles, velocities and accelerations",
+    s.push_back(spec("jtraj", jtraj_call + ": joint angles, velocities and accelerations",
                      K::plot, {360, 480}, fig_jtraj));
-    s.push_back(spec("gravity-torques", "Gravity torques of joints 2 and 3 along jtraj(qz, qr, 10)",
+    s.push_back(spec("gravity-torques", "Gravity torques of joints 2 and 3 along " + jtraj_call,
                      K::plot, {360, 230}, fig_gravity_torques));
-    s.push_back(spec("gravity-path", "The Puma ghosted along jtraj(qz, qr, 10), tool path", K::render,
+    s.push_back(spec("gravity-path", "The Puma ghosted along " + jtraj_call + ", tool path", K::render,
                      {1024, 768}, fig_gravity_path));
-    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(qn)", K::plot, {360, 300},
+    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(" + tb.configuration + ")", K::plot, {360, 300},
                      fig_inertia_qn));
-    s.push_back(spec("payload-effect", "M(qn) before and after payload(2.5, [0 0 0.1]), and the difference",
+    s.push_back(spec("payload-effect", "M(" + tb.configuration + ") before and after " + payload_call + ", and the difference",
                      K::plot, {760, 280}, fig_payload_effect));
     s.push_back(spec("inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
                      fig_inertia_grid));
-    s.push_back(spec("coriolis-qn", "The Coriolis matrix C(qn, q̇) for q̇ = [0 0 1 0 0 0]", K::plot,
+    s.push_back(spec("coriolis-qn", "The Coriolis matrix C(" + tb.configuration + ", q̇) for q̇ = " + bracket(coriolis_qd), K::plot,
                      {360, 300}, fig_coriolis));
     s.push_back(spec("friction-joint1", "Friction torque of joint 1: viscous plus asymmetric Coulomb",
                      K::plot, {360, 230}, fig_friction));
-    s.push_back(spec("base-wrench", "The base wrench on the Puma at qn with payload(2.5, [0 0 0.1])",
+    s.push_back(spec("base-wrench", "The base wrench on the Puma at " + tb.configuration + " with " + payload_call,
                      K::render, {1024, 768}, fig_base_wrench));
     s.push_back(spec("two-link-statics",
                      "The two-link arm holding " + num(examples::statics_arm().load_mass, "%g") +
@@ -176,6 +182,46 @@ VecX puma_config(const Context& ctx, const std::string& name) {
 }
 
 std::string num(double value, const char* format) { return plot2d::format_number(value, format); }
+
+const Model& session_robot(const Context& ctx) {
+  return ctx.state().robot ? *ctx.state().robot : ctx.puma();
+}
+
+std::string robot_title(const Context& ctx) {
+  const std::string& name = session_robot(ctx).robot().name;
+  return name == "puma560" ? "Puma 560" : name;
+}
+
+VecX session_config(const Context& ctx, const std::string& name) {
+  const VecX* q = session_robot(ctx).robot().configuration(name);
+  if (!q) throw FigureError(session_robot(ctx).robot().name + " has no configuration " + name);
+  return *q;
+}
+
+VecX session_q(const Context& ctx) {
+  if (ctx.state().q) return *ctx.state().q;
+  const VecX* q = session_robot(ctx).robot().configuration(ctx.state().session.configuration);
+  return q ? *q : VecX::Zero(session_robot(ctx).n());
+}
+
+std::string session_q_markup(const Context& ctx) {
+  if (!ctx.state().q_label.empty()) return ctx.state().q_label;
+  const std::string& c = ctx.state().session.configuration;
+  return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c;
+}
+
+VecX session_qd(const Context& ctx) {
+  if (ctx.state().qd) return *ctx.state().qd;
+  VecX qd = VecX::Zero(session_robot(ctx).n());
+  qd(std::min(ctx.state().session.coriolis_joint, static_cast<int>(qd.size()) - 1)) = 1;
+  return qd;
+}
+
+std::string bracket(const VecX& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? " " : "") + num(v(i), "%g");
+  return s + "]";
+}
 
 void Panels::draw(plot2d::Canvas& canvas, const plot2d::Rect& area) const {
   plot2d::Rect inner = area;

@@ -13,6 +13,7 @@
 #include "dynlab/dynamics/statics.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 
 namespace fs = std::filesystem;
@@ -118,4 +119,25 @@ TEST_CASE("a figure draws the state put into its context", "[figures][examples]"
   const std::string solid = figure_text(ctx, "box-inertia");
   INFO(solid);
   CHECK(solid.find("Solidbox8kg") != std::string::npos);
+}
+
+TEST_CASE("the toolbox session's figures draw the session's robot, pose and payload", "[figures][examples]") {
+  figures::Context& ctx = fresh_context();
+  const examples::ToolboxSession& session = examples::toolbox_session();
+  // As defined: the lecture's session on the Puma at qn.
+  CHECK(figure_text(ctx, "inertia-qn").find("M(qn),Puma560") != std::string::npos);
+  const std::string payload = figure_text(ctx, "payload-effect");
+  CHECK(payload.find("payload(" + num(session.payload_mass, "%g") + ",[0" + "0" + num(session.payload_offset.z(), "%g") +
+                     "])") != std::string::npos);
+  CHECK(figure_text(ctx, "coriolis-qn").find("q̇=[001000]rad/s") != std::string::npos);
+  CHECK(figure_text(ctx, "jtraj").find("jtraj(qz,qr,10)") != std::string::npos);
+
+  // A lesson's state: the twolink arm at its qz, another payload, five steps.
+  ctx.state().robot = std::make_shared<const Model>(load_robot("twolink").robot);
+  ctx.state().q = Eigen::Vector2d(0, 0);
+  ctx.state().q_label = "q<sub>z</sub>";
+  ctx.state().session.payload_mass = 5;
+  CHECK(figure_text(ctx, "inertia-qn").find("M(qz),twolink") != std::string::npos);
+  CHECK(figure_text(ctx, "payload-effect").find("payload(5,") != std::string::npos);
+  CHECK(figure_text(ctx, "coriolis-qn").find("q̇=[01]rad/s") != std::string::npos);
 }

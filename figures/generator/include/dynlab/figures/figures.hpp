@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,6 +38,15 @@ struct FigureState {
   examples::RotatingBody rotating_body = examples::rotating_body();  ///< figure "rigid-body"
   examples::SolidBox box = examples::box();                          ///< figure "box-inertia"
   examples::StaticsArm statics = examples::statics_arm();            ///< figure "two-link-statics"
+  /// The toolbox session's figures (puma-qn, inertia-qn, coriolis-qn, payload-effect,
+  /// base-wrench, jtraj, gravity-torques, friction-joint1, ne-vs-lagrange): the session's pose,
+  /// payload and trajectory, on `robot` (null: the context's Puma) at `q` (unset: the session's
+  /// named configuration of that robot), `q_label` naming q in titles (empty: that name).
+  examples::ToolboxSession session = examples::toolbox_session();
+  std::shared_ptr<const Model> robot;
+  std::optional<VecX> q;
+  std::optional<VecX> qd;  ///< the Coriolis figure's q̇ (unset: e of session.coriolis_joint)
+  std::string q_label;
 };
 
 /// Shared state of one generator run: the 3D renderer (made on first use; its first frame is
