@@ -119,6 +119,18 @@ std::string par3(const Vec3& v) { return "(" + par(v.x()) + ", " + par(v.y()) + 
 /// Where an example's numbers come from, as a clause: "the courseware's choice: ...".
 std::string origin(const examples::Provenance& p) { return std::string(examples::to_string(p.source)) + ": " + p.note; }
 
+/// "jtraj(qz, qr, 10)" of the toolbox session.
+std::string jtraj_call(const examples::ToolboxSession& s) {
+  return "jtraj(" + s.jtraj_from + ", " + s.jtraj_to + ", " + std::to_string(s.jtraj_steps) + ")";
+}
+
+/// "0, 0, 1, 0, 0, 0" of a vector of parameters.
+std::string row_text_commas(const VecX& v) {
+  std::string s;
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + par(v(i));
+  return s;
+}
+
 std::string row_text(const VecX& v, int digits = 4) {
   std::string s;
   for (int i = 0; i < v.size(); ++i) s += (i ? "  " : "") + num(v(i), digits);
@@ -151,6 +163,8 @@ struct Numbers {
   const examples::StaticsArm& arm = examples::statics_arm();
   const examples::RotatingBody& body = examples::rotating_body();
   const examples::SolidBox& solid = examples::box();
+  const examples::ToolboxSession& session = examples::toolbox_session();
+  VecX qd_coriolis;
   Planar2rParameters p2;
   Planar2rTerms lag;
   MassProperties box;
@@ -180,16 +194,18 @@ struct Numbers {
     rigid.motor_inertia = false;
     M_rigid_qn = inertia(puma, qn, rigid);
     VecX qd3 = zero;
-    qd3(2) = 1;
+    qd3(session.coriolis_joint) = 1;
+    qd_coriolis = qd3;
     C_qn = coriolis(puma, qn, qd3);
-    const Model loaded(with_payload(puma.robot(), 2.5, Vec3(0, 0, 0.1)));
+    const Model loaded(with_payload(puma.robot(), session.payload_mass, session.payload_offset));
     M_loaded = inertia(loaded, qn);
     NewtonEulerData data;
     rne(loaded, qn, zero, zero, {}, data);
     base_wrench = data.base_wrench;
     loaded_mass = loaded.total_mass();
     puma_g = loaded.robot().gravity.norm();
-    const auto traj = jtraj(qz, qr, 10);
+    const auto traj = jtraj(config(puma, session.jtraj_from.c_str()), config(puma, session.jtraj_to.c_str()),
+                            session.jtraj_steps);
     q_traj = traj.q;
     tau_traj = rne_trajectory(puma, q_traj, MatX::Zero(q_traj.rows(), q_traj.cols()),
                               MatX::Zero(q_traj.rows(), q_traj.cols()));
@@ -636,7 +652,7 @@ void chapter_eom(Writer& w) {
               row_text(n.M_rigid_qn.diagonal()) + ".");
   const std::string f1 = w.next_fig(), f2 = w.next_fig();
   d.paragraph(f1 + " shows M(q<sub>n</sub>) as an image; " + f2 + " the joint trajectory "
-              "<tt>jtraj(qz, qr, 10)</tt> whose gravity torques are listed in Table " +
+              "<tt>" + jtraj_call(n.session) + "</tt> whose gravity torques are listed in Table " +
               std::to_string(w.chapter) + ".1.");
   w.figure(f1, "inertia-qn", 0.55);
   w.figure(f2, "jtraj", 0.75);
@@ -646,15 +662,16 @@ void chapter_eom(Writer& w) {
                     num(n.tau_traj(i, 1)), num(n.tau_traj(i, 2))});
   d.table({"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (N m)", "τ<sub>3</sub> (N m)"}, rows,
           {0.12, 0.22, 0.22, 0.22, 0.22},
-          "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along jtraj(qz, qr, 10)");
-  d.paragraph("Coriolis matrix for q̇ = (0, 0, 1, 0, 0, 0) (<tt>p560.coriolis(qn, qd)</tt>):");
+          "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_call(n.session));
+  d.paragraph("Coriolis matrix for q̇ = (" + row_text_commas(n.qd_coriolis) + ") (<tt>p560.coriolis(qn, qd)</tt>):");
   d.math_row({MathItem::t("C = "), MathItem::m(matrix_cells(n.C_qn))});
   const std::string f3 = w.next_fig();
   d.paragraph("Friction of joint 1 (viscous and Coulomb, motor side times the gear ratio) is "
               "plotted in " + f3 + ".");
   w.figure(f3, "friction-joint1", 0.7);
   w.section("Payload and base force");
-  d.paragraph("After <tt>p560.payload(2.5, [0 0 0.1])</tt> the inertia grows:");
+  d.paragraph("After <tt>p560.payload(" + par(n.session.payload_mass) + ", [" + par(n.session.payload_offset.x()) + " " +
+              par(n.session.payload_offset.y()) + " " + par(n.session.payload_offset.z()) + "])</tt> the inertia grows:");
   d.math_row({MathItem::t("M<sub>loaded</sub>(q<sub>n</sub>) = "), MathItem::m(matrix_cells(n.M_loaded))});
   d.paragraph("The wrench the base exerts on link 1 (<tt>[Q, Wb] = rne(qn, qz, qz)</tt>):");
   std::vector<std::string> wb;
