@@ -215,7 +215,17 @@ int run(const Args& a) {
 
   page.try_this("--qd 0,0 --qdd 0,0 leaves only gravity: τ = G(θ). --q 1.5708,0 holds the arm straight\n"
                 "up, where G vanishes; --qd 3,0 swings it harder: the drift stays at the integrator's level.");
-  lesson::write_figures(a.figures, {"ne-vs-lagrange"});
+  // The figure compares Newton-Euler and Lagrange along this run's free swing of the arm.
+  lesson::FigureState drawn;
+  drawn.robot = std::make_shared<const Model>(arm);
+  lesson::FigureState::Motion motion{swing.t, swing.q, swing.qd, MatX(swing.q.rows(), swing.q.cols()),
+                                     fmt::format("this lesson's free swing ({:g} s)", a.duration)};
+  for (Eigen::Index s = 0; s < swing.t.size(); ++s)
+    motion.qdd.row(s) = accel(arm, swing.q.row(s).transpose(), swing.qd.row(s).transpose(), VecX::Zero(arm.n()),
+                              free_swing.dynamics)
+                            .transpose();
+  drawn.motion = std::move(motion);
+  lesson::write_figures(a.figures, {"ne-vs-lagrange"}, drawn);
   return page.finish();
 }
 

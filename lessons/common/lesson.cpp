@@ -91,6 +91,9 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
     if (state.q) context.state().q = *state.q;
     if (state.qd) context.state().qd = *state.qd;
     context.state().q_label = state.q_label;
+    if (state.motion)
+      context.state().motion = figures::FigureState::Motion{state.motion->t, state.motion->q, state.motion->qd,
+                                                            state.motion->qdd, state.motion->label};
     for (const std::string& name : names)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";

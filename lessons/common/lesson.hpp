@@ -69,6 +69,13 @@ struct FigureState {
   std::shared_ptr<const Model> robot;
   std::optional<VecX> q, qd;
   std::string q_label;
+  /// The motion of the ne-vs-lagrange figure, on `robot`: samples × n, and its name in the title.
+  struct Motion {
+    VecX t;
+    MatX q, qd, qdd;
+    std::string label;
+  };
+  std::optional<Motion> motion;
 };
 
 /// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing

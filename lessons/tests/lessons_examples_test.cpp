@@ -106,6 +106,7 @@ TEST_CASE("a lesson's --figures draws the example as the generator does, and the
     const char* name;
     const char* figure;
     const char* changed;  ///< options that change what the figure must show
+    bool as_generator = true;  ///< without options, the generator's file (the example as defined)
   };
   for (const Lesson& l : {Lesson{"lesson-statics", "two-link-statics", "--angles 0.5,0.5"},
                           Lesson{"lesson-statics", "two-link-statics", "--l1 0.5 --mass 4"},
@@ -117,11 +118,16 @@ TEST_CASE("a lesson's --figures draws the example as the generator does, and the
                           Lesson{"lesson-equations-of-motion", "coriolis-qn", "--qd 1,0,0,0,0,0"},
                           Lesson{"lesson-equations-of-motion", "payload-effect", "--payload-effect 5,0,0,0.2"},
                           Lesson{"lesson-equations-of-motion", "gravity-torques", "--steps 5"},
-                          Lesson{"lesson-newton-euler", "puma-qn", "--q qz"}}) {
+                          Lesson{"lesson-newton-euler", "puma-qn", "--q qz"},
+                          // The generator audits a random Puma motion; the lesson its own twolink swing.
+                          Lesson{"lesson-lagrange", "ne-vs-lagrange", "--qd 3,0", false}}) {
     INFO(l.name << " " << l.changed);
     const std::string as_defined = lesson_png(l.name, "", l.figure);
     REQUIRE(as_defined.size() > 1000);
-    CHECK(as_defined == generator_png(l.figure));  // one definition: lesson and figure agree
+    if (l.as_generator)
+      CHECK(as_defined == generator_png(l.figure));  // one definition: lesson and figure agree
+    else
+      CHECK(as_defined != generator_png(l.figure));  // the lesson's own motion
     const std::string changed = lesson_png(l.name, l.changed, l.figure);
     REQUIRE(changed.size() > 1000);
     CHECK(changed != as_defined);  // the lesson's own state, not the example's

@@ -215,27 +215,44 @@ FigurePtr fig_friction(Context& ctx) {
 }
 
 FigurePtr fig_ne_vs_lagrange(Context& ctx) {
-  const Model& puma = ctx.puma();
+  // The motion drawn: the one a lesson computed (on its robot), or a random jtraj on the Puma.
+  const bool given = ctx.state().motion.has_value();
+  const Model& puma = given ? session_robot(ctx) : ctx.puma();
   const int n = puma.n();
-  std::mt19937 rng(14);
-  auto random_q = [&] {
-    VecX q(n);
-    for (int j = 0; j < n; ++j) {
-      const auto& lim = puma.robot().links[static_cast<std::size_t>(j)].qlim;
-      const double lo = lim ? lim->lower : -M_PI, hi = lim ? lim->upper : M_PI;
-      q(j) = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-    return q;
-  };
-  const VecX q0 = random_q(), q1 = random_q();
-  const int steps = 60;
-  const VecX t = VecX::LinSpaced(steps, 0, 2);
-  const Trajectory traj = jtraj(q0, q1, t);
+  FigureState::Motion motion;
+  if (given) {
+    motion = *ctx.state().motion;
+  } else {
+    std::mt19937 rng(14);
+    auto random_q = [&] {
+      VecX q(n);
+      for (int j = 0; j < n; ++j) {
+        const auto& lim = puma.robot().links[static_cast<std::size_t>(j)].qlim;
+        const double lo = lim ? lim->lower : -M_PI, hi = lim ? lim->upper : M_PI;
+        q(j) = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+      return q;
+    };
+    const VecX q0 = random_q(), q1 = random_q();
+    motion.t = VecX::LinSpaced(60, 0, 2);
+    const Trajectory traj = jtraj(q0, q1, motion.t);
+    motion.q = traj.q;
+    motion.qd = traj.qd;
+    motion.qdd = traj.qdd;
+    motion.label = "a random jtraj (2 s)";
+  }
+  const int steps = static_cast<int>(motion.t.size());
+  const VecX& t = motion.t;
+  struct {
+    const MatX &q, &qd, &qdd;
+  } traj{motion.q, motion.qd, motion.qdd};
   RneOptions rne_options;
   rne_options.friction = false;
   rne_options.motor_inertia = true;
   LagrangeOptions lagrange_options;
   lagrange_options.motor_inertia = true;
+  // The shoulder and elbow of a six-joint arm; every joint of a smaller one.
+  const int first = n >= 3 ? 1 : 0;
   std::vector<double> err_max, err_2, err_3, times;
   for (int k = 0; k < steps; ++k) {
     const VecX q = traj.q.row(k).transpose(), qd = traj.qd.row(k).transpose(),
@@ -245,16 +262,17 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
                           .cwiseAbs();
     times.push_back(t(k));
     err_max.push_back(diff.maxCoeff());
-    err_2.push_back(diff(1));
-    err_3.push_back(diff(2));
+    err_2.push_back(diff(first));
+    if (first + 1 < n) err_3.push_back(diff(first + 1));
   }
   LinePlot plot;
-  plot.title = "Newton–Euler vs Lagrange along a random jtraj (2 s), Puma 560";
+  plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " + (given ? robot_title(ctx) : "Puma 560");
   plot.x.label = "t [s]";
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};
   plot.add("max over joints", times, err_max, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
-  plot.add("joint 2", times, err_2, SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
-  plot.add("joint 3", times, err_3, SeriesStyle{series_color(2), Dash::dotted, Marker::square});
+  plot.add(fmt::format("joint {}", first + 1), times, err_2, SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
+  if (!err_3.empty())
+    plot.add(fmt::format("joint {}", first + 2), times, err_3, SeriesStyle{series_color(2), Dash::dotted, Marker::square});
   plot.legend = LegendPlace::outside_right;
   return std::make_shared<LinePlot>(std::move(plot));
 }

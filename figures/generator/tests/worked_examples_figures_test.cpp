@@ -141,3 +141,22 @@ TEST_CASE("the toolbox session's figures draw the session's robot, pose and payl
   CHECK(figure_text(ctx, "payload-effect").find("payload(5,") != std::string::npos);
   CHECK(figure_text(ctx, "coriolis-qn").find("q̇=[01]rad/s") != std::string::npos);
 }
+
+TEST_CASE("ne-vs-lagrange draws the motion put into its context", "[figures][examples]") {
+  figures::Context& ctx = fresh_context();
+  CHECK(figure_text(ctx, "ne-vs-lagrange").find("alongarandomjtraj(2s),Puma560") != std::string::npos);
+  const Model twolink(load_robot("twolink").robot);
+  ctx.state().robot = std::make_shared<const Model>(twolink);
+  figures::FigureState::Motion m;
+  m.t = Eigen::Vector3d(0, 0.5, 1);
+  m.q = MatX::Zero(3, 2);
+  m.qd = MatX::Ones(3, 2);
+  m.qdd = MatX::Ones(3, 2);
+  m.label = "a test motion";
+  ctx.state().motion = m;
+  const std::string text = figure_text(ctx, "ne-vs-lagrange");
+  INFO(text);
+  CHECK(text.find("alongatestmotion,twolink") != std::string::npos);
+  CHECK(text.find("joint1") != std::string::npos);
+  CHECK(text.find("joint3") == std::string::npos);  // a two-joint arm
+}

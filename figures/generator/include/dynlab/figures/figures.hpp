@@ -47,6 +47,14 @@ struct FigureState {
   std::optional<VecX> q;
   std::optional<VecX> qd;  ///< the Coriolis figure's q̇ (unset: e of session.coriolis_joint)
   std::string q_label;
+  /// The motion of the ne-vs-lagrange figure, on the session's robot (unset: a random jtraj of
+  /// 2 s on the Puma, the generator's own audit).
+  struct Motion {
+    VecX t;
+    MatX q, qd, qdd;    ///< samples × n
+    std::string label;  ///< what the title calls it, e.g. "the lesson's free swing (2 s)"
+  };
+  std::optional<Motion> motion;
 };
 
 /// Shared state of one generator run: the 3D renderer (made on first use; its first frame is
