@@ -154,7 +154,8 @@ std::vector<std::vector<std::string>> matrix_cells(const MatX& m, int digits = 4
 struct Numbers {
   Model puma, two;
   VecX qn, qz, qr;
-  VecX tau_qn, tau_qn_nograv, G_qn, tau_qd1;
+  VecX tau_qn, tau_qn_nograv, G_qn, tau_qd1, qd1;
+  Eigen::Vector2d lag_theta, lag_thetad, lag_thetadd;  ///< the twolink example's state
   MatX M_qn, M_rigid_qn, M_loaded, C_qn, q_traj, tau_traj;
   Vec6 base_wrench;
   double loaded_mass = 0;
@@ -185,7 +186,7 @@ struct Numbers {
     RneOptions nog;
     nog.gravity = Vec3::Zero();
     tau_qn_nograv = rne(puma, qn, zero, zero, nog);
-    VecX qd1 = zero;
+    qd1 = zero;
     qd1(0) = 1;
     tau_qd1 = rne(puma, qn, qd1, zero, nog);
     G_qn = gravload(puma, qn);
@@ -211,7 +212,10 @@ struct Numbers {
                               MatX::Zero(q_traj.rows(), q_traj.cols()));
     statics_tau = arm.torques();
     p2 = planar_2r_parameters(two);
-    lag = planar_2r_dynamics(p2, {M_PI / 6, -M_PI / 6}, {1, 0}, {0, 0});
+    lag_theta = config(two, "qn");  // the toolbox's qn of mdl_twolink: (π/6, −π/6)
+    lag_thetad = Eigen::Vector2d(1, 0);
+    lag_thetadd = Eigen::Vector2d::Zero();
+    lag = planar_2r_dynamics(p2, lag_theta, lag_thetad, lag_thetadd);
     box = solid.mass_properties();
     acc = point_acceleration(body.body, body.point);
   }
@@ -573,7 +577,7 @@ void chapter_newton_euler(Writer& w) {
   d.equations({"F\t = m v̇<sub>C</sub>", "N\t = <sup>C</sup>I ω̇ + ω × <sup>C</sup>I ω"}, w.next_eq());
   d.paragraph("<i>Determine the joint torques required to follow a specified trajectory, assuming "
               "the joint positions, velocities and accelerations are known.</i> "
-              "<b>Outward iterations</b>, i : 0 → 5:");
+              "<b>Outward iterations</b>, i : 0 → " + std::to_string(n.puma.n() - 1) + ":");
   d.equations(
       {"<sup>i+1</sup>ω<sub>i+1</sub>\t = <sup>i+1</sup><sub>i</sub>R <sup>i</sup>ω<sub>i</sub> + "
        "θ̇<sub>i+1</sub> <sup>i+1</sup>Ẑ<sub>i+1</sub>",
@@ -592,7 +596,7 @@ void chapter_newton_euler(Writer& w) {
        "<sup>i+1</sup>ω̇<sub>i+1</sub> + <sup>i+1</sup>ω<sub>i+1</sub> × <sup>C<sub>i+1</sub></sup>I<sub>i+1</sub> "
        "<sup>i+1</sup>ω<sub>i+1</sub>"},
       w.next_eq());
-  d.paragraph("<b>Inward iterations</b>, i : 6 → 1:");
+  d.paragraph("<b>Inward iterations</b>, i : " + std::to_string(n.puma.n()) + " → 1:");
   d.equations({"<sup>i</sup>f<sub>i</sub>\t = <sup>i</sup><sub>i+1</sub>R <sup>i+1</sup>f<sub>i+1</sub> + "
                "<sup>i</sup>F<sub>i</sub>",
                "<sup>i</sup>n<sub>i</sub>\t = <sup>i</sup>N<sub>i</sub> + <sup>i</sup><sub>i+1</sub>R "
@@ -609,7 +613,7 @@ void chapter_newton_euler(Writer& w) {
   d.math_row({MathItem::t("τ(q<sub>n</sub>) = "), MathItem::m({cells(n.tau_qn)}), MathItem::t(" N m")});
   d.paragraph("so joint 2 needs " + num(n.tau_qn(1)) + " N m and joint 3 " + num(n.tau_qn(2)) +
               " N m. Without gravity, <tt>rne(qn, qz, qz, 'gravity', [0 0 0])</tt> = " +
-              row_text(n.tau_qn_nograv) + ". Spinning joint 1 at 1 rad/s without gravity: " +
+              row_text(n.tau_qn_nograv) + ". Spinning joint 1 at " + par(n.qd1(0)) + " rad/s without gravity: " +
               row_text(n.tau_qd1) + ".");
   const std::string f2 = w.next_fig();
   d.paragraph("The pose is shown in " + f2 + ".");
@@ -723,7 +727,9 @@ void chapter_lagrange(Writer& w) {
   w.section("Worked example: the twolink model");
   d.paragraph("With m<sub>1</sub> = " + num(n.p2.m1, 1) + ", m<sub>2</sub> = " + num(n.p2.m2, 1) +
               " kg, l<sub>1</sub> = " + num(n.p2.l1, 1) + " m, l<sub>c1</sub> = l<sub>c2</sub> = " +
-              num(n.p2.lc1, 2) + " m, at θ = (π/6, −π/6), θ̇ = (1, 0), θ̈ = 0, lib's "
+              num(n.p2.lc1, 2) + " m, at θ = q<sub>n</sub> = (" + num(n.lag_theta(0)) + ", " + num(n.lag_theta(1)) +
+              ") rad, θ̇ = (" + par(n.lag_thetad(0)) + ", " + par(n.lag_thetad(1)) + ") rad/s, θ̈ = (" +
+              par(n.lag_thetadd(0)) + ", " + par(n.lag_thetadd(1)) + ") rad/s², lib's "
               "<tt>planar_2r_dynamics</tt> gives:");
   d.table({"Quantity", "Value"},
           {{"k<sub>1</sub>, k<sub>2</sub> (J)", num(n.lag.k1) + ", " + num(n.lag.k2)},
@@ -794,9 +800,10 @@ void chapter_statics(Writer& w) {
   w.section("Paper questions");
   w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
                    "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
-  const Eigen::Vector2d up = planar_2r_statics(arm.l1, arm.l2, M_PI / 2, 0, arm.tip_force());
-  w.paper_question("Compute τ for the " + par(arm.load_mass) + " kg example at θ<sub>1</sub> = 90°, "
-                   "θ<sub>2</sub> = 0. Explain.",
+  const Eigen::Vector2d raised(M_PI / 2, 0);  // the arm pointing straight up
+  const Eigen::Vector2d up = planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());
+  w.paper_question("Compute τ for the " + par(arm.load_mass) + " kg example at θ<sub>1</sub> = " +
+                       par(raised(0) * 180 / M_PI) + "°, θ<sub>2</sub> = " + par(raised(1) * 180 / M_PI) + "°. Explain.",
                    "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(up(0), 0) + ", " + num(up(1), 0) +
                        ") — the weight acts along the vertical arm, no moment about the joints.",
                    5);

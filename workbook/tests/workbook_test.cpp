@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -426,4 +428,33 @@ TEST_CASE("the workbook's worked examples are the examples' one definition", "[w
   CHECK(t.find("l1=" + g_(arm.l1) + "m,l2=" + g_(arm.l2) + "m(thecourseware'schoice") != std::string::npos);
   CHECK(t.find("98.1N") == std::string::npos);  // the figure's old g = 9.81
   CHECK(t.find("holding10kg") != std::string::npos);
+}
+
+TEST_CASE("no number is typed into the workbook's prose", "[workbook][prose]") {
+  // Every string literal of the chapters' source, markup removed: a decimal number, or a whole
+  // number with a unit, must come from lib or the examples instead. The exceptions are explicit:
+  // font sizes, table numbers and the lecture's number.
+  std::ifstream in(std::string(DYNLAB_SOURCE_DIR) + "/workbook/src/content.cpp");
+  REQUIRE(in.good());
+  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::regex literal(R"re("((?:[^"\\\n]|\\.)*)")re");
+  const std::regex markup(R"(<su[bp]>[^<]*</su[bp]>|<[^>]*>)");
+  const std::regex allowed(R"(DejaVu Sans( Bold)? [0-9.]+|Table [0-9A]+\.[0-9]+|Lecture 14)");
+  const std::regex decimal(R"((^|[^A-Za-z_0-9.])[0-9]+\.[0-9]+)");
+  const std::regex with_unit(R"((^|[^A-Za-z_0-9.])[0-9]+ ?(kg|N·m|N m|N\b|m/s|rad/s|J\b|m\b|°))");
+  std::vector<std::string> typed;
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), literal); it != std::sregex_iterator(); ++it) {
+    std::string text = std::regex_replace((*it)[1].str(), markup, "");
+    text = std::regex_replace(text, allowed, "");
+    if (std::regex_search(text, decimal) || std::regex_search(text, with_unit)) {
+      const auto line = std::count(source.begin(), source.begin() + it->position(), '\n') + 1;
+      typed.push_back("content.cpp:" + std::to_string(line) + ": \"" + (*it)[1].str() + "\"");
+    }
+  }
+  CHECK(typed == std::vector<std::string>{});
+  // The test sees what it must: the sentence issue 14 found.
+  const std::string old = "\"□ I can explain 253.6866 N = 25.86 kg × 9.81 m/s².\"";
+  std::smatch m;
+  REQUIRE(std::regex_search(old, m, literal));
+  CHECK(std::regex_search(std::regex_replace(m[1].str(), markup, ""), decimal));
 }
