@@ -50,9 +50,9 @@ FigurePtr fig_rigid_body(Context& ctx) {
   // The body: an outline around O and Q, drawn for Q at (0.6, 0.35) and carried to where Q is.
   const std::vector<V2> outline0{{-0.25, -0.2}, {0.45, -0.15}, {0.85, 0.3}, {0.7, 0.6}, {0.1, 0.5}, {-0.3, 0.15}};
   const V2 q0(0.6, 0.35), pq = xy(r);
-  const double length = std::max(pq.norm(), 1e-9);
+  const double length = pq.norm() > 1e-9 ? pq.norm() : 1.0;  // Q on the axis: a sketch of unit size
   const V2 u0 = q0.normalized(), n0(-u0.y(), u0.x());
-  const V2 u = pq.norm() > 0 ? V2(pq / length) : V2(1, 0), n(-u.y(), u.x());
+  const V2 u = pq.norm() > 1e-9 ? V2(pq / pq.norm()) : V2(1, 0), n(-u.y(), u.x());
   std::vector<V2> outline;
   for (const V2& p : outline0) outline.push_back(length / q0.norm() * (p.dot(u0) * u + p.dot(n0) * n));
   for (std::size_t i = 0; i < outline.size(); ++i)
@@ -72,7 +72,7 @@ FigurePtr fig_rigid_body(Context& ctx) {
   for (const Vec3* t : {&a.origin, &a.tangential, &a.centripetal, &a.coriolis, &a.relative, &a.total})
     largest = std::max(largest, xy(*t).norm());
   const double sa = largest > 0 ? 0.5 * length / largest : 0;
-  const double sv = v.total.norm() > 0 ? 0.6 * length / xy(v.total).norm() : 0;
+  const double sv = xy(v.total).norm() > 0 ? 0.6 * length / xy(v.total).norm() : 0;
   d.arrow(pq, pq + sv * xy(v.total), fmt::format("v<sub>Q</sub> = {} m/s", num(v.total.norm())),
           arrow_style(okabe_ito::bluish_green));
   if (!a.origin.isZero(0))
