@@ -79,7 +79,7 @@ int run(const Args& a) {
     doc["jtraj_rne"] = cli::json_rows(Q);
   }
 
-  page.section("rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at 1 rad/s");
+  page.section(fmt::format("rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
   const VecX tau_spin = rne(m, q, e1, zero, no_gravity);
   page.vector("Q", tau_spin, "N·m", "joint 1: mostly friction; joints 2, 3: centripetal");
   doc["rne_spin"] = cli::json_vector(tau_spin);
@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
   cli::add_robot_options(app, a.robot);
   app.add_option("--q", a.q, "joint coordinates (default qn)");
   app.add_option("--qd", a.qd_coriolis, "q̇ for the Coriolis matrix (default the lecture's [0 0 1 0 0 0])");
-  app.add_option("--payload-effect", a.payload, "M,X,Y,Z of the payload section (default the lecture's 2.5,0,0,0.1)")
+  app.add_option("--payload-effect", a.payload, "M,X,Y,Z of the payload section (default: the lecture's)")
       ->capture_default_str();
   app.add_option("--steps", a.steps, "jtraj steps")->capture_default_str()->check(CLI::Range(2, 1000));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");

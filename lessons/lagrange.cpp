@@ -232,11 +232,15 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 5: the Lagrangian L = k − u of the planar two-link arm derived step by step, the\n"
-               "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u along fdyn.\n"
-               "Default: twolink (1 kg, 1 m links) at qn = [π/6 −π/6], θ̇ = [1 0.5], θ̈ = [0.5 −1].",
-               "lesson-lagrange");
   Args a;
+  const Model arm(load_robot("twolink").robot);  // the defaults' numbers, as the lesson will use them
+  const Planar2rParameters p = planar_2r_parameters(arm);
+  const VecX qn = cli::joint_vector(arm, "", "--q");
+  CLI::App app(fmt::format("Lesson 5: the Lagrangian L = k − u of the planar two-link arm derived step by step, the\n"
+                           "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u along fdyn.\n"
+                           "Default: twolink ({:g} kg, {:g} m links) at qn = [{:.4f} {:.4f}], θ̇ = [{}], θ̈ = [{}].",
+                           p.m1, p.l1, qn(0), qn(1), a.qd, a.qdd),
+               "lesson-lagrange");
   app.add_option("--q", a.q, "θ1,θ2 (rad) or a named configuration (default qn)");
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();
   app.add_option("--qdd", a.qdd, "θ̈1,θ̈2 (rad/s²)")->capture_default_str();
