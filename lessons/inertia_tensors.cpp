@@ -24,8 +24,7 @@ namespace {
 /// The worked example (dynlab/examples): the default box, its corner and rotation.
 const examples::SolidBox& example() { return examples::box(); }
 
-/// "x,y,z" as an option takes it (for --help and the headings).
-std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
+using lesson::csv;
 
 /// --size, --about and --rpy are empty unless given: then the example's values are used exactly.
 struct Args {
@@ -39,10 +38,6 @@ struct Args {
   bool json = false;
 };
 
-/// The option's vector, or the example's when it was not given.
-Vec3 vec3(const std::string& text, const char* what, const Vec3& example_value) {
-  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
-}
 
 /// The chosen solid: its parameters, its closed form, and how lib models it numerically.
 struct Solid {
@@ -177,7 +172,7 @@ Solid make_solid(const Args& a) {
   Solid s;
   s.kind = a.solid;
   s.mass = positive(a.mass, "--mass");
-  s.size = vec3(a.size, "--size", example().size);
+  s.size = lesson::vector_or(a.size, "--size", example().size);
   for (int i = 0; i < 3; ++i) positive(s.size(i), "--size: every side");
   s.radius = positive(a.radius, "--radius");
   s.inner = positive(a.inner_radius, "--inner-radius");
@@ -229,8 +224,8 @@ void six_table(lesson::Page& page, const std::vector<std::string>& heads, const 
 
 int run(const Args& a) {
   const Solid s = make_solid(a);
-  const Vec3 about = vec3(a.about, "--about", example().about);
-  const Vec3 rpy = vec3(a.rpy, "--rpy", example().rpy);
+  const Vec3 about = lesson::vector_or(a.about, "--about", example().about);
+  const Vec3 rpy = lesson::vector_or(a.rpy, "--rpy", example().rpy);
   const MassProperties closed = closed_form(s);
   const Mat3& I_c = closed.I_com;
   const bool is_mesh = s.kind == "mesh";

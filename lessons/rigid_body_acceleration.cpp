@@ -30,13 +30,7 @@ struct Args {
 
 nlohmann::json v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-/// "x,y,z" as an option takes it (for --help and the labels).
-std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
-
-/// The option's vector, or the example's when it was not given.
-Vec3 vec3(const std::string& text, const char* what, const Vec3& example_value) {
-  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
-}
+using lesson::csv;
 
 std::string sci(double value) { return fmt::format("{:.1e}", value); }
 
@@ -47,16 +41,17 @@ nlohmann::json fd_json(const FiniteDifference& d, const Vec3& formula) {
 
 int run(const Args& a) {
   const examples::RotatingBody& e = example();
-  const Vec3 rpy = vec3(a.rpy, "--rpy", e.rpy);
+  const Vec3 rpy = lesson::vector_or(a.rpy, "--rpy", e.rpy);
   FrameMotion B;
   B.R = a.rpy.empty() ? e.body.R : rpy_to_matrix(rpy);
-  B.omega = vec3(a.omega, "--omega", e.body.omega);
-  B.omegadot = vec3(a.omega_dot, "--omega-dot", e.body.omegadot);
-  B.vdot = vec3(a.origin_acceleration, "--origin-acceleration", e.body.vdot);
-  const PointMotion Q{vec3(a.point, "--point", e.point.position), vec3(a.point_velocity, "--point-velocity", e.point.velocity),
-                      vec3(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
-  const Vec3 c_omega = vec3(a.c_omega, "--c-omega", e.wheel_omega),
-             c_omega_dot = vec3(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
+  B.omega = lesson::vector_or(a.omega, "--omega", e.body.omega);
+  B.omegadot = lesson::vector_or(a.omega_dot, "--omega-dot", e.body.omegadot);
+  B.vdot = lesson::vector_or(a.origin_acceleration, "--origin-acceleration", e.body.vdot);
+  const PointMotion Q{lesson::vector_or(a.point, "--point", e.point.position),
+                      lesson::vector_or(a.point_velocity, "--point-velocity", e.point.velocity),
+                      lesson::vector_or(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
+  const Vec3 c_omega = lesson::vector_or(a.c_omega, "--c-omega", e.wheel_omega),
+             c_omega_dot = lesson::vector_or(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
   if (!(a.h > 0) || !std::isfinite(a.h) || a.h > 0.5)
     throw cli::UsageError("--h must be a positive step of at most 0.5 s");
   const bool fixed = Q.velocity.isZero(0) && Q.acceleration.isZero(0);

@@ -45,6 +45,12 @@ std::string framed(const std::string& symbol, const std::string& frame, const st
   return sup(frame) + symbol + sub(index);
 }
 
+std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
+
+Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value) {
+  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
+}
+
 std::string cell(double value) {
   if (value == 0) return fmt::format("{:>10}", "0");
   return fmt::format("{:>10.4f}", value);

@@ -83,6 +83,11 @@ struct FigureState {
 /// nothing when dir is empty.
 void write_figures(const std::string& dir, const std::vector<std::string>& names, const FigureState& state = {});
 
+/// "x,y,z" as an option takes it, 4 significant digits (for --help and headings).
+std::string csv(const Vec3& v);
+/// The option's 3-vector, or `example_value` exactly when the option was not given (empty text).
+Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value);
+
 /// One numbers-with-4-decimals cell: "-0.0000" style, width 10.
 std::string cell(double value);
 /// Terminal columns of UTF-8 text (combining marks such as the dot of q̇ take none).
