@@ -16,7 +16,9 @@ using namespace dynlab;
 namespace {
 
 /// The lecture's toolbox session (dynlab/examples): the defaults of this lesson.
-const examples::ToolboxSession& session() { return examples::toolbox_session(); }
+const examples::ToolboxSession& session() {
+  return examples::toolbox_session();
+}
 
 struct Args {
   std::string figures;  ///< --figures DIR
@@ -30,9 +32,12 @@ struct Args {
 
 /// How the figures name the pose: a configuration's own name ("q<sub>n</sub>"), or plain q.
 std::string pose_label(const Model& m, const std::string& text) {
-  const std::string name = text.empty() ? (m.robot().configuration("qn") ? "qn" : m.robot().configuration("qz") ? "qz" : "")
+  const std::string name = text.empty() ? (m.robot().configuration("qn")   ? "qn"
+                                           : m.robot().configuration("qz") ? "qz"
+                                                                           : "")
                                         : text;
-  if (name.size() > 1 && name[0] == 'q' && m.robot().configuration(name)) return "q<sub>" + name.substr(1) + "</sub>";
+  if (name.size() > 1 && name[0] == 'q' && m.robot().configuration(name))
+    return "q<sub>" + name.substr(1) + "</sub>";
   return "q";
 }
 
@@ -79,7 +84,8 @@ int run(const Args& a) {
     doc["jtraj_rne"] = cli::json_rows(Q);
   }
 
-  page.section(fmt::format("rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
+  page.section(fmt::format(
+      "rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
   const VecX tau_spin = rne(m, q, e1, zero, no_gravity);
   page.vector("Q", tau_spin, "N·m", "joint 1: mostly friction; joints 2, 3: centripetal");
   doc["rne_spin"] = cli::json_vector(tau_spin);
@@ -125,7 +131,8 @@ int run(const Args& a) {
   rne(loaded, q, zero, zero, {}, d);
   page.vector("Wb", d.base_wrench, "N, N·m", "what the base exerts on link 1, frame {0}");
   const double g = loaded.robot().gravity.norm();
-  page.text(fmt::format("  sum(m) = {:.4f} kg,  × {:g} = {:.4f} N = Wb_z", loaded.total_mass(), g, loaded.total_mass() * g));
+  page.text(fmt::format("  sum(m) = {:.4f} kg,  × {:g} = {:.4f} N = Wb_z", loaded.total_mass(), g,
+                        loaded.total_mass() * g));
   doc["base_wrench"] = cli::json_vector(d.base_wrench);
   doc["total_mass_loaded"] = loaded.total_mass();
 
@@ -142,8 +149,10 @@ int run(const Args& a) {
   drawn.q = q;
   drawn.qd = qd_c;
   drawn.q_label = pose_label(m, a.q);
-  std::vector<std::string> names{"inertia-qn", "payload-effect", "coriolis-qn", "friction-joint1", "base-wrench"};
-  if (qz && qr) names.insert(names.begin(), {"jtraj", "gravity-torques"});  // a trajectory from qz to qr
+  std::vector<std::string> names{"inertia-qn", "payload-effect", "coriolis-qn", "friction-joint1",
+                                 "base-wrench"};
+  if (qz && qr)
+    names.insert(names.begin(), {"jtraj", "gravity-torques"});  // a trajectory from qz to qr
   lesson::write_figures(a.figures, names, drawn);
   return page.finish();
 }
@@ -151,15 +160,18 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app(fmt::format("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F + G + JᵀW in turn.\n"
+  CLI::App app(fmt::format("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F "
+                           "+ G + JᵀW in turn.\n"
                            "Default: the {} at {}, exactly the lecture's commands.",
-                           session().robot == "puma560" ? "Puma 560" : session().robot, session().configuration),
+                           session().robot == "puma560" ? "Puma 560" : session().robot,
+                           session().configuration),
                "lesson-equations-of-motion");
   Args a;
   cli::add_robot_options(app, a.robot);
   app.add_option("--q", a.q, "joint coordinates (default qn)");
   app.add_option("--qd", a.qd_coriolis, "q̇ for the Coriolis matrix (default the lecture's [0 0 1 0 0 0])");
-  app.add_option("--payload-effect", a.payload, "M,X,Y,Z of the payload section (default: the lecture's)")
+  app.add_option("--payload-effect", a.payload,
+                 "M,X,Y,Z of the payload section (default: the lecture's)")
       ->capture_default_str();
   app.add_option("--steps", a.steps, "jtraj steps")->capture_default_str()->check(CLI::Range(2, 1000));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");

@@ -22,7 +22,9 @@ using namespace dynlab;
 namespace {
 
 /// The worked example (dynlab/examples): the default box, its corner and rotation.
-const examples::SolidBox& example() { return examples::box(); }
+const examples::SolidBox& example() {
+  return examples::box();
+}
 
 using lesson::csv;
 
@@ -37,7 +39,6 @@ struct Args {
   std::string about, rpy;
   bool json = false;
 };
-
 
 /// The chosen solid: its parameters, its closed form, and how lib models it numerically.
 struct Solid {
@@ -436,16 +437,19 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   const examples::SolidBox& e = example();
-  CLI::App app(fmt::format("Lesson 2: the inertia tensor of a solid by its closed form and by the six volume\n"
-                           "integrals (voxels, triangle mesh), shifted, rotated, diagonalised and checked.\n"
-                           "Default: a {:g} kg box {:g} × {:g} × {:g} m ({}); about its corner it\n"
-                           "gives Craig's example, Ixx = m(b² + c²)/3, Ixy = m a b / 4 (the tensor holds −Ixy).",
-                           e.mass, e.size.x(), e.size.y(), e.size.z(), examples::to_string(e.provenance.source)),
-               "lesson-inertia-tensors");
+  CLI::App app(
+      fmt::format(
+          "Lesson 2: the inertia tensor of a solid by its closed form and by the six volume\n"
+          "integrals (voxels, triangle mesh), shifted, rotated, diagonalised and checked.\n"
+          "Default: a {:g} kg box {:g} × {:g} × {:g} m ({}); about its corner it\n"
+          "gives Craig's example, Ixx = m(b² + c²)/3, Ixy = m a b / 4 (the tensor holds −Ixy).",
+          e.mass, e.size.x(), e.size.y(), e.size.z(), examples::to_string(e.provenance.source)),
+      "lesson-inertia-tensors");
   Args a;
   app.add_option("--solid", a.solid, "box, cylinder, hollow-cylinder, sphere, rod or mesh")->capture_default_str();
   app.add_option("--mass", a.mass, "mass m (kg)")->capture_default_str();
-  app.add_option("--size", a.size, "box sides a,b,c along x,y,z (m)")->default_str(csv(example().size));
+  app.add_option("--size", a.size, "box sides a,b,c along x,y,z (m)")
+      ->default_str(csv(example().size));
   app.add_option("--radius", a.radius, "radius of cylinder, sphere, tube (outer), mesh prism (m)")->capture_default_str();
   app.add_option("--inner-radius", a.inner_radius, "inner radius of the hollow cylinder (m)")->capture_default_str();
   app.add_option("--height", a.height, "height of cylinder, tube and mesh prism, along z (m)")->capture_default_str();
@@ -453,7 +457,8 @@ int main(int argc, char** argv) {
   app.add_option("--facets", a.facets, "sides of the mesh prism (--solid mesh)")->capture_default_str();
   app.add_option("--about", a.about, "point X,Y,Z for the parallel-axis theorem (m, solid's frame)")
       ->default_str(csv(example().about));
-  app.add_option("--rpy", a.rpy, "roll,pitch,yaw (rad) of the axes the tensor is rotated to")->default_str(csv(example().rpy));
+  app.add_option("--rpy", a.rpy, "roll,pitch,yaw (rad) of the axes the tensor is rotated to")
+      ->default_str(csv(example().rpy));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

@@ -218,11 +218,12 @@ int run(const Args& a) {
   // The figure compares Newton-Euler and Lagrange along this run's free swing of the arm.
   lesson::FigureState drawn;
   drawn.robot = std::make_shared<const Model>(arm);
-  lesson::FigureState::Motion motion{swing.t, swing.q, swing.qd, MatX(swing.q.rows(), swing.q.cols()),
+  lesson::FigureState::Motion motion{swing.t, swing.q, swing.qd,
+                                     MatX(swing.q.rows(), swing.q.cols()),
                                      fmt::format("this lesson's free swing ({:g} s)", a.duration)};
   for (Eigen::Index s = 0; s < swing.t.size(); ++s)
-    motion.qdd.row(s) = accel(arm, swing.q.row(s).transpose(), swing.qd.row(s).transpose(), VecX::Zero(arm.n()),
-                              free_swing.dynamics)
+    motion.qdd.row(s) = accel(arm, swing.q.row(s).transpose(), swing.qd.row(s).transpose(),
+                              VecX::Zero(arm.n()), free_swing.dynamics)
                             .transpose();
   drawn.motion = std::move(motion);
   lesson::write_figures(a.figures, {"ne-vs-lagrange"}, drawn);
@@ -233,14 +234,19 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   Args a;
-  const Model arm(load_robot("twolink").robot);  // the defaults' numbers, as the lesson will use them
+  const Model arm(
+      load_robot("twolink").robot);  // the defaults' numbers, as the lesson will use them
   const Planar2rParameters p = planar_2r_parameters(arm);
   const VecX qn = cli::joint_vector(arm, "", "--q");
-  CLI::App app(fmt::format("Lesson 5: the Lagrangian L = k − u of the planar two-link arm derived step by step, the\n"
-                           "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u along fdyn.\n"
-                           "Default: twolink ({:g} kg, {:g} m links) at qn = [{:.4f} {:.4f}], θ̇ = [{}], θ̈ = [{}].",
-                           p.m1, p.l1, qn(0), qn(1), a.qd, a.qdd),
-               "lesson-lagrange");
+  CLI::App app(
+      fmt::format(
+          "Lesson 5: the Lagrangian L = k − u of the planar two-link arm derived step by step, "
+          "the\n"
+          "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u "
+          "along fdyn.\n"
+          "Default: twolink ({:g} kg, {:g} m links) at qn = [{:.4f} {:.4f}], θ̇ = [{}], θ̈ = [{}].",
+          p.m1, p.l1, qn(0), qn(1), a.qd, a.qdd),
+      "lesson-lagrange");
   app.add_option("--q", a.q, "θ1,θ2 (rad) or a named configuration (default qn)");
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();
   app.add_option("--qdd", a.qdd, "θ̈1,θ̈2 (rad/s²)")->capture_default_str();

@@ -94,14 +94,15 @@ int run(const Args& a) {
     RneOptions spin;
     spin.gravity = Vec3::Zero();
     const double joint1 = rne(m, q, e1, VecX::Zero(m.n()), spin)(0);
-    page.try_this(fmt::format("--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows joint 1's\n"
-                              "friction ({:.1f} N·m here) and the centripetal forces it causes in the links beyond.",
-                              [&] {
-                                std::string t = "1";
-                                for (int i = 1; i < m.n(); ++i) t += ",0";
-                                return t;
-                              }(),
-                              joint1));
+    page.try_this(fmt::format(
+        "--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows joint 1's\n"
+        "friction ({:.1f} N·m here) and the centripetal forces it causes in the links beyond.",
+        [&] {
+          std::string t = "1";
+          for (int i = 1; i < m.n(); ++i) t += ",0";
+          return t;
+        }(),
+        joint1));
   }
 
   page.doc() = {{"lesson", "newton-euler"}, {"robot", m.robot().name}, {"q", cli::json_vector(q)},

@@ -15,7 +15,9 @@ using namespace dynlab;
 namespace {
 
 /// The worked example (dynlab/examples): every default of this lesson.
-const examples::RotatingBody& example() { return examples::rotating_body(); }
+const examples::RotatingBody& example() {
+  return examples::rotating_body();
+}
 
 /// Each option is empty unless given: then the example's value is used exactly.
 struct Args {
@@ -47,9 +49,10 @@ int run(const Args& a) {
   B.omega = lesson::vector_or(a.omega, "--omega", e.body.omega);
   B.omegadot = lesson::vector_or(a.omega_dot, "--omega-dot", e.body.omegadot);
   B.vdot = lesson::vector_or(a.origin_acceleration, "--origin-acceleration", e.body.vdot);
-  const PointMotion Q{lesson::vector_or(a.point, "--point", e.point.position),
-                      lesson::vector_or(a.point_velocity, "--point-velocity", e.point.velocity),
-                      lesson::vector_or(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
+  const PointMotion Q{
+      lesson::vector_or(a.point, "--point", e.point.position),
+      lesson::vector_or(a.point_velocity, "--point-velocity", e.point.velocity),
+      lesson::vector_or(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
   const Vec3 c_omega = lesson::vector_or(a.c_omega, "--c-omega", e.wheel_omega),
              c_omega_dot = lesson::vector_or(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
   if (!(a.h > 0) || !std::isfinite(a.h) || a.h > 0.5)
@@ -61,11 +64,12 @@ int run(const Args& a) {
   page.title("Lesson 1 — Acceleration of a rigid body");
   page.text("A body {B} moves relative to a frame {A}: its origin accelerates, it turns with ᴬΩ_B and\n"
             "spins up with ᴬΩ̇_B. How fast does a point Q of the body accelerate, seen from {A}?");
-  page.text(fmt::format("The worked example (the defaults): an arm on a turntable, {:g}° round from {{A}}'s x axis,\n"
-                        "turning at {:g} rad/s and speeding up at {:g} rad/s², on a cart accelerating at {:g} m/s²;\n"
-                        "Q sits {:g} m out on it. Its numbers are {}:\n{}.",
-                        e.rpy.z() * 180 / M_PI, e.body.omega.norm(), e.body.omegadot.norm(), e.body.vdot.norm(),
-                        e.point.position.norm(), examples::to_string(e.provenance.source), e.provenance.note));
+  page.text(fmt::format(
+      "The worked example (the defaults): an arm on a turntable, {:g}° round from {{A}}'s x axis,\n"
+      "turning at {:g} rad/s and speeding up at {:g} rad/s², on a cart accelerating at {:g} m/s²;\n"
+      "Q sits {:g} m out on it. Its numbers are {}:\n{}.",
+      e.rpy.z() * 180 / M_PI, e.body.omega.norm(), e.body.omegadot.norm(), e.body.vdot.norm(),
+      e.point.position.norm(), examples::to_string(e.provenance.source), e.provenance.note));
 
   page.section("Definitions: accelerations are the time derivatives of velocities");
   page.equation("ᴮV̇_Q = d/dt ᴮV_Q = lim_{Δt→0} (ᴮV_Q(t + Δt) − ᴮV_Q(t)) / Δt");
@@ -177,24 +181,31 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   const examples::RotatingBody& e = example();
-  CLI::App app(fmt::format("Lesson 1: the acceleration of a point of a moving body, term by term, and the\n"
-                           "composition of angular accelerations, each checked against finite differences.\n"
-                           "Default: an arm at {:g}° turning at Ω = [{}] rad/s, Ω̇ = [{}] rad/s², on a cart\n"
-                           "accelerating at {:g} m/s²; Q = [{}] m in the arm; a wheel spinning at {:g} rad/s on it.",
-                           e.rpy.z() * 180 / M_PI, csv(e.body.omega), csv(e.body.omegadot), e.body.vdot.norm(),
-                           csv(e.point.position), e.wheel_omega.norm()),
-               "lesson-rigid-body-acceleration");
+  CLI::App app(
+      fmt::format(
+          "Lesson 1: the acceleration of a point of a moving body, term by term, and the\n"
+          "composition of angular accelerations, each checked against finite differences.\n"
+          "Default: an arm at {:g}° turning at Ω = [{}] rad/s, Ω̇ = [{}] rad/s², on a cart\n"
+          "accelerating at {:g} m/s²; Q = [{}] m in the arm; a wheel spinning at {:g} rad/s on it.",
+          e.rpy.z() * 180 / M_PI, csv(e.body.omega), csv(e.body.omegadot), e.body.vdot.norm(),
+          csv(e.point.position), e.wheel_omega.norm()),
+      "lesson-rigid-body-acceleration");
   Args a;
   app.add_option("--omega", a.omega, "ᴬΩ_B, X,Y,Z (rad/s, in {A})")->default_str(csv(e.body.omega));
-  app.add_option("--omega-dot", a.omega_dot, "ᴬΩ̇_B, X,Y,Z (rad/s², in {A})")->default_str(csv(e.body.omegadot));
+  app.add_option("--omega-dot", a.omega_dot, "ᴬΩ̇_B, X,Y,Z (rad/s², in {A})")
+      ->default_str(csv(e.body.omegadot));
   app.add_option("--rpy", a.rpy, "ᴬ_BR as roll,pitch,yaw (rad)")->default_str(csv(e.rpy));
   app.add_option("--point", a.point, "ᴮQ, X,Y,Z (m, in {B})")->default_str(csv(e.point.position));
-  app.add_option("--point-velocity", a.point_velocity, "ᴮV_Q (m/s, in {B})")->default_str(csv(e.point.velocity));
+  app.add_option("--point-velocity", a.point_velocity, "ᴮV_Q (m/s, in {B})")
+      ->default_str(csv(e.point.velocity));
   app.add_option("--point-acceleration", a.point_acceleration, "ᴮV̇_Q (m/s², in {B})")
       ->default_str(csv(e.point.acceleration));
-  app.add_option("--origin-acceleration", a.origin_acceleration, "ᴬV̇_BORG (m/s², in {A})")->default_str(csv(e.body.vdot));
-  app.add_option("--c-omega", a.c_omega, "ᴮΩ_C of the wheel {C} (rad/s, in {B})")->default_str(csv(e.wheel_omega));
-  app.add_option("--c-omega-dot", a.c_omega_dot, "ᴮΩ̇_C (rad/s², in {B})")->default_str(csv(e.wheel_omegadot));
+  app.add_option("--origin-acceleration", a.origin_acceleration, "ᴬV̇_BORG (m/s², in {A})")
+      ->default_str(csv(e.body.vdot));
+  app.add_option("--c-omega", a.c_omega, "ᴮΩ_C of the wheel {C} (rad/s, in {B})")
+      ->default_str(csv(e.wheel_omega));
+  app.add_option("--c-omega-dot", a.c_omega_dot, "ᴮΩ̇_C (rad/s², in {B})")
+      ->default_str(csv(e.wheel_omegadot));
   app.add_option("--h", a.h, "finite-difference step Δt (s)")->capture_default_str();
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);

@@ -1,11 +1,12 @@
 // Lesson 6: static forces, τ = J(q)ᵀ F_tip (lecture: "Static Forces", the two-link arm holding
 // 10 kg at its tip).
+#include "dynlab/dynamics/statics.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
 
 #include "dynlab/dynamics/gravity.hpp"
-#include "dynlab/dynamics/statics.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "lesson.hpp"
@@ -15,7 +16,9 @@ using namespace dynlab;
 namespace {
 
 /// The worked example (dynlab/examples): the lecture's 10 kg, the courseware's arm.
-const examples::StaticsArm& example() { return examples::statics_arm(); }
+const examples::StaticsArm& example() {
+  return examples::statics_arm();
+}
 
 struct Args {
   std::string figures;  ///< --figures DIR
@@ -32,7 +35,8 @@ int run(const Args& a) {
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
   page.title("Lesson 6 — Static forces: τ = J(q)ᵀ F_tip");
-  page.text(fmt::format("What joint torques hold a {:g} kg weight at the tip of the two-link arm?", a.mass));
+  page.text(fmt::format("What joint torques hold a {:g} kg weight at the tip of the two-link arm?",
+                        a.mass));
 
   page.section("Dimensions");
   page.text("  τ is n×1, J is 6×n, F is 6×1: Jᵀ (n×6) times F (6×1) gives n torques.\n"
@@ -45,14 +49,17 @@ int run(const Args& a) {
   const double weight = a.mass * a.g;
   page.text(fmt::format("  F_tip = [0, −m g] = [0, −{:g}] N   (m = {:g} kg, g = {:g} m/s²)", weight, a.mass, a.g));
   const examples::StaticsArm& e = example();
-  page.text(fmt::format("  Where the example's numbers come from:\n"
-                        "    m = {:g} kg, θ₁ = {:g}, θ₂ = {:g}, g = {:g} m/s² (m g = {:g} N): {}\n      ({})\n"
-                        "    l₁ = {:g} m, l₂ = {:g} m, links of {:g} kg: {}\n      ({})",
-                        e.load_mass, e.theta(0), e.theta(1), e.g, -e.tip_force()(1), examples::to_string(e.load.source),
-                        e.load.note, e.l1, e.l2, e.link_mass, examples::to_string(e.arm.source), e.arm.note));
+  page.text(fmt::format(
+      "  Where the example's numbers come from:\n"
+      "    m = {:g} kg, θ₁ = {:g}, θ₂ = {:g}, g = {:g} m/s² (m g = {:g} N): {}\n      ({})\n"
+      "    l₁ = {:g} m, l₂ = {:g} m, links of {:g} kg: {}\n      ({})",
+      e.load_mass, e.theta(0), e.theta(1), e.g, -e.tip_force()(1),
+      examples::to_string(e.load.source), e.load.note, e.l1, e.l2, e.link_mass,
+      examples::to_string(e.arm.source), e.arm.note));
 
   page.section("At θ₁ = θ₂ = 0");
-  page.equation(fmt::format("τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0:g}] = [ −{0:g} (l₁ + l₂) ; −{0:g} l₂ ]", weight));
+  page.equation(fmt::format(
+      "τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0:g}] = [ −{0:g} (l₁ + l₂) ; −{0:g} l₂ ]", weight));
   const Eigen::Vector2d F(0, -weight);
   const Eigen::Vector2d tau0 = planar_2r_statics(a.l1, a.l2, 0, 0, F);
   page.text(fmt::format("  with l₁ = {:g} m, l₂ = {:g} m:  τ = [ {:.4f}, {:.4f} ] N·m", a.l1, a.l2, tau0(0), tau0(1)));
@@ -82,7 +89,8 @@ int run(const Args& a) {
   page.section(fmt::format("The Puma 560 at qn holding {:g} kg: the tool pushes up, F = [0 0 +m g]", a.payload));
   const Model puma(load_robot("puma560").robot);
   const VecX qn = *puma.robot().configuration("qn");
-  const VecX tau_puma = statics_force(puma, qn, Vec3(0, 0, a.payload * puma.robot().gravity.norm()));
+  const VecX tau_puma =
+      statics_force(puma, qn, Vec3(0, 0, a.payload * puma.robot().gravity.norm()));
   page.vector("τ = J_pᵀ F", tau_puma, "N·m", "what the motors add to hold the load");
   page.vector("G(qn)", gravload(puma, qn), "N·m", "the arm's own weight, for scale");
   doc["puma_payload_tau"] = cli::json_vector(tau_puma);
@@ -103,11 +111,13 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   const examples::StaticsArm& e = example();
-  CLI::App app(fmt::format("Lesson 6: static forces τ = JᵀF — the two-link arm holding {0:g} kg at its tip.\n"
-                           "Default: the lecture's example, l1 = {1:g} m, l2 = {2:g} m, θ1 = {3:g}, θ2 = {4:g},\n"
-                           "F_tip = [0 {5:g}] N (g = {6:g} m/s²).",
-                           e.load_mass, e.l1, e.l2, e.theta(0), e.theta(1), e.tip_force()(1), e.g),
-               "lesson-statics");
+  CLI::App app(
+      fmt::format(
+          "Lesson 6: static forces τ = JᵀF — the two-link arm holding {0:g} kg at its tip.\n"
+          "Default: the lecture's example, l1 = {1:g} m, l2 = {2:g} m, θ1 = {3:g}, θ2 = {4:g},\n"
+          "F_tip = [0 {5:g}] N (g = {6:g} m/s²).",
+          e.load_mass, e.l1, e.l2, e.theta(0), e.theta(1), e.tip_force()(1), e.g),
+      "lesson-statics");
   Args a;
   app.add_option("--l1", a.l1, "length of link 1 (m)")->capture_default_str();
   app.add_option("--l2", a.l2, "length of link 2 (m)")->capture_default_str();

@@ -45,7 +45,9 @@ std::string framed(const std::string& symbol, const std::string& frame, const st
   return sup(frame) + symbol + sub(index);
 }
 
-std::string csv(const Vec3& v) { return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z()); }
+std::string csv(const Vec3& v) {
+  return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z());
+}
 
 Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value) {
   return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
@@ -83,7 +85,8 @@ void add_figures_option(CLI::App& app, std::string& dir) {
 #endif
 }
 
-void write_figures(const std::string& dir, const std::vector<std::string>& names, const FigureState& state) {
+void write_figures(const std::string& dir, const std::vector<std::string>& names,
+                   const FigureState& state) {
   if (dir.empty()) return;
 #ifdef DYNLAB_HAVE_FIGURES
   try {
@@ -98,8 +101,9 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
     if (state.qd) context.state().qd = *state.qd;
     context.state().q_label = state.q_label;
     if (state.motion)
-      context.state().motion = figures::FigureState::Motion{state.motion->t, state.motion->q, state.motion->qd,
-                                                            state.motion->qdd, state.motion->label};
+      context.state().motion =
+          figures::FigureState::Motion{state.motion->t, state.motion->q, state.motion->qd,
+                                       state.motion->qdd, state.motion->label};
     for (const std::string& name : names)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";

@@ -81,7 +81,8 @@ struct FigureState {
 /// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing
 /// `state` where it is set. Throws cli::UsageError for a folder that cannot be written. Does
 /// nothing when dir is empty.
-void write_figures(const std::string& dir, const std::vector<std::string>& names, const FigureState& state = {});
+void write_figures(const std::string& dir, const std::vector<std::string>& names,
+                   const FigureState& state = {});
 
 /// "x,y,z" as an option takes it, 4 significant digits (for --help and headings).
 std::string csv(const Vec3& v);

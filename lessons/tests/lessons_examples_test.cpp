@@ -40,7 +40,9 @@ void check_values(const json& actual, const std::vector<double>& expected, doubl
   }
 }
 
-std::vector<double> values(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+std::vector<double> values(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 std::vector<double> values(const Eigen::Matrix3d& m) {
   std::vector<double> out;
   for (int i = 0; i < 3; ++i)
@@ -49,8 +51,10 @@ std::vector<double> values(const Eigen::Matrix3d& m) {
 }
 
 /// The bytes of <dir>/<figure>.png written by `lesson args --figures dir` (empty if missing).
-std::string lesson_png(const std::string& lesson, const std::string& args, const std::string& figure) {
-  const std::string dir = "/tmp/dynlab-lesson-examples-" + std::to_string(std::hash<std::string>{}(lesson + args));
+std::string lesson_png(const std::string& lesson, const std::string& args,
+                       const std::string& figure) {
+  const std::string dir =
+      "/tmp/dynlab-lesson-examples-" + std::to_string(std::hash<std::string>{}(lesson + args));
   const auto r = run(lesson, args + " --figures " + dir);
   INFO(lesson << " " << args << "\nstderr: " << r.err);
   CHECK(r.exit_code == 0);
@@ -100,27 +104,29 @@ TEST_CASE("each lesson's default state is its worked example", "[lessons][exampl
   check_values(solid["rpy"], values(box.rpy), 0, 0);
 }
 
-TEST_CASE("a lesson's --figures draws the example as the generator does, and the state its options set",
-          "[lessons][examples][figures]") {
+TEST_CASE(
+    "a lesson's --figures draws the example as the generator does, and the state its options set",
+    "[lessons][examples][figures]") {
   struct Lesson {
     const char* name;
     const char* figure;
-    const char* changed;  ///< options that change what the figure must show
+    const char* changed;       ///< options that change what the figure must show
     bool as_generator = true;  ///< without options, the generator's file (the example as defined)
   };
-  for (const Lesson& l : {Lesson{"lesson-statics", "two-link-statics", "--angles 0.5,0.5"},
-                          Lesson{"lesson-statics", "two-link-statics", "--l1 0.5 --mass 4"},
-                          Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--omega 0,0,3"},
-                          Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--point 0.3,0.2,0"},
-                          Lesson{"lesson-inertia-tensors", "box-inertia", "--mass 8 --size 0.4,0.3,0.2"},
-                          Lesson{"lesson-equations-of-motion", "inertia-qn", "--q qr"},
-                          Lesson{"lesson-equations-of-motion", "inertia-qn", "--robot twolink"},
-                          Lesson{"lesson-equations-of-motion", "coriolis-qn", "--qd 1,0,0,0,0,0"},
-                          Lesson{"lesson-equations-of-motion", "payload-effect", "--payload-effect 5,0,0,0.2"},
-                          Lesson{"lesson-equations-of-motion", "gravity-torques", "--steps 5"},
-                          Lesson{"lesson-newton-euler", "puma-qn", "--q qz"},
-                          // The generator audits a random Puma motion; the lesson its own twolink swing.
-                          Lesson{"lesson-lagrange", "ne-vs-lagrange", "--qd 3,0", false}}) {
+  for (const Lesson& l :
+       {Lesson{"lesson-statics", "two-link-statics", "--angles 0.5,0.5"},
+        Lesson{"lesson-statics", "two-link-statics", "--l1 0.5 --mass 4"},
+        Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--omega 0,0,3"},
+        Lesson{"lesson-rigid-body-acceleration", "rigid-body", "--point 0.3,0.2,0"},
+        Lesson{"lesson-inertia-tensors", "box-inertia", "--mass 8 --size 0.4,0.3,0.2"},
+        Lesson{"lesson-equations-of-motion", "inertia-qn", "--q qr"},
+        Lesson{"lesson-equations-of-motion", "inertia-qn", "--robot twolink"},
+        Lesson{"lesson-equations-of-motion", "coriolis-qn", "--qd 1,0,0,0,0,0"},
+        Lesson{"lesson-equations-of-motion", "payload-effect", "--payload-effect 5,0,0,0.2"},
+        Lesson{"lesson-equations-of-motion", "gravity-torques", "--steps 5"},
+        Lesson{"lesson-newton-euler", "puma-qn", "--q qz"},
+        // The generator audits a random Puma motion; the lesson its own twolink swing.
+        Lesson{"lesson-lagrange", "ne-vs-lagrange", "--qd 3,0", false}}) {
     INFO(l.name << " " << l.changed);
     const std::string as_defined = lesson_png(l.name, "", l.figure);
     REQUIRE(as_defined.size() > 1000);
@@ -133,7 +139,8 @@ TEST_CASE("a lesson's --figures draws the example as the generator does, and the
     CHECK(changed != as_defined);  // the lesson's own state, not the example's
   }
   // A solid the figure cannot draw is refused, not drawn as the box.
-  const auto r = run("lesson-inertia-tensors", "--solid sphere --figures /tmp/dynlab-lesson-examples-sphere");
+  const auto r =
+      run("lesson-inertia-tensors", "--solid sphere --figures /tmp/dynlab-lesson-examples-sphere");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("--solid box"));
 }

@@ -10,8 +10,8 @@
 #include <system_error>
 
 #include "document.hpp"
-#include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
@@ -103,7 +103,9 @@ std::string Figures::caption(const std::string& name) const {
 
 namespace {
 
-std::string num(double x, int digits = 4) { return number(x, digits); }
+std::string num(double x, int digits = 4) {
+  return number(x, digits);
+}
 
 /// A parameter of a worked example as typed in prose: its shortest form, a true minus sign.
 std::string par(double x) {
@@ -114,10 +116,14 @@ std::string par(double x) {
 }
 
 /// "(x, y, z)" of a worked example's parameters.
-std::string par3(const Vec3& v) { return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")"; }
+std::string par3(const Vec3& v) {
+  return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")";
+}
 
 /// Where an example's numbers come from, as a clause: "the courseware's choice: ...".
-std::string origin(const examples::Provenance& p) { return std::string(examples::to_string(p.source)) + ": " + p.note; }
+std::string origin(const examples::Provenance& p) {
+  return std::string(examples::to_string(p.source)) + ": " + p.note;
+}
 
 /// "jtraj(qz, qr, 10)" of the toolbox session.
 std::string jtraj_call(const examples::ToolboxSession& s) {
@@ -205,8 +211,8 @@ struct Numbers {
     base_wrench = data.base_wrench;
     loaded_mass = loaded.total_mass();
     puma_g = loaded.robot().gravity.norm();
-    const auto traj = jtraj(config(puma, session.jtraj_from.c_str()), config(puma, session.jtraj_to.c_str()),
-                            session.jtraj_steps);
+    const auto traj = jtraj(config(puma, session.jtraj_from.c_str()),
+                            config(puma, session.jtraj_to.c_str()), session.jtraj_steps);
     q_traj = traj.q;
     tau_traj = rne_trajectory(puma, q_traj, MatX::Zero(q_traj.rows(), q_traj.cols()),
                               MatX::Zero(q_traj.rows(), q_traj.cols()));
@@ -341,25 +347,34 @@ struct Writer {
     if (!instructor()) return;
     for (const ExpectedAnswer& e : expected_answers(a->name)) {
       std::vector<std::string> lines;
-      lines.push_back("Case <tt>" + esc(e.case_id) + "</tt>" + (e.note.empty() ? "" : " — " + esc(e.note)) + ".");
+      lines.push_back("Case <tt>" + esc(e.case_id) + "</tt>" +
+                      (e.note.empty() ? "" : " — " + esc(e.note)) + ".");
       std::string inputs;
       for (const CaseValue& v : e.inputs) {
         const bool shown = v.values.size() <= 9;
         inputs += (inputs.empty() ? "" : "; ") + esc(v.name) + " = " +
-                  (shown ? esc(v.text) : std::to_string(v.rows) + "×" + std::to_string(v.cols) + " matrix (in the cases file)");
+                  (shown ? esc(v.text)
+                         : std::to_string(v.rows) + "×" + std::to_string(v.cols) +
+                               " matrix (in the cases file)");
       }
       lines.push_back("<i>Inputs:</i> " + inputs + ".");
-      for (const CaseValue& v : e.outputs) lines.push_back("<i>Expected</i> " + esc(v.name) + " = " + esc(v.text));
-      d.box("Expected outputs of " + e.function + " (the grader's reference)", lines, 0.93, 0.98, 0.92);
+      for (const CaseValue& v : e.outputs)
+        lines.push_back("<i>Expected</i> " + esc(v.name) + " = " + esc(v.text));
+      d.box("Expected outputs of " + e.function + " (the grader's reference)", lines, 0.93, 0.98,
+            0.92);
     }
-    d.box("Grading notes",
-          {"The expected outputs above are the grader's own references for its first visible case of "
-           "each function (<tt>" + esc(short_path(visible_cases_path(a->name))) +
-               "</tt>, written by <tt>make-cases</tt> from the model answers).",
-           "The grader compares every output with " + tolerances(*a) + " on its own cases (not only the "
-           "lecture's examples); points are shared by the cases in proportion to their weights. Check that "
-           "the student's code does not special-case the examples above."},
-          0.93, 0.98, 0.92);
+    d.box(
+        "Grading notes",
+        {"The expected outputs above are the grader's own references for its first visible case of "
+         "each function (<tt>" +
+             esc(short_path(visible_cases_path(a->name))) +
+             "</tt>, written by <tt>make-cases</tt> from the model answers).",
+         "The grader compares every output with " + tolerances(*a) +
+             " on its own cases (not only the "
+             "lecture's examples); points are shared by the cases in proportion to their weights. "
+             "Check that "
+             "the student's code does not special-case the examples above."},
+        0.93, 0.98, 0.92);
   }
   void check_yourself(const std::vector<std::string>& items) {
     write_questions(d.box_height("Check yourself", items));
@@ -489,11 +504,14 @@ void chapter_rigid_body(Writer& w) {
   w.section("Worked example");
   const examples::RotatingBody& e = n.body;
   d.paragraph("An arm {B} on a turntable is turned by ᴬ<sub>B</sub>R = rpy" + par3(e.rpy) + " (" +
-              par(e.rpy.z() * 180 / M_PI) + "° about z) from {A}; it turns with Ω = " + par3(e.body.omega) +
-              " rad/s and speeds up with Ω̇ = " + par3(e.body.omegadot) + " rad/s², on a cart whose "
-              "acceleration is <sup>A</sup>V̇<sub>BORG</sub> = " + par3(e.body.vdot) + " m/s². The point Q = " +
-              par3(e.point.position) + " m is fixed in {B}. (The numbers are " + esc(origin(e.provenance)) +
-              "; the lesson and the figure use the same.) lib's <tt>point_acceleration</tt> gives, term by term:");
+              par(e.rpy.z() * 180 / M_PI) + "° about z) from {A}; it turns with Ω = " +
+              par3(e.body.omega) + " rad/s and speeds up with Ω̇ = " + par3(e.body.omegadot) +
+              " rad/s², on a cart whose "
+              "acceleration is <sup>A</sup>V̇<sub>BORG</sub> = " +
+              par3(e.body.vdot) + " m/s². The point Q = " + par3(e.point.position) +
+              " m is fixed in {B}. (The numbers are " + esc(origin(e.provenance)) +
+              "; the lesson and the figure use the same.) lib's <tt>point_acceleration</tt> gives, "
+              "term by term:");
   auto v3 = [](const Vec3& v) { return "(" + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + ")"; };
   d.table({"Term", "Expression", "Value (m/s²)"},
           {{"origin", "<sup>A</sup>V̇<sub>BORG</sub>", v3(n.acc.origin)},
@@ -544,9 +562,11 @@ void chapter_inertia(Writer& w) {
               w.next_eq());
   const std::string f = w.next_fig();
   w.section("Worked example");
-  d.paragraph("A solid box of mass " + par(n.solid.mass) + " kg with sides a = " + par(n.solid.size.x()) +
-              ", b = " + par(n.solid.size.y()) + ", c = " + par(n.solid.size.z()) + " m (" + f + "; " +
-              esc(origin(n.solid.provenance)) + ", as in the lesson); lib's <tt>solid_box</tt> gives the tensor "
+  d.paragraph("A solid box of mass " + par(n.solid.mass) +
+              " kg with sides a = " + par(n.solid.size.x()) + ", b = " + par(n.solid.size.y()) +
+              ", c = " + par(n.solid.size.z()) + " m (" + f + "; " +
+              esc(origin(n.solid.provenance)) +
+              ", as in the lesson); lib's <tt>solid_box</tt> gives the tensor "
               "about its centre:");
   d.math_row({MathItem::t("<sup>C</sup>I = "), MathItem::m(matrix_cells(n.box.I_com, 5)),
               MathItem::t(" kg m²")});
@@ -575,9 +595,11 @@ void chapter_newton_euler(Writer& w) {
            "• Compute the gravity torques of the Puma 560 at its nominal pose."});
   w.section("Theory");
   d.equations({"F\t = m v̇<sub>C</sub>", "N\t = <sup>C</sup>I ω̇ + ω × <sup>C</sup>I ω"}, w.next_eq());
-  d.paragraph("<i>Determine the joint torques required to follow a specified trajectory, assuming "
-              "the joint positions, velocities and accelerations are known.</i> "
-              "<b>Outward iterations</b>, i : 0 → " + std::to_string(n.puma.n() - 1) + ":");
+  d.paragraph(
+      "<i>Determine the joint torques required to follow a specified trajectory, assuming "
+      "the joint positions, velocities and accelerations are known.</i> "
+      "<b>Outward iterations</b>, i : 0 → " +
+      std::to_string(n.puma.n() - 1) + ":");
   d.equations(
       {"<sup>i+1</sup>ω<sub>i+1</sub>\t = <sup>i+1</sup><sub>i</sub>R <sup>i</sup>ω<sub>i</sub> + "
        "θ̇<sub>i+1</sub> <sup>i+1</sup>Ẑ<sub>i+1</sub>",
@@ -613,8 +635,8 @@ void chapter_newton_euler(Writer& w) {
   d.math_row({MathItem::t("τ(q<sub>n</sub>) = "), MathItem::m({cells(n.tau_qn)}), MathItem::t(" N m")});
   d.paragraph("so joint 2 needs " + num(n.tau_qn(1)) + " N m and joint 3 " + num(n.tau_qn(2)) +
               " N m. Without gravity, <tt>rne(qn, qz, qz, 'gravity', [0 0 0])</tt> = " +
-              row_text(n.tau_qn_nograv) + ". Spinning joint 1 at " + par(n.qd1(0)) + " rad/s without gravity: " +
-              row_text(n.tau_qd1) + ".");
+              row_text(n.tau_qn_nograv) + ". Spinning joint 1 at " + par(n.qd1(0)) +
+              " rad/s without gravity: " + row_text(n.tau_qd1) + ".");
   const std::string f2 = w.next_fig();
   d.paragraph("The pose is shown in " + f2 + ".");
   w.figure(f2, "puma-qn", 0.6);
@@ -651,12 +673,16 @@ void chapter_eom(Writer& w) {
   d.math_row({MathItem::t("G(q<sub>n</sub>) = "), MathItem::m({cells(n.G_qn)})});
   d.paragraph("Inertia matrix (<tt>p560.inertia(qn)</tt>), diagonal " + row_text(n.M_qn.diagonal()) + ":");
   d.math_row({MathItem::t("M(q<sub>n</sub>) = "), MathItem::m(matrix_cells(n.M_qn))}, w.next_eq());
-  d.paragraph("Like the toolbox's, this M includes the motors' inertia G²J<sub>m</sub> on the diagonal. "
-              "The rigid-body M of the links alone, which the programming exercise asks for, has diagonal " +
-              row_text(n.M_rigid_qn.diagonal()) + ".");
+  d.paragraph(
+      "Like the toolbox's, this M includes the motors' inertia G²J<sub>m</sub> on the diagonal. "
+      "The rigid-body M of the links alone, which the programming exercise asks for, has "
+      "diagonal " +
+      row_text(n.M_rigid_qn.diagonal()) + ".");
   const std::string f1 = w.next_fig(), f2 = w.next_fig();
-  d.paragraph(f1 + " shows M(q<sub>n</sub>) as an image; " + f2 + " the joint trajectory "
-              "<tt>" + jtraj_call(n.session) + "</tt> whose gravity torques are listed in Table " +
+  d.paragraph(f1 + " shows M(q<sub>n</sub>) as an image; " + f2 +
+              " the joint trajectory "
+              "<tt>" +
+              jtraj_call(n.session) + "</tt> whose gravity torques are listed in Table " +
               std::to_string(w.chapter) + ".1.");
   w.figure(f1, "inertia-qn", 0.55);
   w.figure(f2, "jtraj", 0.75);
@@ -664,39 +690,44 @@ void chapter_eom(Writer& w) {
   for (int i = 0; i < n.q_traj.rows(); ++i)
     rows.push_back({std::to_string(i + 1), num(n.q_traj(i, 1)), num(n.q_traj(i, 2)),
                     num(n.tau_traj(i, 1)), num(n.tau_traj(i, 2))});
-  d.table({"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (N m)", "τ<sub>3</sub> (N m)"}, rows,
-          {0.12, 0.22, 0.22, 0.22, 0.22},
-          "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_call(n.session));
-  d.paragraph("Coriolis matrix for q̇ = (" + row_text_commas(n.qd_coriolis) + ") (<tt>p560.coriolis(qn, qd)</tt>):");
+  d.table(
+      {"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (N m)", "τ<sub>3</sub> (N m)"},
+      rows, {0.12, 0.22, 0.22, 0.22, 0.22},
+      "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_call(n.session));
+  d.paragraph("Coriolis matrix for q̇ = (" + row_text_commas(n.qd_coriolis) +
+              ") (<tt>p560.coriolis(qn, qd)</tt>):");
   d.math_row({MathItem::t("C = "), MathItem::m(matrix_cells(n.C_qn))});
   const std::string f3 = w.next_fig();
   d.paragraph("Friction of joint 1 (viscous and Coulomb, motor side times the gear ratio) is "
               "plotted in " + f3 + ".");
   w.figure(f3, "friction-joint1", 0.7);
   w.section("Payload and base force");
-  d.paragraph("After <tt>p560.payload(" + par(n.session.payload_mass) + ", [" + par(n.session.payload_offset.x()) + " " +
-              par(n.session.payload_offset.y()) + " " + par(n.session.payload_offset.z()) + "])</tt> the inertia grows:");
+  d.paragraph("After <tt>p560.payload(" + par(n.session.payload_mass) + ", [" +
+              par(n.session.payload_offset.x()) + " " + par(n.session.payload_offset.y()) + " " +
+              par(n.session.payload_offset.z()) + "])</tt> the inertia grows:");
   d.math_row({MathItem::t("M<sub>loaded</sub>(q<sub>n</sub>) = "), MathItem::m(matrix_cells(n.M_loaded))});
   d.paragraph("The wrench the base exerts on link 1 (<tt>[Q, Wb] = rne(qn, qz, qz)</tt>):");
   std::vector<std::string> wb;
   for (int i = 0; i < 6; ++i) wb.push_back(num(n.base_wrench(i)));
   d.math_row({MathItem::t("W<sub>b</sub><sup>T</sup> = "), MathItem::m({wb})});
   d.paragraph("The vertical force " + num(n.base_wrench(2)) + " N equals the total mass " +
-              num(n.loaded_mass, 2) + " kg times g = " + par(n.puma_g) + " m/s²: at rest the base carries the whole arm.");
+              num(n.loaded_mass, 2) + " kg times g = " + par(n.puma_g) +
+              " m/s²: at rest the base carries the whole arm.");
   const std::string f4 = w.next_fig();
   d.paragraph(f4 + " draws this wrench at the base of the loaded arm.");
   w.figure(f4, "base-wrench", 0.7);
   w.exercises("equations-of-motion");
   w.section("Paper questions");
-  w.paper_question("Why is the vertical base force " + num(n.base_wrench(2)) + " N, independent of the pose?",
-                   "At rest the base must carry the weight of every link: Σ m g = " +
-                       num(n.loaded_mass, 2) + " × " + par(n.puma_g) + " = " + num(n.loaded_mass * n.puma_g) + " N.");
+  w.paper_question(
+      "Why is the vertical base force " + num(n.base_wrench(2)) + " N, independent of the pose?",
+      "At rest the base must carry the weight of every link: Σ m g = " + num(n.loaded_mass, 2) +
+          " × " + par(n.puma_g) + " = " + num(n.loaded_mass * n.puma_g) + " N.");
   w.paper_question("Which entries of M change most with the payload, and why?",
                    "M<sub>11</sub>, M<sub>22</sub>, M<sub>33</sub> (the big joints) gain most: the payload "
                    "sits far from their axes; M<sub>66</sub> is unchanged because the payload is on joint 6's axis.");
   w.check_yourself({"□ I can obtain each term of the equations of motion from rne.",
-                    "□ I can explain " + num(n.base_wrench(2)) + " N = " + num(n.loaded_mass, 2) + " kg × " +
-                        par(n.puma_g) + " m/s²."});
+                    "□ I can explain " + num(n.base_wrench(2)) + " N = " + num(n.loaded_mass, 2) +
+                        " kg × " + par(n.puma_g) + " m/s²."});
 }
 
 // Chapter 5
@@ -726,10 +757,12 @@ void chapter_lagrange(Writer& w) {
               w.next_eq());
   w.section("Worked example: the twolink model");
   d.paragraph("With m<sub>1</sub> = " + num(n.p2.m1, 1) + ", m<sub>2</sub> = " + num(n.p2.m2, 1) +
-              " kg, l<sub>1</sub> = " + num(n.p2.l1, 1) + " m, l<sub>c1</sub> = l<sub>c2</sub> = " +
-              num(n.p2.lc1, 2) + " m, at θ = q<sub>n</sub> = (" + num(n.lag_theta(0)) + ", " + num(n.lag_theta(1)) +
-              ") rad, θ̇ = (" + par(n.lag_thetad(0)) + ", " + par(n.lag_thetad(1)) + ") rad/s, θ̈ = (" +
-              par(n.lag_thetadd(0)) + ", " + par(n.lag_thetadd(1)) + ") rad/s², lib's "
+              " kg, l<sub>1</sub> = " + num(n.p2.l1, 1) +
+              " m, l<sub>c1</sub> = l<sub>c2</sub> = " + num(n.p2.lc1, 2) +
+              " m, at θ = q<sub>n</sub> = (" + num(n.lag_theta(0)) + ", " + num(n.lag_theta(1)) +
+              ") rad, θ̇ = (" + par(n.lag_thetad(0)) + ", " + par(n.lag_thetad(1)) +
+              ") rad/s, θ̈ = (" + par(n.lag_thetadd(0)) + ", " + par(n.lag_thetadd(1)) +
+              ") rad/s², lib's "
               "<tt>planar_2r_dynamics</tt> gives:");
   d.table({"Quantity", "Value"},
           {{"k<sub>1</sub>, k<sub>2</sub> (J)", num(n.lag.k1) + ", " + num(n.lag.k2)},
@@ -764,7 +797,8 @@ void chapter_statics(Writer& w) {
   w.begin_chapter("Static forces", "ch6");
   w.goals({"• Relate joint torques and task-space forces: τ = J(q)<sup>T</sup> F<sub>tip</sub>.",
            "• State the dimensions of τ, J and F.",
-           "• Compute the torques that hold a " + par(n.arm.load_mass) + " kg weight with a two-link arm."});
+           "• Compute the torques that hold a " + par(n.arm.load_mass) +
+               " kg weight with a two-link arm."});
   w.section("Theory");
   d.paragraph("<b>Kinematics</b> studies motion without the forces causing it; <b>kinetics</b> (dynamics) "
               "studies the forces. Statics tells us the joint torques that counteract external "
@@ -781,19 +815,21 @@ void chapter_statics(Writer& w) {
   const std::string F = par(-arm.tip_force()(1));  // the weight m g, printed as the lecture does
   w.section("Worked example: holding " + par(arm.load_mass) + " kg");
   d.paragraph("At θ<sub>1</sub> = " + par(arm.theta(0)) + ", θ<sub>2</sub> = " + par(arm.theta(1)) +
-              " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " + par(arm.tip_force()(1)) +
-              ") N with m = " + par(arm.load_mass) + " kg and g = " + par(arm.g) + " m/s² (" + esc(origin(arm.load)) +
-              "):");
-  d.math_row({MathItem::t("τ = "),
-              MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
-              MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
-              MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
-             w.next_eq());
+              " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
+              par(arm.tip_force()(1)) + ") N with m = " + par(arm.load_mass) +
+              " kg and g = " + par(arm.g) + " m/s² (" + esc(origin(arm.load)) + "):");
+  d.math_row(
+      {MathItem::t("τ = "),
+       MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
+       MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
+       MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
+      w.next_eq());
   const std::string f = w.next_fig();
-  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F + " l2. With l<sub>1</sub> = " +
-              par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + esc(origin(arm.arm)) +
-              ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
-              num(n.statics_tau(1), 0) + ") N m, i.e. −" + F + "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
+  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F +
+              " l2. With l<sub>1</sub> = " + par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) +
+              " m (" + esc(origin(arm.arm)) + ") lib's <tt>planar_2r_statics</tt> gives τ = (" +
+              num(n.statics_tau(0), 0) + ", " + num(n.statics_tau(1), 0) + ") N m, i.e. −" + F +
+              "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
               "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
   w.exercises("statics");
@@ -801,15 +837,18 @@ void chapter_statics(Writer& w) {
   w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
                    "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
   const Eigen::Vector2d raised(M_PI / 2, 0);  // the arm pointing straight up
-  const Eigen::Vector2d up = planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());
-  w.paper_question("Compute τ for the " + par(arm.load_mass) + " kg example at θ<sub>1</sub> = " +
-                       par(raised(0) * 180 / M_PI) + "°, θ<sub>2</sub> = " + par(raised(1) * 180 / M_PI) + "°. Explain.",
-                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(up(0), 0) + ", " + num(up(1), 0) +
+  const Eigen::Vector2d up =
+      planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());
+  w.paper_question("Compute τ for the " + par(arm.load_mass) +
+                       " kg example at θ<sub>1</sub> = " + par(raised(0) * 180 / M_PI) +
+                       "°, θ<sub>2</sub> = " + par(raised(1) * 180 / M_PI) + "°. Explain.",
+                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(up(0), 0) + ", " +
+                       num(up(1), 0) +
                        ") — the weight acts along the vertical arm, no moment about the joints.",
                    5);
   w.check_yourself({"□ I can write Jᵀ for the two-link arm.",
-                    "□ I get " + num(n.statics_tau(0), 0) + " N m for l1 = " + par(arm.l1) + " m, l2 = " +
-                        par(arm.l2) + " m."});
+                    "□ I get " + num(n.statics_tau(0), 0) + " N m for l1 = " + par(arm.l1) +
+                        " m, l2 = " + par(arm.l2) + " m."});
 }
 
 // Chapter 7
@@ -868,12 +907,15 @@ void chapter_ethics(Writer& w) {
            "Your instructor will hand out the scenarios; note the one you discuss here."},
           1.0, 0.93, 0.93);
   w.section("Paper questions");
-  w.paper_question("A collaborative arm holds a " + par(n.arm.load_mass) + " kg part near a worker. Which impact "
-                   "areas and principles apply, and which number from Chapter 6 matters?",
-                   "Safety first (the arm must exert " + num(n.statics_tau(0), 0) + " N m at joint 1 just to hold the part; a fault "
-                   "could release or swing it), then accountability and transparency: the worker must know "
-                   "the arm's limits. Look for force limits and a protective stop.",
-                   6);
+  w.paper_question(
+      "A collaborative arm holds a " + par(n.arm.load_mass) +
+          " kg part near a worker. Which impact "
+          "areas and principles apply, and which number from Chapter 6 matters?",
+      "Safety first (the arm must exert " + num(n.statics_tau(0), 0) +
+          " N m at joint 1 just to hold the part; a fault "
+          "could release or swing it), then accountability and transparency: the worker must know "
+          "the arm's limits. Look for force limits and a protective stop.",
+      6);
   w.paper_question("Name one argument for and one against autonomous weapons, and the principle each uses.",
                    "For: fewer soldiers at risk (beneficence, contested). Against: no human accountable "
                    "for a lethal decision (accountability); calls for international regulation.",

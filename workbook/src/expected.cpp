@@ -33,7 +33,9 @@ CaseValue value_of(const std::string& name, const grader::json& v) {
     out.text = number(out.values[0]);
     return out;
   }
-  if (!v.is_array()) throw std::runtime_error("case value '" + name + "' is neither a string, a number nor an array");
+  if (!v.is_array())
+    throw std::runtime_error("case value '" + name +
+                             "' is neither a string, a number nor an array");
   const bool matrix = !v.empty() && v[0].is_array();
   if (!matrix) {
     out.rows = 1;
@@ -87,7 +89,8 @@ std::vector<ExpectedAnswer> expected_answers(const std::string& assignment) {
     for (const grader::OutputSpec& o : f.outputs) {
       const auto e = first->expected.find(o.name);
       if (e == first->expected.end())
-        throw std::runtime_error(path + ": case " + f.name + ":" + first->id + " has no reference for " + o.name);
+        throw std::runtime_error(path + ": case " + f.name + ":" + first->id +
+                                 " has no reference for " + o.name);
       answer.outputs.push_back(value_of(o.name, *e));
     }
     out.push_back(std::move(answer));

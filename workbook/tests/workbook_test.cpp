@@ -307,9 +307,9 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
   }
   // The plots' own words are text in the PDF: axis labels, legends, titles, tick labels.
   const std::string t = squeeze(built().student_text);
-  for (const char* words : {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints",
-                            "viscous", "Coulomb(", "PointQonabodyrotating", "outward,i=1→3",
-                            "(10kg·g,g=9.8m/s²)"})
+  for (const char* words :
+       {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints", "viscous", "Coulomb(",
+        "PointQonabodyrotating", "outward,i=1→3", "(10kg·g,g=9.8m/s²)"})
     CHECK(t.find(words) != std::string::npos);
   // 3D figures' labels are text over their image as well.
   CHECK(t.find("Basewrenchatq") != std::string::npos);
@@ -335,16 +335,18 @@ TEST_CASE("no text outside the page's text block", "[workbook]") {
   CHECK(outside == std::vector<std::string>{});
 }
 
-TEST_CASE("the instructor edition's expected answers are the grader's references", "[workbook][expected]") {
+TEST_CASE("the instructor edition's expected answers are the grader's references",
+          "[workbook][expected]") {
   // The grader's references, read here from the source tree's cases (make-cases wrote them from
   // the model answers), against what expected_answers() hands the workbook and what the printed
   // instructor edition shows.
   const std::string printed = squeeze(built().instructor_text);
   int outputs = 0;
   for (const dynlab::grader::Assignment& a : dynlab::grader::assignments()) {
-    const dynlab::grader::CaseSet set =
-        dynlab::grader::read_cases(std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/" + a.name + "/visible.xml");
-    const std::vector<dynlab::workbook::ExpectedAnswer> answers = dynlab::workbook::expected_answers(a.name);
+    const dynlab::grader::CaseSet set = dynlab::grader::read_cases(
+        std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/" + a.name + "/visible.xml");
+    const std::vector<dynlab::workbook::ExpectedAnswer> answers =
+        dynlab::workbook::expected_answers(a.name);
     REQUIRE(answers.size() == a.functions.size());
     for (std::size_t f = 0; f < answers.size(); ++f) {
       const dynlab::workbook::ExpectedAnswer& e = answers[f];
@@ -405,10 +407,13 @@ std::string g_(double x) {
   const std::string t = buf;
   return t[0] == '-' ? "−" + t.substr(1) : t;
 }
-std::string g3(const Eigen::Vector3d& v) { return "(" + g_(v.x()) + "," + g_(v.y()) + "," + g_(v.z()) + ")"; }
+std::string g3(const Eigen::Vector3d& v) {
+  return "(" + g_(v.x()) + "," + g_(v.y()) + "," + g_(v.z()) + ")";
+}
 }  // namespace
 
-TEST_CASE("the workbook's worked examples are the examples' one definition", "[workbook][examples]") {
+TEST_CASE("the workbook's worked examples are the examples' one definition",
+          "[workbook][examples]") {
   // The same struct the lessons' defaults and the figures read (dynlab/examples): if the workbook
   // typed its own numbers, or another copy drifted, these are not on its pages.
   const std::string t = squeeze(built().student_text);
@@ -418,14 +423,15 @@ TEST_CASE("the workbook's worked examples are the examples' one definition", "[w
   CHECK(t.find("Q=" + g3(body.point.position) + "m") != std::string::npos);
   CHECK(t.find("V̇BORG=" + g3(body.body.vdot) + "m/s²") != std::string::npos);
   const dynlab::examples::SolidBox& box = dynlab::examples::box();
-  CHECK(t.find("Asolidboxofmass" + g_(box.mass) + "kgwithsidesa=" + g_(box.size.x()) + ",b=" + g_(box.size.y()) +
-               ",c=" + g_(box.size.z()) + "m") != std::string::npos);
+  CHECK(t.find("Asolidboxofmass" + g_(box.mass) + "kgwithsidesa=" + g_(box.size.x()) +
+               ",b=" + g_(box.size.y()) + ",c=" + g_(box.size.z()) + "m") != std::string::npos);
   CHECK(t.find("Solidbox" + g_(box.mass) + "kg") != std::string::npos);  // the figure beside it
   const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
-  CHECK(t.find("Ftip=(0,−mg)=(0," + g_(arm.tip_force()(1)) + ")Nwithm=" + g_(arm.load_mass) + "kgandg=" + g_(arm.g) +
-               "m/s²") != std::string::npos);
+  CHECK(t.find("Ftip=(0,−mg)=(0," + g_(arm.tip_force()(1)) + ")Nwithm=" + g_(arm.load_mass) +
+               "kgandg=" + g_(arm.g) + "m/s²") != std::string::npos);
   CHECK(t.find("(0,−98)N") != std::string::npos);  // the lecture's tip force
-  CHECK(t.find("l1=" + g_(arm.l1) + "m,l2=" + g_(arm.l2) + "m(thecourseware'schoice") != std::string::npos);
+  CHECK(t.find("l1=" + g_(arm.l1) + "m,l2=" + g_(arm.l2) + "m(thecourseware'schoice") !=
+        std::string::npos);
   CHECK(t.find("98.1N") == std::string::npos);  // the figure's old g = 9.81
   CHECK(t.find("holding10kg") != std::string::npos);
 }
@@ -443,7 +449,8 @@ TEST_CASE("no number is typed into the workbook's prose", "[workbook][prose]") {
   const std::regex decimal(R"((^|[^A-Za-z_0-9.])[0-9]+\.[0-9]+)");
   const std::regex with_unit(R"((^|[^A-Za-z_0-9.])[0-9]+ ?(kg|N·m|N m|N\b|m/s|rad/s|J\b|m\b|°))");
   std::vector<std::string> typed;
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), literal); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), literal);
+       it != std::sregex_iterator(); ++it) {
     std::string text = std::regex_replace((*it)[1].str(), markup, "");
     text = std::regex_replace(text, allowed, "");
     if (std::regex_search(text, decimal) || std::regex_search(text, with_unit)) {

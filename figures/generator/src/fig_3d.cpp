@@ -1,8 +1,9 @@
 // The 3D figures: the Puma at its named poses, the ghosted trajectory, the base wrench, and a box
 // with its inertia ellipsoid. Rendered once by the context's shared Renderer, then painted into a
 // page (PNG, or an image inside an SVG/PDF page) with Pango labels on top.
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "common.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
@@ -55,18 +56,21 @@ namespace detail {
 
 FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  // The session's pose (qn) is drawn as the context's state: a lesson's robot and q, if it set them.
+  // The session's pose (qn) is drawn as the context's state: a lesson's robot and q, if it set
+  // them.
   const FigureState& state = ctx.state();
   const bool as_named = session_robot(ctx).robot().name == ctx.puma().robot().name &&
                         session_q(ctx) == puma_config(ctx, configuration);
   const bool session = configuration == state.session.configuration && !as_named;
   r3::Image image = session ? render_pose(ctx, session_robot(ctx), session_q(ctx), w, h)
                             : render_puma_pose(ctx, configuration, w, h);
-  const std::string label = session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
-                                    : "Puma 560 at " + pose_markup(configuration);
+  const std::string label =
+      session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
+              : "Puma 560 at " + pose_markup(configuration);
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
-    page_label(c, label + ";  tool point ●", {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.03);
+    page_label(c, label + ";  tool point ●", {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left,
+               h * 0.03);
   });
 }
 
@@ -108,10 +112,12 @@ FigurePtr fig_gravity_path(Context& ctx) {
 
 FigurePtr fig_base_wrench(Context& ctx) {
   const examples::ToolboxSession& session = ctx.state().session;
-  const Model loaded(with_payload(session_robot(ctx).robot(), session.payload_mass, session.payload_offset));
+  const Model loaded(
+      with_payload(session_robot(ctx).robot(), session.payload_mass, session.payload_offset));
   const VecX qn = session_q(ctx);
   const std::string pose = session_q_markup(ctx);
-  const std::string payload = fmt::format("payload({}, {})", num(session.payload_mass, "%g"), bracket(session.payload_offset));
+  const std::string payload = fmt::format("payload({}, {})", num(session.payload_mass, "%g"),
+                                          bracket(session.payload_offset));
   const VecX zero = VecX::Zero(loaded.n());
   NewtonEulerData data;
   rne(loaded, qn, zero, zero, {}, data);
@@ -142,7 +148,8 @@ FigurePtr fig_base_wrench(Context& ctx) {
 FigurePtr fig_box_inertia(Context& ctx) {
   // The box drawn: the worked example (dynlab/examples), or the lesson's mass and sides.
   const examples::SolidBox& example = ctx.state().box;
-  const double mass = example.mass, a = example.size.x(), b = example.size.y(), cz = example.size.z();
+  const double mass = example.mass, a = example.size.x(), b = example.size.y(),
+               cz = example.size.z();
   const MassProperties box = example.mass_properties();
   const double largest = example.size.maxCoeff();
   const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;  // the view's tilt, not the example's rotation
@@ -158,7 +165,8 @@ FigurePtr fig_box_inertia(Context& ctx) {
   };
   for (int i = 0; i < 8; ++i)
     for (int bit : {1, 2, 4})
-      if (!(i & bit)) scene.add_path({corner(i), corner(i | bit)}, 0.01 * largest, r3::palette::path);
+      if (!(i & bit))
+        scene.add_path({corner(i), corner(i | bit)}, 0.01 * largest, r3::palette::path);
   scene.add_inertia_ellipsoid(centre, I_world, mass);
   scene.add_frame(Transform{R, centre}, 0.4 * largest);
   const int w = scaled(ctx, 800), h = scaled(ctx, 600);
@@ -174,9 +182,9 @@ FigurePtr fig_box_inertia(Context& ctx) {
         "equivalent ellipsoid, semi-axes {} m, {} m, {} m along the principal axes "
         "<span foreground='#DB2121'>x</span> <span foreground='#26A833'>y</span> "
         "<span foreground='#2154E0'>z</span>",
-        num(mass, "%g"), num(a, "%g"), num(b, "%g"), num(cz, "%g"),
-        num(box.I_com(0, 0), "%.4f"), num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"),
-        num(e.semi_axes.x(), "%.3f"), num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
+        num(mass, "%g"), num(a, "%g"), num(b, "%g"), num(cz, "%g"), num(box.I_com(0, 0), "%.4f"),
+        num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"), num(e.semi_axes.x(), "%.3f"),
+        num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
     page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
   });
 }

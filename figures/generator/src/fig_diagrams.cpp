@@ -39,8 +39,8 @@ FigurePtr fig_rigid_body(Context& ctx) {
   const PointVelocityTerms v = point_velocity(body, q);
   const PointAccelerationTerms a = point_acceleration(body, q);
   const Vec3 r = body.R * q.position;  // Q from O, along {A}'s axes
-  const bool planar = body.omega.head<2>().isZero(0) && body.omegadot.head<2>().isZero(0) && r.z() == 0 &&
-                      body.vdot.z() == 0 && v.total.z() == 0;
+  const bool planar = body.omega.head<2>().isZero(0) && body.omegadot.head<2>().isZero(0) &&
+                      r.z() == 0 && body.vdot.z() == 0 && v.total.z() == 0;
 
   Diagram d;
   d.title = fmt::format("Point Q on a body rotating about O: ω = {} rad/s, ω̇ = {} rad/s²{}",
@@ -48,13 +48,15 @@ FigurePtr fig_rigid_body(Context& ctx) {
                         num(planar ? body.omegadot.z() : body.omegadot.norm(), "%g"),
                         planar ? "" : " (projected on x–y)");
   // The body: an outline around O and Q, drawn for Q at (0.6, 0.35) and carried to where Q is.
-  const std::vector<V2> outline0{{-0.25, -0.2}, {0.45, -0.15}, {0.85, 0.3}, {0.7, 0.6}, {0.1, 0.5}, {-0.3, 0.15}};
+  const std::vector<V2> outline0{{-0.25, -0.2}, {0.45, -0.15}, {0.85, 0.3},
+                                 {0.7, 0.6},    {0.1, 0.5},    {-0.3, 0.15}};
   const V2 q0(0.6, 0.35), pq = xy(r);
   const double length = pq.norm() > 1e-9 ? pq.norm() : 1.0;  // Q on the axis: a sketch of unit size
   const V2 u0 = q0.normalized(), n0(-u0.y(), u0.x());
   const V2 u = pq.norm() > 1e-9 ? V2(pq / pq.norm()) : V2(1, 0), n(-u.y(), u.x());
   std::vector<V2> outline;
-  for (const V2& p : outline0) outline.push_back(length / q0.norm() * (p.dot(u0) * u + p.dot(n0) * n));
+  for (const V2& p : outline0)
+    outline.push_back(length / q0.norm() * (p.dot(u0) * u + p.dot(n0) * n));
   for (std::size_t i = 0; i < outline.size(); ++i)
     d.line(outline[i], outline[(i + 1) % outline.size()], Stroke{Color::hex(0x2B2B2B), 1.2});
   const V2 o(0, 0);
@@ -69,29 +71,33 @@ FigurePtr fig_rigid_body(Context& ctx) {
   d.frame(V2(-0.6, -0.35) * length / q0.norm(), 0, "x̂<sub>A</sub>", "ŷ<sub>A</sub>");
   // Arrows scaled to the sketch: the longest acceleration term reaches half of |r_Q|.
   double largest = 0;
-  for (const Vec3* t : {&a.origin, &a.tangential, &a.centripetal, &a.coriolis, &a.relative, &a.total})
+  for (const Vec3* t :
+       {&a.origin, &a.tangential, &a.centripetal, &a.coriolis, &a.relative, &a.total})
     largest = std::max(largest, xy(*t).norm());
   const double sa = largest > 0 ? 0.5 * length / largest : 0;
   const double sv = xy(v.total).norm() > 0 ? 0.6 * length / xy(v.total).norm() : 0;
   d.arrow(pq, pq + sv * xy(v.total), fmt::format("v<sub>Q</sub> = {} m/s", num(v.total.norm())),
           arrow_style(okabe_ito::bluish_green));
   if (!a.origin.isZero(0))
-    d.arrow(pq, pq + sa * xy(a.origin), fmt::format("V̇<sub>BORG</sub> = {} m/s²", num(a.origin.norm())),
+    d.arrow(pq, pq + sa * xy(a.origin),
+            fmt::format("V̇<sub>BORG</sub> = {} m/s²", num(a.origin.norm())),
             arrow_style(okabe_ito::sky_blue));
   d.arrow(pq, pq + sa * xy(a.tangential), fmt::format("ω̇ × r = {} m/s²", num(a.tangential.norm())),
           arrow_style(okabe_ito::orange));
   ArrowStyle centripetal = arrow_style(okabe_ito::vermillion);
   centripetal.label_place = LabelPlace::middle;
-  d.arrow(pq, pq + sa * xy(a.centripetal), fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())),
-          centripetal);
+  d.arrow(pq, pq + sa * xy(a.centripetal),
+          fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())), centripetal);
   if (!a.coriolis.isZero(0))
     d.arrow(pq, pq + sa * xy(a.coriolis), fmt::format("2 ω × V = {} m/s²", num(a.coriolis.norm())),
             arrow_style(okabe_ito::reddish_purple));
   if (!a.relative.isZero(0))
-    d.arrow(pq, pq + sa * xy(a.relative), fmt::format("R V̇<sub>Q</sub> = {} m/s²", num(a.relative.norm())),
+    d.arrow(pq, pq + sa * xy(a.relative),
+            fmt::format("R V̇<sub>Q</sub> = {} m/s²", num(a.relative.norm())),
             arrow_style(okabe_ito::black));
   ArrowStyle total = arrow_style(okabe_ito::blue, 2.2);
-  d.arrow(pq, pq + sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())), total);
+  d.arrow(pq, pq + sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())),
+          total);
   d.line(pq + sa * xy(a.tangential), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   d.line(pq + sa * xy(a.centripetal), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   return std::make_shared<Diagram>(std::move(d));
@@ -175,13 +181,14 @@ FigurePtr fig_two_link_statics(Context& ctx) {
   const V2 p0(0, 0), p1(l1 * std::cos(t1), l1 * std::sin(t1)),
       p2 = p1 + V2(l2 * std::cos(t1 + t2), l2 * std::sin(t1 + t2));
   Diagram d;
-  d.title = fmt::format("Two-link arm holding {} kg at θ<sub>1</sub> = {}, θ<sub>2</sub> = {}: τ = J<sup>T</sup>F",
-                        num(arm.load_mass, "%g"), num(t1, "%g"), num(t2, "%g"));
+  d.title = fmt::format(
+      "Two-link arm holding {} kg at θ<sub>1</sub> = {}, θ<sub>2</sub> = {}: τ = J<sup>T</sup>F",
+      num(arm.load_mass, "%g"), num(t1, "%g"), num(t2, "%g"));
   d.pivot(p0).link(p0, p1).link(p1, p2).joint(p1);
   d.center_of_mass(p2, 4);
   d.arrow(p2, p2 + V2(0, -0.6) * (l1 + l2) / 2,
-          fmt::format("F = {} N  ({} kg · g, g = {} m/s²)", num(force.norm(), "%.1f"), num(arm.load_mass, "%g"),
-                      num(arm.g, "%g")),
+          fmt::format("F = {} N  ({} kg · g, g = {} m/s²)", num(force.norm(), "%.1f"),
+                      num(arm.load_mass, "%g"), num(arm.g, "%g")),
           arrow_style(okabe_ito::vermillion, 2));
   ArcStyle arc;
   arc.radius = 22;

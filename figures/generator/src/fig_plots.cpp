@@ -38,7 +38,6 @@ HeatMap matrix_map(const MatX& values, std::string title, std::string unit, cons
   return map;
 }
 
-
 }  // namespace
 
 // The toolbox session's figures draw the context's session state (FigureState): the Puma at qn
@@ -49,7 +48,9 @@ namespace {
 /// "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10)" for the session's trajectory.
 std::string jtraj_markup(const Context& ctx) {
   const examples::ToolboxSession& s = ctx.state().session;
-  auto name = [](const std::string& c) { return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c; };
+  auto name = [](const std::string& c) {
+    return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c;
+  };
   return fmt::format("jtraj({}, {}, {})", name(s.jtraj_from), name(s.jtraj_to), s.jtraj_steps);
 }
 
@@ -70,7 +71,8 @@ FigurePtr fig_jtraj(Context& ctx) {
   const char* units[3] = {"[rad]", "[rad/T]", "[rad/T²]"};
   std::string still;  // the joints that do not move, named in the first panel
   for (int j = 0; j < n; ++j)
-    if (traj.q.col(j).cwiseAbs().maxCoeff() < 1e-12) still += (still.empty() ? "" : ", ") + std::to_string(j + 1);
+    if (traj.q.col(j).cwiseAbs().maxCoeff() < 1e-12)
+      still += (still.empty() ? "" : ", ") + std::to_string(j + 1);
   for (int k = 0; k < 3; ++k) {
     LinePlot plot;
     plot.x.label = k == 2 ? "t / T (normalised time)" : "";
@@ -84,9 +86,10 @@ FigurePtr fig_jtraj(Context& ctx) {
       ++series;
     }
     plot.add("", {0.0, 1.0}, {0.0, 0.0}, SeriesStyle{Color::hex(0x999999), Dash::dotted});
-    plot.title = k == 0 && !still.empty() ? (still.find(',') == std::string::npos ? "joint " : "joints ") + still +
-                                                (still.find(',') == std::string::npos ? " stays at 0" : " stay at 0")
-                                          : "";
+    plot.title = k == 0 && !still.empty()
+                     ? (still.find(',') == std::string::npos ? "joint " : "joints ") + still +
+                           (still.find(',') == std::string::npos ? " stays at 0" : " stay at 0")
+                     : "";
     panels.add(std::move(plot));
   }
   return std::make_shared<Panels>(std::move(panels));
@@ -113,7 +116,8 @@ FigurePtr fig_gravity_torques(Context& ctx) {
 
 FigurePtr fig_inertia_qn(Context& ctx) {
   const MatX M = inertia(session_robot(ctx), session_q(ctx));
-  HeatMap map = matrix_map(M, "M(" + session_q_markup(ctx) + "), " + robot_title(ctx), "kg·m²", "%.4f");
+  HeatMap map =
+      matrix_map(M, "M(" + session_q_markup(ctx) + "), " + robot_title(ctx), "kg·m²", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
@@ -124,8 +128,8 @@ FigurePtr fig_payload_effect(Context& ctx) {
   const Model loaded(with_payload(session_robot(ctx).robot(), s.payload_mass, s.payload_offset));
   const MatX ML = inertia(loaded, q);
   Panels panels(3, 1);
-  panels.title = fmt::format("Payload effect at {}: payload({}, {})", session_q_markup(ctx), num(s.payload_mass, "%g"),
-                             bracket(s.payload_offset));
+  panels.title = fmt::format("Payload effect at {}: payload({}, {})", session_q_markup(ctx),
+                             num(s.payload_mass, "%g"), bracket(s.payload_offset));
   const double limit = std::max(M.cwiseAbs().maxCoeff(), ML.cwiseAbs().maxCoeff());
   HeatMap a = matrix_map(M, "M", "kg·m²", "%.3f");
   HeatMap b = matrix_map(ML, "M<sub>loaded</sub>", "kg·m²", "%.3f");
@@ -180,7 +184,8 @@ FigurePtr fig_inertia_grid(Context& ctx) {
 FigurePtr fig_coriolis(Context& ctx) {
   const VecX qd = session_qd(ctx);
   const MatX C = coriolis(session_robot(ctx), session_q(ctx), qd);
-  HeatMap map = matrix_map(C, "C(" + session_q_markup(ctx) + ", q̇), q̇ = " + bracket(qd) + " rad/s", "N·m·s", "%.4f");
+  HeatMap map = matrix_map(C, "C(" + session_q_markup(ctx) + ", q̇), q̇ = " + bracket(qd) + " rad/s",
+                           "N·m·s", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
@@ -203,7 +208,8 @@ FigurePtr fig_friction(Context& ctx) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] == 0) total[i] = cou[i] = std::nan("");
   LinePlot plot;
-  plot.title = "Friction of " + robot_title(ctx) + " joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
+  plot.title = "Friction of " + robot_title(ctx) +
+               " joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
   plot.x.label = "q̇<sub>1</sub> [rad/s]";
   plot.y.label = "τ<sub>f</sub> [N·m]";
   plot.add("total", x, total, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
@@ -266,13 +272,16 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
     if (first + 1 < n) err_3.push_back(diff(first + 1));
   }
   LinePlot plot;
-  plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " + (given ? robot_title(ctx) : "Puma 560");
+  plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " +
+               (given ? robot_title(ctx) : "Puma 560");
   plot.x.label = "t [s]";
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};
   plot.add("max over joints", times, err_max, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
-  plot.add(fmt::format("joint {}", first + 1), times, err_2, SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
+  plot.add(fmt::format("joint {}", first + 1), times, err_2,
+           SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
   if (!err_3.empty())
-    plot.add(fmt::format("joint {}", first + 2), times, err_3, SeriesStyle{series_color(2), Dash::dotted, Marker::square});
+    plot.add(fmt::format("joint {}", first + 2), times, err_3,
+             SeriesStyle{series_color(2), Dash::dotted, Marker::square});
   plot.legend = LegendPlace::outside_right;
   return std::make_shared<LinePlot>(std::move(plot));
 }

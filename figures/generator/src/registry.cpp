@@ -49,8 +49,10 @@ const std::vector<FigureSpec>& registry() {
     std::vector<FigureSpec> s;
     // The captions name the worked examples' own numbers (dynlab/examples).
     const examples::ToolboxSession& tb = examples::toolbox_session();
-    const std::string jtraj_call = "jtraj(" + tb.jtraj_from + ", " + tb.jtraj_to + ", " + std::to_string(tb.jtraj_steps) + ")";
-    const std::string payload_call = "payload(" + num(tb.payload_mass, "%g") + ", " + bracket(tb.payload_offset) + ")";
+    const std::string jtraj_call =
+        "jtraj(" + tb.jtraj_from + ", " + tb.jtraj_to + ", " + std::to_string(tb.jtraj_steps) + ")";
+    const std::string payload_call =
+        "payload(" + num(tb.payload_mass, "%g") + ", " + bracket(tb.payload_offset) + ")";
     VecX coriolis_qd = VecX::Zero(6);
     coriolis_qd(tb.coriolis_joint) = 1;
     s.push_back(spec("rigid-body", "A point on a rotating body: velocity, tangential and centripetal acceleration",
@@ -67,23 +69,28 @@ const std::vector<FigureSpec>& registry() {
     }
     s.push_back(spec("puma-poses", "The Puma 560 at qz, qr, qn and qs (2 x 2 sheet)", K::render,
                      {1024, 768}, fig_puma_poses));
-    s.push_back(spec("jtraj", jtraj_call + ": joint angles, velocities and accelerations",
-                     K::plot, {360, 480}, fig_jtraj));
+    s.push_back(spec("jtraj", jtraj_call + ": joint angles, velocities and accelerations", K::plot,
+                     {360, 480}, fig_jtraj));
     s.push_back(spec("gravity-torques", "Gravity torques of joints 2 and 3 along " + jtraj_call,
                      K::plot, {360, 230}, fig_gravity_torques));
-    s.push_back(spec("gravity-path", "The Puma ghosted along " + jtraj_call + ", tool path", K::render,
-                     {1024, 768}, fig_gravity_path));
-    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(" + tb.configuration + ")", K::plot, {360, 300},
-                     fig_inertia_qn));
-    s.push_back(spec("payload-effect", "M(" + tb.configuration + ") before and after " + payload_call + ", and the difference",
-                     K::plot, {760, 280}, fig_payload_effect));
+    s.push_back(spec("gravity-path", "The Puma ghosted along " + jtraj_call + ", tool path",
+                     K::render, {1024, 768}, fig_gravity_path));
+    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(" + tb.configuration + ")",
+                     K::plot, {360, 300}, fig_inertia_qn));
+    s.push_back(spec(
+        "payload-effect",
+        "M(" + tb.configuration + ") before and after " + payload_call + ", and the difference",
+        K::plot, {760, 280}, fig_payload_effect));
     s.push_back(spec("inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
                      fig_inertia_grid));
-    s.push_back(spec("coriolis-qn", "The Coriolis matrix C(" + tb.configuration + ", q̇) for q̇ = " + bracket(coriolis_qd), K::plot,
-                     {360, 300}, fig_coriolis));
+    s.push_back(
+        spec("coriolis-qn",
+             "The Coriolis matrix C(" + tb.configuration + ", q̇) for q̇ = " + bracket(coriolis_qd),
+             K::plot, {360, 300}, fig_coriolis));
     s.push_back(spec("friction-joint1", "Friction torque of joint 1: viscous plus asymmetric Coulomb",
                      K::plot, {360, 230}, fig_friction));
-    s.push_back(spec("base-wrench", "The base wrench on the Puma at " + tb.configuration + " with " + payload_call,
+    s.push_back(spec("base-wrench",
+                     "The base wrench on the Puma at " + tb.configuration + " with " + payload_call,
                      K::render, {1024, 768}, fig_base_wrench));
     s.push_back(spec("two-link-statics",
                      "The two-link arm holding " + num(examples::statics_arm().load_mass, "%g") +

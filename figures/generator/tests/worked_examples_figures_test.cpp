@@ -23,7 +23,8 @@ namespace {
 
 fs::path folder() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid()));
+    fs::path d =
+        fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
   }();
@@ -46,7 +47,9 @@ std::string figure_text(figures::Context& ctx, const std::string& name) {
   return squeezed;
 }
 
-std::string num(double value, const char* format) { return plot2d::format_number(value, format); }
+std::string num(double value, const char* format) {
+  return plot2d::format_number(value, format);
+}
 
 figures::Context& fresh_context() {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
@@ -94,8 +97,10 @@ TEST_CASE("a new context draws the worked examples as defined", "[figures][examp
   const std::string solid = figure_text(ctx, "box-inertia");
   INFO(solid);
   CHECK(solid.find("Solidbox" + num(box.mass, "%g") + "kg," + num(box.size.x(), "%g") + "×" +
-                   num(box.size.y(), "%g") + "×" + num(box.size.z(), "%g") + "m") != std::string::npos);
-  CHECK(solid.find("=" + num(box.mass_properties().I_com(0, 0), "%.4f") + ",") != std::string::npos);
+                   num(box.size.y(), "%g") + "×" + num(box.size.z(), "%g") + "m") !=
+        std::string::npos);
+  CHECK(solid.find("=" + num(box.mass_properties().I_com(0, 0), "%.4f") + ",") !=
+        std::string::npos);
 }
 
 TEST_CASE("a figure draws the state put into its context", "[figures][examples]") {
@@ -121,14 +126,15 @@ TEST_CASE("a figure draws the state put into its context", "[figures][examples]"
   CHECK(solid.find("Solidbox8kg") != std::string::npos);
 }
 
-TEST_CASE("the toolbox session's figures draw the session's robot, pose and payload", "[figures][examples]") {
+TEST_CASE("the toolbox session's figures draw the session's robot, pose and payload",
+          "[figures][examples]") {
   figures::Context& ctx = fresh_context();
   const examples::ToolboxSession& session = examples::toolbox_session();
   // As defined: the lecture's session on the Puma at qn.
   CHECK(figure_text(ctx, "inertia-qn").find("M(qn),Puma560") != std::string::npos);
   const std::string payload = figure_text(ctx, "payload-effect");
-  CHECK(payload.find("payload(" + num(session.payload_mass, "%g") + ",[0" + "0" + num(session.payload_offset.z(), "%g") +
-                     "])") != std::string::npos);
+  CHECK(payload.find("payload(" + num(session.payload_mass, "%g") + ",[0" + "0" +
+                     num(session.payload_offset.z(), "%g") + "])") != std::string::npos);
   CHECK(figure_text(ctx, "coriolis-qn").find("q̇=[001000]rad/s") != std::string::npos);
   CHECK(figure_text(ctx, "jtraj").find("jtraj(qz,qr,10)") != std::string::npos);
 
@@ -144,7 +150,8 @@ TEST_CASE("the toolbox session's figures draw the session's robot, pose and payl
 
 TEST_CASE("ne-vs-lagrange draws the motion put into its context", "[figures][examples]") {
   figures::Context& ctx = fresh_context();
-  CHECK(figure_text(ctx, "ne-vs-lagrange").find("alongarandomjtraj(2s),Puma560") != std::string::npos);
+  CHECK(figure_text(ctx, "ne-vs-lagrange").find("alongarandomjtraj(2s),Puma560") !=
+        std::string::npos);
   const Model twolink(load_robot("twolink").robot);
   ctx.state().robot = std::make_shared<const Model>(twolink);
   figures::FigureState::Motion m;

@@ -9,9 +9,12 @@ namespace dynlab::examples {
 
 const char* to_string(Source source) {
   switch (source) {
-    case Source::lecture: return "the lecture's";
-    case Source::toolbox: return "the Robotics Toolbox's";
-    case Source::ours: return "the courseware's choice";
+    case Source::lecture:
+      return "the lecture's";
+    case Source::toolbox:
+      return "the Robotics Toolbox's";
+    case Source::ours:
+      return "the courseware's choice";
   }
   return "the courseware's choice";
 }
@@ -33,7 +36,9 @@ const RotatingBody& rotating_body() {
   return example;
 }
 
-MassProperties SolidBox::mass_properties() const { return solid_box(mass, size.x(), size.y(), size.z()); }
+MassProperties SolidBox::mass_properties() const {
+  return solid_box(mass, size.x(), size.y(), size.z());
+}
 
 const SolidBox& box() {
   static const SolidBox example = [] {
@@ -48,9 +53,13 @@ const SolidBox& box() {
   return example;
 }
 
-Eigen::Vector2d StaticsArm::tip_force() const { return Eigen::Vector2d(0, -load_mass * g); }
+Eigen::Vector2d StaticsArm::tip_force() const {
+  return Eigen::Vector2d(0, -load_mass * g);
+}
 
-Eigen::Vector2d StaticsArm::torques() const { return planar_2r_statics(l1, l2, theta(0), theta(1), tip_force()); }
+Eigen::Vector2d StaticsArm::torques() const {
+  return planar_2r_statics(l1, l2, theta(0), theta(1), tip_force());
+}
 
 const StaticsArm& statics_arm() {
   static const StaticsArm example = [] {
@@ -58,11 +67,13 @@ const StaticsArm& statics_arm() {
     e.l1 = 1;
     e.l2 = 1;
     e.link_mass = 1;
-    e.arm = {Source::ours, "the lecture leaves the lengths symbolic; the Robotics Toolbox's mdl_twolink"};
+    e.arm = {Source::ours,
+             "the lecture leaves the lengths symbolic; the Robotics Toolbox's mdl_twolink"};
     e.load_mass = 10;
     e.g = 9.8;  // 10 kg × 9.8 m/s² = the lecture's 98 N
     e.theta = Eigen::Vector2d::Zero();
-    e.load = {Source::lecture, "the weight at the tip of the stretched arm; g makes m g the lecture's tip force"};
+    e.load = {Source::lecture,
+              "the weight at the tip of the stretched arm; g makes m g the lecture's tip force"};
     return e;
   }();
   return example;

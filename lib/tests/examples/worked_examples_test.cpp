@@ -17,7 +17,8 @@ TEST_CASE("the statics arm gives the lecture's 98 N and -98(l1 + l2), -98 l2", "
   CHECK(arm.g == 9.8);
   CHECK_CLOSE(arm.tip_force(), Eigen::Vector2d(0, -98), (Tolerance{1e-12, 1e-12}));
   CHECK_CLOSE(arm.theta, Eigen::Vector2d::Zero(), (Tolerance{0, 0}));
-  CHECK_CLOSE(arm.torques(), Eigen::Vector2d(-98 * (arm.l1 + arm.l2), -98 * arm.l2), (Tolerance{1e-12, 1e-12}));
+  CHECK_CLOSE(arm.torques(), Eigen::Vector2d(-98 * (arm.l1 + arm.l2), -98 * arm.l2),
+              (Tolerance{1e-12, 1e-12}));
 }
 
 TEST_CASE("the statics arm's lengths and link masses are the twolink model's", "[examples]") {

@@ -37,10 +37,10 @@ struct Provenance {
 /// A point Q fixed on a rotating body {B} (lecture: "Acceleration of a Rigid Body"): an arm on a
 /// turntable that turns and speeds up, on a cart that accelerates; a wheel {C} spins on the arm.
 struct RotatingBody {
-  Vec3 rpy = Vec3::Zero();  ///< ᴬ_BR as roll, pitch, yaw (rad)
-  FrameMotion body;         ///< {B} in {A}: R = rpy_to_matrix(rpy), Ω, Ω̇, V̇_BORG
-  PointMotion point;        ///< Q in {B} (fixed in the body: no velocity, no acceleration)
-  Vec3 wheel_omega = Vec3::Zero();     ///< ᴮΩ_C (rad/s, in {B})
+  Vec3 rpy = Vec3::Zero();          ///< ᴬ_BR as roll, pitch, yaw (rad)
+  FrameMotion body;                 ///< {B} in {A}: R = rpy_to_matrix(rpy), Ω, Ω̇, V̇_BORG
+  PointMotion point;                ///< Q in {B} (fixed in the body: no velocity, no acceleration)
+  Vec3 wheel_omega = Vec3::Zero();  ///< ᴮΩ_C (rad/s, in {B})
   Vec3 wheel_omegadot = Vec3::Zero();  ///< ᴮΩ̇_C (rad/s², in {B})
   Provenance provenance;
 };
@@ -49,9 +49,10 @@ const RotatingBody& rotating_body();
 /// A solid box of uniform density (lecture: "Mass Distribution"), its tensor moved to a corner
 /// (the parallel-axis theorem) and turned by `rpy`.
 struct SolidBox {
-  double mass = 0;          ///< kg
-  Vec3 size = Vec3::Zero(); ///< sides a, b, c along x, y, z (m)
-  Vec3 about = Vec3::Zero();///< the point of the parallel-axis theorem, in the box's centre frame (m)
+  double mass = 0;           ///< kg
+  Vec3 size = Vec3::Zero();  ///< sides a, b, c along x, y, z (m)
+  Vec3 about =
+      Vec3::Zero();  ///< the point of the parallel-axis theorem, in the box's centre frame (m)
   Vec3 rpy = Vec3::Zero();  ///< the axes the tensor is rotated to (rad)
   Provenance provenance;
   /// lib's solid_box for these parameters.
@@ -67,7 +68,7 @@ struct StaticsArm {
   double load_mass = 0;   ///< kg held at the tip
   double g = 0;           ///< m/s²
   Eigen::Vector2d theta = Eigen::Vector2d::Zero();  ///< θ₁, θ₂ (rad)
-  Provenance load;        ///< where the mass, g and the pose come from
+  Provenance load;                                  ///< where the mass, g and the pose come from
   /// F_tip = (0, −m g) (N): the weight, in the arm's plane.
   Eigen::Vector2d tip_force() const;
   /// lib's planar_2r_statics: τ = Jᵀ F_tip (N·m) at theta.
@@ -83,8 +84,8 @@ struct ToolboxSession {
   std::string configuration;  ///< the named pose of rne, gravload, inertia, coriolis
   std::string jtraj_from, jtraj_to;
   int jtraj_steps = 0;
-  int coriolis_joint = 0;     ///< q̇ = e_j (0-based) for p560.coriolis(qn, qd)
-  double payload_mass = 0;    ///< kg
+  int coriolis_joint = 0;              ///< q̇ = e_j (0-based) for p560.coriolis(qn, qd)
+  double payload_mass = 0;             ///< kg
   Vec3 payload_offset = Vec3::Zero();  ///< m, in the last link's frame
   Provenance provenance;
 };

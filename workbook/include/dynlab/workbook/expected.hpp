@@ -30,7 +30,7 @@ struct CaseValue {
 struct ExpectedAnswer {
   std::string function;
   std::string case_id;
-  std::string note;                ///< the case's own description
+  std::string note;  ///< the case's own description
   std::vector<CaseValue> inputs;
   std::vector<CaseValue> outputs;  ///< in the grader's order (its assignment table)
 };
