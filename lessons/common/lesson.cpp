@@ -45,6 +45,14 @@ std::string framed(const std::string& symbol, const std::string& frame, const st
   return sup(frame) + symbol + sub(index);
 }
 
+std::string csv(const Vec3& v) {
+  return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z());
+}
+
+Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value) {
+  return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
+}
+
 std::string cell(double value) {
   if (value == 0) return fmt::format("{:>10}", "0");
   return fmt::format("{:>10.4f}", value);
@@ -77,12 +85,25 @@ void add_figures_option(CLI::App& app, std::string& dir) {
 #endif
 }
 
-void write_figures(const std::string& dir, const std::vector<std::string>& names) {
+void write_figures(const std::string& dir, const std::vector<std::string>& names,
+                   const FigureState& state) {
   if (dir.empty()) return;
 #ifdef DYNLAB_HAVE_FIGURES
   try {
     figures::prepare_output_folder(dir);
     figures::Context context;
+    if (state.rotating_body) context.state().rotating_body = *state.rotating_body;
+    if (state.box) context.state().box = *state.box;
+    if (state.statics) context.state().statics = *state.statics;
+    if (state.session) context.state().session = *state.session;
+    if (state.robot) context.state().robot = state.robot;
+    if (state.q) context.state().q = *state.q;
+    if (state.qd) context.state().qd = *state.qd;
+    context.state().q_label = state.q_label;
+    if (state.motion)
+      context.state().motion =
+          figures::FigureState::Motion{state.motion->t, state.motion->q, state.motion->qd,
+                                       state.motion->qdd, state.motion->label};
     for (const std::string& name : names)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";
@@ -91,6 +112,7 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
   }
 #else
   (void)names;
+  (void)state;
 #endif
 }
 

@@ -3,12 +3,16 @@
 // JSON document that carries the same numbers. Lessons compute nothing: they call lib.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/cli/format.hpp"
+#include "dynlab/examples/worked_examples.hpp"
+#include "dynlab/model/model.hpp"
 #include "dynlab/types.hpp"
 
 namespace dynlab::lesson {
@@ -52,9 +56,38 @@ class Page {
 /// Adds --figures DIR to a lesson when the figures library is built (the option is absent
 /// otherwise, never a stub).
 void add_figures_option(CLI::App& app, std::string& dir);
-/// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr). Throws
-/// cli::UsageError for a folder that cannot be written. Does nothing when dir is empty.
-void write_figures(const std::string& dir, const std::vector<std::string>& names);
+/// The state a lesson computed, for the figures that draw a worked example: each one set is drawn
+/// instead of the example's own definition (its options changed it), each one unset as defined.
+struct FigureState {
+  std::optional<examples::RotatingBody> rotating_body;  ///< figure "rigid-body"
+  std::optional<examples::SolidBox> box;                ///< figure "box-inertia"
+  std::optional<examples::StaticsArm> statics;          ///< figure "two-link-statics"
+  /// The toolbox session's figures (puma-qn, inertia-qn, coriolis-qn, payload-effect,
+  /// base-wrench, jtraj, gravity-torques, friction-joint1): the lesson's session parameters,
+  /// robot, pose (q, named in titles by q_label, markup) and Coriolis velocity.
+  std::optional<examples::ToolboxSession> session;
+  std::shared_ptr<const Model> robot;
+  std::optional<VecX> q, qd;
+  std::string q_label;
+  /// The motion of the ne-vs-lagrange figure, on `robot`: samples × n, and its name in the title.
+  struct Motion {
+    VecX t;
+    MatX q, qd, qdd;
+    std::string label;
+  };
+  std::optional<Motion> motion;
+};
+
+/// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing
+/// `state` where it is set. Throws cli::UsageError for a folder that cannot be written. Does
+/// nothing when dir is empty.
+void write_figures(const std::string& dir, const std::vector<std::string>& names,
+                   const FigureState& state = {});
+
+/// "x,y,z" as an option takes it, 4 significant digits (for --help and headings).
+std::string csv(const Vec3& v);
+/// The option's 3-vector, or `example_value` exactly when the option was not given (empty text).
+Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value);
 
 /// One numbers-with-4-decimals cell: "-0.0000" style, width 10.
 std::string cell(double value);

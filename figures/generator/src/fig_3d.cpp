@@ -3,6 +3,8 @@
 // page (PNG, or an image inside an SVG/PDF page) with Pango labels on top.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "common.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
@@ -33,26 +35,42 @@ r3::RenderOptions options(int width, int height) {
 
 }  // namespace
 
-r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int width, int height) {
-  const Model& puma = ctx.puma();
-  const VecX q = puma_config(ctx, configuration);
+namespace {
+
+r3::Image render_pose(Context& ctx, const Model& robot, const VecX& q, int width, int height) {
   r3::Scene scene;
   r3::RobotStyle style;
   style.frames = r3::frames_tool | r3::frames_base;
-  scene.add_robot(puma, q, style);
-  scene.add_marker(fkine(puma, q).p, 0.025, r3::palette::marker, true);
+  scene.add_robot(robot, q, style);
+  scene.add_marker(fkine(robot, q).p, 0.025, r3::palette::marker, true);
   return ctx.renderer().render(scene, options(width, height));
+}
+
+}  // namespace
+
+r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int width, int height) {
+  return render_pose(ctx, ctx.puma(), puma_config(ctx, configuration), width, height);
 }
 
 namespace detail {
 
 FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  r3::Image image = render_puma_pose(ctx, configuration, w, h);
+  // The session's pose (qn) is drawn as the context's state: a lesson's robot and q, if it set
+  // them.
+  const FigureState& state = ctx.state();
+  const bool as_named = session_robot(ctx).robot().name == ctx.puma().robot().name &&
+                        session_q(ctx) == puma_config(ctx, configuration);
+  const bool session = configuration == state.session.configuration && !as_named;
+  r3::Image image = session ? render_pose(ctx, session_robot(ctx), session_q(ctx), w, h)
+                            : render_puma_pose(ctx, configuration, w, h);
+  const std::string label =
+      session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
+              : "Puma 560 at " + pose_markup(configuration);
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
-    page_label(c, "Puma 560 at " + pose_markup(configuration) + ";  tool point ●", {w * 0.03, h * 0.97},
-               plot2d::Anchor::bottom_left, h * 0.03);
+    page_label(c, label + ";  tool point ●", {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left,
+               h * 0.03);
   });
 }
 
@@ -93,8 +111,13 @@ FigurePtr fig_gravity_path(Context& ctx) {
 }
 
 FigurePtr fig_base_wrench(Context& ctx) {
-  const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
-  const VecX qn = puma_config(ctx, "qn");
+  const examples::ToolboxSession& session = ctx.state().session;
+  const Model loaded(
+      with_payload(session_robot(ctx).robot(), session.payload_mass, session.payload_offset));
+  const VecX qn = session_q(ctx);
+  const std::string pose = session_q_markup(ctx);
+  const std::string payload = fmt::format("payload({}, {})", num(session.payload_mass, "%g"),
+                                          bracket(session.payload_offset));
   const VecX zero = VecX::Zero(loaded.n());
   NewtonEulerData data;
   rne(loaded, qn, zero, zero, {}, data);
@@ -112,21 +135,25 @@ FigurePtr fig_base_wrench(Context& ctx) {
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     paint_image(c, image, 0, 0);
     const std::string text = fmt::format(
-        "Base wrench at q<sub>n</sub>, payload(2.5, [0 0 0.1]):\n"
+        "Base wrench at {}, {}:\n"
         "<span foreground='#CC1A1F'>f</span> = [{} {} {}] N,  "
         "<span foreground='#8033AD'>n</span> = [{} {} {}] N·m\n"
         "Σm<sub>i</sub> = {} kg,  Σm<sub>i</sub>·g = {} N",
-        num(f.x()), num(f.y()), num(f.z()), num(m.x()), num(m.y()), num(m.z()),
+        pose, payload, num(f.x()), num(f.y()), num(f.z()), num(m.x()), num(m.y()), num(m.z()),
         num(mass), num(mass * g));
     page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
   });
 }
 
 FigurePtr fig_box_inertia(Context& ctx) {
-  const double mass = 8, a = 0.4, b = 0.2, cz = 0.1;
-  const MassProperties box = solid_box(mass, a, b, cz);
-  const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;
-  const Vec3 centre(0, 0, 0.35);
+  // The box drawn: the worked example (dynlab/examples), or the lesson's mass and sides.
+  const examples::SolidBox& example = ctx.state().box;
+  const double mass = example.mass, a = example.size.x(), b = example.size.y(),
+               cz = example.size.z();
+  const MassProperties box = example.mass_properties();
+  const double largest = example.size.maxCoeff();
+  const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;  // the view's tilt, not the example's rotation
+  const Vec3 centre(0, 0, std::max(0.35, 0.55 * example.size.norm()));
   const Mat3 I_world = R * box.I_com * R.transpose();
   r3::Scene scene;
   scene.set_ground_height(0);
@@ -138,9 +165,10 @@ FigurePtr fig_box_inertia(Context& ctx) {
   };
   for (int i = 0; i < 8; ++i)
     for (int bit : {1, 2, 4})
-      if (!(i & bit)) scene.add_path({corner(i), corner(i | bit)}, 0.004, r3::palette::path);
+      if (!(i & bit))
+        scene.add_path({corner(i), corner(i | bit)}, 0.01 * largest, r3::palette::path);
   scene.add_inertia_ellipsoid(centre, I_world, mass);
-  scene.add_frame(Transform{R, centre}, 0.16);
+  scene.add_frame(Transform{R, centre}, 0.4 * largest);
   const int w = scaled(ctx, 800), h = scaled(ctx, 600);
   r3::RenderOptions o = options(w, h);
   o.fit = r3::FitTo::scene;
@@ -154,9 +182,9 @@ FigurePtr fig_box_inertia(Context& ctx) {
         "equivalent ellipsoid, semi-axes {} m, {} m, {} m along the principal axes "
         "<span foreground='#DB2121'>x</span> <span foreground='#26A833'>y</span> "
         "<span foreground='#2154E0'>z</span>",
-        num(mass, "%.0f"), num(a, "%.1f"), num(b, "%.1f"), num(cz, "%.1f"),
-        num(box.I_com(0, 0), "%.4f"), num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"),
-        num(e.semi_axes.x(), "%.3f"), num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
+        num(mass, "%g"), num(a, "%g"), num(b, "%g"), num(cz, "%g"), num(box.I_com(0, 0), "%.4f"),
+        num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"), num(e.semi_axes.x(), "%.3f"),
+        num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
     page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
   });
 }

@@ -38,17 +38,41 @@ HeatMap matrix_map(const MatX& values, std::string title, std::string unit, cons
   return map;
 }
 
+}  // namespace
+
+// The toolbox session's figures draw the context's session state (FigureState): the Puma at qn
+// with the lecture's payload and trajectory, or a lesson's robot and pose.
+
+namespace {
+
+/// "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10)" for the session's trajectory.
+std::string jtraj_markup(const Context& ctx) {
+  const examples::ToolboxSession& s = ctx.state().session;
+  auto name = [](const std::string& c) {
+    return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c;
+  };
+  return fmt::format("jtraj({}, {}, {})", name(s.jtraj_from), name(s.jtraj_to), s.jtraj_steps);
+}
+
+Trajectory session_jtraj(const Context& ctx) {
+  const examples::ToolboxSession& s = ctx.state().session;
+  return jtraj(session_config(ctx, s.jtraj_from), session_config(ctx, s.jtraj_to), s.jtraj_steps);
+}
 
 }  // namespace
 
 FigurePtr fig_jtraj(Context& ctx) {
-  const int n = ctx.puma().n();
-  const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
+  const int n = session_robot(ctx).n();
+  const Trajectory traj = session_jtraj(ctx);
   Panels panels(1, 3);
-  panels.title = "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10)";
+  panels.title = jtraj_markup(ctx);
   const MatX* data[3] = {&traj.q, &traj.qd, &traj.qdd};
   const char* symbols[3] = {"q", "q̇", "q̈"};
   const char* units[3] = {"[rad]", "[rad/T]", "[rad/T²]"};
+  std::string still;  // the joints that do not move, named in the first panel
+  for (int j = 0; j < n; ++j)
+    if (traj.q.col(j).cwiseAbs().maxCoeff() < 1e-12)
+      still += (still.empty() ? "" : ", ") + std::to_string(j + 1);
   for (int k = 0; k < 3; ++k) {
     LinePlot plot;
     plot.x.label = k == 2 ? "t / T (normalised time)" : "";
@@ -62,40 +86,50 @@ FigurePtr fig_jtraj(Context& ctx) {
       ++series;
     }
     plot.add("", {0.0, 1.0}, {0.0, 0.0}, SeriesStyle{Color::hex(0x999999), Dash::dotted});
-    plot.title = k == 0 ? "joints 1, 4, 5, 6 stay at 0" : "";
+    plot.title = k == 0 && !still.empty()
+                     ? (still.find(',') == std::string::npos ? "joint " : "joints ") + still +
+                           (still.find(',') == std::string::npos ? " stays at 0" : " stay at 0")
+                     : "";
     panels.add(std::move(plot));
   }
   return std::make_shared<Panels>(std::move(panels));
 }
 
 FigurePtr fig_gravity_torques(Context& ctx) {
-  const Model& puma = ctx.puma();
-  const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
+  const Model& robot = session_robot(ctx);
+  const Trajectory traj = session_jtraj(ctx);
   const MatX zero = MatX::Zero(traj.q.rows(), traj.q.cols());
-  const MatX tau = rne_trajectory(puma, traj.q, zero, zero);
+  const MatX tau = rne_trajectory(robot, traj.q, zero, zero);
   LinePlot plot;
-  plot.title = "Gravity torques along jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): rne(q, 0, 0)";
+  plot.title = "Gravity torques along " + jtraj_markup(ctx) + ": rne(q, 0, 0)";
   plot.x.label = "t / T";
   plot.y.label = "τ [N·m]";
-  plot.add_eigen("τ<sub>2</sub>", traj.t, tau.col(1), SeriesStyle{series_color(0), Dash::solid, Marker::circle});
-  plot.add_eigen("τ<sub>3</sub>", traj.t, tau.col(2), SeriesStyle{series_color(1), Dash::dashed, Marker::square});
+  // The shoulder and elbow of a six-joint arm (the lecture's two); every joint of a smaller one.
+  const std::vector<int> joints = robot.n() >= 3 ? std::vector<int>{1, 2} : std::vector<int>{0, 1};
+  for (std::size_t k = 0; k < joints.size() && joints[k] < robot.n(); ++k)
+    plot.add_eigen(fmt::format("τ<sub>{}</sub>", joints[k] + 1), traj.t, tau.col(joints[k]),
+                   SeriesStyle{series_color(static_cast<int>(k)), k ? Dash::dashed : Dash::solid,
+                               k ? Marker::square : Marker::circle});
   plot.legend = LegendPlace::top_right;
   return std::make_shared<LinePlot>(std::move(plot));
 }
 
 FigurePtr fig_inertia_qn(Context& ctx) {
-  const MatX M = inertia(ctx.puma(), puma_config(ctx, "qn"));
-  HeatMap map = matrix_map(M, "M(q<sub>n</sub>), Puma 560", "kg·m²", "%.4f");
+  const MatX M = inertia(session_robot(ctx), session_q(ctx));
+  HeatMap map =
+      matrix_map(M, "M(" + session_q_markup(ctx) + "), " + robot_title(ctx), "kg·m²", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
 FigurePtr fig_payload_effect(Context& ctx) {
-  const VecX qn = puma_config(ctx, "qn");
-  const MatX M = inertia(ctx.puma(), qn);
-  const Model loaded(with_payload(ctx.puma().robot(), 2.5, Vec3(0, 0, 0.1)));
-  const MatX ML = inertia(loaded, qn);
+  const examples::ToolboxSession& s = ctx.state().session;
+  const VecX q = session_q(ctx);
+  const MatX M = inertia(session_robot(ctx), q);
+  const Model loaded(with_payload(session_robot(ctx).robot(), s.payload_mass, s.payload_offset));
+  const MatX ML = inertia(loaded, q);
   Panels panels(3, 1);
-  panels.title = "Payload effect at q<sub>n</sub>: payload(2.5, [0 0 0.1])";
+  panels.title = fmt::format("Payload effect at {}: payload({}, {})", session_q_markup(ctx),
+                             num(s.payload_mass, "%g"), bracket(s.payload_offset));
   const double limit = std::max(M.cwiseAbs().maxCoeff(), ML.cwiseAbs().maxCoeff());
   HeatMap a = matrix_map(M, "M", "kg·m²", "%.3f");
   HeatMap b = matrix_map(ML, "M<sub>loaded</sub>", "kg·m²", "%.3f");
@@ -148,15 +182,15 @@ FigurePtr fig_inertia_grid(Context& ctx) {
 }
 
 FigurePtr fig_coriolis(Context& ctx) {
-  VecX qd = VecX::Zero(ctx.puma().n());
-  qd(2) = 1;
-  const MatX C = coriolis(ctx.puma(), puma_config(ctx, "qn"), qd);
-  HeatMap map = matrix_map(C, "C(q<sub>n</sub>, q̇), q̇ = [0 0 1 0 0 0] rad/s", "N·m·s", "%.4f");
+  const VecX qd = session_qd(ctx);
+  const MatX C = coriolis(session_robot(ctx), session_q(ctx), qd);
+  HeatMap map = matrix_map(C, "C(" + session_q_markup(ctx) + ", q̇), q̇ = " + bracket(qd) + " rad/s",
+                           "N·m·s", "%.4f");
   return std::make_shared<HeatMap>(std::move(map));
 }
 
 FigurePtr fig_friction(Context& ctx) {
-  const Body& body = ctx.puma().body(0);
+  const Body& body = session_robot(ctx).body(0);
   Body viscous = body;
   viscous.Tc_pos_link = viscous.Tc_neg_link = 0;
   Body coulomb = body;
@@ -174,7 +208,8 @@ FigurePtr fig_friction(Context& ctx) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] == 0) total[i] = cou[i] = std::nan("");
   LinePlot plot;
-  plot.title = "Friction of Puma joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
+  plot.title = "Friction of " + robot_title(ctx) +
+               " joint 1 (link side): τ<sub>f</sub> = −|G|(B|G|q̇<sub>1</sub> + T<sub>c</sub>)";
   plot.x.label = "q̇<sub>1</sub> [rad/s]";
   plot.y.label = "τ<sub>f</sub> [N·m]";
   plot.add("total", x, total, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
@@ -186,27 +221,44 @@ FigurePtr fig_friction(Context& ctx) {
 }
 
 FigurePtr fig_ne_vs_lagrange(Context& ctx) {
-  const Model& puma = ctx.puma();
+  // The motion drawn: the one a lesson computed (on its robot), or a random jtraj on the Puma.
+  const bool given = ctx.state().motion.has_value();
+  const Model& puma = given ? session_robot(ctx) : ctx.puma();
   const int n = puma.n();
-  std::mt19937 rng(14);
-  auto random_q = [&] {
-    VecX q(n);
-    for (int j = 0; j < n; ++j) {
-      const auto& lim = puma.robot().links[static_cast<std::size_t>(j)].qlim;
-      const double lo = lim ? lim->lower : -M_PI, hi = lim ? lim->upper : M_PI;
-      q(j) = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-    return q;
-  };
-  const VecX q0 = random_q(), q1 = random_q();
-  const int steps = 60;
-  const VecX t = VecX::LinSpaced(steps, 0, 2);
-  const Trajectory traj = jtraj(q0, q1, t);
+  FigureState::Motion motion;
+  if (given) {
+    motion = *ctx.state().motion;
+  } else {
+    std::mt19937 rng(14);
+    auto random_q = [&] {
+      VecX q(n);
+      for (int j = 0; j < n; ++j) {
+        const auto& lim = puma.robot().links[static_cast<std::size_t>(j)].qlim;
+        const double lo = lim ? lim->lower : -M_PI, hi = lim ? lim->upper : M_PI;
+        q(j) = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+      return q;
+    };
+    const VecX q0 = random_q(), q1 = random_q();
+    motion.t = VecX::LinSpaced(60, 0, 2);
+    const Trajectory traj = jtraj(q0, q1, motion.t);
+    motion.q = traj.q;
+    motion.qd = traj.qd;
+    motion.qdd = traj.qdd;
+    motion.label = "a random jtraj (2 s)";
+  }
+  const int steps = static_cast<int>(motion.t.size());
+  const VecX& t = motion.t;
+  struct {
+    const MatX &q, &qd, &qdd;
+  } traj{motion.q, motion.qd, motion.qdd};
   RneOptions rne_options;
   rne_options.friction = false;
   rne_options.motor_inertia = true;
   LagrangeOptions lagrange_options;
   lagrange_options.motor_inertia = true;
+  // The shoulder and elbow of a six-joint arm; every joint of a smaller one.
+  const int first = n >= 3 ? 1 : 0;
   std::vector<double> err_max, err_2, err_3, times;
   for (int k = 0; k < steps; ++k) {
     const VecX q = traj.q.row(k).transpose(), qd = traj.qd.row(k).transpose(),
@@ -216,16 +268,20 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
                           .cwiseAbs();
     times.push_back(t(k));
     err_max.push_back(diff.maxCoeff());
-    err_2.push_back(diff(1));
-    err_3.push_back(diff(2));
+    err_2.push_back(diff(first));
+    if (first + 1 < n) err_3.push_back(diff(first + 1));
   }
   LinePlot plot;
-  plot.title = "Newton–Euler vs Lagrange along a random jtraj (2 s), Puma 560";
+  plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " +
+               (given ? robot_title(ctx) : "Puma 560");
   plot.x.label = "t [s]";
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};
   plot.add("max over joints", times, err_max, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
-  plot.add("joint 2", times, err_2, SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
-  plot.add("joint 3", times, err_3, SeriesStyle{series_color(2), Dash::dotted, Marker::square});
+  plot.add(fmt::format("joint {}", first + 1), times, err_2,
+           SeriesStyle{series_color(1), Dash::dashed, Marker::circle});
+  if (!err_3.empty())
+    plot.add(fmt::format("joint {}", first + 2), times, err_3,
+             SeriesStyle{series_color(2), Dash::dotted, Marker::square});
   plot.legend = LegendPlace::outside_right;
   return std::make_shared<LinePlot>(std::move(plot));
 }
