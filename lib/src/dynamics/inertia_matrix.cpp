@@ -2,37 +2,18 @@
 // vectors: each composite body (i..n-1) is its mass, first moment and rotational inertia about the
 // origin of {i}; column i of M is the wrench that a unit acceleration of joint i needs.
 //
-// Every body frame has its z axis along its joint axis, Ẑ = (0, 0, 1), used by components:
-// Ẑ × h = (-h_y, h_x, 0), h × Ẑ = (h_y, -h_x, 0), J Ẑ = the last column of J, wᵀẐ = w_z.
+// Every body frame has its z axis along its joint axis, Ẑ = (0, 0, 1) (z_hat.hpp: Ẑ × h, h × Ẑ,
+// J Ẑ and wᵀẐ cost only its one nonzero component).
 #include "dynlab/dynamics/inertia_matrix.hpp"
-
-#include <cmath>
 
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/fkine.hpp"
+#include "dynlab/kinematics/parent_from_body.hpp"
+#include "z_hat.hpp"
 
 namespace dynlab {
 
 namespace {
-
-/// parent_from_body(b, q) = X_tree * joint motion, composed in place. Revolute: R = X_tree.R Rz(θ),
-/// whose columns are c A0 + s A1, -s A0 + c A1, A2 for the columns Ak of X_tree.R, and p = X_tree.p
-/// (a rotation about z leaves the origin where it is). Prismatic: R = X_tree.R, p = X_tree.p +
-/// X_tree.R (0, 0, d).
-inline void joint_pose(const Body& b, double q, Transform& X) {
-  const Mat3& A = b.X_tree.R;
-  const double theta = q + b.offset;
-  if (b.type == JointType::revolute) {
-    const double c = std::cos(theta), s = std::sin(theta);
-    X.R.col(0) = c * A.col(0) + s * A.col(1);
-    X.R.col(1) = -s * A.col(0) + c * A.col(1);
-    X.R.col(2) = A.col(2);
-    X.p = b.X_tree.p;
-  } else {
-    X.R = A;
-    X.p = b.X_tree.p + theta * A.col(2);
-  }
-}
 
 /// Adds a composite body given in child frame coordinates (x_parent = X * x_child) to a parent's:
 /// J about the parent origin gains R J_k Rᵀ + m(|p|² 1 - p pᵀ) + 2 (p·h') 1 - (p h'ᵀ + h' pᵀ),
@@ -64,7 +45,7 @@ void inertia(const Model& model, const VecX& q, const InertiaOptions& options, C
   // Each body alone, about its own origin: J = I_C + m(|c|² 1 - c cᵀ) (parallel axis).
   for (int i = 0; i < n; ++i) {
     const Body& b = model.body(i);
-    joint_pose(b, q(i), d.X[i]);
+    parent_from_body(b, joint_angle(b, q(i)), d.X[i]);  // ^{i-1}_{i}T
     d.mass[i] = b.m;
     d.h[i] = b.m * b.P_c;
     d.J[i] = b.I_c + b.m * (b.P_c.squaredNorm() * Mat3::Identity() - b.P_c * b.P_c.transpose());
@@ -78,16 +59,16 @@ void inertia(const Model& model, const VecX& q, const InertiaOptions& options, C
     // Wrench (f, m about the origin of {i}) for a unit acceleration of joint i, at rest.
     Vec3 f, m;
     if (model.body(i).type == JointType::revolute) {
-      f = Vec3(-d.h[i].y(), d.h[i].x(), 0.0);  // Σ m ω̇ × r = Ẑ × h
-      m = d.J[i].col(2);                       // J ω̇ = J Ẑ
+      f = cross(Z, d.h[i]);          // Σ m ω̇ × r = Ẑ × h
+      m = d.J[i] * Z;                // J ω̇ = J Ẑ
     } else {
-      f = Vec3(0.0, 0.0, d.mass[i]);           // Σ m v̇ = m Ẑ
-      m = Vec3(d.h[i].y(), -d.h[i].x(), 0.0);  // Σ m r × v̇ = h × Ẑ
+      f = Vec3(0.0, 0.0, d.mass[i]);  // Σ m v̇ = m Ẑ
+      m = cross(d.h[i], Z);           // Σ m r × v̇ = h × Ẑ
     }
     // M_ji = S_jᵀ (wrench carried to {j}) = m_z (prismatic: f_z), for j = i, i-1, ..., 0;
     // M is symmetric, so each value fills M_ij too.
     for (int j = i; j >= 0; --j) {
-      d.M(j, i) = model.body(j).type == JointType::revolute ? m.z() : f.z();
+      d.M(j, i) = model.body(j).type == JointType::revolute ? dot(m, Z) : dot(f, Z);
       d.M(i, j) = d.M(j, i);
       if (j > 0) {
         const Transform& X = d.X[j];

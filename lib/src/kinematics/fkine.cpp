@@ -15,10 +15,6 @@ void check_size(const Model& model, const VecX& v, const char* what) {
     throw std::invalid_argument(fmt::format("{} has a non-finite value (NaN or infinity)", what));
 }
 
-Transform parent_from_body(const Body& body, double q) {
-  return body.X_tree * joint_motion(body.type, q + body.offset);
-}
-
 void chain_frames(const Model& model, const VecX& q, ChainFrames& out) {
   check_size(model, q, "q");
   out.n = model.n();

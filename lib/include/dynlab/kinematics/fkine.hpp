@@ -8,6 +8,7 @@
 
 #include <array>
 
+#include "dynlab/kinematics/parent_from_body.hpp"
 #include "dynlab/model/model.hpp"
 
 namespace dynlab {
@@ -28,9 +29,7 @@ void chain_frames(const Model& model, const VecX& q, ChainFrames& out);
 /// The end-effector pose base * A1 ... An * tool, as the toolbox's fkine.
 Transform fkine(const Model& model, const VecX& q);
 
-/// Pose of body frame {i} in its parent body frame {i-1} ({-1} is the base frame {0}):
-/// X_tree[i] * motion(q_i + offset_i).
-Transform parent_from_body(const Body& body, double q);
+// parent_from_body(body, q), the step that chain_frames composes: kinematics/parent_from_body.hpp.
 
 /// Throws std::invalid_argument("q has 5 values; puma560 has 6 joints") when sizes differ.
 void check_size(const Model& model, const VecX& v, const char* what);

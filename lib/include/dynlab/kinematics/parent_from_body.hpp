@@ -1,0 +1,55 @@
+// The one joint-transform step (lecture: the transform ^{i}_{i+1}T that the Newton-Euler outward
+// iterations walk along): the pose of body frame {i} in its parent frame {i-1}, X_tree[i] *
+// motion(q_i + offset_i). fkine, Newton-Euler and the CRBA all take their step from here.
+//
+// Example: const Transform X = parent_from_body(model.body(i), q(i));
+//          X.R = ^{i-1}_{i}R, X.p = ^{i-1}P_{i}  (so the lecture's ^{i}_{i-1}R is X.R.transpose())
+// Cost: one sin and one cos (revolute), then 12 multiplications; header-only so that the loops of
+// rne and the CRBA inline it.
+#pragma once
+
+#include <cmath>
+
+#include "dynlab/model/model.hpp"
+
+namespace dynlab {
+
+/// Joint i's value as the step needs it: θ = q_i + offset_i (an angle, or a displacement d for a
+/// prismatic joint) with its cosine and sine.
+struct JointAngle {
+  double theta = 0, c = 1, s = 0;
+};
+
+/// θ = q + body.offset and its cosine and sine.
+inline JointAngle joint_angle(const Body& body, double q) {
+  const double theta = q + body.offset;  // (a local: cos and sin become one sincos)
+  return {theta, std::cos(theta), std::sin(theta)};
+}
+
+/// X = ^{i-1}_{i}T = X_tree * motion(θ), composed in place. Revolute: R = X_tree.R Rz(θ), whose
+/// columns are c A0 + s A1, -s A0 + c A1, A2 for the columns Ak of X_tree.R, and p = X_tree.p (a
+/// rotation about z leaves the origin where it is). Prismatic: R = X_tree.R and p = X_tree.p +
+/// X_tree.R (0, 0, d).
+[[gnu::always_inline]] inline void parent_from_body(const Body& body, const JointAngle& angle,
+                                                    Transform& X) {
+  const Mat3& A = body.X_tree.R;
+  if (body.type == JointType::revolute) {
+    X.R.col(0) = angle.c * A.col(0) + angle.s * A.col(1);
+    X.R.col(1) = -angle.s * A.col(0) + angle.c * A.col(1);
+    X.R.col(2) = A.col(2);
+    X.p = body.X_tree.p;
+  } else {
+    X.R = A;
+    X.p = body.X_tree.p + angle.theta * A.col(2);
+  }
+}
+
+/// The same at joint value q: ^{i-1}_{i}T, the pose of frame {i} in frame {i-1} ({-1} is the base
+/// frame {0}).
+inline Transform parent_from_body(const Body& body, double q) {
+  Transform X;
+  parent_from_body(body, joint_angle(body, q), X);
+  return X;
+}
+
+}  // namespace dynlab
