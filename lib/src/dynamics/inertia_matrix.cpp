@@ -42,10 +42,12 @@ void add_composite(const Transform& X, double m_k, const Vec3& h_k, const Mat3& 
 void inertia(const Model& model, const VecX& q, const InertiaOptions& options, CrbaData& d) {
   const int n = model.n();
   if (q.size() != n || !q.allFinite()) check_size(model, q, "q");  // throws, with the message
+  JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
+  joint_angles(model, q, angle);
   // Each body alone, about its own origin: J = I_C + m(|c|² 1 - c cᵀ) (parallel axis).
   for (int i = 0; i < n; ++i) {
     const Body& b = model.body(i);
-    parent_from_body(b, joint_angle(b, q(i)), d.X[i]);  // ^{i-1}_{i}T
+    parent_from_body(b, angle[i], d.X[i]);  // ^{i-1}_{i}T
     d.mass[i] = b.m;
     d.h[i] = b.m * b.P_c;
     d.J[i] = b.I_c + b.m * (b.P_c.squaredNorm() * Mat3::Identity() - b.P_c * b.P_c.transpose());

@@ -39,9 +39,8 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
   d.dof = model.n();
   d.tau.resize(d.dof);
   d.tau_rigid.resize(d.dof);
-  // Every sin and cos first, so that no libm call interrupts the iterations.
-  std::array<JointAngle, max_joints> angle;
-  for (int i = 0; i <= last; ++i) angle[i] = joint_angle(model.body(i), q(i));
+  JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
+  joint_angles(model, q, angle);
 
   // Outward iterations i : 0 -> last (the lecture's i : 0 -> 5). Link 1's parent is the base, at
   // rest (ω₀ = ω̇₀ = 0) and accelerating upward at g (⁰v̇₀ = 'gravity': the lecture's trick).

@@ -19,9 +19,13 @@ void chain_frames(const Model& model, const VecX& q, ChainFrames& out) {
   check_size(model, q, "q");
   out.n = model.n();
   out.base = model.base();
+  JointAngles angle;
+  joint_angles(model, q, angle);
   Transform T = model.base();
   for (int i = 0; i < model.n(); ++i) {
-    T = T * parent_from_body(model.body(i), q(i));
+    Transform X;  // ^{i-1}_{i}T
+    parent_from_body(model.body(i), angle[i], X);
+    T = T * X;
     out.body[static_cast<std::size_t>(i)] = T;
     out.link[static_cast<std::size_t>(i)] = T * model.body(i).X_link;
   }

@@ -20,6 +20,13 @@ TEST_CASE("parent_from_body is X_tree * joint_motion(q + offset) on every model"
       Transform in_place;
       parent_from_body(b, joint_angle(b, q(i)), in_place);
       CHECK_CLOSE(in_place.matrix(), X.matrix(), (test::Tolerance{0, 0}));
+      // All joints at once (sin_cos instead of libm): the same to rounding.
+      JointAngles all;
+      joint_angles(m, q, all);
+      Transform from_all;
+      parent_from_body(b, all[i], from_all);
+      CHECK(all[i].theta == joint_angle(b, q(i)).theta);
+      CHECK_CLOSE(from_all.matrix(), X.matrix(), (test::Tolerance{1e-15, 0}));
     }
   }
 }

@@ -8,8 +8,10 @@
 // rne and the CRBA inline it.
 #pragma once
 
+#include <array>
 #include <cmath>
 
+#include "dynlab/kinematics/sin_cos.hpp"
 #include "dynlab/model/model.hpp"
 
 namespace dynlab {
@@ -24,6 +26,19 @@ struct JointAngle {
 inline JointAngle joint_angle(const Body& body, double q) {
   const double theta = q + body.offset;  // (a local: cos and sin become one sincos)
   return {theta, std::cos(theta), std::sin(theta)};
+}
+
+/// Every joint's θ, cos θ and sin θ at one state, for the loops of chain_frames, rne and the CRBA.
+struct JointAngles {
+  std::array<double, max_joints> theta, c, s;
+  JointAngle operator[](int i) const { return {theta[i], c[i], s[i]}; }
+};
+
+/// θ_i = q_i + offset_i for the model's n joints (q: n values), then all the sines and cosines in
+/// one vectorised pass (sin_cos.hpp: within 1 ulp of libm's, three times faster).
+inline void joint_angles(const Model& model, const VecX& q, JointAngles& out) {
+  for (int i = 0; i < model.n(); ++i) out.theta[i] = q(i) + model.body(i).offset;
+  sin_cos(out.theta.data(), out.s.data(), out.c.data(), model.n());
 }
 
 /// X = ^{i-1}_{i}T = X_tree * motion(θ), composed in place. Revolute: R = X_tree.R Rz(θ), whose
