@@ -8,7 +8,7 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 
-add_executable(dynlab-bench dynlab_bench.cpp prototype.cpp)
+add_executable(dynlab-bench dynlab_bench.cpp)
 target_link_libraries(dynlab-bench PRIVATE dynlab::dynlab benchmark::benchmark Eigen3::Eigen
                                            dynlab_warnings)
 # -O3, but deliberately NOT -march=native: the binary shares Eigen objects with lib, KDL and MuJoCo,
@@ -17,7 +17,7 @@ target_link_libraries(dynlab-bench PRIVATE dynlab::dynlab benchmark::benchmark E
 # NewtonEulerData (data.tau: offset 4624 -> 4672), and it switches Eigen's heap allocator to its
 # hand-made 64-byte-aligned one, so freeing a VecX that lib or KDL allocated crashes (seen:
 # SIGSEGV in free() on gravload's result). EIGEN_MAX_ALIGN_BYTES=16 fixes the layout, not that.
-# What is timed is lib's, KDL's and MuJoCo's code anyway (and prototype.cpp, built as lib is).
+# What is timed is lib's, KDL's and MuJoCo's code anyway, built as each library is.
 target_compile_options(dynlab-bench PRIVATE -O3)
 
 # Orocos KDL (liborocos-kdl-dev): its config gives orocos_kdl_INCLUDE_DIRS and orocos_kdl_LIBRARIES
@@ -49,8 +49,8 @@ else()
   message(STATUS "bench: MuJoCo not found (libmujoco-dev); dynlab-bench runs without it")
 endif()
 
-# The agreement checks (dynlab against KDL and MuJoCo, the prototypes against lib) as a test: an
-# independent cross-check of lib's dynamics that runs in CI (well under a second, no timing).
+# The agreement checks (dynlab against KDL and MuJoCo) as a test: an independent cross-check of
+# lib's dynamics that runs in CI (well under a second, no timing).
 add_test(NAME "bench: dynlab agrees with KDL and MuJoCo" COMMAND dynlab-bench --check)
 
 # The presentation layer's long jobs: grading one submission end to end, rendering a 3D frame.

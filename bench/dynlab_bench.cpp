@@ -22,8 +22,6 @@
 //             MuJoCo mj_kinematics + mj_comPos + mj_jac at the last body's origin
 //   coriolis  dynlab coriolis(model, q, qd), the n x n matrix (no peer computes that matrix)
 //   rne_trajectory/M  dynlab rne_trajectory on M x 6 inputs
-//   rne/proposed, rne/fast_sincos, inertia/...: the faster bodies proposed for lib
-//             (bench/prototype.cpp), same signatures and results
 // MuJoCo reads its inputs from mjData, so its timings include copying q (qd, qdd) there.
 #include <benchmark/benchmark.h>
 
@@ -31,12 +29,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
-#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -51,7 +46,6 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/model/robot_file.hpp"
-#include "prototype.hpp"
 
 #ifdef DYNLAB_BENCH_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -421,114 +415,6 @@ MatX dynlab_inertia(std::size_t k) {
   inertia(puma(), states().q[k], rigid_inertia(), data);
   return data.M;
 }
-VecX proposed_rne(std::size_t k) {
-  NewtonEulerData data;
-  dynlab_bench::rne_proposed(puma(), states().q[k], states().qd[k], states().qdd[k], rigid_rne(),
-                             data);
-  return data.tau;
-}
-MatX proposed_inertia(std::size_t k) {
-  CrbaData data;
-  dynlab_bench::inertia_proposed(puma(), states().q[k], rigid_inertia(), data);
-  return data.M;
-}
-VecX fast_sincos_rne(std::size_t k) {
-  NewtonEulerData data;
-  dynlab_bench::rne_proposed_fast_sincos(puma(), states().q[k], states().qd[k], states().qdd[k],
-                                         rigid_rne(), data);
-  return data.tau;
-}
-MatX fast_sincos_inertia(std::size_t k) {
-  CrbaData data;
-  dynlab_bench::inertia_proposed_fast_sincos(puma(), states().q[k], rigid_inertia(), data);
-  return data.M;
-}
-
-/// sin_cos() against libm: the largest difference in units in the last place over many angles.
-double sin_cos_ulps(double range) {
-  auto ordered = [](double x) {
-    std::int64_t i;
-    std::memcpy(&i, &x, sizeof i);
-    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
-  };
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> angle(-range, range);
-  constexpr int batch = 16;
-  double worst = 0;
-  for (int k = 0; k < 20000; ++k) {
-    double x[batch], s[batch], c[batch];
-    for (double& v : x) v = angle(rng);
-    dynlab_bench::sin_cos(x, s, c, batch);
-    for (int i = 0; i < batch; ++i) {
-      worst =
-          std::max(worst, std::abs(static_cast<double>(ordered(s[i]) - ordered(std::sin(x[i])))));
-      worst =
-          std::max(worst, std::abs(static_cast<double>(ordered(c[i]) - ordered(std::cos(x[i])))));
-    }
-  }
-  return worst;
-}
-
-/// The prototypes must leave the whole of NewtonEulerData / CrbaData as lib's functions do: the
-/// worst relative error over every member, for the toolbox options (friction, motor inertia, fext)
-/// and the rigid-body ones.
-double proposed_data_error(std::size_t k) {
-  const Model& m = puma();
-  const VecX &q = states().q[k], &qd = states().qd[k], &qdd = states().qdd[k];
-  double worst = 0;
-  auto upd = [&](const Eigen::Ref<const MatX>& a, const Eigen::Ref<const MatX>& b) {
-    worst = std::max(worst, relative_error(a, b));
-  };
-  auto compare_rne = [&](const NewtonEulerData& a, const NewtonEulerData& b) {
-    if (a.dof != b.dof) worst = INFINITY;
-    upd(b.tau, a.tau);
-    upd(b.tau_rigid, a.tau_rigid);
-    upd(b.base_wrench, a.base_wrench);
-    for (int i = 0; i < m.n(); ++i) {
-      upd(b.R[i], a.R[i]);
-      upd(b.P[i], a.P[i]);
-      upd(b.omega[i], a.omega[i]);
-      upd(b.omega_dot[i], a.omega_dot[i]);
-      upd(b.v_dot[i], a.v_dot[i]);
-      upd(b.v_dot_c[i], a.v_dot_c[i]);
-      upd(b.F[i], a.F[i]);
-      upd(b.N[i], a.N[i]);
-      upd(b.f[i], a.f[i]);
-      upd(b.n[i], a.n[i]);
-    }
-  };
-  auto compare_crba = [&](const CrbaData& a, const CrbaData& b) {
-    upd(b.M, a.M);
-    for (int i = 0; i < m.n(); ++i) {
-      upd(MatX::Constant(1, 1, b.mass[i]), MatX::Constant(1, 1, a.mass[i]));
-      upd(b.h[i], a.h[i]);
-      upd(b.J[i], a.J[i]);
-      upd(b.X[i].R, a.X[i].R);
-      upd(b.X[i].p, a.X[i].p);
-    }
-  };
-  for (RneOptions o : {RneOptions{}, rigid_rne()}) {
-    o.fext << 1, -2, 3, 0.1, -0.2, 0.3;
-    NewtonEulerData a, b, c;
-    rne(m, q, qd, qdd, o, a);
-    dynlab_bench::rne_proposed(m, q, qd, qdd, o, b);
-    dynlab_bench::rne_proposed_fast_sincos(m, q, qd, qdd, o, c);
-    compare_rne(a, b);
-    compare_rne(a, c);
-  }
-  for (const bool motor : {true, false}) {
-    InertiaOptions o;
-    o.motor_inertia = motor;
-    CrbaData a, b, c;
-    inertia(m, q, o, a);
-    dynlab_bench::inertia_proposed(m, q, o, b);
-    dynlab_bench::inertia_proposed_fast_sincos(m, q, o, c);
-    compare_crba(a, b);
-    compare_crba(a, c);
-  }
-  return worst;
-}
-
 std::string show(const MatX& x) {
   std::ostringstream out;
   out << x.format(Eigen::IOFormat(8, 0, " ", "\n", "    "));
@@ -545,10 +431,6 @@ bool check_agreement() {
   std::vector<Check> checks;
   auto dyn_grav = [](std::size_t k) { return MatX(gravload(puma(), states().q[k])); };
   auto dyn_jac = [](std::size_t k) { return jacob0(puma(), states().q[k]); };
-  checks.push_back({"rne       proposed vs lib", proposed_rne, dynlab_rne, 1e-12});
-  checks.push_back({"inertia   proposed vs lib", proposed_inertia, dynlab_inertia, 1e-12});
-  checks.push_back({"rne       fast_sincos vs lib", fast_sincos_rne, dynlab_rne, 1e-12});
-  checks.push_back({"inertia   fast_sincos vs lib", fast_sincos_inertia, dynlab_inertia, 1e-12});
 #ifdef DYNLAB_BENCH_HAVE_KDL
   checks.push_back({"rne       KDL vs dynlab", [](std::size_t k) { return MatX(kdl().rne(k)); },
                     dynlab_rne, 1e-9});
@@ -593,26 +475,6 @@ bool check_agreement() {
                    show(c.reference(worst_k)).c_str());
     }
   }
-  // The prototypes must also leave all of NewtonEulerData / CrbaData as lib does.
-  double worst = 0;
-  for (std::size_t k = 0; k < n_states; ++k) worst = std::max(worst, proposed_data_error(k));
-  const bool data_ok = worst <= 1e-12;
-  std::printf("  %-28s %9.2e  (limit %.0e)  %s\n", "all data  proposed vs lib", worst, 1e-12,
-              data_ok ? "ok" : "DISAGREES");
-  if (!data_ok) {
-    ok = false;
-    std::fprintf(stderr,
-                 "dynlab-bench: the prototypes' NewtonEulerData/CrbaData differ from lib's\n");
-  }
-  // The fast sines and cosines against libm's.
-  for (const double range : {10.0, 1e5}) {
-    const double ulps = sin_cos_ulps(range);
-    const bool pass = ulps <= 2;
-    std::printf("  %-28s %6.0f ulp  (limit 2 ulp)    %s\n",
-                (std::string("sin_cos   vs libm, |x|<") + (range < 100 ? "10" : "1e5")).c_str(),
-                ulps, pass ? "ok" : "DISAGREES");
-    ok = ok && pass;
-  }
 #ifdef DYNLAB_BENCH_HAVE_MUJOCO
   if (!mujoco().corrected.empty()) {
     std::printf("  MuJoCo: inertials written from the robot file into");
@@ -649,43 +511,11 @@ void register_benchmarks() {
       benchmark::DoNotOptimize(data.tau.data());
     });
   })->Unit(ns);
-  benchmark::RegisterBenchmark("rne/proposed", [&S, &m](benchmark::State& st) {
-    NewtonEulerData data;
-    const RneOptions o = rigid_rne();
-    cycle(st, [&](std::size_t k) {
-      dynlab_bench::rne_proposed(m, S.q[k], S.qd[k], S.qdd[k], o, data);
-      benchmark::DoNotOptimize(data.tau.data());
-    });
-  })->Unit(ns);
-  benchmark::RegisterBenchmark("rne/fast_sincos", [&S, &m](benchmark::State& st) {
-    NewtonEulerData data;
-    const RneOptions o = rigid_rne();
-    cycle(st, [&](std::size_t k) {
-      dynlab_bench::rne_proposed_fast_sincos(m, S.q[k], S.qd[k], S.qdd[k], o, data);
-      benchmark::DoNotOptimize(data.tau.data());
-    });
-  })->Unit(ns);
   benchmark::RegisterBenchmark("inertia/dynlab", [&S, &m](benchmark::State& st) {
     CrbaData data;
     const InertiaOptions o = rigid_inertia();
     cycle(st, [&](std::size_t k) {
       inertia(m, S.q[k], o, data);
-      benchmark::DoNotOptimize(data.M.data());
-    });
-  })->Unit(ns);
-  benchmark::RegisterBenchmark("inertia/proposed", [&S, &m](benchmark::State& st) {
-    CrbaData data;
-    const InertiaOptions o = rigid_inertia();
-    cycle(st, [&](std::size_t k) {
-      dynlab_bench::inertia_proposed(m, S.q[k], o, data);
-      benchmark::DoNotOptimize(data.M.data());
-    });
-  })->Unit(ns);
-  benchmark::RegisterBenchmark("inertia/fast_sincos", [&S, &m](benchmark::State& st) {
-    CrbaData data;
-    const InertiaOptions o = rigid_inertia();
-    cycle(st, [&](std::size_t k) {
-      dynlab_bench::inertia_proposed_fast_sincos(m, S.q[k], o, data);
       benchmark::DoNotOptimize(data.M.data());
     });
   })->Unit(ns);
@@ -885,22 +715,17 @@ std::string percent(double x) {
 
 void print_summary(const Collector& c) {
   const char* const algorithms[] = {"rne", "inertia", "gravload", "jacob0", "coriolis"};
-  std::printf(
-      "\nMedians of CPU time per call over %zu repetition(s), same process. proposed and "
-      "+sincos: bench/prototype.cpp\n",
-      c.repetitions("rne/dynlab"));
-  std::printf("%-9s %9s %9s %9s %9s %9s  %10s %13s %12s %11s\n", "", "dynlab", "proposed",
-              "+sincos", "KDL", "MuJoCo", "dynlab/KDL", "dynlab/MuJoCo", "proposed/KDL",
-              "+sincos/KDL");
+  std::printf("\nMedians of CPU time per call over %zu repetition(s), same process\n",
+              c.repetitions("rne/dynlab"));
+  std::printf("%-9s %9s %9s %9s  %10s %13s\n", "", "dynlab", "KDL", "MuJoCo", "dynlab/KDL",
+              "dynlab/MuJoCo");
   for (const char* algo : algorithms) {
     const std::string a = algo;
-    const double d = c.median(a + "/dynlab"), p = c.median(a + "/proposed");
-    const double f = c.median(a + "/fast_sincos");
+    const double d = c.median(a + "/dynlab");
     const double k = c.median(a + "/kdl"), j = c.median(a + "/mujoco");
     if (!std::isfinite(d) && !std::isfinite(k) && !std::isfinite(j)) continue;
-    std::printf("%-9s %9s %9s %9s %9s %9s  %10s %13s %12s %11s\n", algo, cell(d).c_str(),
-                cell(p).c_str(), cell(f).c_str(), cell(k).c_str(), cell(j).c_str(),
-                ratio(d, k).c_str(), ratio(d, j).c_str(), ratio(p, k).c_str(), ratio(f, k).c_str());
+    std::printf("%-9s %9s %9s %9s  %10s %13s\n", algo, cell(d).c_str(), cell(k).c_str(),
+                cell(j).c_str(), ratio(d, k).c_str(), ratio(d, j).c_str());
   }
   bool any_trajectory = false;
   for (const int rows : {10, 100, 1000}) {
@@ -930,16 +755,13 @@ void print_summary(const Collector& c) {
   if (std::isfinite(rne_k) || std::isfinite(m_k)) {
     std::printf(
         "\nGoals (the issue): rigid-body rne <= 0.25 x KDL, M(q) by the CRBA <= 0.30 x KDL\n");
-    auto goal = [](const char* what, double d, double k, double limit, double p, double f) {
+    auto goal = [](const char* what, double d, double k, double limit) {
       if (!std::isfinite(d) || !std::isfinite(k)) return;
-      auto verdict = [&](double x) { return x / k <= limit ? "met" : "MISSED"; };
-      std::printf("  %-5s dynlab/KDL = %s (%s)", what, ratio(d, k).c_str(), verdict(d));
-      if (std::isfinite(p)) std::printf("   proposed: %s (%s)", ratio(p, k).c_str(), verdict(p));
-      if (std::isfinite(f)) std::printf("   +sincos: %s (%s)", ratio(f, k).c_str(), verdict(f));
-      std::printf("\n");
+      std::printf("  %-5s dynlab/KDL = %s (%s)\n", what, ratio(d, k).c_str(),
+                  d / k <= limit ? "met" : "MISSED");
     };
-    goal("rne", rne_d, rne_k, 0.25, c.median("rne/proposed"), c.median("rne/fast_sincos"));
-    goal("M(q)", m_d, m_k, 0.30, c.median("inertia/proposed"), c.median("inertia/fast_sincos"));
+    goal("rne", rne_d, rne_k, 0.25);
+    goal("M(q)", m_d, m_k, 0.30);
   }
 }
 
