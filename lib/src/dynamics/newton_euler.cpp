@@ -100,10 +100,10 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
     if (options.friction)
       d.tau(i) += b.B_link * qd(i) + (qd(i) > 0 ? b.Tc_pos_link : qd(i) < 0 ? b.Tc_neg_link : 0.0);
   }
-  // The base wrench: what the base exerts on link 1, in frame {0}, moment about its origin.
-  const Mat3 R01 = d.R[0].transpose();
-  const Vec3 f0 = R01 * d.f[0];
-  d.base_wrench << f0, R01 * d.n[0] + d.P[0].cross(f0);
+  // The base wrench: what the base exerts on link 1 (f, n above), carried into frame {0} as (7)
+  // and (8) carry them, moment about the origin of {0}.
+  const Vec3 f_0 = steps[0].R * f;
+  d.base_wrench << f_0, steps[0].R * n + steps[0].p.cross(f_0);
 }
 
 VecX rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,

@@ -16,7 +16,7 @@ inline constexpr ZHat Z{};  ///< ^{i}Ẑ_{i}
 struct AlongZ {
   double s;
 };
-inline AlongZ operator*(double s, ZHat) { return {s}; }
+inline AlongZ operator*(double s, [[maybe_unused]] ZHat z) { return {s}; }
 
 /// a + s Ẑ: only a_z changes.
 inline Vec3 operator+(Vec3 a, AlongZ b) {
@@ -26,12 +26,12 @@ inline Vec3 operator+(Vec3 a, AlongZ b) {
 /// a × s Ẑ = s (a_y, -a_x, 0).
 inline Vec3 cross(const Vec3& a, AlongZ b) { return {a.y() * b.s, -(a.x() * b.s), 0.0}; }
 /// Ẑ × a = (-a_y, a_x, 0).
-inline Vec3 cross(ZHat, const Vec3& a) { return {-a.y(), a.x(), 0.0}; }
+inline Vec3 cross([[maybe_unused]] ZHat z, const Vec3& a) { return {-a.y(), a.x(), 0.0}; }
 /// a × Ẑ = (a_y, -a_x, 0).
-inline Vec3 cross(const Vec3& a, ZHat) { return {a.y(), -a.x(), 0.0}; }
+inline Vec3 cross(const Vec3& a, [[maybe_unused]] ZHat z) { return {a.y(), -a.x(), 0.0}; }
 /// A Ẑ = the last column of A.
-inline Vec3 operator*(const Mat3& A, ZHat) { return A.col(2); }
+inline Vec3 operator*(const Mat3& A, [[maybe_unused]] ZHat z) { return A.col(2); }
 /// aᵀ Ẑ = a_z.
-inline double dot(const Vec3& a, ZHat) { return a.z(); }
+inline double dot(const Vec3& a, [[maybe_unused]] ZHat z) { return a.z(); }
 
 }  // namespace dynlab

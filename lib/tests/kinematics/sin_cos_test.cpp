@@ -1,5 +1,5 @@
 // sin_cos (the joint angles' sines and cosines for rne, the CRBA and fkine) against libm: within
-// 1 ulp for the angles a robot has, 2 ulp to 1e5, libm's own values beyond and for NaN and infinity.
+// 1 ulp for the angles a robot has, 2 ulp to 1e5, libm's own values beyond, NaN for NaN and inf.
 #include "dynlab/kinematics/sin_cos.hpp"
 
 #include <catch2/catch.hpp>
