@@ -35,7 +35,7 @@ struct JointAngles {
 };
 
 /// θ_i = q_i + offset_i for the model's n joints (q: n values), then all the sines and cosines in
-/// one vectorised pass (sin_cos.hpp: within 1 ulp of libm's, three times faster).
+/// one vectorised pass (sin_cos.hpp: within 1 ulp of libm's, without a libm call per joint).
 inline void joint_angles(const Model& model, const VecX& q, JointAngles& out) {
   for (int i = 0; i < model.n(); ++i) out.theta[i] = q(i) + model.body(i).offset;
   sin_cos(out.theta.data(), out.s.data(), out.c.data(), model.n());
