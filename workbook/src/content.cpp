@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "document.hpp"
+#include "dynlab/util/files.hpp"
 #include "dynlab/dynamics/coriolis.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
@@ -1020,36 +1021,35 @@ Result write_workbook(const Options& options, Figures& figures, const fs::path& 
     cairo_surface_finish(s);
     cairo_surface_destroy(s);
   }
-  const fs::path tmp = folder / ("." + out.filename().string() + ".tmp" + std::to_string(getpid()));
-  cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), Document::page_w, Document::page_h);
-  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(s);
-    throw OutputError("cannot write '" + tmp.string() + "'");
-  }
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE,
-                                 ("Lecture 14 workbook: manipulator dynamics and ethics (" + label + ")").c_str());
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, "dynlab");
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "dynlab workbook");
-  cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, "Manipulator dynamics and ethics in robotics");
   Result result;
-  {
-    std::map<std::string, int> pages2 = pages;
-    Document d(s, false, label);
-    Writer w{d, figures, options.edition, numbers, pages2};
-    render(w);
-    result.pages = d.page();
-  }
-  cairo_surface_finish(s);
-  const cairo_status_t st = cairo_surface_status(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    fs::remove(tmp, ec);
-    throw OutputError(std::string("cannot write the PDF: ") + cairo_status_to_string(st));
-  }
-  fs::rename(tmp, out, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw OutputError("cannot write '" + out.string() + "'");
+  try {
+    check_writable_target(out.string());  // before the work: never onto a device, FIFO, link or read-only file
+    // The support layer's one atomic write; Cairo writes the PDF by name into its temporary file.
+    write_file_atomically_with(out.string(), [&](const std::string& tmp) {
+      cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), Document::page_w, Document::page_h);
+      if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        throw OutputError("cannot write '" + out.string() + "'");
+      }
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE,
+                                     ("Lecture 14 workbook: manipulator dynamics and ethics (" + label + ")").c_str());
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, "dynlab");
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "dynlab workbook");
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, "Manipulator dynamics and ethics in robotics");
+      {
+        std::map<std::string, int> pages2 = pages;
+        Document d(s, false, label);
+        Writer w{d, figures, options.edition, numbers, pages2};
+        render(w);
+        result.pages = d.page();
+      }
+      cairo_surface_finish(s);
+      const cairo_status_t st = cairo_surface_status(s);
+      cairo_surface_destroy(s);
+      if (st != CAIRO_STATUS_SUCCESS) throw OutputError(std::string("cannot write the PDF: ") + cairo_status_to_string(st));
+    });
+  } catch (const WriteError& e) {
+    throw OutputError(e.what());
   }
   return result;
 }
