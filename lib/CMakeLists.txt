@@ -8,12 +8,12 @@
 
 set(DYNLAB_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 
-# The support layer under them all (no mathematics): files and the one atomic write, base64,
-# number parsing. Every room that writes or reads files uses it.
+# The support layer under them all (no mathematics): files and the one atomic write, the XML
+# scaffold (one file:line:column rule), base64, number parsing. Every room that writes or reads files uses it.
 file(GLOB support_sources CONFIGURE_DEPENDS src/util/*.cpp)
 add_library(dynlab_support STATIC ${support_sources})
 target_include_directories(dynlab_support PUBLIC include)
-target_link_libraries(dynlab_support PRIVATE dynlab_warnings)
+target_link_libraries(dynlab_support PUBLIC pugixml::pugixml PRIVATE dynlab_warnings)
 
 file(GLOB model_sources CONFIGURE_DEPENDS src/types.cpp src/model/*.cpp)
 add_library(dynlab_model STATIC ${model_sources})

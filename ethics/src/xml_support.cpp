@@ -8,24 +8,11 @@
 #include "dynlab/ethics/text.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/numbers.hpp"
+#include "dynlab/util/xml.hpp"
 
 namespace dynlab::ethics::detail {
 
 namespace {
-
-void line_column(const std::string& text, std::ptrdiff_t offset, int& line, int& column) {
-  line = 1;
-  column = 1;
-  const auto end = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, offset));
-  for (std::size_t i = 0; i < end && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-      ++column;
-    }
-  }
-}
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;
@@ -37,13 +24,10 @@ std::string join(const std::vector<std::string>& names) {
 
 XmlFile::XmlFile(std::string text, std::string origin)
     : text_(std::move(text)), origin_(std::move(origin)) {
-  const pugi::xml_parse_result parsed =
-      doc_.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
-  if (!parsed) {
-    int line = 0, column = 0;
-    line_column(text_, parsed.offset, line, column);
-    throw DataError(fmt::format("{}:{}:{}: error: malformed XML: {}", origin_, line, column,
-                                parsed.description()));
+  try {
+    parse_xml(doc_, text_, origin_);
+  } catch (const XmlError& e) {
+    throw DataError(e.what());
   }
 }
 
@@ -58,9 +42,11 @@ XmlFile XmlFile::load(const std::string& path) {
 }
 
 SourceLocation XmlFile::location(const pugi::xml_node& node) const {
+  const TextPosition p = text_position(text_, node.offset_debug());
   SourceLocation loc;
   loc.file = origin_;
-  line_column(text_, node.offset_debug(), loc.line, loc.column);
+  loc.line = p.line;
+  loc.column = p.column;
   return loc;
 }
 

@@ -7,24 +7,13 @@
 #include <stdexcept>
 
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/xml.hpp"
 #include "dynlab/util/numbers.hpp"
 
 namespace dynlab::grader {
 
 namespace {
 
-std::string where(const std::string& path, const std::string& text, std::ptrdiff_t offset) {
-  int line = 1, column = 1;
-  for (std::ptrdiff_t i = 0; i < offset && i < static_cast<std::ptrdiff_t>(text.size()); ++i) {
-    if (text[static_cast<std::size_t>(i)] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return fmt::format("{}:{}:{}", path, line, column);
-}
 
 std::string numbers_text(const json& values) {
   std::string s;
@@ -57,8 +46,7 @@ class Reader {
 
   CaseSet read() {
     pugi::xml_document doc;
-    const auto parsed = doc.load_buffer(text_.data(), text_.size());
-    if (!parsed) throw std::runtime_error(where(path_, text_, parsed.offset) + ": malformed XML: " + parsed.description());
+    parse_xml(doc, text_, path_);  // XmlError (a runtime_error) names path:line:column
     const pugi::xml_node root = doc.child("cases");
     if (!root) throw std::runtime_error(path_ + ": the root element must be <cases>");
     CaseSet set;
@@ -91,7 +79,7 @@ class Reader {
   std::string path_, text_;
 
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& message) const {
-    throw std::runtime_error(where(path_, text_, node.offset_debug()) + ": " + message);
+    throw std::runtime_error(where(path_, text_, node) + ": " + message);
   }
 
   std::vector<double> numbers(const pugi::xml_node& node, const char* attribute) const {

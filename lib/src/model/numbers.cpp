@@ -65,19 +65,4 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text) {
   return values;
 }
 
-void line_column(std::string_view text, std::ptrdiff_t offset, int& line, int& column) {
-  line = 1;
-  column = 1;
-  const auto end = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(offset, 0)),
-                                         text.size());
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-}
-
 }  // namespace dynlab::detail

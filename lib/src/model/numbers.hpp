@@ -14,7 +14,4 @@ std::optional<double> parse_number(std::string_view text);
 /// Whitespace-separated numbers (any amount of spaces, tabs or newlines between them).
 std::optional<std::vector<double>> parse_numbers(std::string_view text);
 
-/// Line and column (1-based) of a byte offset into text.
-void line_column(std::string_view text, std::ptrdiff_t offset, int& line, int& column);
-
 }  // namespace dynlab::detail

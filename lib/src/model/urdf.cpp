@@ -26,6 +26,7 @@
 
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/xml.hpp"
 #include "numbers.hpp"
 
 namespace dynlab {
@@ -99,12 +100,10 @@ class UrdfReader {
 
   LoadedRobot read() {
     pugi::xml_document doc;
-    const pugi::xml_parse_result parsed = doc.load_buffer(text_.data(), text_.size());
-    if (!parsed) {
-      int line = 0, column = 0;
-      detail::line_column(text_, parsed.offset, line, column);
-      throw ModelError(fmt::format("{}:{}:{}: error: malformed XML: {}", origin_, line, column,
-                                   parsed.description()));
+    try {
+      parse_xml(doc, text_, origin_);
+    } catch (const XmlError& e) {
+      throw ModelError(e.what());
     }
     const pugi::xml_node root = doc.child("robot");
     if (!root)
@@ -132,9 +131,8 @@ class UrdfReader {
   std::vector<Diagnostic> warnings_;
 
   SourceLocation where(const pugi::xml_node& node) const {
-    SourceLocation loc{origin_, 0, 0};
-    detail::line_column(text_, node.offset_debug(), loc.line, loc.column);
-    return loc;
+    const TextPosition p = text_position(text_, node.offset_debug());
+    return SourceLocation{origin_, p.line, p.column};
   }
 
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& message,

@@ -4,6 +4,7 @@
 
 #include "dynlab/model/model.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/xml.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -117,6 +118,19 @@ TEST_CASE("malformed XML names file:line:column", "[robot_xml][errors]") {
   const std::string e = error_of("<robot name=\"t\">\n  <link name=\"a\" joint=\"revolute\">\n  </robot>\n");
   CHECK_THAT(e, Catch::StartsWith("test.xml:3:"));
   CHECK_THAT(e, Catch::Contains("malformed XML"));
+}
+
+TEST_CASE("columns count characters, not bytes, in every XML reader", "[robot_xml][errors]") {
+  // "Ωmega" is 6 bytes but 5 characters: the <colour> after it on the same line is at column 23.
+  const std::string text = "<robot name=\"Ωmega\"> <colour/>\n</robot>\n";
+  CHECK_THAT(error_of(text), Catch::StartsWith("test.xml:1:23:"));
+  CHECK(dynlab::text_position("aé\nΩx", 6).line == 2);
+  CHECK(dynlab::text_position("aé\nΩx", 6).column == 2);  // after the Ω, before the x
+  CHECK(dynlab::text_position("aé", 3).column == 3);
+  CHECK(dynlab::where("f.xml", "ab", 1) == "f.xml:1:2");
+  pugi::xml_document doc;
+  CHECK_THROWS_WITH(dynlab::parse_xml(doc, "<a>é<b></a>", "f.xml"),
+                    Catch::StartsWith("f.xml:1:") && Catch::Contains("error: malformed XML"));
 }
 
 TEST_CASE("unknown and missing elements are errors with their place", "[robot_xml][errors]") {
