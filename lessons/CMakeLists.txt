@@ -1,5 +1,5 @@
 # lessons/: one small executable per lesson; each only presents what lib computes.
-add_library(dynlab_lesson STATIC common/lesson.cpp)
+add_library(dynlab_lesson STATIC common/lesson.cpp common/commentary.cpp)
 target_include_directories(dynlab_lesson PUBLIC common)
 target_link_libraries(dynlab_lesson PUBLIC dynlab_cli dynlab::dynlab dynlab_examples PRIVATE dynlab_warnings)
 if(TARGET dynlab_figures)

@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "commentary.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -79,7 +80,7 @@ int run(const Args& a) {
     const MatX Q = rne_trajectory(m, tr.q, Z, Z);
     page.matrix("q", tr.q, "rad");
     page.matrix("Q", Q, "N·m");
-    page.text("  Joint 2 carries the arm's weight: its torque falls as the arm swings up to qr.");
+    page.text("  " + lesson::heaviest_joint(Q) + ".");
     doc["jtraj_q"] = cli::json_rows(tr.q);
     doc["jtraj_rne"] = cli::json_rows(Q);
   }
@@ -87,7 +88,7 @@ int run(const Args& a) {
   page.section(fmt::format(
       "rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
   const VecX tau_spin = rne(m, q, e1, zero, no_gravity);
-  page.vector("Q", tau_spin, "N·m", "joint 1: mostly friction; joints 2, 3: centripetal");
+  page.vector("Q", tau_spin, "N·m", lesson::spin_breakdown(tau_spin, friction(m, e1), 0));
   doc["rne_spin"] = cli::json_vector(tau_spin);
 
   page.section("gravload(q): the gravity term G(q)");

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "commentary.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -83,8 +84,9 @@ int run(const Args& a) {
   page.vector("τ (rigid)", d.tau_rigid, "N·m", "the lecture's recursion alone");
   page.vector("τ", d.tau, "N·m", "+ motor inertia G²Jm q̈ + friction, as the toolbox's rne");
   page.vector("base wrench", d.base_wrench, "N, N·m", "[f; n] the base exerts on link 1, frame {0}");
-  page.text(fmt::format("  total link mass {:.4f} kg: the base carries f_z = m g = {:.4f} N at rest.", m.total_mass(),
-                        m.total_mass() * g.norm()));
+  // The wrench is in frame {0}: so is the gravity it is compared with.
+  page.text("  " + lesson::base_load(d.base_wrench, m.base().R.transpose() * g, m.total_mass(),
+                                     qd.isZero(0) && qdd.isZero(0)) + ".");
   if (m.robot().name == "puma560" && a.q.empty() && qd.isZero(0) && qdd.isZero(0))
     page.text("  The lecture's Q = p560.rne(qn, qz, qz):  -0.0000  31.6399  6.0351  0.0000  0.0283  0");
   {

@@ -1,0 +1,75 @@
+#include "commentary.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace dynlab::lesson {
+
+namespace {
+
+/// "f_x", "f_y", "f_z" when the direction is a frame axis, else "f·ĝ".
+std::string component_name(const Vec3& direction) {
+  const char* axes[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(direction(k)) - 1) < 1e-12) return fmt::format("f_{}", axes[k]);
+  return "f·ĝ";
+}
+
+/// "joint 2", "joints 2 and 3", "joints 2, 3 and 5" (1-based, as the lecture names them).
+std::string joint_list(const std::vector<int>& joints) {
+  std::string s = joints.size() == 1 ? "joint " : "joints ";
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == joints.size() ? " and " : ", ") + std::to_string(joints[k] + 1);
+  return s;
+}
+
+}  // namespace
+
+std::string base_load(const Vec6& base_wrench, const Vec3& gravity, double total_mass, bool at_rest) {
+  const Vec3 f = base_wrench.head<3>();
+  const double g = gravity.norm();
+  if (g == 0) return fmt::format("no gravity: the base carries no weight (|f| = {:.4f} N, the links' motion)", f.norm());
+  const Vec3 up = gravity / g;
+  const double along = f.dot(up), weight = total_mass * g, rest = along - weight;
+  const std::string name = component_name(up);
+  if (at_rest)
+    return fmt::format("at rest the base carries the weight: {} = {:.4f} N = m g ({:.4f} kg × {:.4f} m/s²)", name,
+                       along, total_mass, g);
+  if (std::abs(rest) <= 1e-9 * (1 + weight))
+    return fmt::format("the base carries {} = {:.4f} N along gravity: m g alone (no acceleration along it)", name,
+                       along);
+  return fmt::format("the base carries {} = {:.4f} N along gravity: m g = {:.4f} N, {:+.4f} N of acceleration", name,
+                     along, weight, rest);
+}
+
+std::string heaviest_joint(const MatX& torques) {
+  if (torques.rows() == 0 || torques.cwiseAbs().maxCoeff() == 0) return "no gravity torque anywhere along it";
+  Eigen::Index joint = 0;
+  torques.row(0).cwiseAbs().maxCoeff(&joint);
+  const double start = torques(0, joint), end = torques(torques.rows() - 1, joint);
+  const char* trend = std::abs(end) < std::abs(start) ? "falling" : std::abs(end) > std::abs(start) ? "rising" : "staying";
+  return fmt::format("joint {} carries the most weight at first ({:.4f} N·m), {} to {:.4f} N·m", joint + 1, start,
+                     trend, end);
+}
+
+std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joint) {
+  const auto j = static_cast<Eigen::Index>(joint);
+  const double total = tau(j), from_friction = -friction_torque(j);  // rne adds −τ_f
+  std::string share;
+  if (total == 0)
+    share = "no torque";
+  else if (std::abs(total - from_friction) <= 1e-9 * (1 + std::abs(total)))
+    share = "entirely friction";
+  else
+    share = fmt::format("{:.0f} % friction", 100 * std::abs(from_friction) / std::abs(total));
+  std::vector<int> loaded;
+  const double scale = 1e-9 * (1 + tau.cwiseAbs().maxCoeff());
+  for (Eigen::Index k = 0; k < tau.size(); ++k)
+    if (k != j && std::abs(tau(k)) > scale) loaded.push_back(static_cast<int>(k));
+  std::string s = fmt::format("joint {}: {}", joint + 1, share);
+  s += loaded.empty() ? "; no other joint feels the motion" : "; " + joint_list(loaded) + ": the velocity terms";
+  return s;
+}
+
+}  // namespace dynlab::lesson
