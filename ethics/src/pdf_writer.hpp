@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dynlab/plot2d/ticks.hpp"
+#include "dynlab/util/escape.hpp"
 
 namespace dynlab::ethics::detail {
 
@@ -71,8 +72,8 @@ class PdfWriter {
   bool finished_ = false;
 };
 
-/// Plain text escaped for Pango markup: plot2d's, the one escape of the presentation layer.
-using plot2d::escape_markup;
+/// Plain text escaped for Pango markup: the support layer's one escape (dynlab/util/escape.hpp).
+using dynlab::escape_markup;
 /// A paragraph of Markdown (**bold**, *italic*, `code`) as Pango markup; unpaired marks stay text.
 std::string markdown_inline(const std::string& text);
 /// True when Pango accepts the markup.

@@ -15,6 +15,7 @@
 #include "dynlab/plot2d/histogram.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/base64.hpp"
+#include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 
 namespace dynlab::ethics {
@@ -32,34 +33,11 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-std::string html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string image(const plot2d::Figure& figure, double w, double h, const std::string& alt) {
   const auto png = plot2d::render_figure(figure, plot2d::Format::png, {w, h});
   return fmt::format(
       "<img alt=\"{}\" width=\"{:.0f}\" height=\"{:.0f}\" src=\"data:image/png;base64,{}\">",
-      html(alt), w * 1.4, h * 1.4, base64(png));
+      escape_markup(alt), w * 1.4, h * 1.4, base64(png));
 }
 
 double median(std::vector<double> v) {
@@ -182,7 +160,7 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
   const auto& entries = summary.entries;
   std::string h;
   h +=
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + html(title) +
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + escape_markup(title) +
       "</title>\n<style>\n"
       "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:980px;margin:2em auto;"
       "padding:0 1em;color:#1a1a1a;line-height:1.45}\n"
@@ -195,7 +173,7 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
       ".figures{display:flex;flex-wrap:wrap;gap:1em}.figures img{max-width:100%;height:auto}\n"
       "blockquote{margin:.5em 0;padding:.4em .8em;background:#f6f8fa;border-left:3px solid #0072b2}"
       "\n.meta{color:#666;font-size:.9em}.warn{color:#b25400}\n</style></head><body>\n";
-  h += "<h1>" + html(title) + "</h1>\n";
+  h += "<h1>" + escape_markup(title) + "</h1>\n";
   int complete = 0;
   for (const auto& e : entries) complete += e.report.answered == e.report.questions ? 1 : 0;
   h += fmt::format(
@@ -231,8 +209,8 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     h += fmt::format(
         "<tr><td>{}</td><td class=n>{}</td><td class=n>{}</td><td class=n>{:.0f}</td>"
         "<td class=n>{:.1f} of {:g}</td></tr>\n",
-        html(id), list.size(), all, median(w), pts / static_cast<double>(list.size()), max);
-    completion.categories.push_back(plot2d::escape_markup(id));
+        escape_markup(id), list.size(), all, median(w), pts / static_cast<double>(list.size()), max);
+    completion.categories.push_back(escape_markup(id));
     submitted.push_back(static_cast<double>(list.size()));
     done.push_back(all);
   }
@@ -287,8 +265,8 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     h += fmt::format(
         "<tr><td>{}</td><td class=n>{}</td><td class=n>{}</td><td class=n>{} of {}</td>"
         "</tr>\n",
-        html(p.title), n, t, required_tied, required);
-    principles.categories.push_back(plot2d::escape_markup(p.title));
+        escape_markup(p.title), n, t, required_tied, required);
+    principles.categories.push_back(escape_markup(p.title));
     named.push_back(n);
     tied.push_back(t);
   }
@@ -307,13 +285,13 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     any_safety = any_safety || list.front()->scenario->safety;
   if (any_safety) {
     h += "<h2>Safety computations</h2>\n<table><tr><th>scenario</th>";
-    for (const SafetyField& f : safety_fields()) h += "<th>" + html(f.key) + ": right</th>";
+    for (const SafetyField& f : safety_fields()) h += "<th>" + escape_markup(f.key) + ": right</th>";
     h += "</tr>\n";
     for (const auto& [id, list] : by_scenario) {
       const Scenario& s = *list.front()->scenario;
       if (!s.safety) continue;
       const SafetyReference ref = solve_safety(catalogue, *s.safety);
-      h += "<tr><td>" + html(id) + "</td>";
+      h += "<tr><td>" + escape_markup(id) + "</td>";
       for (const SafetyField& f : safety_fields()) {
         int right = 0;
         for (const SummaryEntry* e : list)
@@ -325,13 +303,13 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
       h += fmt::format(
           "<tr><td colspan=5 class=meta>reference ({}): force along u {}, limiting joint {}, "
           "strongest {}, safe: {} (threshold {:g} N, {})</td></tr>\n",
-          html(s.safety->robot),
+          escape_markup(s.safety->robot),
           std::isinf(ref.force_along) ? std::string("unlimited")
                                       : fmt::format("{:.1f} N", ref.force_along),
           ref.limiting_joint,
           std::isinf(ref.strongest) ? std::string("unlimited")
                                     : fmt::format("{:.1f} N", ref.strongest),
-          ref.safe ? "yes" : "no", ref.threshold.force, html(ref.threshold.title));
+          ref.safe ? "yes" : "no", ref.threshold.force, escape_markup(ref.threshold.title));
     }
     h += "</table>\n";
   }
@@ -348,10 +326,10 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
           quotes.push_back(fmt::format(
               "<blockquote>{}<br><span class=meta>{}, {}, Q{}</span>"
               "</blockquote>\n",
-              html(anonymise(ev.sentence, e)), e.label, html(e.scenario->id), ev.question));
+              escape_markup(anonymise(ev.sentence, e)), e.label, escape_markup(e.scenario->id), ev.question));
     }
     if (quotes.empty()) continue;
-    h += "<h3>" + html(p.title) + "</h3>\n";
+    h += "<h3>" + escape_markup(p.title) + "</h3>\n";
     for (const auto& q : quotes) h += q;
   }
 
@@ -365,15 +343,15 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td class=n>{} of {}</td><td class=n>{}</td>"
         "<td class=n>{:.1f} of {:g}</td><td>{}</td></tr>\n",
-        e.label, html(e.scenario->id), e.report.answered, e.report.questions, e.words,
-        e.report.automatic_points(), e.report.automatic_max(), html(tied_names));
+        e.label, escape_markup(e.scenario->id), e.report.answered, e.report.questions, e.words,
+        e.report.automatic_points(), e.report.automatic_max(), escape_markup(tied_names));
   }
   h += "</table>\n";
   if (!summary.unreadable.empty()) {
     h += "<h2 class=warn>Files that could not be "
          "read</h2>\n<table><tr><th>file</th><th>reason</th></tr>\n";
     for (const auto& [file, reason] : summary.unreadable)
-      h += "<tr><td>" + html(file) + "</td><td>" + html(reason) + "</td></tr>\n";
+      h += "<tr><td>" + escape_markup(file) + "</td><td>" + escape_markup(reason) + "</td></tr>\n";
     h += "</table>\n";
   }
   h += "</body></html>\n";

@@ -12,5 +12,5 @@ target_link_libraries(dynlab_plot2d PUBLIC PkgConfig::CAIRO Eigen3::Eigen
 file(GLOB plot2d_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(plot2d_tests AND DYNLAB_TESTS)
   dynlab_add_tests(plot2d_tests SOURCES ${plot2d_tests} tests/image_checks.cpp LIBS dynlab_plot2d)
-  target_link_libraries(plot2d_tests PRIVATE PkgConfig::PANGOCAIRO)
+  target_link_libraries(plot2d_tests PRIVATE PkgConfig::PANGOCAIRO dynlab_support)
 endif()

@@ -284,7 +284,7 @@ struct Writer {
   std::string next_eq() { return std::to_string(chapter) + "." + std::to_string(++eq); }
   std::string next_fig() { return "Figure " + std::to_string(chapter) + "." + std::to_string(++fig); }
   void figure(const std::string& label, const std::string& name, double w = 0.8) {
-    d.figure(figs.art(name), "<b>" + label + "</b>  " + esc(figs.caption(name)), w);
+    d.figure(figs.art(name), "<b>" + label + "</b>  " + escape_markup(figs.caption(name)), w);
   }
   void goals(const std::vector<std::string>& items) {
     d.box("Learning goals", items, 0.92, 0.95, 1.0);
@@ -333,34 +333,34 @@ struct Writer {
       d.paragraph("<i>(This lesson has no programming assignment.)</i>");
       return;
     }
-    d.paragraph("Assignment <b>" + esc(a->name) + "</b> — " + esc(a->title) +
-                ". Implement the functions below in <tt>exercises/" + esc(a->name) + "/" +
-                esc(a->stem) + ".cpp</tt> (the declarations are in the matching <tt>.hpp</tt>), "
+    d.paragraph("Assignment <b>" + escape_markup(a->name) + "</b> — " + escape_markup(a->title) +
+                ". Implement the functions below in <tt>exercises/" + escape_markup(a->name) + "/" +
+                escape_markup(a->stem) + ".cpp</tt> (the declarations are in the matching <tt>.hpp</tt>), "
                 "then run the grader:");
     d.code("cmake --build build --target grade\nbuild/bin/grade --assignment " + a->name);
     std::vector<std::vector<std::string>> rows;
     for (const auto& f : a->functions) {
       std::string outs;
-      for (const auto& o : f.outputs) outs += (outs.empty() ? "" : "; ") + esc(o.name) + ": " + esc(o.equation);
-      rows.push_back({"<tt>" + esc(f.name) + "</tt>", num(f.points, 0), outs});
+      for (const auto& o : f.outputs) outs += (outs.empty() ? "" : "; ") + escape_markup(o.name) + ": " + escape_markup(o.equation);
+      rows.push_back({"<tt>" + escape_markup(f.name) + "</tt>", num(f.points, 0), outs});
     }
     d.table({"Function", "Points", "Outputs and the lecture equation"}, rows, {0.28, 0.1, 0.62});
     if (!instructor()) return;
     for (const ExpectedAnswer& e : expected_answers(a->name)) {
       std::vector<std::string> lines;
-      lines.push_back("Case <tt>" + esc(e.case_id) + "</tt>" +
-                      (e.note.empty() ? "" : " — " + esc(e.note)) + ".");
+      lines.push_back("Case <tt>" + escape_markup(e.case_id) + "</tt>" +
+                      (e.note.empty() ? "" : " — " + escape_markup(e.note)) + ".");
       std::string inputs;
       for (const CaseValue& v : e.inputs) {
         const bool shown = v.values.size() <= 9;
-        inputs += (inputs.empty() ? "" : "; ") + esc(v.name) + " = " +
-                  (shown ? esc(v.text)
+        inputs += (inputs.empty() ? "" : "; ") + escape_markup(v.name) + " = " +
+                  (shown ? escape_markup(v.text)
                          : std::to_string(v.rows) + "×" + std::to_string(v.cols) +
                                " matrix (in the cases file)");
       }
       lines.push_back("<i>Inputs:</i> " + inputs + ".");
       for (const CaseValue& v : e.outputs)
-        lines.push_back("<i>Expected</i> " + esc(v.name) + " = " + esc(v.text));
+        lines.push_back("<i>Expected</i> " + escape_markup(v.name) + " = " + escape_markup(v.text));
       d.box("Expected outputs of " + e.function + " (the grader's reference)", lines, 0.93, 0.98,
             0.92);
     }
@@ -368,7 +368,7 @@ struct Writer {
         "Grading notes",
         {"The expected outputs above are the grader's own references for its first visible case of "
          "each function (<tt>" +
-             esc(short_path(visible_cases_path(a->name))) +
+             escape_markup(short_path(visible_cases_path(a->name))) +
              "</tt>, written by <tt>make-cases</tt> from the model answers).",
          "The grader compares every output with " + tolerances(*a) +
              " on its own cases (not only the "
@@ -443,7 +443,7 @@ void contents_page(Writer& w, const std::vector<TocEntry>& entries) {
     const auto p = w.pages.find(e.dest);
     const std::string page = p == w.pages.end() ? "" : std::to_string(p->second);
     if (!d.dry()) cairo_tag_begin(d.cr(), CAIRO_TAG_LINK, ("dest='" + e.dest + "'").c_str());
-    PangoLayout* t = d.layout(esc(e.title), "DejaVu Sans 11.5", d.width() - 40);
+    PangoLayout* t = d.layout(escape_markup(e.title), "DejaVu Sans 11.5", d.width() - 40);
     PangoLayout* n = d.layout(page, "DejaVu Sans 11.5", 0);
     d.show(t, d.left(), d.y());
     d.show(n, d.right() - Document::width_of(n), d.y());
@@ -453,7 +453,7 @@ void contents_page(Writer& w, const std::vector<TocEntry>& entries) {
     const double dash[] = {0.8, 3};
     cairo_set_dash(d.cr(), dash, 2, 0);
     cairo_set_line_width(d.cr(), 0.8);
-    PangoLayout* tight = d.layout(esc(e.title), "DejaVu Sans 11.5", 0);
+    PangoLayout* tight = d.layout(escape_markup(e.title), "DejaVu Sans 11.5", 0);
     cairo_move_to(d.cr(), d.left() + Document::width_of(tight) + 6, d.y() + 11);
     cairo_line_to(d.cr(), d.right() - Document::width_of(n) - 6, d.y() + 11);
     cairo_stroke(d.cr());
@@ -510,7 +510,7 @@ void chapter_rigid_body(Writer& w) {
               " rad/s², on a cart whose "
               "acceleration is <sup>A</sup>V̇<sub>BORG</sub> = " +
               par3(e.body.vdot) + " m/s². The point Q = " + par3(e.point.position) +
-              " m is fixed in {B}. (The numbers are " + esc(origin(e.provenance)) +
+              " m is fixed in {B}. (The numbers are " + escape_markup(origin(e.provenance)) +
               "; the lesson and the figure use the same.) lib's <tt>point_acceleration</tt> gives, "
               "term by term:");
   auto v3 = [](const Vec3& v) { return "(" + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + ")"; };
@@ -566,7 +566,7 @@ void chapter_inertia(Writer& w) {
   d.paragraph("A solid box of mass " + par(n.solid.mass) +
               " kg with sides a = " + par(n.solid.size.x()) + ", b = " + par(n.solid.size.y()) +
               ", c = " + par(n.solid.size.z()) + " m (" + f + "; " +
-              esc(origin(n.solid.provenance)) +
+              escape_markup(origin(n.solid.provenance)) +
               ", as in the lesson); lib's <tt>solid_box</tt> gives the tensor "
               "about its centre:");
   d.math_row({MathItem::t("<sup>C</sup>I = "), MathItem::m(matrix_cells(n.box.I_com, 5)),
@@ -818,7 +818,7 @@ void chapter_statics(Writer& w) {
   d.paragraph("At θ<sub>1</sub> = " + par(arm.theta(0)) + ", θ<sub>2</sub> = " + par(arm.theta(1)) +
               " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
               par(arm.tip_force()(1)) + ") N with m = " + par(arm.load_mass) +
-              " kg and g = " + par(arm.g) + " m/s² (" + esc(origin(arm.load)) + "):");
+              " kg and g = " + par(arm.g) + " m/s² (" + escape_markup(origin(arm.load)) + "):");
   d.math_row(
       {MathItem::t("τ = "),
        MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
@@ -828,7 +828,7 @@ void chapter_statics(Writer& w) {
   const std::string f = w.next_fig();
   d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F +
               " l2. With l<sub>1</sub> = " + par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) +
-              " m (" + esc(origin(arm.arm)) + ") lib's <tt>planar_2r_statics</tt> gives τ = (" +
+              " m (" + escape_markup(origin(arm.arm)) + ") lib's <tt>planar_2r_statics</tt> gives τ = (" +
               num(n.statics_tau(0), 0) + ", " + num(n.statics_tau(1), 0) + ") N m, i.e. −" + F +
               "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
               "; the lesson and the figure use the same arm).");
@@ -893,8 +893,8 @@ void chapter_ethics(Writer& w) {
     d.paragraph("The reflection module (<tt>build/bin/ethics-reflection</tt>) ships these scenarios; "
                 "pick one, answer its questions there, and use the space below for notes.");
     for (const auto& s : cat.scenarios) {
-      std::vector<std::string> lines{esc(s.summary)};
-      for (const auto& q : s.questions) lines.push_back("• " + esc(q));
+      std::vector<std::string> lines{escape_markup(s.summary)};
+      for (const auto& q : s.questions) lines.push_back("• " + escape_markup(q));
       d.box(s.title + "  (" + s.id + ")", lines, 0.96, 0.96, 0.96);
     }
     listed = !cat.scenarios.empty();

@@ -13,17 +13,6 @@ struct LayoutDeleter {
 using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
 }  // namespace
 
-std::string esc(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
-
 Document::Document(cairo_surface_t* surface, bool dry, std::string edition_label)
     : surface_(surface), cr_(cairo_create(surface)), pango_(pango_cairo_create_context(cr_)),
       dry_(dry), edition_label_(std::move(edition_label)) {
@@ -99,9 +88,9 @@ void Document::flush_floats() {
 void Document::decorate() {
   cairo_save(cr_);
   cairo_set_source_rgb(cr_, 0.35, 0.35, 0.35);
-  LayoutPtr h(layout(esc(header_), "DejaVu Sans 8", 0));
+  LayoutPtr h(layout(escape_markup(header_), "DejaVu Sans 8", 0));
   show(h.get(), left(), 38);
-  LayoutPtr e(layout(esc("dynlab workbook · Lecture 14 · " + edition_label_), "DejaVu Sans 8", 0));
+  LayoutPtr e(layout(escape_markup("dynlab workbook · Lecture 14 · " + edition_label_), "DejaVu Sans 8", 0));
   show(e.get(), right() - width_of(e.get()), 38);
   cairo_set_line_width(cr_, 0.5);
   cairo_move_to(cr_, left(), 52);
@@ -128,10 +117,10 @@ void Document::chapter_heading(const std::string& number, const std::string& tit
   cairo_save(cr_);
   if (!dry_) cairo_tag_begin(cr_, CAIRO_TAG_DEST, ("name='" + dest + "'").c_str());
   cairo_set_source_rgb(cr_, 0.12, 0.27, 0.50);
-  LayoutPtr n(layout(esc(number), "DejaVu Sans Bold 13", 0));
+  LayoutPtr n(layout(escape_markup(number), "DejaVu Sans Bold 13", 0));
   show(n.get(), left(), y_);
   y_ += height_of(n.get()) + 4;
-  LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 22", width()));
+  LayoutPtr t(layout(escape_markup(title), "DejaVu Sans Bold 22", width()));
   show(t.get(), left(), y_);
   y_ += height_of(t.get()) + 6;
   if (!dry_) cairo_tag_end(cr_, CAIRO_TAG_DEST);
@@ -152,7 +141,7 @@ double Document::leads_height() {
   double h = 0;
   for (const auto& l : leads_) {
     if (l.heading) {
-      LayoutPtr t(layout(esc(l.text), "DejaVu Sans Bold 12.5", width()));
+      LayoutPtr t(layout(escape_markup(l.text), "DejaVu Sans Bold 12.5", width()));
       h += 8 + height_of(t.get()) + 6;
     } else {
       h += paragraph_height(l.text, l.dest_or_font, l.indent);
@@ -177,7 +166,7 @@ void Document::place_leads(double following) {
 }
 
 void Document::draw_heading(const std::string& title, const std::string& dest) {
-  LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 12.5", width()));
+  LayoutPtr t(layout(escape_markup(title), "DejaVu Sans Bold 12.5", width()));
   y_ += 8;
   cairo_save(cr_);
   if (!dest.empty() && !dry_) cairo_tag_begin(cr_, CAIRO_TAG_DEST, ("name='" + dest + "'").c_str());
@@ -490,7 +479,7 @@ void Document::place_figure(const Float& f) {
 
 double Document::box_height(const std::string& title, const std::vector<std::string>& paragraphs) {
   const double pad = 9, inner = width() - 2 * pad;
-  LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 10", inner));
+  LayoutPtr t(layout(escape_markup(title), "DejaVu Sans Bold 10", inner));
   double h = height_of(t.get()) + 5 + 2 * pad;
   for (const auto& p : paragraphs) {
     LayoutPtr l(layout(p, sans_font, inner));
@@ -503,7 +492,7 @@ double Document::box_height(const std::string& title, const std::vector<std::str
 void Document::box(const std::string& title, const std::vector<std::string>& paragraphs, double r,
                    double g, double b) {
   const double pad = 9, inner = width() - 2 * pad;
-  LayoutPtr t(layout(esc(title), "DejaVu Sans Bold 10", inner));
+  LayoutPtr t(layout(escape_markup(title), "DejaVu Sans Bold 10", inner));
   std::vector<LayoutPtr> ls;
   double h = height_of(t.get()) + 5 + 2 * pad;
   for (const auto& p : paragraphs) {
@@ -547,7 +536,7 @@ void Document::answer_lines(int lines) {
 }
 
 void Document::code(const std::string& text) {
-  LayoutPtr l(layout(esc(text), mono_font, width() - 16));
+  LayoutPtr l(layout(escape_markup(text), mono_font, width() - 16));
   const double h = height_of(l.get()) + 10;
   ensure(h + 4);
   cairo_save(cr_);

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/util/escape.hpp"
+
 namespace dynlab::workbook {
 
 /// One piece of a displayed math row: Pango markup, or a bracketed matrix of markup cells.
@@ -146,7 +148,7 @@ class Document {
   std::deque<Float> floats_;
 };
 
-/// Escapes &, <, > for Pango markup.
-std::string esc(const std::string& text);
+/// Plain text into the blocks' Pango markup: the support layer's one escape.
+using dynlab::escape_markup;
 
 }  // namespace dynlab::workbook

@@ -18,6 +18,7 @@
 #include "dynlab/grader/sandbox.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
 #include "dynlab/util/base64.hpp"
+#include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 
 namespace fs = std::filesystem;
@@ -26,7 +27,7 @@ namespace dynlab::grader {
 
 namespace {
 
-using plot2d::escape_markup;
+using dynlab::escape_markup;
 
 std::string image(const plot2d::Figure& figure, plot2d::Size size, const std::string& alt) {
   try {

@@ -13,6 +13,7 @@
 #include "dynlab/plot2d/plot2d.hpp"
 #include "dynlab/render3d/render3d.hpp"
 #include "dynlab/util/base64.hpp"
+#include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 
 namespace fs = std::filesystem;
@@ -21,7 +22,7 @@ namespace dynlab::grader {
 
 namespace {
 
-using plot2d::escape_markup;
+using dynlab::escape_markup;
 
 std::string png_img(const std::vector<unsigned char>& png, const std::string& alt) {
   return "<img alt=\"" + escape_markup(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
@@ -42,10 +43,10 @@ std::string comparison_chart(const CaseResult& c) {
     if (key.rfind("trace.", 0) == 0 || !e.is_array() || e.empty() || e[0].is_array()) continue;
     if (!c.actual.contains(key) || !c.actual[key].is_array() || c.actual[key].size() != e.size()) continue;
     plot2d::BarChart chart;
-    chart.title = fmt::format("{}: expected and yours", plot2d::escape_markup(key));
+    chart.title = fmt::format("{}: expected and yours", escape_markup(key));
     std::vector<double> ev, av;
     for (std::size_t i = 0; i < e.size(); ++i) {
-      chart.categories.push_back(fmt::format("{}<sub>{}</sub>", plot2d::escape_markup(key), i + 1));
+      chart.categories.push_back(fmt::format("{}<sub>{}</sub>", escape_markup(key), i + 1));
       ev.push_back(e[i].get<double>());
       const json& a = c.actual[key][i];
       av.push_back(a.is_number() && std::isfinite(a.get<double>()) ? a.get<double>() : 0.0);
@@ -98,7 +99,7 @@ std::string summary_chart(const GradeResult& g) {
   chart.title = fmt::format("Score {:.1f} / {:.1f}", g.score, g.max_score);
   std::vector<double> got, max;
   for (const std::string& f : order) {
-    chart.categories.push_back(plot2d::escape_markup(f));
+    chart.categories.push_back(escape_markup(f));
     got.push_back(per_function[f].first);
     max.push_back(per_function[f].second);
   }

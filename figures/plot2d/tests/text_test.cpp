@@ -11,6 +11,7 @@
 
 #include "dynlab/plot2d/canvas.hpp"
 #include "dynlab/plot2d/ticks.hpp"
+#include "dynlab/util/escape.hpp"
 #include "image_checks.hpp"
 
 using namespace dynlab::plot2d;
@@ -107,7 +108,7 @@ TEST_CASE("malformed markup is an exception naming the markup", "[text]") {
   CHECK_THROWS_WITH(c.measure_text("τ<sub>2", TextStyle{}),
                     Contains("invalid Pango markup") && Contains("τ<sub>2"));
   CHECK_THROWS_AS(c.draw_text("a & b", {0, 0}, Anchor::center, TextStyle{}), std::invalid_argument);
-  CHECK_NOTHROW(c.draw_text(escape_markup("a & b"), {0, 0}, Anchor::center, TextStyle{}));
+  CHECK_NOTHROW(c.draw_text(dynlab::escape_markup("a & b"), {0, 0}, Anchor::center, TextStyle{}));
 }
 
 TEST_CASE("draw_text puts the named anchor of the box at the point", "[text]") {

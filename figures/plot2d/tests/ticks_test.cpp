@@ -138,8 +138,3 @@ TEST_CASE("format_number validates its format and never prints −0", "[ticks]")
   CHECK_THROWS_WITH(format_number(1, "value"), Contains("no conversion"));
   CHECK_THROWS_AS(format_number(1, "%*f"), std::invalid_argument);
 }
-
-TEST_CASE("escape_markup escapes Pango's special characters", "[ticks]") {
-  CHECK(escape_markup("a < b & c > \"d\"") == "a &lt; b &amp; c &gt; &quot;d&quot;");
-  CHECK(escape_markup("τ₂ [N·m]") == "τ₂ [N·m]");
-}

@@ -59,8 +59,4 @@ std::string format_power_of_ten(int exponent);
 /// → "−1.50 N·m".
 std::string format_number(double value, std::string_view printf_format);
 
-/// `text` with Pango markup's special characters (& < > ' ") escaped, for plain strings that must
-/// not be read as markup. Example: `escape_markup("a < b")` → "a &lt; b".
-std::string escape_markup(std::string_view text);
-
 }  // namespace dynlab::plot2d
