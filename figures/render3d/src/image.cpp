@@ -54,17 +54,29 @@ CairoSurface Image::to_cairo() const {
 }
 
 
-void Image::write_png(const std::string& path) const {
+std::vector<unsigned char> Image::png() const {
   CairoSurface s = to_cairo();
-  std::string png;  // Cairo's stream writer into memory, then the support layer's one atomic write
+  std::vector<unsigned char> png;  // Cairo's stream writer into memory
   const auto append = [](void* out, const unsigned char* data, unsigned int length) {
-    static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), length);
+    auto* bytes = static_cast<std::vector<unsigned char>*>(out);
+    bytes->insert(bytes->end(), data, data + length);
     return CAIRO_STATUS_SUCCESS;
   };
   const cairo_status_t st = cairo_surface_write_to_png_stream(s.get(), append, &png);
   if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("cannot write {}: {}", path, cairo_status_to_string(st)));
-  dynlab::write_file_atomically(path, png);
+    throw std::runtime_error(fmt::format("cannot encode a PNG: {}", cairo_status_to_string(st)));
+  return png;
+}
+
+void Image::write_png(const std::string& path) const {
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = png();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, e.what()));
+  }
+  dynlab::write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace dynlab::render3d

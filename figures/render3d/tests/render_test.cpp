@@ -189,6 +189,8 @@ TEST_CASE("rendering is deterministic, PNG bytes included", "[render3d]") {
   CHECK(pa.size() > 1000);
   CHECK(pa.substr(1, 3) == "PNG");
   CHECK(pa == pb);
+  const std::vector<unsigned char> in_memory = a.png();  // the bytes an HTML report embeds
+  CHECK(std::string(in_memory.begin(), in_memory.end()) == pa);
   // Atomic write: no temporary files left behind.
   for (const auto& e : std::filesystem::directory_iterator(dir))
     CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);

@@ -59,8 +59,14 @@ class Image {
   /// Example: `CairoSurface s = image.to_cairo(); cairo_t* cr = cairo_create(s.get());`
   CairoSurface to_cairo() const;
 
-  /// Writes a PNG through Cairo: to a temporary file in the same folder, then renamed over
-  /// `path`, so readers never see half a file. Throws std::runtime_error on failure.
+  /// The image encoded as PNG, in memory (Cairo's stream writer; no file is written), e.g. to
+  /// embed in an HTML report. Throws std::runtime_error if Cairo cannot encode it.
+  /// Example: `html::image(image.png(), "the robot at q")`
+  std::vector<unsigned char> png() const;
+
+  /// Writes png() to `path` through the support layer's atomic write: to a temporary file in the
+  /// same folder, then renamed over `path`, so readers never see half a file. Throws
+  /// std::runtime_error on failure.
   /// Example: `image.write_png("/tmp/puma_qn.png");`
   void write_png(const std::string& path) const;
 
