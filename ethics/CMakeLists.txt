@@ -6,12 +6,15 @@
 if(NOT TARGET dynlab_plot2d)
   add_subdirectory(${PROJECT_SOURCE_DIR}/figures/plot2d ${CMAKE_BINARY_DIR}/figures/plot2d)
 endif()
+if(NOT TARGET dynlab_html)  # the class summary's page builder, likewise
+  add_subdirectory(${PROJECT_SOURCE_DIR}/figures/html ${CMAKE_BINARY_DIR}/figures/html)
+endif()
 
 file(GLOB ethics_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(dynlab_ethics STATIC ${ethics_sources})
 target_include_directories(dynlab_ethics PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_ethics PUBLIC dynlab::dynlab
-                      PRIVATE dynlab_plot2d pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE dynlab_plot2d dynlab_html pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json
                               PkgConfig::CAIRO PkgConfig::PANGOCAIRO dynlab_warnings)
 target_compile_definitions(dynlab_ethics PRIVATE DYNLAB_ETHICS_DEFAULT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -21,5 +24,6 @@ target_link_libraries(ethics-reflection PRIVATE dynlab_ethics dynlab_cli dynlab_
 file(GLOB ethics_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(ethics_tests AND DYNLAB_TESTS)
   dynlab_add_tests(ethics_tests SOURCES ${ethics_tests} tests/support.cpp LIBS dynlab_ethics)
+  target_link_libraries(ethics_tests PRIVATE dynlab_html)  # the summary test compares stylesheets
   add_dependencies(ethics_tests ethics-reflection)
 endif()

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dynlab/ethics/reflection.hpp"
+#include "dynlab/html/page.hpp"
 #include "support.hpp"
 
 using namespace dynlab::ethics;
@@ -71,7 +72,7 @@ TEST_CASE("the summary is self-contained HTML with charts and anonymised excerpt
   CHECK(html.find("src=\"http") == std::string::npos);
   CHECK(html.find("<link") == std::string::npos);
   // Completion, principles, safety.
-  CHECK(html.find("<td>handover</td><td class=n>2</td><td class=n>1</td>") != std::string::npos);
+  CHECK(html.find("<td>handover</td><td class=\"n\">2</td><td class=\"n\">1</td>") != std::string::npos);
   CHECK(html.find("<td>Accountability</td>") != std::string::npos);
   CHECK(html.find("Safety computations") != std::string::npos);
   // Anonymised: no names, e-mail addresses or student numbers anywhere.
@@ -95,4 +96,16 @@ TEST_CASE("ethics-reflection --summary writes the report", "[summary][cli]") {
   CHECK(run.err.find("3 reflections, 2 unreadable") != std::string::npos);
   CHECK(test::read(out).find("<!DOCTYPE html>") == 0);
   CHECK(test::run_tool("--summary " + test::quote(dir)).exit_code == 2);  // --out missing
+}
+
+TEST_CASE("the summary uses the one page stylesheet and escapes names", "[summary][html]") {
+  const std::string dir = class_folder();
+  test::write(dir + "/<script>alert(1).md", "");  // an unreadable file, named on the page
+  const std::string page = summary_html(catalogue(), read_class(catalogue(), dir), "Class <i>");
+  CHECK(page.find("<style>\n" + dynlab::html::stylesheet() + "</style>") != std::string::npos);
+  CHECK(page.find("<style>", page.find("<style>") + 1) == std::string::npos);
+  CHECK(page.find("style=") == std::string::npos);
+  CHECK(page.find("<script") == std::string::npos);
+  CHECK(page.find("<td>&lt;script&gt;alert(1).md</td>") != std::string::npos);
+  CHECK(page.find("<h1>Class &lt;i&gt;</h1>") != std::string::npos);
 }

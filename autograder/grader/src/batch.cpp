@@ -16,8 +16,8 @@
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/report.hpp"
 #include "dynlab/grader/sandbox.hpp"
+#include "dynlab/html/page.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
-#include "dynlab/util/base64.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 
@@ -29,12 +29,12 @@ namespace {
 
 using dynlab::escape_markup;
 
-std::string image(const plot2d::Figure& figure, plot2d::Size size, const std::string& alt) {
+/// A chart as an embedded PNG, or a line saying why it could not be drawn.
+void add_image(html::Page& page, const plot2d::Figure& figure, plot2d::Size size, const std::string& alt) {
   try {
-    return "<img alt=\"" + escape_markup(alt) + "\" src=\"data:image/png;base64," +
-           base64(plot2d::render_figure(figure, plot2d::Format::png, size)) + "\">";
+    page.image(plot2d::render_figure(figure, plot2d::Format::png, size), alt);
   } catch (const std::exception& e) {
-    return "<p>(" + escape_markup(alt) + ": " + escape_markup(e.what()) + ")</p>";
+    page.paragraph("(" + alt + ": " + e.what() + ")");
   }
 }
 
@@ -197,11 +197,10 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
   for (const std::string& c : columns) header += "," + csv_field(c);
   write_file_atomically((fs::path(out_dir) / "gradebook.csv").string(), header + ",status\n" + rows);
 
-  std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + escape_markup(title) +
-                  " — class report</title><style>body{font-family:\"DejaVu Sans\",sans-serif;max-width:960px;"
-                  "margin:2em auto;color:#222}img{max-width:100%}td,th{padding:.2em .6em;text-align:left}</style>"
-                  "</head><body><h1>" + escape_markup(title) + " — class report</h1>";
-  h += fmt::format("<p>{} of {} students graded.</p>", graded, students.size());
+  using html::Cell;
+  html::Page page(title + " — class report");
+  page.heading(1, title + " — class report");
+  page.paragraph(fmt::format("{} of {} students graded.", graded, students.size()));
   if (!percents.empty()) {
     plot2d::Histogram hist;
     hist.values = percents;
@@ -212,7 +211,8 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
     hist.x.label = "score (% of the maximum)";
     hist.y.label = "students";
     hist.show_counts = true;
-    h += "<h2>Score distribution</h2>" + image(hist, {460, 240}, "score histogram");
+    page.heading(2, "Score distribution");
+    add_image(page, hist, {460, 240}, "score histogram");
     plot2d::BarChart rate;
     rate.title = "Pass rate per test";
     std::vector<double> values;
@@ -223,12 +223,13 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
     rate.add("passed (%)", values);
     rate.y.label = "% of students";
     rate.x_label = "test number (see the table)";
-    h += "<h2>Pass rate per test</h2>" + image(rate, {620, 240}, "pass rate per test");
-    h += "<table><tr><th>#</th><th>test</th><th>passed</th></tr>";
+    page.heading(2, "Pass rate per test");
+    add_image(page, rate, {620, 240}, "pass rate per test");
+    html::Table tests({"#", "test", "passed"});
     for (std::size_t i = 0; i < columns.size(); ++i)
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{} / {}</td></tr>", i + 1, escape_markup(columns[i]),
-                       pass_rate[columns[i]].first, pass_rate[columns[i]].second);
-    h += "</table>";
+      tests.row({Cell::text(std::to_string(i + 1)), Cell::text(columns[i]),
+                 Cell::text(fmt::format("{} / {}", pass_rate[columns[i]].first, pass_rate[columns[i]].second))});
+    page.table(tests);
     std::vector<std::pair<std::string, int>> common(reasons.begin(), reasons.end());
     std::sort(common.begin(), common.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
     if (common.size() > 8) common.resize(8);
@@ -243,17 +244,20 @@ void write_class_files(const std::vector<Student>& students, const std::string& 
       why.add("failed cases", counts);
       why.y.label = "failed cases";
       why.value_format = "%.0f";
-      h += "<h2>Most common failure reasons</h2>" + image(why, {620, 240}, "most common failure reasons") + "<ol>";
+      page.heading(2, "Most common failure reasons");
+      add_image(page, why, {620, 240}, "most common failure reasons");
+      std::vector<std::string> items;
       for (const auto& [reason, count] : common)
-        h += fmt::format("<li>{} <span style=\"color:#666\">({} cases)</span></li>", escape_markup(reason), count);
-      h += "</ol>";
+        items.push_back(fmt::format("{} <span class=\"meta\">({} cases)</span>", escape_markup(reason), count));
+      page.list_markup(items, true);
     }
   }
-  h += "<h2>Students</h2><table><tr><th>student</th><th>report</th></tr>";
+  page.heading(2, "Students");
+  html::Table list({"student", "report"});
   for (const Student& s : students)
-    h += "<tr><td>" + escape_markup(s.name) + "</td><td><a href=\"" + escape_markup(s.name) + "/report.html\">report</a></td></tr>";
-  h += "</table></body></html>\n";
-  write_file_atomically((fs::path(out_dir) / "class-report.html").string(), h);
+    list.row({Cell::text(s.name), Cell::raw("<a href=\"" + escape_markup(s.name) + "/report.html\">report</a>")});
+  page.table(list);
+  write_file_atomically((fs::path(out_dir) / "class-report.html").string(), page.str());
 }
 
 BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, const BatchOptions& o) {

@@ -2,17 +2,15 @@
 
 #include <fmt/format.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <map>
 
+#include "dynlab/html/page.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
 #include "dynlab/render3d/render3d.hpp"
-#include "dynlab/util/base64.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 
@@ -24,9 +22,6 @@ namespace {
 
 using dynlab::escape_markup;
 
-std::string png_img(const std::vector<unsigned char>& png, const std::string& alt) {
-  return "<img alt=\"" + escape_markup(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
-}
 
 std::string case_name(const CaseResult& c) { return c.function + ": " + c.id; }
 
@@ -54,7 +49,7 @@ std::string comparison_chart(const CaseResult& c) {
     chart.add("expected", ev);
     chart.add("yours", av);
     try {
-      return png_img(plot2d::render_figure(chart, plot2d::Format::png, {380, 200}), "expected vs yours");
+      return html::image(plot2d::render_figure(chart, plot2d::Format::png, {380, 200}), "expected vs yours");
     } catch (const std::exception&) {
       return "";
     }
@@ -75,13 +70,7 @@ std::string robot_picture(const CaseResult& c) {
     options.width = 480;
     options.height = 360;
     static render3d::Renderer renderer;
-    const render3d::Image image = renderer.render(scene, options);
-    const std::string path = (fs::temp_directory_path() / ("dynlab-robot-" + std::to_string(::getpid()) + ".png")).string();
-    image.write_png(path);
-    const std::string bytes = read_file(path);
-    fs::remove(path);
-    return png_img(std::vector<unsigned char>(bytes.begin(), bytes.end()),
-                   "the robot at this case's configuration");
+    return html::image(renderer.render(scene, options).png(), "the robot at this case's configuration");
   } catch (const std::exception&) {
     return "";
   }
@@ -108,7 +97,7 @@ std::string summary_chart(const GradeResult& g) {
   chart.y.label = "points";
   chart.value_format = "%.1f";
   try {
-    return png_img(plot2d::render_figure(chart, plot2d::Format::png, {460, 220}), "score per function");
+    return html::image(plot2d::render_figure(chart, plot2d::Format::png, {460, 220}), "score per function");
   } catch (const std::exception&) {
     return "";
   }
@@ -134,19 +123,17 @@ json gradescope_results(const GradeResult& g) {
 }
 
 std::string html_report(const GradeResult& g) {
-  std::string h = R"(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>)" + escape_markup(g.title) +
-                  R"( — dynlab report</title><style>
-body{font-family:"DejaVu Sans",sans-serif;max-width:960px;margin:2em auto;color:#222;line-height:1.45}
-h1{font-size:1.5em}h2{font-size:1.15em;margin-top:1.6em}.case{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:.8em 0}
-.passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}pre{background:#f6f6f6;padding:.6em;white-space:pre-wrap}
-.score{font-size:1.3em;font-weight:bold}.meta{color:#666;font-size:.9em}img{max-width:100%}</style></head><body>)";
-  h += "<h1>" + escape_markup(g.title) + " <span class=\"meta\">(" + escape_markup(g.assignment) + ")</span></h1>";
-  h += fmt::format("<p class=\"score\">{:.2f} / {:.2f}</p>", g.score, g.max_score);
-  h += summary_chart(g);
-  if (!g.build.ok) h += "<h2>The submission did not build (" + escape_markup(g.build.stage) + ")</h2><pre>" + escape_markup(g.build.message) + "</pre>";
+  html::Page page(g.title + " — dynlab report");
+  page.heading_markup(1, escape_markup(g.title) + " <span class=\"meta\">(" + escape_markup(g.assignment) + ")</span>");
+  page.paragraph(fmt::format("{:.2f} / {:.2f}", g.score, g.max_score), "score");
+  page.markup(summary_chart(g));
+  if (!g.build.ok) {
+    page.heading(2, "The submission did not build (" + g.build.stage + ")");
+    page.preformatted(g.build.message);
+  }
   bool pictured = false;
   for (const CaseResult& c : g.cases) {
-    h += "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
+    std::string h = "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
     h += fmt::format("<span class=\"meta\">{:.2f} / {:.2f} · {}</span>", c.score, c.max_score, escape_markup(c.set));
     if (!c.note.empty()) h += "<div class=\"meta\">" + escape_markup(c.note) + "</div>";
     h += "<div>" + escape_markup(c.passed ? "correct" : c.reason) + "</div>";
@@ -161,12 +148,11 @@ h1{font-size:1.5em}h2{font-size:1.15em;margin-top:1.6em}.case{border:1px solid #
         }
       }
     }
-    h += "</div>";
+    page.markup(h + "</div>\n");
   }
-  h += "<h2>How this was graded</h2><ul>";
-  for (const std::string& p : g.protections) h += "<li>" + escape_markup(p) + "</li>";
-  h += "</ul></body></html>\n";
-  return h;
+  page.heading(2, "How this was graded");
+  page.list(g.protections);
+  return page.str();
 }
 
 std::string terminal_summary(const GradeResult& g, bool color) {
