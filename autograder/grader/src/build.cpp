@@ -51,7 +51,8 @@ std::optional<Toolchain> bundled_toolchain() {
   c.harness_main_library = c.library_dir + "/libdynlab_harness_main.a";
   c.dynamics_library = c.library_dir + "/libdynlab_dynamics.a";
   c.link_libraries = {c.library_dir + "/libdynlab_dynamics.a", c.library_dir + "/libdynlab_kinematics.a",
-                      c.library_dir + "/libdynlab_model.a", "-lpugixml", "-lfmt", "-lseccomp"};
+                      c.library_dir + "/libdynlab_model.a", c.library_dir + "/libdynlab_support.a", "-lpugixml",
+                      "-lfmt", "-lseccomp"};
   return c;
 }
 
@@ -183,7 +184,7 @@ std::string trim_diagnostics(const std::string& text, const std::string& work_di
   int kept = 0, errors = 0;
   bool keep_context = false;
   while (std::getline(in, line) && kept < 40) {
-    const bool error = line.find("error:") != std::string::npos;
+    const bool error = line.find("error:") != std::string::npos || line.find("undefined reference") != std::string::npos;
     if (error) ++errors;
     if (error || (keep_context && (line.rfind("  ", 0) == 0 || line.find(" | ") != std::string::npos))) {
       out += line + "\n";
