@@ -1,6 +1,8 @@
 #include "dynlab/html/page.hpp"
 
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "dynlab/util/base64.hpp"
 
@@ -65,4 +67,37 @@ TEST_CASE("an image is its PNG bytes as a base64 data URI with alt text", "[html
         "<img alt=\"a &quot;chart&quot;\" src=\"data:image/png;base64," + base64(png) + "\">");
   CHECK(html::image(png, "c", 462, 308) ==
         "<img alt=\"c\" width=\"462\" height=\"308\" src=\"data:image/png;base64,iVBORw0K\">");
+}
+
+TEST_CASE("the page builder and the escape are the only ones in the sources", "[html][one-definition]") {
+  namespace fs = std::filesystem;
+  // Who may spell out a page head, a data URI or an entity: the owners, and tests that check them.
+  const auto owner = [](const std::string& rel) {
+    return rel == "figures/html/src/page.cpp" || rel == "figures/html/include/dynlab/html/page.hpp" ||
+           rel == "lib/src/util/escape.cpp" || rel == "lib/include/dynlab/util/escape.hpp" ||
+           rel.find("/tests/") != std::string::npos;
+  };
+  std::vector<std::string> copies;
+  const fs::path root = DYNLAB_SOURCE_DIR;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && (name.rfind("build", 0) == 0 || name[0] == '.')) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    const std::string ext = it->path().extension().string();
+    if (!it->is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    const std::string rel = fs::relative(it->path(), root).generic_string();
+    if (owner(rel)) continue;
+    std::ifstream in(it->path());
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    for (const char* mark : {"<!DOCTYPE html", "data:image/png;base64", "\"&lt;\"", "\"&amp;\""})
+      if (text.find(mark) != std::string::npos) copies.push_back(rel + ": " + mark);
+  }
+  INFO([&] {
+    std::string s;
+    for (const auto& c : copies) s += c + "\n";
+    return s;
+  }());
+  CHECK(copies.empty());
 }
