@@ -8,8 +8,8 @@
 
 set(DYNLAB_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 
-# The support layer under them all (no mathematics): files and the one atomic write, base64,
-# number parsing. Every room that writes or reads files uses it.
+# The support layer under them all (no mathematics): files and the one atomic write, base64, the
+# one markup escape, number parsing. Every room that writes or reads files uses it.
 file(GLOB support_sources CONFIGURE_DEPENDS src/util/*.cpp)
 add_library(dynlab_support STATIC ${support_sources})
 target_include_directories(dynlab_support PUBLIC include)
