@@ -35,7 +35,7 @@ const std::string& stylesheet() {
       "th,td{padding:.3em .7em;border-bottom:1px solid #e4e4e4;text-align:left;vertical-align:top}"
       "th{background:#f2f5f8}td.n{text-align:right;font-variant-numeric:tabular-nums}\n"
       "pre{background:#f6f6f6;padding:.6em;white-space:pre-wrap;overflow-x:auto}\n"
-      ".figures{display:flex;flex-wrap:wrap;gap:1em}\n"
+      ".figures{display:flex;flex-wrap:wrap;gap:1em}.figures img{min-width:0}\n"
       "blockquote{margin:.5em 0;padding:.4em .8em;background:#f6f8fa;border-left:3px solid #0072b2}\n"
       ".case{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:.8em 0}"
       ".passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}\n"
