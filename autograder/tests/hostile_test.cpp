@@ -208,6 +208,12 @@ TEST_CASE("calls the link-time check cannot see end the case (seccomp)", "[hosti
                    "return right();"),
         mode);
     CHECK_THAT(early["output"].get<std::string>(), Catch::Contains(".preinit_array"));
+    const json resolver = grade_statics(
+        submission("ifunc", "static int answer() { return 42; }\nextern \"C\" int (*pick())() { return answer; }\n"
+                            "extern \"C\" int chosen() __attribute__((ifunc(\"pick\")));\n",
+                   "return Eigen::Vector2d(double(chosen()), 0.0);"),
+        mode);
+    CHECK_THAT(resolver["output"].get<std::string>(), Catch::Contains("is an ifunc"));
     CHECK_FALSE(fs::exists(tmp_marker));
   }
 }

@@ -4,7 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cxxabi.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -245,18 +248,17 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file) {
   const RunResult r = run_tool({which("nm"), "--undefined-only", "--format=posix", object_file},
                                fs::path(object_file).parent_path().string());
   const std::set<std::string> dynamics = defined_symbols(toolchain().dynamics_library);
-  const RunResult demangled = run_tool({which("nm"), "--undefined-only", "-C", "--format=posix", object_file},
-                                       fs::path(object_file).parent_path().string());
-  std::vector<std::string> raw, pretty;
+  if (r.output_truncated) return {"the object file has more symbols than the grader inspects"};  // never a cut list
+  std::vector<std::string> raw, pretty;  // pretty: demangled here, not by a second nm run
   for (std::istringstream in(r.output); !in.eof();) {
     std::string line;
     std::getline(in, line);
-    if (!line.empty()) raw.push_back(line.substr(0, line.find(' ')));
-  }
-  for (std::istringstream in(demangled.output); !in.eof();) {
-    std::string line;
-    std::getline(in, line);
-    if (!line.empty()) pretty.push_back(line.substr(0, line.rfind(" U")));
+    if (line.empty()) continue;
+    raw.push_back(line.substr(0, line.find(' ')));
+    int status = 0;
+    char* name = abi::__cxa_demangle(raw.back().c_str(), nullptr, nullptr, &status);
+    pretty.push_back(status == 0 && name ? name : raw.back());
+    std::free(name);
   }
   std::vector<std::string> found;
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -302,19 +304,21 @@ std::string own_assembly(const std::string& assembly_file) {
 std::vector<std::string> forbidden_sections(const std::string& object_file) {
   // Code that would run before the harness has sealed itself (harness/seal.cpp): its own
   // .preinit_array entries, and ifunc resolvers (run by the loader while it relocates).
+  // One readelf for both: the section headers (-S) and the symbol table (-s), whose type column
+  // says IFUNC for an ifunc.
   const std::string dir = fs::path(object_file).parent_path().string();
-  const RunResult sections = run_tool({which("readelf"), "-SW", object_file}, dir);
-  const RunResult symbols = run_tool({which("nm"), "--defined-only", "--format=posix", object_file}, dir);
-  if (sections.exit_code != 0 || symbols.exit_code != 0) return {"the object file could not be inspected"};
+  const RunResult elf = run_tool({which("readelf"), "-SsW", object_file}, dir);
+  if (elf.exit_code != 0 || elf.output_truncated) return {"the object file could not be inspected (or is too large)"};
   std::vector<std::string> found;
-  if (sections.output.find(".preinit_array") != std::string::npos)
+  if (elf.output.find(".preinit_array") != std::string::npos)
     found.push_back(".preinit_array: code that runs before main is set up; an exercise never needs it");
-  std::istringstream in(symbols.output);
+  std::istringstream in(elf.output);
   for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);
-    std::string name, type;
-    fields >> name >> type;
-    if (type == "i") found.push_back(name + " is an ifunc: code that runs while the program is loaded; an exercise never needs it");
+    std::istringstream fields(line);  // Num: Value Size Type Bind Vis Ndx Name
+    std::string num, value, size, type, bind, vis, ndx, name;
+    fields >> num >> value >> size >> type >> bind >> vis >> ndx >> name;
+    if (type == "IFUNC" && ndx != "UND")
+      found.push_back(name + " is an ifunc: code that runs while the program is loaded; an exercise never needs it");
   }
   return found;
 }
