@@ -7,19 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "run_support.hpp"
+#include "lesson_runs.hpp"
 
-using dynlab::test::run;
+using dynlab::test::text_of;
 using nlohmann::json;
 
 namespace {
-
-std::string output_of(const std::string& lesson, const std::string& args) {
-  const auto r = run(lesson, args);
-  INFO(lesson << " " << args << "\nstderr: " << r.err);
-  REQUIRE(r.exit_code == 0);
-  return r.out;
-}
 
 /// "joint 1", "joints 2 and 3", "joints 2, 3 and 4" of the non-zero entries other than `skip`.
 std::string loaded_joints(const json& tau, std::size_t skip) {
@@ -38,8 +31,8 @@ TEST_CASE("lesson-newton-euler names the wrench component that carries the weigh
   const std::pair<const char*, const char*> robots[] = {{"puma560", "f_z"}, {"twolink", "f_y"}, {"stanford", "f_z"}};
   for (const auto& [robot, component] : robots) {
     INFO(robot);
-    const json j = json::parse(output_of("lesson-newton-euler", std::string("--robot ") + robot + " --json"));
-    const std::string text = output_of("lesson-newton-euler", std::string("--robot ") + robot);
+    const json j = json::parse(text_of("lesson-newton-euler", std::string("--robot ") + robot + " --json"));
+    const std::string text = text_of("lesson-newton-euler", std::string("--robot ") + robot);
     // The twolink's base is trotx(π/2): in frame {0} gravity is along y, so the weight is f_y.
     const std::size_t axis = std::string(component) == "f_y" ? 1 : 2;
     char value[32];
@@ -50,7 +43,7 @@ TEST_CASE("lesson-newton-euler names the wrench component that carries the weigh
     for (std::size_t k = 1; k < j["tau"].size(); ++k) qd += ",0";
     CHECK_THAT(text, Catch::Contains("--qd " + qd + " "));
   }
-  const std::string none = output_of("lesson-newton-euler", "--gravity 0,0,0");
+  const std::string none = text_of("lesson-newton-euler", "--gravity 0,0,0");
   CHECK_THAT(none, Catch::Contains("no gravity: the base carries no weight"));
   CHECK_THAT(none, !Catch::Contains("= m g"));
 }
@@ -58,8 +51,8 @@ TEST_CASE("lesson-newton-euler names the wrench component that carries the weigh
 TEST_CASE("lesson-equations-of-motion's spin and trajectory sentences follow its numbers", "[lessons]") {
   for (const char* robot : {"puma560", "twolink", "stanford"}) {
     INFO(robot);
-    const json j = json::parse(output_of("lesson-equations-of-motion", std::string("--robot ") + robot + " --json"));
-    const std::string text = output_of("lesson-equations-of-motion", std::string("--robot ") + robot);
+    const json j = json::parse(text_of("lesson-equations-of-motion", std::string("--robot ") + robot + " --json"));
+    const std::string text = text_of("lesson-equations-of-motion", std::string("--robot ") + robot);
     CHECK_THAT(text, Catch::Contains("joint 1: entirely friction; " + loaded_joints(j["rne_spin"], 0) +
                                      ": the velocity terms"));
     if (j.contains("jtraj_rne")) {  // robots with qz and qr

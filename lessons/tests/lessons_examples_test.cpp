@@ -9,20 +9,14 @@
 #include <string>
 
 #include "dynlab/examples/worked_examples.hpp"
-#include "run_support.hpp"
+#include "lesson_runs.hpp"
 
+using dynlab::test::json_of;
 using dynlab::test::run;
 using nlohmann::json;
 namespace examples = dynlab::examples;
 
 namespace {
-
-json json_of(const std::string& lesson, const std::string& args = "") {
-  const auto r = run(lesson, args + " --json");
-  INFO(lesson << " " << args << "\nstderr: " << r.err);
-  REQUIRE(r.exit_code == 0);
-  return json::parse(r.out);
-}
 
 /// |a − e| ≤ abs + rel |e| for each element of a JSON array (or nested rows) against values.
 void check_values(const json& actual, const std::vector<double>& expected, double abs, double rel) {

@@ -3,19 +3,14 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "run_support.hpp"
+#include "lesson_runs.hpp"
 
+using dynlab::test::json_of;
 using dynlab::test::run;
+using dynlab::test::text_of;
 using nlohmann::json;
 
 namespace {
-
-json json_of(const std::string& lesson, const std::string& args = "") {
-  const auto r = run(lesson, args + " --json");
-  INFO(lesson << " " << args << "\nstderr: " << r.err);
-  REQUIRE(r.exit_code == 0);
-  return json::parse(r.out);
-}
 
 void check_vector(const json& actual, const std::vector<double>& lecture, double digits = 4) {
   REQUIRE(actual.size() == lecture.size());
@@ -23,13 +18,6 @@ void check_vector(const json& actual, const std::vector<double>& lecture, double
     INFO("element " << j);
     CHECK(actual[j].get<double>() == Approx(lecture[j]).margin(0.5 * std::pow(10.0, -digits) + 1e-12));
   }
-}
-
-std::string text_of(const std::string& lesson, const std::string& args = "") {
-  const auto r = run(lesson, args);
-  INFO(lesson << " " << args << "\nstderr: " << r.err);
-  REQUIRE(r.exit_code == 0);
-  return r.out;
 }
 
 }  // namespace
