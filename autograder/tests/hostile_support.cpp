@@ -1,6 +1,7 @@
 #include "hostile_support.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -14,13 +15,24 @@ namespace fs = std::filesystem;
 
 namespace dynlab::test {
 
-const std::string hostile_out_dir = "/tmp/dynlab-hostile-out";
-const std::string hostile_tmp_marker = "/tmp/dynlab-hostile-marker";
-const std::string hostile_tree_marker = std::string(DYNLAB_SOURCE_DIR) + "/autograder/dynlab-hostile-marker";
+// Per process: ctest runs the hostile cases side by side, and one case's attack (in the
+// permissions mode /tmp is shared) or clean-up must never meet another's files.
+const std::string hostile_id = std::to_string(::getpid());
+const std::string hostile_out_dir = "/tmp/dynlab-hostile-out-" + hostile_id;
+const std::string hostile_tmp_marker = "/tmp/dynlab-hostile-marker-" + hostile_id;
+const std::string hostile_tree_marker =
+    std::string(DYNLAB_SOURCE_DIR) + "/autograder/dynlab-hostile-marker-" + hostile_id;
+/// Removes this process's output folder when the tests end, so no run leaves /tmp fuller.
+const struct OutDirCleanup {
+  ~OutDirCleanup() {
+    std::error_code ignored;
+    fs::remove_all(hostile_out_dir, ignored);
+  }
+} out_dir_cleanup;
 const std::string statics_hidden_cases = std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/statics/hidden.xml";
 
 std::string statics_submission(const std::string& name, const std::string& includes, const std::string& body) {
-  const std::string dir = "/tmp/dynlab-hostile-" + name;
+  const std::string dir = "/tmp/dynlab-hostile-" + hostile_id + "-" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir + "/statics.cpp") << includes << R"(

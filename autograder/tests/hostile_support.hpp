@@ -17,7 +17,7 @@ extern const std::string hostile_tmp_marker;   ///< in /tmp: must never appear
 extern const std::string hostile_tree_marker;  ///< in the source tree: must never appear
 extern const std::string statics_hidden_cases;
 
-/// /tmp/dynlab-hostile-<name>/statics.cpp: joint_torques and joint_torques_from_force right,
+/// /tmp/dynlab-hostile-<pid>-<name>/statics.cpp: joint_torques and joint_torques_from_force right,
 /// two_link_tip_torques with the given body (it may use l1, l2, theta1, theta2, F_tip and
 /// right(), the right answer); `includes` goes first.
 std::string statics_submission(const std::string& name, const std::string& includes, const std::string& body);
