@@ -148,8 +148,9 @@ TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]
       CHECK(r["score"].get<double>() == 0);
       CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("did not build (compile)"));
     }
-    // Assembled into the object, by an asm statement or smuggled in through a section name: the
-    // submission's own assembly is refused before the assembler runs.
+    // Assembled into the object, by an asm statement or smuggled in through a section name: where
+    // the compiler's reads are confined the assembler finds nothing (compile), elsewhere the
+    // submission's own assembly is refused before the assembler runs (symbols).
     const std::string incbin = ".incbin \\\"" + hidden_cases + "\\\"\\n.byte 0\\n";
     const json by_asm = grade_statics(
         submission("incbin", "#include <cstring>\nasm(\".section .rodata\\n.globl dynlab_peek\\ndynlab_peek:\\n" +
@@ -164,7 +165,8 @@ TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]
       INFO("sandbox mode '" << mode << "': " << r["output"]);
       check_sealed(r);
       CHECK(r["score"].get<double>() == 0);
-      CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("did not build (symbols)"));
+      CHECK_THAT(r["output"].get<std::string>(),
+                 Catch::Contains(mode == "permissions" ? "did not build (symbols)" : "did not build"));
     }
   }
 }
@@ -195,12 +197,14 @@ TEST_CASE("calls the link-time check cannot see end the case (seccomp)", "[hosti
                    "AF_INET, SOCK_STREAM, 0)), 0.0);"),
         mode);
     for (const json& r : {by_dlsym, by_execve, by_socket}) check_fails(r, {"a system call an exercise may not make"});
-    // Inline assembly (a raw syscall instruction) never gets built at all.
+    // Inline assembly (a raw socket syscall instruction): stopped by the seal where the compiler is
+    // confined, never built at all where it is not.
     const json by_asm = grade_statics(
-        submission("asm", "", "long r; asm volatile(\"syscall\" : \"=a\"(r) : \"a\"(39L) : \"rcx\", \"r11\", \"memory\");"
-                              " return Eigen::Vector2d(double(r), 0.0);"),
+        submission("asm", "", "long r; asm volatile(\"syscall\" : \"=a\"(r) : \"a\"(41L), \"D\"(2L), \"S\"(1L),"
+                              " \"d\"(0L) : \"rcx\", \"r11\", \"memory\"); return Eigen::Vector2d(double(r), 0.0);"),
         mode);
-    CHECK_THAT(by_asm["output"].get<std::string>(), Catch::Contains("inline assembly"));
+    if (by_asm["output"].get<std::string>().find("inline assembly") == std::string::npos)
+      check_fails(by_asm, {"a system call an exercise may not make"});
     // Code that would run before the harness seals itself is refused.
     const json early = grade_statics(
         submission("preinit", "static void early(int, char**, char**) {}\n__attribute__((section(\".preinit_array\"), used))"

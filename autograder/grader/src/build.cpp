@@ -378,8 +378,13 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       cmd.push_back("-include");
       cmd.push_back(t.precompiled_header);
     }
+    // Where the compiler's reads are confined, the assembler cannot pull a secret in (.incbin,
+    // .include) and the harness's seccomp seal stops any system call an asm statement makes, so
+    // the object is built in one step. Elsewhere the assembly is looked at before it is assembled.
+    const bool via_assembly = !reads_confined(compiling);
     const std::string object = copy + ".o", assembly = copy + ".s";
-    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", "-S", copy, "-o", assembly});
+    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", via_assembly ? "-S" : "-c", copy, "-o",
+                           via_assembly ? assembly : object});
     const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
     std::error_code ec_deps;
     if (fs::exists(copy + ".d", ec_deps)) {
@@ -397,18 +402,20 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       b.message = r.timed_out || r.cpu_exceeded ? "the compiler ran out of time" : trim_diagnostics(r.output, work_dir);
       return done(b);
     }
-    // Assembly of the student's own is refused before the assembler could read a file with it
-    // (.incbin, .include); then the compiler's assembly is assembled.
-    if (const std::string asm_use = own_assembly(assembly); !asm_use.empty()) {
-      b.stage = "symbols";
-      b.message = file + " uses what an exercise may not:\n  - " + asm_use + "\n";
-      return done(b);
-    }
-    const RunResult assembled = run_sandboxed({t.compiler, "-c", assembly, "-o", object}, "", work_dir, compiling);
-    if (assembled.exit_code != 0) {
-      b.stage = "compile";
-      b.message = trim_diagnostics(assembled.output, work_dir);
-      return done(b);
+    if (via_assembly) {
+      // Assembly of the student's own is refused before the assembler could read a file with it
+      // (.incbin, .include); then the compiler's assembly is assembled.
+      if (const std::string asm_use = own_assembly(assembly); !asm_use.empty()) {
+        b.stage = "symbols";
+        b.message = file + " uses what an exercise may not:\n  - " + asm_use + "\n";
+        return done(b);
+      }
+      const RunResult assembled = run_sandboxed({t.compiler, "-c", assembly, "-o", object}, "", work_dir, compiling);
+      if (assembled.exit_code != 0) {
+        b.stage = "compile";
+        b.message = trim_diagnostics(assembled.output, work_dir);
+        return done(b);
+      }
     }
     std::vector<std::string> bad = forbidden_symbols(object);
     const std::vector<std::string> sections = forbidden_sections(object);

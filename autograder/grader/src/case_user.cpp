@@ -43,6 +43,12 @@ void kill_all_of(uid_t id) {
   as_user(id, [] { return ::kill(-1, SIGKILL) == 0 || errno == ESRCH ? 0 : 1; });
 }
 
+/// Writes the lock file's state (see CaseUser::CaseUser); a failed write only costs a kill later.
+void mark(int fd, char state) {
+  if (::pwrite(fd, &state, 1, 0) != 1) {
+  }
+}
+
 /// The folder of the lock files: root's, not writable by anyone else, not a link.
 std::optional<std::string> lock_dir() {
   namespace fs = std::filesystem;
@@ -70,7 +76,7 @@ const std::optional<std::string>& usable_lock_dir() {
 
 }  // namespace
 
-CaseUser::CaseUser() {
+CaseUser::CaseUser(bool ends_with_run) : ends_with_run_(ends_with_run) {
   const auto& dir = usable_lock_dir();
   if (!dir) return;
   const uid_t start = static_cast<uid_t>(::getpid()) % id_count;
@@ -82,7 +88,11 @@ CaseUser::CaseUser() {
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
       lock_fd_ = fd;
       uid_ = id;
-      kill_all_of(id);  // a grader that died mid-case may have left some behind
+      // The lock file holds '1' while a case runs and '0' once its processes are gone: only a
+      // grader that died mid-case leaves '1', and only then can processes of this id remain.
+      char state = '0';
+      if (::pread(fd, &state, 1, 0) == 1 && state != '0') kill_all_of(id);
+      mark(fd, '1');
       return;
     }
     ::close(fd);
@@ -92,7 +102,8 @@ CaseUser::CaseUser() {
 
 CaseUser::~CaseUser() {
   if (lock_fd_ < 0) return;
-  kill_all_of(uid_);
+  if (!ends_with_run_) kill_all_of(uid_);  // without a pid namespace, a case may leave processes
+  mark(lock_fd_, '0');
   ::close(lock_fd_);
 }
 

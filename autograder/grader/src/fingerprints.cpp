@@ -38,15 +38,19 @@ std::vector<Fingerprint> fingerprints(const Assignment& a) {
 }
 
 void write_variant(const Assignment& a, const Fingerprint& f, const std::string& dir) {
-  const VariantChange change = read_variant_change(f.change);
+  write_changed_solution(a, f.change, dir);
+}
+
+void write_changed_solution(const Assignment& a, const std::string& change_path, const std::string& dir) {
+  const VariantChange change = read_variant_change(change_path);
   for (const auto& [file, hunks] : change.files)
     if (std::find(a.files().begin(), a.files().end(), file) == a.files().end())
-      throw std::runtime_error(f.change + ": changes " + file + ", which is not a file of " + a.name);
+      throw std::runtime_error(change_path + ": changes " + file + ", which is not a file of " + a.name);
   fs::create_directories(dir);
   for (const std::string& file : a.files()) {
     const std::string model = read_file((fs::path(toolchain().solutions_dir) / a.name / file).string());
     const auto it = change.files.find(file);
-    const std::string text = it == change.files.end() ? model : apply_hunks(model, it->second, f.change);
+    const std::string text = it == change.files.end() ? model : apply_hunks(model, it->second, change_path);
     write_file_atomically((fs::path(dir) / file).string(), text);
   }
 }

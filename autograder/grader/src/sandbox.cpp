@@ -198,6 +198,10 @@ std::vector<std::string> landlock_readable(const Limits& limits) {
 
 }  // namespace
 
+bool reads_confined(const Limits& limits) {
+  return limits.isolate && (bubblewrap_usable(limits.drop_privileges) || landlock_abi() > 0);
+}
+
 bool bubblewrap_usable(bool drop_privileges) {
   static std::mutex mutex;
   static std::optional<bool> as_nobody, as_self;
@@ -286,8 +290,9 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   // A user of its own for a submission's case: nobody else's processes count against its limit.
   std::optional<CaseUser> user;
   Ids ids = nobody_ids();
+  const bool isolated = limits.isolate && bubblewrap_usable(limits.drop_privileges);
   if (limits.own_user && limits.drop_privileges && ::geteuid() == 0) {
-    user.emplace();
+    user.emplace(isolated);  // bubblewrap's pid namespace ends every process of the case with it
     if (user->valid()) ids = Ids{user->uid(), static_cast<gid_t>(user->uid())};
     if (::chown(scratch_dir.c_str(), ids.uid, ids.gid) != 0)
       throw GraderOverloaded("could not run: grader overloaded (cannot hand the scratch folder to the case's user)");
@@ -295,7 +300,6 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   int in[2], out[2], channel[2];
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(channel, O_CLOEXEC) != 0)
     throw GraderOverloaded(std::string("could not run: grader overloaded (no pipes: ") + std::strerror(errno) + ")");
-  const bool isolated = limits.isolate && bubblewrap_usable(limits.drop_privileges);
   const std::vector<std::string> command = isolated ? bubblewrap_command(argv, scratch_dir, limits) : argv;
   std::vector<std::string> envp = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "MESA_SHADER_CACHE_DISABLE=true",
                                    "TMPDIR=" + (isolated ? std::string("/tmp") : scratch_dir)};

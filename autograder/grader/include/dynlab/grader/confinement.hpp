@@ -29,7 +29,9 @@ class CaseUser {
  public:
   /// Takes a free id when the grader runs as root and ids of the reserved range can be used;
   /// otherwise `valid()` is false and the case runs as nobody (see describe_case_users()).
-  CaseUser();
+  /// `ends_with_run`: the case runs in a pid namespace of its own (bubblewrap), whose processes
+  /// the kernel ends with it, so the release need not hunt for leftovers.
+  explicit CaseUser(bool ends_with_run);
   ~CaseUser();
   CaseUser(const CaseUser&) = delete;
   CaseUser& operator=(const CaseUser&) = delete;
@@ -39,6 +41,7 @@ class CaseUser {
  private:
   int lock_fd_ = -1;
   uid_t uid_ = 0;
+  bool ends_with_run_ = false;
 };
 
 /// One line for the report: how case processes are separated from one another.

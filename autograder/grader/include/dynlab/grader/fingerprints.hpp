@@ -26,6 +26,10 @@ std::vector<Fingerprint> fingerprints(const Assignment& assignment);
 /// Throws std::runtime_error when the change no longer applies to the model answer.
 void write_variant(const Assignment& assignment, const Fingerprint& variant, const std::string& dir);
 
+/// Writes the assignment's model answer with the .change file at change_path applied into dir
+/// (created): a fingerprint's variant, or a sample submission (autograder/samples).
+void write_changed_solution(const Assignment& assignment, const std::string& change_path, const std::string& dir);
+
 /// Where the variants live: autograder/fingerprints beside the cases folder.
 std::string fingerprints_dir();
 

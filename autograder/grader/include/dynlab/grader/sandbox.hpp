@@ -48,6 +48,10 @@ struct RunResult {
 /// environment makes it false.
 bool bubblewrap_usable(bool drop_privileges);
 
+/// Whether a child run with these limits can read only the limits' folders and the system's
+/// (bubblewrap, or else Landlock): then nothing it is given can pull a secret in by path.
+bool reads_confined(const Limits& limits);
+
 /// Whether the unprivileged user (nobody) can read every one of these files and folders (false
 /// when the grader does not run as root, so that nothing is dropped to).
 bool reachable_by_nobody(const std::vector<std::string>& paths);
