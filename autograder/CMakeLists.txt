@@ -91,6 +91,19 @@ add_executable(grade tools/grade.cpp)
 target_link_libraries(grade PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
 add_executable(make-cases tools/make_cases.cpp)
 target_link_libraries(make-cases PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
+add_executable(make-samples tools/make_samples.cpp)
+target_link_libraries(make-samples PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
+# The sample submissions, written at build time: a known mistake is its one change against the
+# model answer (samples/<assignment>/<name>.change), so a sample never drifts from solutions/.
+file(GLOB_RECURSE sample_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/*)
+file(GLOB_RECURSE sample_solutions CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solutions/*.cpp)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/samples/.written
+                   COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/samples
+                   COMMAND make-samples --out ${CMAKE_BINARY_DIR}/samples
+                   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/samples/.written
+                   DEPENDS make-samples ${sample_sources} ${sample_solutions}
+                   COMMENT "Writing the sample submissions (build/samples)" VERBATIM)
+add_custom_target(samples ALL DEPENDS ${CMAKE_BINARY_DIR}/samples/.written)
 foreach(name ${DYNLAB_ASSIGNMENTS})
   add_dependencies(make-cases harness-${name}-solution)
   add_dependencies(grade harness-${name}-solution)
@@ -103,6 +116,6 @@ if(autograder_tests AND DYNLAB_TESTS)
                    LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   target_link_libraries(autograder_tests PRIVATE dynlab_html)  # the pages test compares stylesheets
-  add_dependencies(autograder_tests grade make-cases exercises)
+  add_dependencies(autograder_tests grade make-cases exercises samples)
 endif()
 

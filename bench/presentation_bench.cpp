@@ -48,16 +48,27 @@ void grade_newton_euler(benchmark::State& state) {
 }
 BENCHMARK(grade_newton_euler)->Name("grade/newton-euler")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
+/// autograder/samples/<assignment>: the sample submissions, as changes or folders.
+std::filesystem::path samples_dir(const dynlab::grader::Assignment& a) {
+  return std::filesystem::path(dynlab::grader::toolchain().cases_dir).parent_path() / "samples" / a.name;
+}
+
 /// The class: 30 folders under dir, cycling through the model answer, the samples and the variants.
 std::size_t make_class(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   using namespace dynlab::grader;
   const Assignment& a = find_assignment("newton-euler");
   std::vector<fs::path> pool = {fs::path(toolchain().solutions_dir) / a.name};
-  const fs::path samples = fs::path(toolchain().cases_dir).parent_path() / "samples" / a.name;
-  for (const auto& e : fs::directory_iterator(samples))
-    if (e.path().filename() != "loops-forever") pool.push_back(e.path());
   fs::remove_all(dir);
+  for (const auto& e : fs::directory_iterator(samples_dir(a))) {
+    if (e.path().stem() == "loops-forever") continue;
+    if (e.path().extension() == ".change") {  // a mistake stored as its change (autograder/samples)
+      pool.push_back(dir / "samples" / e.path().stem());
+      write_changed_solution(a, e.path().string(), pool.back().string());
+    } else if (e.is_directory()) {
+      pool.push_back(e.path());
+    }
+  }
   for (const Fingerprint& f : fingerprints(a)) {
     pool.push_back(dir / "variants" / f.name);
     write_variant(a, f, pool.back().string());
@@ -113,12 +124,14 @@ void grade_looping(benchmark::State& state) {
   namespace fs = std::filesystem;
   const Assignment& a = find_assignment("newton-euler");
   const std::vector<CaseSet> sets = all_newton_euler_cases();
-  const fs::path loops = fs::path(toolchain().cases_dir).parent_path() / "samples" / a.name / "loops-forever";
+  const fs::path loops = fs::temp_directory_path() / "dynlab-bench-loops-forever";
+  write_changed_solution(a, (samples_dir(a) / "loops-forever.change").string(), loops.string());
   for (auto _ : state) {
     const GradeResult r = grade_submission(a, loops.string(), sets, {});
     if (!r.build.ok) state.SkipWithError("the looping sample did not build");
   }
   state.counters["goal_s"] = 30;
+  fs::remove_all(loops);
 }
 BENCHMARK(grade_looping)->Name("grade/looping-submission")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 

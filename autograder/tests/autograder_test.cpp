@@ -16,7 +16,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::string samples = std::string(DYNLAB_SOURCE_DIR) + "/autograder/samples/";
+const std::string samples = std::string(DYNLAB_BINARY_DIR) + "/samples/";
 
 json grade_json(const std::string& args) {
   const std::string out = "/tmp/dynlab-grade-test-" + std::to_string(std::hash<std::string>{}(args));

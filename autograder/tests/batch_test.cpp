@@ -38,7 +38,7 @@ void add_student(const fs::path& cls, const std::string& student, const std::str
 /// The class: the model answer, four samples, one sample as a .zip, and one known wrong variant.
 fs::path make_class(const std::string& name) {
   const fs::path cls = fresh(name);
-  const std::string samples = source + "/autograder/samples/newton-euler/";
+  const std::string samples = std::string(DYNLAB_BINARY_DIR) + "/samples/newton-euler/";
   add_student(cls, "alice", source + "/solutions/newton-euler");
   add_student(cls, "bob", samples + "typical-mistakes");
   add_student(cls, "carol", samples + "does-not-compile");
@@ -121,7 +121,7 @@ TEST_CASE("grade --batch grades a class, resumes, and --force regrades", "[batch
 
 TEST_CASE("grade --batch --force regrades, and an interrupted batch loses nothing", "[batch]") {
   const fs::path cls = fresh("small");
-  const std::string samples = source + "/autograder/samples/newton-euler/";
+  const std::string samples = std::string(DYNLAB_BINARY_DIR) + "/samples/newton-euler/";
   add_student(cls, "a1", source + "/solutions/newton-euler");
   add_student(cls, "a2", samples + "typical-mistakes");
   add_student(cls, "a3", samples + "crashes");

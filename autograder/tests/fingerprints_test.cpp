@@ -135,7 +135,7 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
   }
   SECTION("a sample with three mistakes gets no false single-mistake claim") {
     const Assignment& a = find_assignment("newton-euler");
-    const std::string details = graded_details(a, source + "/autograder/samples/newton-euler/typical-mistakes");
+    const std::string details = graded_details(a, std::string(DYNLAB_BINARY_DIR) + "/samples/newton-euler/typical-mistakes");
     INFO(details);
     // Its mistakes: gravity's sign, the missing ω×(ω×P) term, R for Rᵀ in the inward pass. Only the
     // first two have variants (the R variant is the outward pass's), so any claim must be one of them.

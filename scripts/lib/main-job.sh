@@ -46,7 +46,7 @@ fi
 echo
 echo "${bold}The autograder on the sample submissions (build/grade-samples/<sample>/report.html)${reset}"
 "$bin/grade" --assignment newton-euler --solution --out build/grade-samples/solution | head -1 | sed 's/^/  solution: /'
-for sample in autograder/samples/newton-euler/*/; do
+for sample in build/samples/newton-euler/*/; do  # written by the build (make-samples)
   name=$(basename "$sample")
   summary=$("$bin/grade" --assignment newton-euler --submission "$sample" --wall 0.5 --cases visible \
               --out "build/grade-samples/$name" | head -1)
