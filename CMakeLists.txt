@@ -64,3 +64,9 @@ if(TARGET grade AND TARGET lessons)
     add_dependencies(autograder_tests student-bundle)
   endif()
 endif()
+
+# One definition each (the PDF engine, the HTML page builder, the escape, the atomic write, the
+# XML reader, the number formatter, the Eigen-JSON codec): a second one anywhere fails this test.
+if(DYNLAB_TESTS)
+  add_test(NAME "one definition each" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-one-definition)
+endif()
