@@ -14,7 +14,10 @@ set(DYNLAB_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 file(GLOB support_sources CONFIGURE_DEPENDS src/util/*.cpp)
 add_library(dynlab_support STATIC ${support_sources})
 target_include_directories(dynlab_support PUBLIC include)
-target_link_libraries(dynlab_support PUBLIC pugixml::pugixml PRIVATE dynlab_warnings)
+# It also holds the one number display policy (util/number_format) and the one header-only
+# Eigen<->JSON codec (util/eigen_json.hpp), hence Eigen and nlohmann-json.
+target_link_libraries(dynlab_support PUBLIC pugixml::pugixml Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt dynlab_warnings)
 
 file(GLOB model_sources CONFIGURE_DEPENDS src/types.cpp src/model/*.cpp)
 add_library(dynlab_model STATIC ${model_sources})
@@ -41,6 +44,13 @@ endforeach()
 add_library(dynlab_lib INTERFACE)
 target_link_libraries(dynlab_lib INTERFACE dynlab_dynamics)
 add_library(dynlab::dynlab ALIAS dynlab_lib)
+
+# The support layer's own tests (tests/util): the number policy, the JSON codec, and the check
+# that no second number formatter appears in the rooms.
+file(GLOB util_tests CONFIGURE_DEPENDS tests/util/*_test.cpp)
+if(util_tests AND DYNLAB_TESTS)
+  dynlab_add_tests(util_tests SOURCES ${util_tests} LIBS dynlab_support)
+endif()
 
 foreach(layer model kinematics dynamics examples)
   file(GLOB tests CONFIGURE_DEPENDS tests/${layer}/*_test.cpp)
