@@ -70,7 +70,7 @@ int run_rne(const Common& c, const State& s, const DynamicsSwitches& sw) {
   emit(c, "rne", m, "Q", data.tau.transpose(), extra);
   if (sw.base_wrench && !c.json) {
     std::cout << cli::toolbox_assignment("Wb", data.base_wrench.transpose());
-    std::cout << fmt::format("total link mass = {:.4f} kg\n", m.total_mass());
+    std::cout << "total link mass = " + cli::toolbox_number(m.total_mass()) + " kg\n";
   }
   return 0;
 }

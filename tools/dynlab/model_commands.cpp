@@ -8,6 +8,7 @@
 #include "dynlab/cli/format.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::calculator {
 
@@ -19,8 +20,8 @@ std::string joint_letters(const Robot& r) {
   return s;
 }
 
-/// A number as the toolbox's displays print it (up to 7 significant digits).
-std::string g(double v) { return v == 0 ? "0" : fmt::format("{:g}", v); }
+/// A parameter as the toolbox's displays print it: its shortest form (dynlab's number policy).
+std::string g(double v) { return format_number(v, NumberStyle::shortest()); }
 
 std::string link_display(const Link& l, int j) {
   const bool revolute = l.type == JointType::revolute;
@@ -46,7 +47,8 @@ std::string link_display(const Link& l, int j) {
   out += fmt::format("    Tc     = {:<10} (+) {:<10} (-)\n", g(d.Tc_pos), g(d.Tc_neg));
   out += fmt::format("    G      = {}\n", g(d.G));
   if (l.qlim)
-    out += fmt::format("    qlim   = {:.6f} to {:.6f}\n", l.qlim->lower, l.qlim->upper);
+    out += fmt::format("    qlim   = {} to {}\n", format_number(l.qlim->lower, NumberStyle::decimals(6)),
+                       format_number(l.qlim->upper, NumberStyle::decimals(6)));
   else
     out += "    qlim   = none\n";
   return out;
