@@ -79,7 +79,7 @@ file(GLOB grader_sources CONFIGURE_DEPENDS grader/src/*.cpp)
 add_library(dynlab_grader STATIC ${grader_sources})
 target_include_directories(dynlab_grader PUBLIC grader/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dynlab_grader PUBLIC dynlab::dynlab nlohmann_json::nlohmann_json
-                      PRIVATE dynlab_plot2d dynlab_render3d dynlab_html pugixml::pugixml fmt::fmt PkgConfig::LIBARCHIVE dynlab_warnings)
+                      PRIVATE dynlab_examples dynlab_plot2d dynlab_render3d dynlab_html pugixml::pugixml fmt::fmt PkgConfig::LIBARCHIVE dynlab_warnings)
 add_dependencies(dynlab_grader ${harness_targets} grader_pch)
 if(TARGET dynlab_ethics)  # the ethics assignment (the ethics room comes before this one)
   target_link_libraries(dynlab_grader PRIVATE dynlab_ethics)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dynlab/model/model.hpp"
+#include "dynlab/util/eigen_json.hpp"
 
 namespace dynlab::harness {
 
@@ -22,7 +23,9 @@ using Adapter = std::function<json(const json& inputs)>;
 /// Each assignment's adapter file defines it.
 const std::map<std::string, Adapter>& adapters();
 
-// Decoding and encoding helpers shared by the adapters.
+// Decoding and encoding helpers shared by the adapters: names for dynlab's one Eigen<->JSON codec
+// (dynlab/util/eigen_json.hpp), which adapters may also call directly for other fixed sizes.
+// Inputs of a wrong size or non-finite are refused; non-finite outputs are written as null.
 VecX vec(const json& j);
 Vec3 vec3(const json& j);
 Mat3 mat3(const json& j);  ///< from [[row], [row], [row]]

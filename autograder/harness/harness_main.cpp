@@ -11,42 +11,29 @@
 #include "exercise.hpp"
 #include "harness.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/eigen_json.hpp"
 
 namespace dynlab::harness {
 
-VecX vec(const json& j) {
-  VecX v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = j[i].get<double>();
-  return v;
-}
+// The adapters' names for dynlab's one Eigen<->JSON codec (dynlab/util/eigen_json.hpp). A case's
+// inputs are the grader's: one of the wrong size is refused with the codec's message. A
+// submission's outputs may hold NaN or infinity: they go out as null, which the grader reads as
+// NaN and reports.
+VecX vec(const json& j) { return vector_from_json<VecX>(j, "case input"); }
 
-Vec3 vec3(const json& j) { return vec(j); }
+Vec3 vec3(const json& j) { return vector_from_json<Vec3>(j, "case input"); }
 
-MatX mat(const json& j) {
-  MatX m(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t i = 0; i < j.size(); ++i)
-    for (std::size_t k = 0; k < j[i].size(); ++k)
-      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = j[i][k].get<double>();
-  return m;
-}
+MatX mat(const json& j) { return matrix_from_json<MatX>(j, "case input"); }
 
-Mat3 mat3(const json& j) { return mat(j); }
+Mat3 mat3(const json& j) { return matrix_from_json<Mat3>(j, "case input"); }
 
-json to_json(const VecX& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
+json to_json(const VecX& v) { return to_json_vector(v, NonFinite::as_null, "output"); }
 
-json to_json(const MatX& m) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(to_json(VecX(m.row(i).transpose())));
-  return a;
-}
+json to_json(const MatX& m) { return to_json_rows(m, NonFinite::as_null, "output"); }
 
 json to_json(const std::vector<Vec3>& per_link) {
   json a = json::array();
-  for (const Vec3& v : per_link) a.push_back(to_json(VecX(v)));
+  for (const Vec3& v : per_link) a.push_back(to_json_vector(v, NonFinite::as_null, "output"));
   return a;
 }
 

@@ -8,7 +8,7 @@ namespace {
 
 /// inputs["parameters"] = [m1, m2, l1, lc1, lc2, I1, I2, g]
 exercise::TwoLinkParameters params(const json& in) {
-  const VecX p = vec(in["parameters"]);
+  const auto p = vector_from_json<Eigen::Matrix<double, 8, 1>>(in["parameters"], "parameters");
   exercise::TwoLinkParameters t;
   t.m1 = p(0);
   t.m2 = p(1);

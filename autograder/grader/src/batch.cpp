@@ -20,6 +20,7 @@
 #include "dynlab/plot2d/plot2d.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,7 +50,8 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string number(double v) { return fmt::format("{:.3f}", v); }
+/// A score in dynlab's number policy: `decimals` decimals (3 in the class's CSV).
+std::string number(double v, int decimals = 3) { return format_number(v, NumberStyle::decimals(decimals)); }
 
 /// A failing test's reason: the first line of its output, after the case's note.
 std::string failure_reason(const json& test) {
@@ -354,7 +356,7 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
       const json r = json::parse(read_file((dir / "results.json").string()));
       double max = 0;
       for (const json& t : r["tests"]) max += t.value("max_score", 0.0);
-      p.what = fmt::format("{:.1f} / {:.1f}", r.value("score", 0.0), max);
+      p.what = number(r.value("score", 0.0), 1) + " / " + number(max, 1);
     } else {
       ++summary.errors;
       ++p.failed;

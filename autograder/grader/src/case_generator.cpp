@@ -6,11 +6,14 @@
 #include <stdexcept>
 
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/eigen_json.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::grader {
 
@@ -41,17 +44,9 @@ class Random {
   std::uint64_t state_;
 };
 
-json j(const VecX& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-
-json j(const MatX& m) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(j(VecX(m.row(i).transpose())));
-  return a;
-}
+// A case's vectors and matrices through dynlab's one Eigen<->JSON codec (non-finite refused).
+json j(const VecX& v) { return to_json_vector(v); }
+json j(const MatX& m) { return to_json_rows(m); }
 
 const Model& model(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Model>> cache;
@@ -82,6 +77,15 @@ struct Builder {
 };
 
 void rigid_body(Builder& b, Random& r) {
+  const examples::RotatingBody& e = examples::rotating_body();
+  b.add(false, "worked-example", "point_acceleration",
+        {{"A_vdot_BORG", j(VecX(e.body.vdot))}, {"A_omega_B", j(VecX(e.body.omega))},
+         {"A_omegadot_B", j(VecX(e.body.omegadot))}, {"A_R_B", j(MatX(e.body.R))}, {"B_Q", j(VecX(e.point.position))}},
+        "the worked example (dynlab/examples): Q on an arm that turns and speeds up on a moving cart");
+  b.add(false, "worked-example", "angular_acceleration",
+        {{"A_omega_B", j(VecX(e.body.omega))}, {"A_omegadot_B", j(VecX(e.body.omegadot))}, {"A_R_B", j(MatX(e.body.R))},
+         {"B_omega_C", j(VecX(e.wheel_omega))}, {"B_omegadot_C", j(VecX(e.wheel_omegadot))}},
+        "the worked example (dynlab/examples): the wheel {C} spinning on the arm {B}");
   const Mat3 I = Mat3::Identity();
   b.add(false, "disc-centripetal", "point_acceleration",
         {{"A_vdot_BORG", j(VecX(Vec3::Zero()))}, {"A_omega_B", j(VecX(Vec3(0, 0, 2)))}, {"A_omegadot_B", j(VecX(Vec3::Zero()))},
@@ -106,6 +110,13 @@ void rigid_body(Builder& b, Random& r) {
 }
 
 void inertia_tensors(Builder& b, Random& r) {
+  const examples::SolidBox& box = examples::box();
+  b.add(false, "worked-example-box", "box_inertia",
+        {{"m", box.mass}, {"a", box.size.x()}, {"b", box.size.y()}, {"c", box.size.z()}},
+        "the worked example's box (dynlab/examples)");
+  b.add(false, "worked-example-box-corner", "parallel_axis",
+        {{"I_C", j(MatX(box.mass_properties().I_com))}, {"m", box.mass}, {"P_C", j(VecX(-box.about))}},
+        "the worked example's box about its corner: P_C is the centre seen from the corner");
   b.add(false, "box-12kg-1x2x3", "box_inertia", {{"m", 12.0}, {"a", 1.0}, {"b", 2.0}, {"c", 3.0}}, "diag(13, 10, 5)");
   b.add(false, "cube", "box_inertia", {{"m", 2.0}, {"a", 0.1}, {"b", 0.1}, {"c", 0.1}});
   for (int k = 0; k < 3; ++k)
@@ -131,13 +142,22 @@ void newton_euler(Builder& b, Random& r) {
     bool hidden;
   };
   std::vector<State> states;
-  const VecX z6 = VecX::Zero(6);
-  states.push_back({"puma560-qn-rest", "puma560", "the lecture's rne(qn, qz, qz)", config("puma560", "qn"), z6, z6, false});
-  const Trajectory tr = jtraj(config("puma560", "qz"), config("puma560", "qr"), 10);
-  states.push_back({"puma560-jtraj-row5", "puma560", "row 5 of the lecture's jtraj(qz, qr, 10)", tr.q.row(4).transpose(), z6, z6, false});
-  VecX e1 = z6;
+  // The lecture's toolbox session (dynlab/examples): its robot, pose and trajectory.
+  const examples::ToolboxSession& tb = examples::toolbox_session();
+  const int n = model(tb.robot).n();
+  const VecX zero = VecX::Zero(n);
+  const std::string pose = tb.robot + "-" + tb.configuration;
+  states.push_back({pose + "-rest", tb.robot, "the lecture's rne(" + tb.configuration + ", qz, qz)",
+                    config(tb.robot, tb.configuration), zero, zero, false});
+  const Trajectory tr = jtraj(config(tb.robot, tb.jtraj_from), config(tb.robot, tb.jtraj_to), tb.jtraj_steps);
+  const std::string jtraj_call = "jtraj(" + tb.jtraj_from + ", " + tb.jtraj_to + ", " + std::to_string(tb.jtraj_steps) + ")";
+  states.push_back({tb.robot + "-jtraj-row5", tb.robot, "row 5 of the lecture's " + jtraj_call, tr.q.row(4).transpose(),
+                    zero, zero, false});
+  VecX e1 = zero;
   e1(0) = 1;
-  states.push_back({"puma560-qn-joint1-spinning", "puma560", "the lecture's qd = [1 0 0 0 0 0]", config("puma560", "qn"), e1, z6, false});
+  states.push_back({pose + "-joint1-spinning", tb.robot, "the lecture's qd = [1 0 0 0 0 0]", config(tb.robot, tb.configuration),
+                    e1, zero, false});
+  const VecX z6 = VecX::Zero(6);
   states.push_back({"puma560-qz-singular", "puma560", "qz: a singular pose (wrist axes 4 and 6 aligned)", z6,
                     r.vector(6, 1), r.vector(6, 2), true});
   for (int k = 0; k < 3; ++k) {
@@ -157,7 +177,7 @@ void newton_euler(Builder& b, Random& r) {
     RneOptions rigid;
     rigid.friction = false;
     rigid.motor_inertia = false;
-    const bool no_gravity = s.id == "puma560-qn-joint1-spinning";
+    const bool no_gravity = s.id == pose + "-joint1-spinning";
     if (no_gravity) rigid.gravity = Vec3::Zero();
     const Vec3 g0 = no_gravity ? Vec3::Zero() : m.gravity_base();
     json state = {{"robot", s.robot}, {"q", j(s.q)}, {"qd", j(s.qd)}, {"qdd", j(s.qdd)}};
@@ -175,20 +195,25 @@ void newton_euler(Builder& b, Random& r) {
     b.add(s.hidden, s.id, "inward_pass", {{"robot", s.robot}, {"q", j(s.q)}, {"F", j(F)}, {"N", j(N)}}, s.note);
     json full = state;
     full["gravity"] = j(VecX(g0));
-    b.add(s.hidden, s.id, "rne", full, s.note, s.id == "puma560-qn-rest" ? 2 : 1);
+    b.add(s.hidden, s.id, "rne", full, s.note, s.id == pose + "-rest" ? 2 : 1);
   }
 }
 
 void equations_of_motion(Builder& b, Random& r) {
-  const Vec3 g0 = model("puma560").gravity_base();
-  b.add(false, "puma560-qn", "inertia_matrix", {{"robot", "puma560"}, {"q", j(config("puma560", "qn"))}},
-        "the lecture's M(qn) without the motor inertia");
-  b.add(false, "puma560-qn", "gravity_torque", {{"robot", "puma560"}, {"q", j(config("puma560", "qn"))}, {"gravity", j(VecX(g0))}},
-        "the lecture's gravload(qn)");
-  VecX e3 = VecX::Zero(6);
-  e3(2) = 1;
-  b.add(false, "puma560-qn-e3", "velocity_torque", {{"robot", "puma560"}, {"q", j(config("puma560", "qn"))}, {"qd", j(e3)}},
-        "C(qn, e3) e3: the lecture's Coriolis matrix times qd");
+  // The lecture's toolbox session (dynlab/examples): its robot, pose and Coriolis velocity.
+  const examples::ToolboxSession& tb = examples::toolbox_session();
+  const Vec3 g0 = model(tb.robot).gravity_base();
+  const json q = j(config(tb.robot, tb.configuration));
+  const std::string pose = tb.robot + "-" + tb.configuration;
+  b.add(false, pose, "inertia_matrix", {{"robot", tb.robot}, {"q", q}},
+        "the lecture's M(" + tb.configuration + ") without the motor inertia");
+  b.add(false, pose, "gravity_torque", {{"robot", tb.robot}, {"q", q}, {"gravity", j(VecX(g0))}},
+        "the lecture's gravload(" + tb.configuration + ")");
+  VecX e = VecX::Zero(model(tb.robot).n());
+  e(tb.coriolis_joint) = 1;
+  const std::string ej = "e" + std::to_string(tb.coriolis_joint + 1);
+  b.add(false, pose + "-" + ej, "velocity_torque", {{"robot", tb.robot}, {"q", q}, {"qd", j(e)}},
+        "C(" + tb.configuration + ", " + ej + ") " + ej + ": the lecture's Coriolis matrix times qd");
   for (const char* robot : {"puma560", "stanford", "twolink"}) {
     const Model& m = model(robot);
     const bool hidden = std::string(robot) != "twolink";
@@ -200,8 +225,18 @@ void equations_of_motion(Builder& b, Random& r) {
   }
 }
 
+/// [m1, m2, l1, lc1, lc2, I1, I2, g] of a planar 2R model: masses, the first link's length, the
+/// distances joint -> centre of mass (the DH frame sits at a link's far end, r points back), the
+/// inertias about z through the centres, and |g|.
+json planar_2r_parameters(const Model& m) {
+  const Link& a = m.robot().links[0];
+  const Link& c = m.robot().links[1];
+  return {a.dyn.m, c.dyn.m, a.dh.a, a.dh.a + a.dyn.r.x(), c.dh.a + c.dyn.r.x(), a.dyn.I(2, 2), c.dyn.I(2, 2),
+          m.gravity_base().norm()};
+}
+
 void lagrange(Builder& b, Random& r) {
-  const json twolink = {1.0, 1.0, 1.0, 0.5, 0.5, 0.0, 0.0, 9.81};
+  const json twolink = planar_2r_parameters(model("twolink"));  // mdl_twolink, as the statics arm
   for (const auto& [id, t1, t2] : {std::tuple{"twolink-qz", 0.0, 0.0}, std::tuple{"twolink-qn", M_PI / 6, -M_PI / 6}}) {
     b.add(false, id, "two_link_inertia", {{"parameters", twolink}, {"theta", {t1, t2}}}, "mdl_twolink");
     b.add(false, id, "two_link_gravity", {{"parameters", twolink}, {"theta", {t1, t2}}}, "mdl_twolink");
@@ -221,8 +256,10 @@ void lagrange(Builder& b, Random& r) {
 }
 
 void statics(Builder& b, Random& r) {
+  const examples::StaticsArm& arm = examples::statics_arm();
   b.add(false, "lecture-10kg-at-zero", "two_link_tip_torques",
-        {{"l1", 1.0}, {"l2", 1.0}, {"theta", {0.0, 0.0}}, {"F_tip", {0.0, -98.0}}}, "the lecture's example: [-196, -98]", 2);
+        {{"l1", arm.l1}, {"l2", arm.l2}, {"theta", j(VecX(arm.theta))}, {"F_tip", j(VecX(arm.tip_force()))}},
+        "the lecture's example (dynlab/examples): τ = [" + format_row(arm.torques(), NumberStyle::shortest(), ", ") + "]", 2);
   for (int k = 0; k < 3; ++k)
     b.add(k >= 1, fmt::format("random-{}", k + 1), "two_link_tip_torques",
           {{"l1", r.uniform(0.2, 2)}, {"l2", r.uniform(0.2, 2)}, {"theta", {r.uniform(-M_PI, M_PI), r.uniform(-M_PI, M_PI)}},
@@ -231,8 +268,12 @@ void statics(Builder& b, Random& r) {
   b.add(false, "puma560-qn", "joint_torques", {{"J", j(jacob0(puma, config("puma560", "qn")))}, {"F", j(r.vector(6, 20))}},
         "J = p560.jacob0(qn)");
   b.add(true, "puma560-random", "joint_torques", {{"J", j(jacob0(puma, random_q(r, puma)))}, {"F", j(r.vector(6, 20))}});
+  const examples::ToolboxSession& tb = examples::toolbox_session();
+  // The session's payload hanging from the tool (0 − …, so that no component is written as -0).
+  const Vec3 weight = Vec3::Zero() - tb.payload_mass * puma.gravity_base();
   b.add(false, "puma560-qn-weight", "joint_torques_from_force",
-        {{"J", j(jacob0(puma, config("puma560", "qn")))}, {"F", {0.0, 0.0, -24.525}}}, "2.5 kg hanging from the tool");
+        {{"J", j(jacob0(puma, config("puma560", "qn")))}, {"F", j(VecX(weight))}},
+        format_number(tb.payload_mass, NumberStyle::shortest()) + " kg (the toolbox session's payload) hanging from the tool");
   b.add(true, "stanford-random", "joint_torques_from_force",
         {{"J", j(jacob0(model("stanford"), random_q(r, model("stanford"))))}, {"F", j(r.vector(3, 50))}},
         "a prismatic joint: its column is a direction, not a lever");

@@ -18,6 +18,7 @@
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/grader/submission_files.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -64,13 +65,18 @@ std::string compare_one(const OutputSpec& spec, const json& expected, const json
     return fmt::format("{}: expected {}, got {}", spec.name, shape(expected), shape(actual));
   for (std::size_t k = 0; k < e.size(); ++k) {
     const double allowed = spec.abs_tol + spec.rel_tol * std::abs(e[k]);
+    // Values beside the tolerance: rounding noise far below it reads as 0, not as 1e-17.
+    const NumberStyle value = NumberStyle::significant(6).clipped_relative_to(allowed, 1e-6);
+    const NumberStyle bound = NumberStyle::significant(3);
     if (std::isnan(a[k]))
-      return fmt::format("{}{}: expected {:.6g}, got NaN (NaN never passes)", spec.name, element(expected, k), e[k]);
+      return fmt::format("{}{}: expected {}, got NaN (NaN never passes)", spec.name, element(expected, k),
+                         format_number(e[k], value));
     if (!(std::abs(a[k] - e[k]) <= allowed)) {
       std::string hint;
       if (std::abs(a[k] + e[k]) <= allowed && std::abs(e[k]) > allowed) hint = " (the sign is flipped)";
-      return fmt::format("{}{}: expected {:.6g}, got {:.6g}{} — error {:.3g}, allowed {:.3g}", spec.name,
-                         element(expected, k), e[k], a[k], hint, std::abs(a[k] - e[k]), allowed);
+      return fmt::format("{}{}: expected {}, got {}{} — error {}, allowed {}", spec.name, element(expected, k),
+                         format_number(e[k], value), format_number(a[k], value), hint,
+                         format_number(std::abs(a[k] - e[k]), bound), format_number(allowed, bound));
     }
   }
   return "";
@@ -224,16 +230,20 @@ double case_points(const Assignment& a, const std::vector<CaseSet>& sets, const 
 
 namespace {
 
+/// Seconds as a whole number, in dynlab's number policy.
+std::string whole(double seconds) { return format_number(seconds, NumberStyle::decimals(0)); }
+
 /// Which protections are in force for this grading, one line each (shown in the report).
 std::vector<std::string> protections(const GradeOptions& options, bool sealed) {
   const Limits& l = options.limits;
   const bool bwrap = bubblewrap_usable(l.drop_privileges);
   std::vector<std::string> out = {
-      fmt::format("CPU {:.0f} s, wall {:.0f} s, memory {} MiB, files {} MiB, output {} KiB per case; after a "
-                  "timeout later cases get {:.0f} s, a function that timed out twice is not run again, and the "
-                  "submission stops after {:.0f} s in all",
-                  l.cpu_seconds, l.wall_seconds, l.memory_bytes >> 20, l.file_bytes >> 20, l.output_bytes >> 10,
-                  std::min(l.wall_seconds, after_timeout_seconds), options.budget_seconds),
+      fmt::format("CPU {} s, wall {} s, memory {} MiB, files {} MiB, output {} KiB per case; after a "
+                  "timeout later cases get {} s, a function that timed out twice is not run again, and the "
+                  "submission stops after {} s in all",
+                  whole(l.cpu_seconds), whole(l.wall_seconds), l.memory_bytes >> 20, l.file_bytes >> 20,
+                  l.output_bytes >> 10, whole(std::min(l.wall_seconds, after_timeout_seconds)),
+                  whole(options.budget_seconds)),
       "own process group and scratch folder per case (0700, removed after the case)",
       l.drop_privileges ? describe_case_users() : "runs as the grader's user",
       bwrap ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases and solutions invisible"
@@ -278,7 +288,7 @@ std::string skip_reason(const std::map<std::string, int>& timeouts, const std::s
                         double budget) {
   const auto it = timeouts.find(function);
   if (it != timeouts.end() && it->second >= 2) return "not run: earlier cases of this function timed out";
-  if (elapsed > budget) return fmt::format("not run: the submission's time budget ({:.0f} s) is spent", budget);
+  if (elapsed > budget) return "not run: the submission's time budget (" + whole(budget) + " s) is spent";
   return "";
 }
 

@@ -13,6 +13,7 @@
 #include "dynlab/render3d/render3d.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,6 +22,12 @@ namespace dynlab::grader {
 namespace {
 
 using dynlab::escape_markup;
+
+/// "3.50 / 5.00": points out of a maximum, in dynlab's number policy with `decimals` decimals.
+std::string points(double score, double max_score, int decimals = 2) {
+  const NumberStyle style = NumberStyle::decimals(decimals);
+  return format_number(score, style) + " / " + format_number(max_score, style);
+}
 
 
 std::string case_name(const CaseResult& c) { return c.function + ": " + c.id; }
@@ -85,7 +92,7 @@ std::string summary_chart(const GradeResult& g) {
     per_function[c.function].second += c.max_score;
   }
   plot2d::BarChart chart;
-  chart.title = fmt::format("Score {:.1f} / {:.1f}", g.score, g.max_score);
+  chart.title = "Score " + points(g.score, g.max_score, 1);
   std::vector<double> got, max;
   for (const std::string& f : order) {
     chart.categories.push_back(escape_markup(f));
@@ -117,7 +124,7 @@ json gradescope_results(const GradeResult& g) {
                      {"output", case_output(c)},
                      {"visibility", c.set == "hidden" ? "after_due_date" : "visible"}});
   }
-  std::string output = fmt::format("{}: {:.2f} / {:.2f}", g.title, g.score, g.max_score);
+  std::string output = g.title + ": " + points(g.score, g.max_score);
   if (!g.build.ok) output += "\nThe submission did not build (" + g.build.stage + "):\n" + g.build.message;
   return {{"score", g.score}, {"output", output}, {"tests", tests}, {"visibility", "visible"}};
 }
@@ -125,7 +132,7 @@ json gradescope_results(const GradeResult& g) {
 std::string html_report(const GradeResult& g) {
   html::Page page(g.title + " — dynlab report");
   page.heading_markup(1, escape_markup(g.title) + " <span class=\"meta\">(" + escape_markup(g.assignment) + ")</span>");
-  page.paragraph(fmt::format("{:.2f} / {:.2f}", g.score, g.max_score), "score");
+  page.paragraph(points(g.score, g.max_score), "score");
   page.markup(summary_chart(g));
   if (!g.build.ok) {
     page.heading(2, "The submission did not build (" + g.build.stage + ")");
@@ -134,7 +141,7 @@ std::string html_report(const GradeResult& g) {
   bool pictured = false;
   for (const CaseResult& c : g.cases) {
     std::string h = "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
-    h += fmt::format("<span class=\"meta\">{:.2f} / {:.2f} · {}</span>", c.score, c.max_score, escape_markup(c.set));
+    h += "<span class=\"meta\">" + points(c.score, c.max_score) + " · " + escape_markup(c.set) + "</span>";
     if (!c.note.empty()) h += "<div class=\"meta\">" + escape_markup(c.note) + "</div>";
     h += "<div>" + escape_markup(c.passed ? "correct" : c.reason) + "</div>";
     if (!c.details.empty()) h += "<pre>" + escape_markup(c.details) + "</pre>";
@@ -160,7 +167,7 @@ std::string terminal_summary(const GradeResult& g, bool color) {
     return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s;
   };
   std::string out = fmt::format("{} ({}): {}\n", g.title, g.assignment,
-                                paint("1", fmt::format("{:.2f} / {:.2f}", g.score, g.max_score)));
+                                paint("1", points(g.score, g.max_score)));
   if (!g.build.ok) out += paint("31", "did not build (" + g.build.stage + "):") + "\n" + g.build.message + "\n";
   int passed = 0;
   for (const CaseResult& c : g.cases) {
