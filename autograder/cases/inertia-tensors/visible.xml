@@ -1,5 +1,18 @@
 <?xml version="1.0"?>
 <cases assignment="inertia-tensors" set="visible" generator="make-cases" seed="14">
+  <case id="worked-example-box" function="box_inertia" weight="1" note="the worked example's box (dynlab/examples)">
+    <input name="a" number="0.4" />
+    <input name="b" number="0.2" />
+    <input name="c" number="0.1" />
+    <input name="m" number="12" />
+    <expected name="I" rows="3" cols="3" matrix="0.05000000000000001 0 0  0 0.17000000000000004 0  0 0 0.20000000000000004" />
+  </case>
+  <case id="worked-example-box-corner" function="parallel_axis" weight="1" note="the worked example's box about its corner: P_C is the centre seen from the corner">
+    <input name="I_C" rows="3" cols="3" matrix="0.05000000000000001 0 0  0 0.17000000000000004 0  0 0 0.20000000000000004" />
+    <input name="P_C" vector="0.2 0.1 0.05" />
+    <input name="m" number="12" />
+    <expected name="I_A" rows="3" cols="3" matrix="0.20000000000000007 -0.24000000000000005 -0.12000000000000002  -0.24000000000000005 0.6800000000000002 -0.06000000000000001  -0.12000000000000002 -0.06000000000000001 0.8000000000000002" />
+  </case>
   <case id="box-12kg-1x2x3" function="box_inertia" weight="1" note="diag(13, 10, 5)">
     <input name="a" number="1" />
     <input name="b" number="2" />

@@ -1,5 +1,21 @@
 <?xml version="1.0"?>
 <cases assignment="rigid-body-acceleration" set="visible" generator="make-cases" seed="14">
+  <case id="worked-example" function="point_acceleration" weight="1" note="the worked example (dynlab/examples): Q on an arm that turns and speeds up on a moving cart">
+    <input name="A_R_B" rows="3" cols="3" matrix="0.8660254037844387 -0.49999999999999994 0  0.49999999999999994 0.8660254037844387 0  0 0 1" />
+    <input name="A_omega_B" vector="0 0 2" />
+    <input name="A_omegadot_B" vector="0 0 1" />
+    <input name="A_vdot_BORG" vector="0.3 0 0" />
+    <input name="B_Q" vector="0.5 0 0" />
+    <expected name="A_vdot_Q" vector="-1.6820508075688774 -0.5669872981077806 0" />
+  </case>
+  <case id="worked-example" function="angular_acceleration" weight="1" note="the worked example (dynlab/examples): the wheel {C} spinning on the arm {B}">
+    <input name="A_R_B" rows="3" cols="3" matrix="0.8660254037844387 -0.49999999999999994 0  0.49999999999999994 0.8660254037844387 0  0 0 1" />
+    <input name="A_omega_B" vector="0 0 2" />
+    <input name="A_omegadot_B" vector="0 0 1" />
+    <input name="B_omega_C" vector="3 0 0" />
+    <input name="B_omegadot_C" vector="0.5 0 0" />
+    <expected name="A_omegadot_C" vector="-2.5669872981077804 5.446152422706632 1" />
+  </case>
   <case id="disc-centripetal" function="point_acceleration" weight="1" note="a disc spinning at 2 rad/s: only the centripetal term">
     <input name="A_R_B" rows="3" cols="3" matrix="1 0 0  0 1 0  0 0 1" />
     <input name="A_omega_B" vector="0 0 2" />

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <cases assignment="statics" set="visible" generator="make-cases" seed="14">
-  <case id="lecture-10kg-at-zero" function="two_link_tip_torques" weight="2" note="the lecture's example: [-196, -98]">
+  <case id="lecture-10kg-at-zero" function="two_link_tip_torques" weight="2" note="the lecture's example (dynlab/examples): τ = [-196, -98]">
     <input name="F_tip" vector="0 -98" />
     <input name="l1" number="1" />
     <input name="l2" number="1" />
@@ -19,9 +19,9 @@
     <input name="J" rows="6" cols="6" matrix="0.15005000000000002 0.014354267658086959 0.31968297577443816 -7.336258016174396e-18 -0 0  0.5963031485746155 3.6513037111169575e-17 1.7817045857045276e-17 -2.7755575615628914e-17 0 -0  -0 0.5963031485746155 0.2909744404582643 -7.33625801617439e-18 0 0  0 0 0 0.7071067811865474 0 0.9999999999999998  0 -1 -1 -1.0453014276914232e-16 -1 -6.123233995736767e-17  1 6.123233995736766e-17 6.123233995736766e-17 -0.7071067811865476 6.123233995736765e-17 -1.6653345369377348e-16" />
     <expected name="tau" vector="7.856926823118892 -7.690833932879281 -5.933409410345552 -6.1794893261847355 -1.7468315769764147 1.1902955392359562" />
   </case>
-  <case id="puma560-qn-weight" function="joint_torques_from_force" weight="1" note="2.5 kg hanging from the tool">
-    <input name="F" vector="0 0 -24.525" />
+  <case id="puma560-qn-weight" function="joint_torques_from_force" weight="1" note="2.5 kg (the toolbox session's payload) hanging from the tool">
+    <input name="F" vector="0 0 -24.525000000000002" />
     <input name="J" rows="6" cols="6" matrix="0.15005000000000002 0.014354267658086959 0.31968297577443816 -7.336258016174396e-18 -0 0  0.5963031485746155 3.6513037111169575e-17 1.7817045857045276e-17 -2.7755575615628914e-17 0 -0  -0 0.5963031485746155 0.2909744404582643 -7.33625801617439e-18 0 0  0 0 0 0.7071067811865474 0 0.9999999999999998  0 -1 -1 -1.0453014276914232e-16 -1 -6.123233995736767e-17  1 6.123233995736766e-17 6.123233995736766e-17 -0.7071067811865476 6.123233995736765e-17 -1.6653345369377348e-16" />
-    <expected name="tau" vector="0 -14.624334718792445 -7.136148152238932 1.7992172784667691e-16 0 0" />
+    <expected name="tau" vector="0 -14.624334718792447 -7.136148152238933 1.7992172784667694e-16 0 0" />
   </case>
 </cases>
