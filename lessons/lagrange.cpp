@@ -28,7 +28,7 @@ struct Args {
   bool json = false;
 };
 
-nlohmann::json v2(const Eigen::Vector2d& v) { return {v(0), v(1)}; }
+nlohmann::json v2(const Eigen::Vector2d& v) { return to_json_vector(v); }
 
 std::string sci(double value) { return value == 0 ? "0" : fmt::format("{:.1e}", value); }
 

@@ -19,7 +19,7 @@ struct Args {
   bool json = false;
 };
 
-nlohmann::json v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json v3(const Vec3& v) { return to_json_vector(v); }
 
 int run(const Args& a) {
   const Model m = cli::load_model(a.robot);

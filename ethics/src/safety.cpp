@@ -8,18 +8,15 @@
 #include "dynlab/dynamics/static_force_limits.hpp"
 #include "dynlab/ethics/text.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "dynlab/util/numbers.hpp"
 
 namespace dynlab::ethics {
 
 namespace {
 
-std::string numbers(const VecX& v, const char* format) {
-  std::string s;
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    s += (i ? ", " : "") + fmt::format(fmt::runtime(format), v(i));
-  return s;
-}
+/// "a, b, c" of a vector in dynlab's one number policy.
+std::string numbers(const VecX& v, const NumberStyle& style) { return format_row(v, style, ", "); }
 
 }  // namespace
 
@@ -62,12 +59,12 @@ std::string describe_safety(const Catalogue& catalogue, const SafetyExercise& e)
     q_commas += (q_commas.empty() ? "" : ",") + piece;
   std::string s;
   s += fmt::format("The {} arm at q = ({}) rad, i.e. ({}) degrees.\n", e.robot,
-                   numbers(e.q, "{:.4g}"), numbers(degrees, "{:.1f}"));
+                   numbers(e.q, NumberStyle::significant(4)), numbers(degrees, NumberStyle::decimals(1)));
   if (limits) {
-    s += fmt::format("Joint torque limits |τ| ≤ ({}) N·m ({}).\n", numbers(limits->tau_max, "{:g}"),
+    s += fmt::format("Joint torque limits |τ| ≤ ({}) N·m ({}).\n", numbers(limits->tau_max, NumberStyle::shortest()),
                      limits->basis);
   }
-  s += fmt::format("u = ({}): {}.\n", numbers(e.direction, "{:g}"), e.direction_name);
+  s += fmt::format("u = ({}): {}.\n", numbers(e.direction, NumberStyle::shortest()), e.direction_name);
   const std::string where =
       e.plane_text.empty()
           ? std::string("in any direction of space")
@@ -82,8 +79,8 @@ std::string describe_safety(const Catalogue& catalogue, const SafetyExercise& e)
   if (threshold) {
     s += fmt::format(
         "  3. whether the arm is safe to work beside a person at this pose: compare with the "
-        "{} threshold, {:g} N ({} contact, {}).\n",
-        lower(threshold->title), threshold->force, catalogue.thresholds.contact, threshold->status);
+        "{} threshold, {} N ({} contact, {}).\n",
+        lower(threshold->title), format_number(threshold->force, NumberStyle::shortest()), catalogue.thresholds.contact, threshold->status);
   }
   if (!e.note.empty()) s += "Note: " + e.note + "\n";
   s += "Thresholds: " + catalogue.thresholds.caveat + "\n";

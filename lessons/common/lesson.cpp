@@ -6,6 +6,7 @@
 #include <map>
 
 #include "dynlab/cli/format.hpp"
+#include "dynlab/util/number_format.hpp"
 #ifdef DYNLAB_HAVE_FIGURES
 #include "dynlab/figures/figures.hpp"
 #endif
@@ -45,18 +46,13 @@ std::string framed(const std::string& symbol, const std::string& frame, const st
   return sup(frame) + symbol + sub(index);
 }
 
-std::string csv(const Vec3& v) {
-  return fmt::format("{:.4g},{:.4g},{:.4g}", v.x(), v.y(), v.z());
-}
+std::string csv(const Vec3& v) { return format_row(v, NumberStyle::significant(4), ","); }
 
 Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value) {
   return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
 }
 
-std::string cell(double value) {
-  if (value == 0) return fmt::format("{:>10}", "0");
-  return fmt::format("{:>10.4f}", value);
-}
+std::string cell(double value) { return fmt::format("{:>10}", format_number(value)); }
 
 std::size_t display_width(const std::string& text) {
   std::size_t width = 0;

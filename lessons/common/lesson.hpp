@@ -14,6 +14,8 @@
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/types.hpp"
+#include "dynlab/util/eigen_json.hpp"     // the one Eigen<->JSON codec, for the lessons' documents
+#include "dynlab/util/number_format.hpp"  // the one number policy, for the lessons' text
 
 namespace dynlab::lesson {
 
@@ -84,12 +86,14 @@ struct FigureState {
 void write_figures(const std::string& dir, const std::vector<std::string>& names,
                    const FigureState& state = {});
 
-/// "x,y,z" as an option takes it, 4 significant digits (for --help and headings).
+/// "x,y,z" as an option takes it, 4 significant digits (for --help and headings), through
+/// dynlab's one number policy (dynlab/util/number_format.hpp).
 std::string csv(const Vec3& v);
 /// The option's 3-vector, or `example_value` exactly when the option was not given (empty text).
 Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value);
 
-/// One numbers-with-4-decimals cell: "-0.0000" style, width 10.
+/// One number in dynlab's one policy (4 decimals, "0" for an exact zero, never "-0.0000"),
+/// right-aligned in 10 columns.
 std::string cell(double value);
 /// Terminal columns of UTF-8 text (combining marks such as the dot of q̇ take none).
 std::size_t display_width(const std::string& text);

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include "common.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/ticks.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::figures {
 
@@ -188,7 +190,24 @@ VecX puma_config(const Context& ctx, const std::string& name) {
   return *q;
 }
 
-std::string num(double value, const char* format) { return plot2d::format_number(value, format); }
+namespace {
+
+/// The figures' printf-like shorthand ("%g", "%.2f", "%.4g") as a style of dynlab's one number
+/// policy, with the typographic minus of typeset labels. Anything else is a programming error.
+NumberStyle figure_style(const std::string& format) {
+  const std::size_t n = format.size();
+  if (format == "%g") return NumberStyle::shortest().typeset();
+  if (n == 4 && format[0] == '%' && format[1] == '.' && std::isdigit(static_cast<unsigned char>(format[2]))) {
+    const int digits = format[2] - '0';
+    if (format[3] == 'f') return NumberStyle::decimals(digits).typeset();
+    if (format[3] == 'g') return NumberStyle::significant(digits).typeset();
+  }
+  throw std::logic_error("num: '" + format + "' is not one of %g, %.<d>f, %.<d>g");
+}
+
+}  // namespace
+
+std::string num(double value, const char* format) { return format_number(value, figure_style(format)); }
 
 const Model& session_robot(const Context& ctx) {
   return ctx.state().robot ? *ctx.state().robot : ctx.puma();
