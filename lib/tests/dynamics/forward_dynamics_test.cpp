@@ -3,6 +3,7 @@
 // Puma still. (accel's round trip with rne is tested in equations_of_motion_test.cpp.)
 #include <catch2/catch.hpp>
 
+#include "dynlab/dynamics/energy_audit.hpp"
 #include "dynlab/dynamics/forward_dynamics.hpp"
 #include "dynlab/dynamics/lagrange.hpp"
 #include "test_support.hpp"
@@ -29,24 +30,18 @@ TEST_CASE("fdyn with tau = 0 and no friction conserves k + u", "[forward_dynamic
   // few hundred steps of 2 s rather than grow: measured, 2e-9 J of 55 J (twolink) and 2e-8 J of
   // 128 J (Puma), about 1e-10 of the energy exchanged. We allow 1e-6 of that scale (max k over the
   // motion plus the range of u): a margin of 10^4 for other platforms and step sequences, while a
-  // wrong term in M, C or G, or an energy without the armature, would break it at order 1.
+  // wrong term in M, C or G, or an energy without the armature, would break it at order 1
+  // (energy_audit's bound, tested on its own in energy_audit_test.cpp).
   for (const char* name : {"twolink", "puma560"}) {
     INFO(name);
     const Model& m = test::model(name);
     const VecX q0 = qn(name);
     const VecX qd0 = test::random_vector(m.n(), 1, 5);
     const FdynResult r = fdyn(m, 2.0, q0, qd0, nullptr, free_motion());
-    VecX E(r.t.size()), k(r.t.size()), u(r.t.size());
-    for (int s = 0; s < r.t.size(); ++s) {
-      const LagrangeEnergies e = lagrange_energies(m, r.q.row(s).transpose(), r.qd.row(s).transpose());
-      k(s) = e.kinetic;
-      u(s) = e.potential;
-      E(s) = e.kinetic + e.potential;
-    }
-    const double scale = k.maxCoeff() + (u.maxCoeff() - u.minCoeff());
-    INFO("scale " << scale << " J, largest drift " << (E.array() - E(0)).abs().maxCoeff() << " J");
-    REQUIRE(scale > 1);  // the arm really moves: energy is exchanged between k and u
-    CHECK_CLOSE(E, VecX::Constant(E.size(), E(0)), (test::Tolerance{1e-6 * scale, 0}));
+    const EnergyAudit a = energy_audit(m, r);
+    INFO("scale " << a.scale << " J, largest drift " << a.drift << " J, bound " << a.bound << " J");
+    REQUIRE(a.scale > 1);  // the arm really moves: energy is exchanged between k and u
+    CHECK(a.conserved());
   }
 }
 
