@@ -47,12 +47,4 @@ struct BuiltScene {
 /// Tessellates the scene (deterministic: the same scene gives the same triangles).
 BuiltScene build_scene(const Scene& scene);
 
-/// Samples the workspace: the outermost joint origins / tool points per direction (at most 128
-/// points) and the largest distance from the base.
-struct Envelope {
-  std::vector<Vec3> points;
-  double reach = 0;
-};
-Envelope sample_envelope(const Model& model);
-
 }  // namespace dynlab::render3d::detail

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynlab/kinematics/workspace.hpp"
 #include "geometry.hpp"
 
 namespace dynlab::render3d {
@@ -56,7 +57,7 @@ Scene& Scene::add_robot(const Model& model, const VecX& q, const RobotStyle& sty
   }
   item.base = frames.base;
   item.tool = frames.tool;
-  detail::Envelope env = detail::sample_envelope(model);
+  WorkspaceSample env = sample_workspace(model);
   item.reach = env.reach;
   item.envelope = std::move(env.points);
   item.style = style;
