@@ -10,6 +10,7 @@
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/model/joint_range.hpp"
 #include "dynlab/model/robot_file.hpp"
 
 namespace dynlab::grader {
@@ -65,10 +66,8 @@ VecX config(const std::string& robot, const std::string& name) { return *model(r
 VecX random_q(Random& r, const Model& m) {
   VecX q(m.n());
   for (int i = 0; i < m.n(); ++i) {
-    const Link& l = m.robot().links[static_cast<std::size_t>(i)];
-    const double lo = l.qlim ? l.qlim->lower : (l.type == JointType::revolute ? -M_PI : 0.3);
-    const double hi = l.qlim ? l.qlim->upper : (l.type == JointType::revolute ? M_PI : 1.2);
-    q(i) = r.uniform(lo, hi);
+    const JointLimits range = joint_range(m.robot().links[static_cast<std::size_t>(i)]);
+    q(i) = r.uniform(range.lower, range.upper);
   }
   return q;
 }

@@ -14,6 +14,7 @@
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/model/joint_range.hpp"
 
 namespace dynlab::figures::detail {
 
@@ -233,9 +234,8 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
     auto random_q = [&] {
       VecX q(n);
       for (int j = 0; j < n; ++j) {
-        const auto& lim = puma.robot().links[static_cast<std::size_t>(j)].qlim;
-        const double lo = lim ? lim->lower : -M_PI, hi = lim ? lim->upper : M_PI;
-        q(j) = std::uniform_real_distribution<double>(lo, hi)(rng);
+        const JointLimits range = joint_range(puma.robot().links[static_cast<std::size_t>(j)]);
+        q(j) = std::uniform_real_distribution<double>(range.lower, range.upper)(rng);
       }
       return q;
     };
