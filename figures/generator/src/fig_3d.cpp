@@ -154,7 +154,7 @@ FigurePtr fig_box_inertia(Context& ctx) {
   const double largest = example.size.maxCoeff();
   const Mat3 R = (rot_z(0.5) * rot_y(-0.25)).R;  // the view's tilt, not the example's rotation
   const Vec3 centre(0, 0, std::max(0.35, 0.55 * example.size.norm()));
-  const Mat3 I_world = R * box.I_com * R.transpose();
+  const Mat3 I_world = rotate_inertia(R, box.I_com);  // ᴬI = R ᶜI Rᵀ
   r3::Scene scene;
   scene.set_ground_height(0);
   // The box's twelve edges as thin tubes.

@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/kinematics/planar_2r.hpp"
 
 namespace dynlab::figures::detail {
 
@@ -128,8 +129,8 @@ FigurePtr fig_newton_euler_flow(Context&) {
   rne(model, q, qd, qdd, {}, data);
 
   Diagram d;
-  d.title = fmt::format(
-      "Newton–Euler on a planar 3R arm, q = [0.3 0.6 −0.4], q̇ = [1 0.5 −0.5], q̈ = [0.5 1 0]");
+  d.title = fmt::format("Newton–Euler on a planar 3R arm, q = {}, q̇ = {}, q̈ = {}", bracket(q), bracket(qd),
+                        bracket(qdd));
   const double bw = 1.9, bh = 1.5, gap = 1.1;
   auto box = [&](double x0, const std::string& head, const std::string& body) {
     const V2 a(x0, 0), b(x0 + bw, 0), c(x0 + bw, bh), e(x0, bh);
@@ -138,7 +139,7 @@ FigurePtr fig_newton_euler_flow(Context&) {
     d.text(V2(x0 + bw / 2, bh - 0.1), "<b>" + head + "</b>", Anchor::top, 0);
     d.text(V2(x0 + bw / 2, bh / 2 - 0.12), body, Anchor::center, 7);
   };
-  box(0, "base", "ω<sub>0</sub> = 0\nv̇<sub>0</sub> = (0, 9.81)\n(cancels gravity)");
+  box(0, "base", fmt::format("ω<sub>0</sub> = 0\nv̇<sub>0</sub> = {}\n(cancels gravity)", vec2(robot.gravity, "%g")));
   for (int i = 0; i < 3; ++i) {
     const double x0 = (i + 1) * (bw + gap);
     const int k = i + 1;
@@ -178,8 +179,8 @@ FigurePtr fig_two_link_statics(Context& ctx) {
   const double l1 = arm.l1, l2 = arm.l2, t1 = arm.theta(0), t2 = arm.theta(1);
   const V2 force = arm.tip_force();
   const Eigen::Vector2d tau = arm.torques();
-  const V2 p0(0, 0), p1(l1 * std::cos(t1), l1 * std::sin(t1)),
-      p2 = p1 + V2(l2 * std::cos(t1 + t2), l2 * std::sin(t1 + t2));
+  const Planar2rPoints joints = planar_2r_fkine(l1, l2, arm.theta);
+  const V2 p0 = joints.base, p1 = joints.elbow, p2 = joints.tip;
   Diagram d;
   d.title = fmt::format(
       "Two-link arm holding {} kg at θ<sub>1</sub> = {}, θ<sub>2</sub> = {}: τ = J<sup>T</sup>F",
