@@ -11,8 +11,7 @@
 
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/inertia_tensor.hpp"
-#include "dynlab/dynamics/mesh_inertia.hpp"
-#include "dynlab/dynamics/voxel_inertia.hpp"
+#include "dynlab/dynamics/solid.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "lesson.hpp"
@@ -40,108 +39,27 @@ struct Args {
   bool json = false;
 };
 
-/// The chosen solid: its parameters, its closed form, and how lib models it numerically.
-struct Solid {
-  std::string kind;
-  double mass = 0;
-  Vec3 size = Vec3::Zero();
-  double radius = 0, inner = 0, height = 0, length = 0;
-  int facets = 0;
-};
-
-/// One piece of a numeric body; sign -1 is a bore taken out of the piece before it.
-template <class Shape>
-struct Part {
-  Shape shape;
-  double sign = 1;
-};
-
-std::vector<Part<VoxelGrid>> voxel_parts(const Solid& s, int n) {
-  if (s.kind == "box") return {{voxelize_box(s.size.x(), s.size.y(), s.size.z(), n)}};
-  if (s.kind == "cylinder") return {{voxelize_cylinder(s.radius, s.height, n)}};
-  if (s.kind == "hollow-cylinder")
-    return {{voxelize_cylinder(s.radius, s.height, n)}, {voxelize_cylinder(s.inner, s.height, n), -1}};
-  if (s.kind == "sphere") return {{voxelize_sphere(s.radius, n)}};
-  if (s.kind == "rod") return {{voxelize_box(s.length / n, s.length / n, s.length, n)}};
-  return {};  // a mesh: lib has no point-in-mesh test to voxelize it with
-}
-
-std::vector<Part<TriangleMesh>> mesh_parts(const Solid& s, int n) {
-  if (s.kind == "box") return {{box_mesh(s.size.x(), s.size.y(), s.size.z())}};
-  if (s.kind == "cylinder") return {{cylinder_mesh(s.radius, s.height, n)}};
-  if (s.kind == "hollow-cylinder")
-    return {{cylinder_mesh(s.radius, s.height, n)}, {cylinder_mesh(s.inner, s.height, n), -1}};
-  if (s.kind == "rod") return {{box_mesh(s.length / n, s.length / n, s.length)}};
-  if (s.kind == "mesh") return {{cylinder_mesh(s.radius, s.height, s.facets)}};
-  return {};  // a sphere: lib has no sphere mesh
-}
-
-/// The six integrals about {A}'s origin of the parts moved by T (T.R must be the identity for
-/// voxels), for a uniform density that gives the parts together the solid's mass.
-template <class Shape, class Integrate, class Move>
-std::optional<VolumeIntegrals> integrate_parts(const std::vector<Part<Shape>>& parts, double mass,
-                                               Integrate integrate, Move move) {
-  if (parts.empty()) return std::nullopt;
-  const auto total = [&](double density) {
-    VolumeIntegrals sum;
-    Mat3 I = Mat3::Zero();
-    for (const Part<Shape>& p : parts) {
-      const VolumeIntegrals v = integrate(move(p.shape), p.sign * density);
-      sum.mass += v.mass;
-      sum.first_moment += v.first_moment;
-      I += inertia_tensor(v.about_origin);  // the integrals add up, piece by piece
-    }
-    sum.about_origin = inertia_products(I);
-    return sum;
-  };
-  const double volume = total(1).mass;
-  if (!(volume > 0)) return std::nullopt;  // no voxel centre inside: the body is thinner than h
-  return total(mass / volume);             // ρ = m / the numeric body's own volume
-}
-
-std::optional<VolumeIntegrals> voxel_integrals(const Solid& s, int n, VoxelRule rule, const Vec3& shift = Vec3::Zero()) {
-  return integrate_parts(
-      voxel_parts(s, n), s.mass, [rule](const VoxelGrid& g, double rho) { return integrate_voxels(g, rho, rule); },
-      [&shift](VoxelGrid g) {
-        g.origin += shift;
-        return g;
-      });
-}
-
-std::optional<VolumeIntegrals> mesh_integrals(const Solid& s, int n, const Transform& move = {}) {
-  return integrate_parts(mesh_parts(s, n), s.mass, integrate_mesh,
-                         [&move](const TriangleMesh& m) { return transform_mesh(move, m); });
-}
-
-/// The tensor about the solid's own centre of mass: the closed form (for a mesh: its integral).
-MassProperties closed_form(const Solid& s) {
-  if (s.kind == "box") return solid_box(s.mass, s.size.x(), s.size.y(), s.size.z());
-  if (s.kind == "cylinder") return solid_cylinder(s.mass, s.radius, s.height);
-  if (s.kind == "hollow-cylinder") return hollow_cylinder(s.mass, s.inner, s.radius, s.height);
-  if (s.kind == "sphere") return solid_sphere(s.mass, s.radius);
-  if (s.kind == "rod") return thin_rod(s.mass, s.length, Axis::z);
-  return to_mass_properties(*mesh_integrals(s, 0));
-}
-
+/// What the lesson says about a solid, beside lib's descriptor (dynlab/dynamics/solid.hpp).
 std::string describe(const Solid& s) {
-  if (s.kind == "box")
-    return fmt::format("a box of sides a × b × c = {:g} × {:g} × {:g} m along x, y, z", s.size.x(), s.size.y(), s.size.z());
-  if (s.kind == "cylinder") return fmt::format("a cylinder of radius {:g} m and height {:g} m, axis z", s.radius, s.height);
-  if (s.kind == "hollow-cylinder")
-    return fmt::format("a tube of radii r₁ = {:g} m and r₂ = {:g} m, height {:g} m, axis z", s.inner, s.radius, s.height);
-  if (s.kind == "sphere") return fmt::format("a sphere of radius {:g} m", s.radius);
-  if (s.kind == "rod") return fmt::format("a thin rod of length {:g} m along z", s.length);
+  switch (s.shape) {
+    case SolidShape::box:
+      return fmt::format("a box of sides a × b × c = {:g} × {:g} × {:g} m along x, y, z", s.size.x(), s.size.y(),
+                         s.size.z());
+    case SolidShape::cylinder: return fmt::format("a cylinder of radius {:g} m and height {:g} m, axis z", s.radius, s.height);
+    case SolidShape::hollow_cylinder:
+      return fmt::format("a tube of radii r₁ = {:g} m and r₂ = {:g} m, height {:g} m, axis z", s.inner_radius, s.radius,
+                         s.height);
+    case SolidShape::sphere: return fmt::format("a sphere of radius {:g} m", s.radius);
+    case SolidShape::rod: return fmt::format("a thin rod of length {:g} m along z", s.length);
+    case SolidShape::prism: break;
+  }
   return fmt::format("a {}-sided prism (a bar given only as a triangle mesh), circumradius {:g} m,\n  height {:g} m, axis z",
                      s.facets, s.radius, s.height);
 }
 
 std::string formula(const Solid& s) {
-  if (s.kind == "box") return "Ixx = m(b² + c²)/12,  Iyy = m(a² + c²)/12,  Izz = m(a² + b²)/12";
-  if (s.kind == "cylinder") return "Ixx = Iyy = m(3r² + h²)/12,  Izz = m r²/2";
-  if (s.kind == "hollow-cylinder") return "Ixx = Iyy = m(3(r₁² + r₂²) + h²)/12,  Izz = m(r₁² + r₂²)/2";
-  if (s.kind == "sphere") return "Ixx = Iyy = Izz = (2/5) m r²";
-  if (s.kind == "rod") return "Ixx = Iyy = m L²/12,  Izz = 0";
-  return "no closed form here: the mesh integral is exact for the polyhedron, and is the reference";
+  const std::string f = closed_form_formula(s.shape);
+  return f.empty() ? "no closed form here: the mesh integral is exact for the polyhedron, and is the reference" : f;
 }
 
 double relative_error(const Mat3& I, const Mat3& reference) { return (I - reference).norm() / reference.norm(); }
@@ -162,27 +80,32 @@ std::optional<Mat3> tensor_of(const std::optional<VolumeIntegrals>& v) {
 }
 
 Solid make_solid(const Args& a) {
-  static const std::vector<std::string> kinds = {"box", "cylinder", "hollow-cylinder", "sphere", "rod", "mesh"};
-  if (std::find(kinds.begin(), kinds.end(), a.solid) == kinds.end())
-    throw cli::UsageError("--solid must be one of box, cylinder, hollow-cylinder, sphere, rod, mesh; got '" +
-                          a.solid + "'");
+  const std::optional<SolidShape> shape = solid_shape_from_name(a.solid);
+  if (!shape) {
+    std::string names;
+    for (SolidShape k : solid_shapes()) names += std::string(names.empty() ? "" : ", ") + solid_shape_name(k);
+    throw cli::UsageError("--solid must be one of " + names + "; got '" + a.solid + "'");
+  }
+  // Every option is checked, used by this shape or not: a nan is a typing error either way.
   const auto positive = [](double v, const char* what) {
     if (!(v > 0) || !std::isfinite(v)) throw cli::UsageError(std::string(what) + " must be a positive, finite number");
     return v;
   };
   Solid s;
-  s.kind = a.solid;
+  s.shape = *shape;
   s.mass = positive(a.mass, "--mass");
   s.size = lesson::vector_or(a.size, "--size", example().size);
   for (int i = 0; i < 3; ++i) positive(s.size(i), "--size: every side");
   s.radius = positive(a.radius, "--radius");
-  s.inner = positive(a.inner_radius, "--inner-radius");
+  s.inner_radius = positive(a.inner_radius, "--inner-radius");
   s.height = positive(a.height, "--height");
   s.length = positive(a.length, "--length");
-  if (s.kind == "hollow-cylinder" && !(s.inner < s.radius))
+  if (s.shape == SolidShape::hollow_cylinder && !(s.inner_radius < s.radius))
     throw cli::UsageError("--inner-radius must be smaller than --radius");
-  if (a.facets < 3 || a.facets > 1000) throw cli::UsageError("--facets must be between 3 and 1000");
+  if (a.facets < solid_min_facets || a.facets > solid_max_facets)
+    throw cli::UsageError(fmt::format("--facets must be between {} and {}", solid_min_facets, solid_max_facets));
   s.facets = a.facets;
+  check_solid(s);  // lib's own rule for the shape: what passed above passes here
   return s;
 }
 
@@ -227,12 +150,13 @@ int run(const Args& a) {
   const Solid s = make_solid(a);
   const Vec3 about = lesson::vector_or(a.about, "--about", example().about);
   const Vec3 rpy = lesson::vector_or(a.rpy, "--rpy", example().rpy);
-  const MassProperties closed = closed_form(s);
+  const MassProperties closed = solid_mass_properties(s);
   const Mat3& I_c = closed.I_com;
-  const bool is_mesh = s.kind == "mesh";
+  const bool is_mesh = s.shape == SolidShape::prism;
+  const std::string kind = solid_shape_name(s.shape);
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
-  doc = {{"lesson", "inertia-tensors"}, {"solid", s.kind}, {"mass", s.mass}};
+  doc = {{"lesson", "inertia-tensors"}, {"solid", kind}, {"mass", s.mass}};
 
   page.title("Lesson 2 — Mass distribution: the inertia tensor");
   page.text("How a body's mass is spread about a point, along a frame's axes: three moments and three\n"
@@ -242,7 +166,7 @@ int run(const Args& a) {
   page.equation("Iyy = ∭_V (x² + z²) ρ dV     Ixz = ∭_V xz ρ dV");
   page.equation("Izz = ∭_V (x² + y²) ρ dV     Iyz = ∭_V yz ρ dV");
 
-  page.section(fmt::format("The solid (--solid {}): m = {:g} kg, uniform density", s.kind, s.mass));
+  page.section(fmt::format("The solid (--solid {}): m = {:g} kg, uniform density", kind, s.mass));
   page.text("  " + describe(s) + ",\n  centred on its frame {C}: the origin is the centre of mass.");
 
   page.section("Closed form, about the centre of mass");
@@ -258,14 +182,15 @@ int run(const Args& a) {
             "  Mesh: the surface as triangles; the divergence theorem turns ∭ into signed tetrahedra,\n"
             "  exact for the polyhedron (a cylinder becomes an N-sided prism).\n"
             "  Each numeric body gets the solid's mass: ρ = m / its own volume.");
-  if (s.kind == "hollow-cylinder") page.text("  The tube is the full cylinder minus the bore (integrated with density −ρ).");
-  if (s.kind == "rod") page.text("  The rod is modelled as a bar of cross-section L/N × L/N: one voxel thick.");
-  if (s.kind == "sphere") page.text("  (dynlab has no sphere mesh, so only voxels here.)");
+  if (s.shape == SolidShape::hollow_cylinder) page.text("  The tube is the full cylinder minus the bore (integrated with density −ρ).");
+  if (s.shape == SolidShape::rod) page.text("  The rod is modelled as a bar of cross-section L/N × L/N: one voxel thick.");
+  if (s.shape == SolidShape::sphere) page.text("  (dynlab has no sphere mesh, so only voxels here.)");
   if (is_mesh)
     page.text("  (dynlab cannot voxelize a mesh, so only its own integral here; the closed form of the\n"
               "  circumscribed cylinder shows what modelling the bar as a cylinder would cost.)");
 
   const std::vector<int> grid_sizes = {8, 16, 32, 64};
+  const int finest = grid_sizes.back();  // the N of every later numeric comparison
   nlohmann::json refinement = nlohmann::json::array();
   std::optional<Mat3> mid64, exact64, mesh64;
   bool empty_grid = false;
@@ -273,43 +198,43 @@ int run(const Args& a) {
     page.text("\n  Relative error ‖I − ᶜI‖ / ‖ᶜI‖ (Frobenius norm) as the grid is refined:");
     page.text("        N     voxels      midpoint   exact cells     mesh (N facets)");
     for (int n : grid_sizes) {
-      const std::optional<Mat3> mid = tensor_of(voxel_integrals(s, n, VoxelRule::midpoint));
-      const std::optional<Mat3> exact = tensor_of(voxel_integrals(s, n, VoxelRule::exact_cells));
-      const std::optional<Mat3> mesh = tensor_of(mesh_integrals(s, n));
-      long count = 0;  // voxels of the body (a bore's taken away)
-      for (const auto& p : voxel_parts(s, n)) count += static_cast<long>(p.sign) * static_cast<long>(p.shape.count());
+      const std::optional<Mat3> mid = tensor_of(solid_voxel_integrals(s, n, VoxelRule::midpoint));
+      const std::optional<Mat3> exact = tensor_of(solid_voxel_integrals(s, n, VoxelRule::exact_cells));
+      const std::optional<Mat3> mesh = tensor_of(solid_mesh_integrals(s, n));
+      const long count = solid_voxel_count(solid_voxels(s, n));  // a bore's voxels taken away
       const auto err = [&](const std::optional<Mat3>& I) { return I ? sci(relative_error(*I, I_c)) : std::string("—"); };
-      const std::string mesh_note = s.kind == "box" ? "  (12 triangles)" : "";
+      const std::string mesh_note =
+          s.shape == SolidShape::box ? fmt::format("  ({} triangles)", solid_meshes(s, n)[0].shape.triangles.size()) : "";
       page.text(fmt::format("  {:>7}  {:>9}  {:>12}  {:>12}  {:>12}{}", n, count, err(mid), err(exact), err(mesh), mesh_note));
       const auto value = [&](const std::optional<Mat3>& I) {
         return I ? nlohmann::json(relative_error(*I, I_c)) : nlohmann::json(nullptr);
       };
       refinement.push_back({{"N", n}, {"voxels", count}, {"midpoint_error", value(mid)},
                             {"exact_cells_error", value(exact)}, {"mesh_error", value(mesh)}});
-      if (n == 64) mid64 = mid, exact64 = exact, mesh64 = mesh;
-      empty_grid = empty_grid || (!mid && !voxel_parts(s, 8).empty());
+      if (n == finest) mid64 = mid, exact64 = exact, mesh64 = mesh;
+      empty_grid = empty_grid || (!mid && !solid_voxels(s, 8).empty());
     }
-    if (s.kind == "box")
+    if (s.shape == SolidShape::box)
       page.text("  The box's sides are multiples of h, so exact cells are exact; the midpoint error falls as\n"
                 "  h², four times per halving. A curved surface adds the staircase error, which falls only\n"
                 "  as h: try --solid cylinder.");
-    else if (s.kind == "rod")
+    else if (s.shape == SolidShape::rod)
       page.text("  The midpoint rule sees a line of points (Izz = 0, as the thin-rod formula); exact cells a bar\n"
                 "  of thickness h. Both errors fall as 1/N².");
     else
       page.text(std::string("  The voxels' staircase error falls roughly as h, and noisily: it depends on how the grid\n"
                             "  meets the curved surface, and exact cells do not remove it.") +
-                (s.kind == "sphere" ? "" : "\n  The prism's error falls as 1/N², four times per doubling of the facets."));
+                (s.shape == SolidShape::sphere ? "" : "\n  The prism's error falls as 1/N², four times per doubling of the facets."));
     if (empty_grid)
       page.text("  —: no voxel centre falls inside the body at that N (its wall is thinner than a voxel).");
-    page.text("\n  The six integrals about the centre of mass at N = 64:");
+    page.text(fmt::format("\n  The six integrals about the centre of mass at N = {}:", finest));
     six_table(page, {"closed form", "midpoint", "exact cells", "mesh"},
               {integrals(I_c), integrals(mid64), integrals(exact64), integrals(mesh64)});
   } else {
     const MassProperties cylinder = solid_cylinder(s.mass, s.radius, s.height);
     mesh64 = I_c;
     page.text(fmt::format("\n  The mesh: {} triangles, closed and consistently wound: {}.",
-                          mesh_parts(s, 0)[0].shape.triangles.size(), is_closed_mesh(mesh_parts(s, 0)[0].shape) ? "yes" : "NO"));
+                          solid_meshes(s, 0)[0].shape.triangles.size(), is_closed_mesh(solid_meshes(s, 0)[0].shape) ? "yes" : "NO"));
     six_table(page, {"mesh", "cylinder"}, {integrals(I_c), integrals(cylinder.I_com)});
     page.text(fmt::format("  Modelling the bar as its circumscribed cylinder: relative error {}.",
                           sci(relative_error(cylinder.I_com, I_c))));
@@ -328,15 +253,17 @@ int run(const Args& a) {
   page.matrix("m (PᵀP 1₃ − PPᵀ)", steiner, "kg·m²");
   page.matrix("ᴬI = ᶜI + m (PᵀP 1₃ − PPᵀ)", I_about, "kg·m²");
   // Directly, without the theorem: integrate over the body moved so the point is at the origin.
-  const bool by_mesh = !mesh_parts(s, 64).empty();
+  const bool by_mesh = !solid_meshes(s, finest).empty();
   const std::optional<VolumeIntegrals> direct =
-      by_mesh ? mesh_integrals(s, 64, translation(-about)) : voxel_integrals(s, 64, VoxelRule::exact_cells, -about);
+      by_mesh ? solid_mesh_integrals(s, finest, translation(-about))
+              : solid_voxel_integrals(s, finest, VoxelRule::exact_cells, -about);
   const Mat3 I_direct = inertia_tensor(direct->about_origin);
-  const std::string method = by_mesh ? (s.kind == "box" || is_mesh ? "mesh" : "mesh, 64 facets") : "voxels, N = 64";
+  const std::string method = by_mesh ? (s.shape == SolidShape::box || is_mesh ? "mesh" : fmt::format("mesh, {} facets", finest))
+                                     : fmt::format("voxels, N = {}", finest);
   page.text(fmt::format("  The six integrals about the point itself ({}) give the same tensor:\n"
                         "  ‖difference‖ / ‖ᴬI‖ = {}{}.",
                         method, sci(relative_error(I_direct, I_about)),
-                        s.kind == "box" || is_mesh ? ", rounding only" : ", the discretization's error"));
+                        s.shape == SolidShape::box || is_mesh ? ", rounding only" : ", the discretization's error"));
   doc["about"] = {about.x(), about.y(), about.z()};
   doc["steiner_term"] = cli::json_rows(steiner);
   doc["I_about"] = cli::json_rows(I_about);
@@ -354,7 +281,7 @@ int run(const Args& a) {
   page.text("  Seen from the default box's corner every point of it has x, y, z > 0: the integrals are\n"
             "  positive, the off-diagonal entries negative. Sources differ: some list the integrals,\n"
             "  others the tensor's entries (−Ixy); check which one a data sheet means before copying it.");
-  if (s.kind == "box")
+  if (s.shape == SolidShape::box)
     page.text("  The textbook's box seen from its corner (the first column, when the point is the corner):\n"
               "  Ixx = m(b² + c²)/3, Iyy = m(a² + c²)/3, Izz = m(a² + b²)/3, Ixy = m a b/4, Ixz = m a c/4,\n"
               "  Iyz = m b c/4.");
@@ -368,7 +295,7 @@ int run(const Args& a) {
   page.matrix("ᴬI", I_rot, "kg·m²");
   std::optional<Mat3> I_rot_mesh;
   if (by_mesh) {
-    I_rot_mesh = tensor_of(mesh_integrals(s, 64, Transform{R, Vec3::Zero()}));
+    I_rot_mesh = tensor_of(solid_mesh_integrals(s, finest, Transform{R, Vec3::Zero()}));
     page.text(fmt::format("  The mesh turned by ᴬ_CR and integrated: ‖difference‖ / ‖ᴬI‖ = {}.",
                           sci(relative_error(*I_rot_mesh, I_rot))));
   } else {
@@ -405,9 +332,11 @@ int run(const Args& a) {
   for (const InertiaViolation& v : check.violations) messages.push_back(v.message);
   doc["check"] = {{"ok", check.ok()}, {"violations", messages}};
 
-  page.text("\n  Aside: the Puma 560's published link 3 (the toolbox's model, about its centre of mass):");
   const Robot puma = load_robot("puma560").robot;
-  const Mat3& I_link3 = puma.links[2].dyn.I;
+  constexpr std::size_t aside_link = 2;  // 0-based: the lecture's link 3, whose tensor breaks a law
+  const Mat3& I_link3 = puma.links[aside_link].dyn.I;
+  page.text(fmt::format("\n  Aside: the {} robot's published link {} (the toolbox's model, about its centre of mass):",
+                        puma.name, aside_link + 1));
   const InertiaCheck check3 = check_inertia(I_link3);
   page.matrix("ᶜI₃", I_link3, "kg·m²");
   page.text("  " + verdict(check3) + ".");
@@ -418,10 +347,11 @@ int run(const Args& a) {
   for (const InertiaViolation& v : check3.violations) messages3.push_back(v.message);
   doc["puma_link3"] = {{"I", cli::json_rows(I_link3)}, {"ok", check3.ok()}, {"violations", messages3}};
 
-  page.try_this("--solid cylinder: the voxels' staircase against the prism's 1/N²; --about 0,0,0.2 puts\n"
-                "the axis at the end of a 0.4 m link; --rpy 0.3,0.2,0.1 gives all three products.");
+  page.try_this(fmt::format("--solid cylinder: the voxels' staircase against the prism's 1/N²; --about 0,0,{:g} puts\n"
+                            "the axis at the end of a {:g} m link; --rpy 0.3,0.2,0.1 gives all three products.",
+                            a.height / 2, a.height));
   // The figure draws this run's box; it has no drawing of the other solids.
-  if (!a.figures.empty() && s.kind != "box")
+  if (!a.figures.empty() && s.shape != SolidShape::box)
     throw cli::UsageError("--figures draws the box (figure box-inertia): use it with --solid box");
   lesson::FigureState drawn;
   drawn.box = example();
