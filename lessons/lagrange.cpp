@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/energy_audit.hpp"
 #include "dynlab/dynamics/forward_dynamics.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
@@ -48,7 +49,9 @@ int run(const Args& a) {
   const VecX q = cli::joint_vector(arm, a.q, "--q");
   const VecX qd = cli::joint_vector(arm, a.qd, "--qd");
   const VecX qdd = cli::joint_vector(arm, a.qdd, "--qdd");
-  if (!(a.duration > 0) || !(a.duration <= 60)) throw cli::UsageError("--duration must be between 0 and 60 s");
+  constexpr double longest_run = 60;  // s: a longer free swing only takes longer to print
+  if (!(a.duration > 0) || !(a.duration <= longest_run))
+    throw cli::UsageError(fmt::format("--duration must be between 0 and {:g} s", longest_run));
   const Planar2rParameters p = planar_2r_parameters(arm);
   const Planar2rTerms t = planar_2r_dynamics(p, q, qd, qdd);
 
@@ -180,38 +183,36 @@ int run(const Args& a) {
   doc["largest_difference"] = {{"lagrange_vs_newton_euler", worst_lagrange_ne}, {"by_hand_vs_lagrange", worst_hand_lagrange}};
 
   page.section(fmt::format("Energy is conserved: fdyn with τ = 0 from (θ, θ̇) for {:g} s", a.duration));
-  page.text("  With no torque and no friction the arm swings freely, trading k for u; k + u stays put up to\n"
-            "  the integrator's error (Dormand-Prince 5(4), tolerances 1e-10).");
   FdynOptions free_swing;
   free_swing.dynamics.friction = false;
   free_swing.abs_tol = free_swing.rel_tol = 1e-10;
   free_swing.samples = 201;
+  page.text(fmt::format("  With no torque and no friction the arm swings freely, trading k for u; k + u stays put up to\n"
+                        "  the integrator's error (Dormand-Prince 5(4), tolerances {} absolute, {} relative).",
+                        sci(free_swing.abs_tol), sci(free_swing.rel_tol)));
   const FdynResult swing = fdyn(arm, a.duration, q, qd, nullptr, free_swing);
   page.text("  " + right("t (s)", 7) + " " + right("θ₁", 10) + right("θ₂", 10) + right("k", 10) + right("u", 10) +
             right("k + u", 10) + right("k + u − E₀", 14));
+  const EnergyAudit audit = energy_audit(arm, swing);  // the same audit as lib's fdyn test
   nlohmann::json times = nlohmann::json::array(), ks = nlohmann::json::array(), us = nlohmann::json::array();
-  double E0 = 0, drift = 0, k_max = 0, u_min = 0, u_max = 0;
   for (Eigen::Index s = 0; s < swing.t.size(); ++s) {
-    const LagrangeEnergies es = lagrange_energies(arm, swing.q.row(s).transpose(), swing.qd.row(s).transpose());
-    const double E = es.kinetic + es.potential;
-    if (s == 0) E0 = E, u_min = u_max = es.potential;
-    drift = std::max(drift, std::abs(E - E0));
-    k_max = std::max(k_max, es.kinetic);
-    u_min = std::min(u_min, es.potential), u_max = std::max(u_max, es.potential);
+    const double k = audit.kinetic(s), u = audit.potential(s), E = k + u;
     times.push_back(swing.t(s));
-    ks.push_back(es.kinetic);
-    us.push_back(es.potential);
+    ks.push_back(k);
+    us.push_back(u);
     if (s % 25 == 0)
       page.text(fmt::format("  {:>7.3f} {}{}{}{}{}{}  J", swing.t(s), cell(swing.q(s, 0)), cell(swing.q(s, 1)),
-                            cell(es.kinetic), cell(es.potential), cell(E), right(sci(E - E0), 14)));
+                            cell(k), cell(u), cell(E), right(sci(E - audit.E0), 14)));
   }
-  const double scale = k_max + (u_max - u_min);  // the energy traded back and forth
-  const double bound = 1e-6 * scale + 1e-12 * std::abs(E0);  // plus the rounding of k + u itself
   page.text(fmt::format("  Largest drift |k + u − E₀| = {} J over {} samples, while {:.4f} J is traded between k\n"
-                        "  and u. The stated bound, 1e-6 of the energy traded plus rounding (1e-12 |E₀|), is {} J:\n"
-                        "  a wrong term in M, C or G would break it at the first digit.",
-                        sci(drift), swing.t.size(), scale, sci(bound)));
-  doc["energy"] = {{"t", times}, {"k", ks}, {"u", us}, {"drift", drift}, {"scale", scale}, {"bound", bound}};
+                        "  and u. The stated bound, {} of the energy traded plus rounding ({} |E₀|), is {} J:\n"
+                        "  {}.",
+                        sci(audit.drift), swing.t.size(), audit.scale, sci(energy_drift_allowed),
+                        sci(energy_rounding_allowed), sci(audit.bound),
+                        audit.conserved() ? "it holds; a wrong term in M, C or G would break it at the first digit"
+                                          : "it is BROKEN: check M, C and G"));
+  doc["energy"] = {{"t", times}, {"k", ks},           {"u", us},
+                   {"drift", audit.drift}, {"scale", audit.scale}, {"bound", audit.bound}};
 
   page.try_this("--qd 0,0 --qdd 0,0 leaves only gravity: τ = G(θ). --q 1.5708,0 holds the arm straight\n"
                 "up, where G vanishes; --qd 3,0 swings it harder: the drift stays at the integrator's level.");
