@@ -48,7 +48,7 @@ int run(const Args& a) {
   const VecX zero = VecX::Zero(m.n());
   VecX e1 = zero, e3 = zero;
   e1(0) = 1;
-  e3(std::min(2, m.n() - 1)) = 1;
+  e3(std::min(session().coriolis_joint, m.n() - 1)) = 1;  // the lecture's q̇ = e₃
   const VecX qd_c = a.qd_coriolis.empty() ? e3 : cli::joint_vector(m, a.qd_coriolis, "--qd");
   RneOptions no_gravity;
   no_gravity.gravity = Vec3::Zero();
@@ -58,16 +58,20 @@ int run(const Args& a) {
   doc = {{"lesson", "equations-of-motion"}, {"robot", m.robot().name}, {"q", cli::json_vector(q)}};
   page.title("Lesson 4 — The equations of motion, the toolbox session replayed");
   page.equation("Q = M(q) q̈ + C(q, q̇) q̇ + F(q̇) + G(q) + J(q)ᵀ W");
-  page.text(fmt::format("{} at q = [{} ] (default qn).", m.robot().name, [&] {
+  const std::string default_pose = m.robot().configuration("qn")   ? "qn"
+                                   : m.robot().configuration("qz") ? "qz, it has no qn"
+                                                                   : "zeros, it names no pose";
+  page.text(fmt::format("{} at q = [{} ] ({}).", m.robot().name, [&] {
     std::string s;
     for (Eigen::Index i = 0; i < q.size(); ++i) s += lesson::cell(q(i));
     return s;
-  }()));
+  }(), a.q.empty() ? "default " + default_pose : "--q " + a.q));
 
   page.section("rne(q, qz, qz): at rest only gravity needs torque — the G(q) term");
   const VecX tau_rest = rne(m, q, zero, zero);
-  page.vector("Q", tau_rest, "N·m");
-  page.vector("Q, g = 0", rne(m, q, zero, zero, no_gravity), "N·m", "'gravity', [0 0 0]: nothing to hold up");
+  const std::string tau_unit = lesson::joint_units(m, "N·m", "N");
+  page.vector("Q", tau_rest, tau_unit);
+  page.vector("Q, g = 0", rne(m, q, zero, zero, no_gravity), tau_unit, "'gravity', [0 0 0]: nothing to hold up");
   doc["rne_rest"] = cli::json_vector(tau_rest);
   doc["rne_rest_no_gravity"] = cli::json_vector(rne(m, q, zero, zero, no_gravity));
 
@@ -78,8 +82,8 @@ int run(const Args& a) {
     const Trajectory tr = jtraj(*qz, *qr, a.steps);
     const MatX Z = MatX::Zero(tr.q.rows(), m.n());
     const MatX Q = rne_trajectory(m, tr.q, Z, Z);
-    page.matrix("q", tr.q, "rad");
-    page.matrix("Q", Q, "N·m");
+    page.matrix("q", tr.q, lesson::joint_units(m, "rad", "m"));
+    page.matrix("Q", Q, tau_unit);
     page.text("  " + lesson::heaviest_joint(Q) + ".");
     doc["jtraj_q"] = cli::json_rows(tr.q);
     doc["jtraj_rne"] = cli::json_rows(Q);
@@ -88,12 +92,12 @@ int run(const Args& a) {
   page.section(fmt::format(
       "rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
   const VecX tau_spin = rne(m, q, e1, zero, no_gravity);
-  page.vector("Q", tau_spin, "N·m", lesson::spin_breakdown(tau_spin, friction(m, e1), 0));
+  page.vector("Q", tau_spin, tau_unit, lesson::spin_breakdown(tau_spin, friction(m, e1), 0));
   doc["rne_spin"] = cli::json_vector(tau_spin);
 
   page.section("gravload(q): the gravity term G(q)");
   const VecX G = gravload(m, q);
-  page.vector("G", G, "N·m");
+  page.vector("G", G, tau_unit);
   page.vector("gravity", m.robot().gravity, "m/s²", "the base's upward acceleration");
   doc["gravload"] = cli::json_vector(G);
 
@@ -104,8 +108,8 @@ int run(const Args& a) {
 
   page.section("coriolis(q, q̇): the Coriolis and centripetal matrix C(q, q̇)");
   const MatX C = coriolis(m, q, qd_c);
-  page.vector("q̇", qd_c, "rad/s");
-  page.matrix("C", C, "N·m·s");
+  page.vector("q̇", qd_c, lesson::joint_units(m, "rad/s", "m/s"));
+  page.matrix("C", C, lesson::joint_units(m, "N·m·s", "N·s"));
   doc["coriolis_qd"] = cli::json_vector(qd_c);
   doc["coriolis"] = cli::json_rows(C);
 
@@ -131,14 +135,21 @@ int run(const Args& a) {
   NewtonEulerData d;
   rne(loaded, q, zero, zero, {}, d);
   page.vector("Wb", d.base_wrench, "N, N·m", "what the base exerts on link 1, frame {0}");
-  const double g = loaded.robot().gravity.norm();
-  page.text(fmt::format("  sum(m) = {:.4f} kg,  × {:g} = {:.4f} N = Wb_z", loaded.total_mass(), g,
-                        loaded.total_mass() * g));
+  // Wb is in frame {0}: so is the gravity its weight component is found along.
+  page.text("  " + lesson::base_load(d.base_wrench, loaded.gravity_base(), loaded.total_mass(), true) + ".");
   doc["base_wrench"] = cli::json_vector(d.base_wrench);
   doc["total_mass_loaded"] = loaded.total_mass();
 
-  page.try_this("--payload-effect 5,0,0,0.2 doubles the payload: watch M₁₁ and the base moment grow;\n"
-                "--q qr shows the arm folded up, where gravity needs almost no torque.");
+  {
+    // Suggest twice this run's payload, and qr only where gravity there really needs little torque.
+    std::string hint = fmt::format("--payload-effect {:g},{:g},{:g},{:g} doubles the payload: watch M₁₁ and the base "
+                                   "moment grow",
+                                   2 * p(0), 2 * p(1), 2 * p(2), 2 * p(3));
+    if (qr && gravload(m, *qr).norm() < 0.1 * G.norm())
+      hint += fmt::format(";\n--q qr shows the arm folded up, where gravity needs {:.1f} N·m at most",
+                          gravload(m, *qr).cwiseAbs().maxCoeff());
+    page.try_this(hint + ".");
+  }
   // The figures draw this run: its robot, pose, Coriolis velocity, payload and trajectory.
   lesson::FigureState drawn;
   drawn.session = session();
@@ -170,7 +181,9 @@ int main(int argc, char** argv) {
   Args a;
   cli::add_robot_options(app, a.robot);
   app.add_option("--q", a.q, "joint coordinates (default qn)");
-  app.add_option("--qd", a.qd_coriolis, "q̇ for the Coriolis matrix (default the lecture's [0 0 1 0 0 0])");
+  app.add_option("--qd", a.qd_coriolis,
+                 fmt::format("q̇ for the Coriolis matrix (default the lecture's: joint {} at 1 rad/s, the others 0)",
+                             session().coriolis_joint + 1));
   app.add_option("--payload-effect", a.payload,
                  "M,X,Y,Z of the payload section (default: the lecture's)")
       ->capture_default_str();

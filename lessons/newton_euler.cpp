@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "commentary.hpp"
 #include "lesson.hpp"
 
@@ -76,13 +77,15 @@ int run(const Args& a) {
     page.text(fmt::format("\n  link {}:", k));
     page.vector(framed("f", k, k), d.f[i], "N", "(7)");
     page.vector(framed("n", k, k), d.n[i], "N·m", "(8)");
-    page.text("  " + lesson::pad("τ" + sub(k), 12) + "= " + lesson::cell(d.tau_rigid(i)) + " N·m   (9)");
+    page.text("  " + lesson::pad("τ" + sub(k), 12) + "= " + lesson::cell(d.tau_rigid(i)) + " " +
+              lesson::pad(lesson::joint_unit(m, i, "N·m", "N"), 6) + "(9)");
     inward.push_back({{"link", i + 1}, {"f", v3(d.f[i])}, {"n", v3(d.n[i])}, {"tau", d.tau_rigid(i)}});
   }
 
   page.section("Result");
-  page.vector("τ (rigid)", d.tau_rigid, "N·m", "the lecture's recursion alone");
-  page.vector("τ", d.tau, "N·m", "+ motor inertia G²Jm q̈ + friction, as the toolbox's rne");
+  const std::string tau_unit = lesson::joint_units(m, "N·m", "N");
+  page.vector("τ (rigid)", d.tau_rigid, tau_unit, "the lecture's recursion alone");
+  page.vector("τ", d.tau, tau_unit, "+ motor inertia G²Jm q̈ + friction, as the toolbox's rne");
   page.vector("base wrench", d.base_wrench, "N, N·m", "[f; n] the base exerts on link 1, frame {0}");
   // The wrench is in frame {0}: so is the gravity it is compared with.
   page.text("  " + lesson::base_load(d.base_wrench, m.base().R.transpose() * g, m.total_mass(),
@@ -96,15 +99,19 @@ int run(const Args& a) {
     RneOptions spin;
     spin.gravity = Vec3::Zero();
     const double joint1 = rne(m, q, e1, VecX::Zero(m.n()), spin)(0);
-    page.try_this(fmt::format(
-        "--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows joint 1's\n"
-        "friction ({:.1f} N·m here) and the centripetal forces it causes in the links beyond.",
-        [&] {
-          std::string t = "1";
-          for (int i = 1; i < m.n(); ++i) t += ",0";
-          return t;
-        }(),
-        joint1));
+    const std::string spin_qd = [&] {
+      std::string t = "1";
+      for (int i = 1; i < m.n(); ++i) t += ",0";
+      return t;
+    }();
+    // Joint 1's own torque in that spin is its friction alone: say so only where there is some.
+    const std::string spin_effect =
+        std::abs(joint1) > 1e-9 ? fmt::format("joint 1's\nfriction ({:.1f} N·m here) and the centripetal forces it causes in the "
+                                              "links beyond",
+                                              joint1)
+                                : "the\ncentripetal forces joint 1's spin causes in the links beyond (it has no friction)";
+    page.try_this(fmt::format("--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows {}.", spin_qd,
+                              spin_effect));
   }
 
   page.doc() = {{"lesson", "newton-euler"}, {"robot", m.robot().name}, {"q", cli::json_vector(q)},
@@ -126,15 +133,22 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Lesson 3: the iterative Newton-Euler algorithm, every outward and inward step printed.\n"
-               "Default: the Puma 560 at qn at rest, ending in the lecture's 31.6399 and 6.0351 N·m.",
-               "lesson-newton-euler");
   Args a;
+  // The help's numbers are the default run's own: rne on the default robot at qn, at rest.
+  const Model puma(load_robot(a.robot.robot).robot);
+  const VecX qn = cli::joint_vector(puma, "", "--q"), zero = VecX::Zero(puma.n());
+  const VecX tau = rne(puma, qn, zero, zero);
+  const Vec3& g = puma.robot().gravity;
+  CLI::App app(fmt::format("Lesson 3: the iterative Newton-Euler algorithm, every outward and inward step printed.\n"
+                           "Default: {} at qn at rest, ending in τ₂ = {:.4f} and τ₃ = {:.4f} N·m.",
+                           puma.robot().name, tau(1), tau(2)),
+               "lesson-newton-euler");
   cli::add_robot_options(app, a.robot);
   app.add_option("--q", a.q, "joint coordinates (numbers or a named configuration; default qn)");
   app.add_option("--qd", a.qd, "joint velocities (default zero)");
   app.add_option("--qdd", a.qdd, "joint accelerations (default zero)");
-  app.add_option("--gravity", a.gravity, "X,Y,Z (default the robot's 0,0,9.81)");
+  app.add_option("--gravity", a.gravity,
+                 fmt::format("X,Y,Z (default the robot's own; {}: {:g},{:g},{:g})", puma.robot().name, g.x(), g.y(), g.z()));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

@@ -55,8 +55,9 @@ int run(const Args& a) {
       lesson::vector_or(a.point_acceleration, "--point-acceleration", e.point.acceleration)};
   const Vec3 c_omega = lesson::vector_or(a.c_omega, "--c-omega", e.wheel_omega),
              c_omega_dot = lesson::vector_or(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
-  if (!(a.h > 0) || !std::isfinite(a.h) || a.h > 0.5)
-    throw cli::UsageError("--h must be a positive step of at most 0.5 s");
+  constexpr double longest_step = 0.5;  // s: beyond it the differences say nothing about t = 0
+  if (!(a.h > 0) || !std::isfinite(a.h) || a.h > longest_step)
+    throw cli::UsageError(fmt::format("--h must be a positive step of at most {:g} s", longest_step));
   const bool fixed = Q.velocity.isZero(0) && Q.acceleration.isZero(0);
 
   lesson::Page page(a.json);

@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
+#include "commentary.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -24,7 +25,8 @@ struct Args {
   std::string figures;  ///< --figures DIR
   double l1 = example().l1, l2 = example().l2, mass = example().load_mass, g = example().g;
   std::string angles = fmt::format("{},{}", example().theta(0), example().theta(1));
-  double payload = 2.5;
+  double payload = examples::toolbox_session().payload_mass;  ///< the toolbox session's payload (kg)
+  cli::RobotOptions robot;  ///< the general arm of the last section
   bool json = false;
 };
 
@@ -86,15 +88,28 @@ int run(const Args& a) {
   page.vector("τ = J_pᵀ F", tau_model, "N·m", "equals the planar formula");
   doc["tau_model"] = cli::json_vector(tau_model);
 
-  page.section(fmt::format("The Puma 560 at qn holding {:g} kg: the tool pushes up, F = [0 0 +m g]", a.payload));
-  const Model puma(load_robot("puma560").robot);
-  const VecX qn = *puma.robot().configuration("qn");
-  const VecX tau_puma =
-      statics_force(puma, qn, Vec3(0, 0, a.payload * puma.robot().gravity.norm()));
-  page.vector("τ = J_pᵀ F", tau_puma, "N·m", "what the motors add to hold the load");
-  page.vector("G(qn)", gravload(puma, qn), "N·m", "the arm's own weight, for scale");
+  const Model robot = cli::load_model(a.robot);
+  const std::string pose = robot.robot().configuration("qn") ? "qn" : robot.robot().configuration("qz") ? "qz" : "q = 0";
+  const VecX q_robot = cli::joint_vector(robot, "", "--robot");  // qn, else qz, else zeros
+  const Vec3& g_world = robot.robot().gravity;  // the base's upward acceleration: "up" is along it
+  const Vec3 hold = g_world.norm() > 0 ? Vec3(a.payload * g_world) : Vec3::Zero();
+  page.section(fmt::format("The {} at {} holding {:g} kg: the tool pushes up, F = m g = [{:g} {:g} {:g}] N",
+                           robot.robot().name, pose, a.payload, hold.x(), hold.y(), hold.z()));
+  const VecX tau_puma = statics_force(robot, q_robot, hold);
+  const std::string tau_unit = lesson::joint_units(robot, "N·m", "N");
+  page.vector("τ = J_pᵀ F", tau_puma, tau_unit, "what the motors add to hold the load");
+  page.vector("G(" + pose + ")", gravload(robot, q_robot), tau_unit, "the arm's own weight, for scale");
   doc["puma_payload_tau"] = cli::json_vector(tau_puma);
-  page.try_this("--angles 0,1.5708 bends the elbow up: τ₂ drops to zero. Which pose needs the least torque?");
+  doc["robot"] = robot.robot().name;
+  {
+    const Eigen::Vector2d elbow_up(0, M_PI / 2);
+    const Eigen::Vector2d tau_up = planar_2r_statics(a.l1, a.l2, elbow_up(0), elbow_up(1), F);
+    // Link 2 vertical puts the load on joint 2's axis: its lever arm, and τ₂, vanish (to rounding).
+    const bool vanishes = std::abs(tau_up(1)) <= 1e-12 * (std::abs(weight) * a.l2 + 1);
+    const std::string effect = vanishes ? "τ₂ drops to zero" : fmt::format("τ₂ = {:.4f} N·m", tau_up(1));
+    page.try_this(fmt::format("--angles {:g},{:.4f} bends the elbow up: {}. Which pose needs least torque?",
+                              elbow_up(0), elbow_up(1), effect));
+  }
   doc["lesson"] = "statics";
   lesson::FigureState drawn;  // the figure draws this run's arm, load and pose
   drawn.statics = e;
@@ -123,7 +138,9 @@ int main(int argc, char** argv) {
   app.add_option("--l2", a.l2, "length of link 2 (m)")->capture_default_str();
   app.add_option("--mass", a.mass, "mass held at the tip (kg)")->capture_default_str();
   app.add_option("--angles", a.angles, "θ1,θ2 (rad) for the general case")->capture_default_str();
-  app.add_option("--puma-payload", a.payload, "kg held by the Puma 560 at qn")->capture_default_str();
+  app.add_option("--puma-payload", a.payload, "kg held by the general arm (--robot, default the Puma) at qn")
+      ->capture_default_str();
+  cli::add_robot_options(app, a.robot);
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

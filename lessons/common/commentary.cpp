@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 
 namespace dynlab::lesson {
 
@@ -56,20 +57,32 @@ std::string heaviest_joint(const MatX& torques) {
 std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joint) {
   const auto j = static_cast<Eigen::Index>(joint);
   const double total = tau(j), from_friction = -friction_torque(j);  // rne adds −τ_f
+  const double scale = 1e-9 * (1 + tau.cwiseAbs().maxCoeff());  // rounding, against the largest torque
   std::string share;
-  if (total == 0)
-    share = "no torque";
+  if (std::abs(total) <= scale)
+    share = "no torque, it has no friction";  // a steady spin about its own axis needs none
   else if (std::abs(total - from_friction) <= 1e-9 * (1 + std::abs(total)))
     share = "entirely friction";
   else
     share = fmt::format("{:.0f} % friction", 100 * std::abs(from_friction) / std::abs(total));
   std::vector<int> loaded;
-  const double scale = 1e-9 * (1 + tau.cwiseAbs().maxCoeff());
   for (Eigen::Index k = 0; k < tau.size(); ++k)
     if (k != j && std::abs(tau(k)) > scale) loaded.push_back(static_cast<int>(k));
   std::string s = fmt::format("joint {}: {}", joint + 1, share);
   s += loaded.empty() ? "; no other joint feels the motion" : "; " + joint_list(loaded) + ": the velocity terms";
   return s;
+}
+
+std::string joint_units(const Model& model, const std::string& revolute, const std::string& prismatic) {
+  std::vector<int> sliding;
+  for (int i = 0; i < model.n(); ++i)
+    if (model.body(i).type == JointType::prismatic) sliding.push_back(i);
+  if (sliding.empty()) return revolute;
+  return fmt::format("{} ({} for {})", revolute, prismatic, joint_list(sliding));
+}
+
+std::string joint_unit(const Model& model, int joint, const std::string& revolute, const std::string& prismatic) {
+  return model.body(joint).type == JointType::prismatic ? prismatic : revolute;
 }
 
 }  // namespace dynlab::lesson

@@ -24,4 +24,11 @@ std::string heaviest_joint(const MatX& torques);
 /// "mostly", "N %") and the joints the motion loads through the velocity terms.
 std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joint);
 
+/// The unit of a per-joint quantity: `revolute` ("N·m") when every joint is revolute, else e.g.
+/// "N·m (N for joint 3)" naming the prismatic joints, whose entries are in `prismatic` ("N").
+std::string joint_units(const Model& model, const std::string& revolute, const std::string& prismatic);
+
+/// The unit of joint i's entry (0-based): `revolute` or `prismatic` by its type.
+std::string joint_unit(const Model& model, int joint, const std::string& revolute, const std::string& prismatic);
+
 }  // namespace dynlab::lesson

@@ -53,7 +53,15 @@ TEST_CASE("lesson-equations-of-motion's spin and trajectory sentences follow its
     INFO(robot);
     const json j = json::parse(text_of("lesson-equations-of-motion", std::string("--robot ") + robot + " --json"));
     const std::string text = text_of("lesson-equations-of-motion", std::string("--robot ") + robot);
-    CHECK_THAT(text, Catch::Contains("joint 1: entirely friction; " + loaded_joints(j["rne_spin"], 0) +
+    // Joint 1's own torque is its friction: none at all on a robot without friction (twolink, Stanford).
+    const json& spin = j["rne_spin"];
+    double largest = 0;
+    for (const json& t : spin) largest = std::max(largest, std::abs(t.get<double>()));
+    const bool frictionless = std::abs(spin[0].get<double>()) <= 1e-9 * (1 + largest);
+    CHECK(frictionless == (std::string(robot) != "puma560"));  // only the Puma model has friction
+    const std::string share = frictionless ? "no torque, it has no friction; " : "entirely friction; ";
+    CHECK_THAT(text, Catch::Contains("joint 1: " + share));
+    CHECK_THAT(text, Catch::Contains(loaded_joints(j["rne_spin"], 0) +
                                      ": the velocity terms"));
     if (j.contains("jtraj_rne")) {  // robots with qz and qr
       const json& first = j["jtraj_rne"].front();
