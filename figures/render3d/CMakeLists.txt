@@ -8,7 +8,7 @@ file(GLOB render3d_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(dynlab_render3d STATIC ${render3d_sources})
 target_include_directories(dynlab_render3d PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_render3d
-  PUBLIC dynlab_kinematics PkgConfig::CAIRO
+  PUBLIC dynlab_dynamics PkgConfig::CAIRO
   PRIVATE PkgConfig::OSMESA fmt::fmt dynlab_warnings)
 target_compile_definitions(dynlab_render3d PRIVATE GL_GLEXT_PROTOTYPES=1)
 

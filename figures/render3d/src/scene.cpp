@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -19,23 +18,6 @@ RobotStyle ghost_style(float alpha) {
   s.alpha = alpha;
   s.pedestal = false;
   return s;
-}
-
-EquivalentEllipsoid equivalent_ellipsoid(const Mat3& inertia, double mass) {
-  if (!(mass > 0))
-    throw std::invalid_argument(fmt::format("equivalent_ellipsoid: mass must be positive, got {}", mass));
-  const Mat3 sym = 0.5 * (inertia + inertia.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(sym);
-  EquivalentEllipsoid e;
-  e.principal_moments = eig.eigenvalues();
-  e.axes = eig.eigenvectors();
-  if (e.axes.determinant() < 0) e.axes.col(2) = -e.axes.col(2);
-  const Vec3& I = e.principal_moments;
-  for (int k = 0; k < 3; ++k) {
-    const double radicand = I((k + 1) % 3) + I((k + 2) % 3) - I(k);  // Ijj + Ikk - Iii
-    e.semi_axes(k) = std::sqrt(std::max(0.0, 5.0 / (2.0 * mass) * radicand));
-  }
-  return e;
 }
 
 Scene& Scene::add_robot(const Model& model, const VecX& q, const RobotStyle& style) {

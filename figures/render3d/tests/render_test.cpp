@@ -266,26 +266,6 @@ TEST_CASE("the Cairo surface is premultiplied ARGB32, top row first", "[render3d
   CHECK_THROWS_AS(img.pixel(2, 0), std::out_of_range);
 }
 
-TEST_CASE("equivalent inertia ellipsoids", "[render3d][ellipsoid]") {
-  // A solid ellipsoid of semi-axes (a, b, c): I = m/5 diag(b^2 + c^2, a^2 + c^2, a^2 + b^2).
-  const double m = 3, a = 0.4, b = 0.2, c = 0.1;
-  const Mat3 R = rot_z(0.3).R * rot_x(0.7).R;
-  const Mat3 I = R * Vec3(b * b + c * c, a * a + c * c, a * a + b * b).asDiagonal() * (m / 5) * R.transpose();
-  const EquivalentEllipsoid e = equivalent_ellipsoid(I, m);
-  CHECK(e.axes.determinant() == Approx(1).margin(1e-12));
-  // Ascending moments: the longest axis has the smallest moment.
-  CHECK(e.semi_axes(0) == Approx(a).margin(1e-12));
-  CHECK(e.semi_axes(1) == Approx(b).margin(1e-12));
-  CHECK(e.semi_axes(2) == Approx(c).margin(1e-12));
-  CHECK(std::abs(e.axes.col(0).dot(R.col(0))) == Approx(1).margin(1e-9));
-  // Puma link 2.
-  const EquivalentEllipsoid p = equivalent_ellipsoid(Vec3(0.13, 0.524, 0.539).asDiagonal(), 17.4);
-  CHECK(p.semi_axes(0) == Approx(0.3662).margin(1e-3));
-  CHECK(p.semi_axes(1) == Approx(0.1442).margin(1e-3));
-  CHECK(p.semi_axes(2) == Approx(0.1285).margin(1e-3));
-  CHECK_THROWS_AS(equivalent_ellipsoid(Mat3::Identity(), 0), std::invalid_argument);
-}
-
 TEST_CASE("overlays: wrench, velocity, inertia ellipsoids, ghosted trajectory", "[render3d][overlays]") {
   const VecX qn = config(puma(), "qn");
   const ChainFrames f = chain_frames(puma(), qn);

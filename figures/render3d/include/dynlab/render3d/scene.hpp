@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "dynlab/dynamics/equivalent_ellipsoid.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/render3d/camera.hpp"
@@ -110,18 +111,10 @@ struct WrenchStyle {
   ArrowAnchor force_anchor = ArrowAnchor::tail;
 };
 
-/// The uniform solid ellipsoid with the same mass and inertia tensor (about its centre):
-/// for principal moments I1, I2, I3 the semi-axes are a1 = sqrt(5/(2m) (I2 + I3 - I1)) and so
-/// on (a negative radicand, from a tensor no solid body has, counts as 0).
-struct EquivalentEllipsoid {
-  Vec3 semi_axes = Vec3::Zero();          ///< a1, a2, a3 (m), along axes' columns
-  Mat3 axes = Mat3::Identity();           ///< principal directions as columns, det = +1
-  Vec3 principal_moments = Vec3::Zero();  ///< I1, I2, I3 (kg m^2), ascending
-};
-
-/// Example (Puma link 2): `equivalent_ellipsoid(Vec3(0.13, 0.524, 0.539).asDiagonal(), 17.4)`
-/// gives semi-axes (0.366, 0.144, 0.128). Throws std::invalid_argument when mass <= 0.
-EquivalentEllipsoid equivalent_ellipsoid(const Mat3& inertia, double mass);
+// The uniform solid ellipsoid with the same mass and inertia tensor is lib's (dynamics/
+// equivalent_ellipsoid.hpp); render3d draws it (Scene::add_inertia_ellipsoid).
+using dynlab::EquivalentEllipsoid;
+using dynlab::equivalent_ellipsoid;
 
 struct TrajectoryStyle {
   int ghosts = 6;              ///< configurations drawn translucent (evenly spaced rows)
