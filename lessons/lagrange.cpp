@@ -26,6 +26,11 @@ struct Args {
   std::string figures;  ///< --figures DIR
   std::string q, qd = "1,0.5", qdd = "0.5,-1";
   double duration = 2;
+  cli::RobotOptions robot = [] {
+    cli::RobotOptions r;
+    r.robot = "twolink";  // the textbook's planar arm; any planar 2R model works
+    return r;
+  }();
   bool json = false;
 };
 
@@ -45,7 +50,15 @@ std::string right(const std::string& text, std::size_t width) {
 }
 
 int run(const Args& a) {
-  const Model arm(load_robot("twolink").robot);
+  {
+    // Refuse another arm before loading it for real (whose warnings would come first): one line.
+    const Robot probe = load_robot(a.robot.robot, LoadOptions{false, a.robot.base_link, a.robot.tip_link}).robot;
+    if (probe.links.size() != 2)
+      throw cli::UsageError(fmt::format("this lesson derives the planar two-link arm by hand, and {} has {} joints; "
+                                        "lesson-equations-of-motion --robot {} shows its M, C and G",
+                                        probe.name, probe.links.size(), a.robot.robot));
+  }
+  const Model arm = cli::load_model(a.robot);  // a 2R arm out of the textbook's plane: planar_2r_parameters says why
   const VecX q = cli::joint_vector(arm, a.q, "--q");
   const VecX qd = cli::joint_vector(arm, a.qd, "--qd");
   const VecX qdd = cli::joint_vector(arm, a.qdd, "--qdd");
@@ -57,7 +70,7 @@ int run(const Args& a) {
 
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
-  doc = {{"lesson", "lagrange"}, {"robot", "twolink"}, {"q", cli::json_vector(q)}, {"qd", cli::json_vector(qd)},
+  doc = {{"lesson", "lagrange"}, {"robot", arm.robot().name}, {"q", cli::json_vector(q)}, {"qd", cli::json_vector(qd)},
          {"qdd", cli::json_vector(qdd)}};
   page.title("Lesson 5 — The Lagrangian formulation: L = k − u");
   page.text("Newton-Euler balances forces link by link; Lagrange starts from energy alone. Write the\n"
@@ -65,12 +78,15 @@ int run(const Args& a) {
   page.equation("L(Θ, Θ̇) = k(Θ, Θ̇) − u(Θ)");
   page.equation("d/dt ∂L/∂Θ̇ − ∂L/∂Θ = τ");
 
-  page.section("The planar two-link arm (twolink)");
+  page.section(fmt::format("The planar two-link arm ({})", arm.robot().name));
   page.text(fmt::format("  m₁ = {:g} kg, m₂ = {:g} kg   l₁ = {:g} m   lc₁ = {:g} m, lc₂ = {:g} m (joint to centre of mass)\n"
                         "  I₁ = {:g}, I₂ = {:g} kg·m² (about the centre of mass)   g = {:g} m/s², pulling along −y₀",
                         p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2, p.g));
   page.text("  θ₁ from the x₀ axis, θ₂ from link 1; s₁ = sin θ₁, c₁₂ = cos(θ₁ + θ₂), and so on.");
-  page.vector("θ", q, "rad", a.q.empty() ? "--q, default qn = [π/6, −π/6]" : "--q");
+  page.vector("θ", q, "rad", a.q.empty() ? std::string("--q, default ") + (arm.robot().configuration("qn")   ? "qn"
+                                                   : arm.robot().configuration("qz") ? "qz"
+                                                                                     : "zeros")
+                        : std::string("--q"));
   page.vector("θ̇", qd, "rad/s", "--qd");
   page.vector("θ̈", qdd, "rad/s²", "--qdd");
   doc["parameters"] = {{"m1", p.m1}, {"m2", p.m2}, {"l1", p.l1}, {"lc1", p.lc1}, {"lc2", p.lc2},
@@ -252,6 +268,7 @@ int main(int argc, char** argv) {
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();
   app.add_option("--qdd", a.qdd, "θ̈1,θ̈2 (rad/s²)")->capture_default_str();
   app.add_option("--duration", a.duration, "length of the fdyn run (s)")->capture_default_str();
+  cli::add_robot_options(app, a.robot);
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

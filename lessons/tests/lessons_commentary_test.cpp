@@ -72,3 +72,11 @@ TEST_CASE("lesson-equations-of-motion's spin and trajectory sentences follow its
     }
   }
 }
+
+TEST_CASE("lesson-lagrange works any planar two-link arm and says why it refuses another robot", "[lessons]") {
+  CHECK_THAT(text_of("lesson-lagrange", "--robot twolink"), Catch::Contains("The planar two-link arm (twolink)"));
+  const auto r = dynlab::test::run("lesson-lagrange", "--robot stanford");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("stanford has 6 joints") && Catch::Contains("lesson-equations-of-motion --robot stanford"));
+  CHECK(r.out.empty());
+}
