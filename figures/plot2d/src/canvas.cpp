@@ -2,6 +2,7 @@
 // and Pango text at 72 units per inch.
 #include "dynlab/plot2d/canvas.hpp"
 
+#include "dynlab/plot2d/pango_context.hpp"
 #include "dynlab/util/files.hpp"
 
 #include <cairo-pdf.h>
@@ -277,7 +278,7 @@ struct Canvas::Impl {
   CanvasOptions options;
   cairo_surface_t* surface = nullptr;  // owned surface; null when wrapping
   cairo_t* cr = nullptr;               // referenced
-  PangoContext* pango = nullptr;
+  PangoContextPtr pango;
   std::vector<unsigned char> stream;  // SVG / PDF output as Cairo writes it
   std::vector<unsigned char> encoded;
   bool finished = false;
@@ -288,7 +289,7 @@ struct Canvas::Impl {
   Impl(const Impl& other) = delete;
   Impl& operator=(const Impl& other) = delete;
   ~Impl() {
-    if (pango) g_object_unref(pango);
+    pango.reset();  // before its cairo_t
     if (cr) cairo_destroy(cr);
     if (surface) {
       if (!finished) cairo_surface_finish(surface);
@@ -296,19 +297,7 @@ struct Canvas::Impl {
     }
   }
 
-  void make_pango() {
-    pango = pango_cairo_create_context(cr);
-    // User space is points: 72 units per inch (pangocairo's default 96 would make 12 pt → 16 pt).
-    pango_cairo_context_set_resolution(pango, 72);
-    // No hinting and unrounded positions: the same layout on PNG, SVG and PDF.
-    cairo_font_options_t* fo = cairo_font_options_create();
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    pango_cairo_context_set_font_options(pango, fo);
-    cairo_font_options_destroy(fo);
-    pango_context_set_round_glyph_positions(pango, FALSE);
-  }
+  void make_pango() { pango = make_pango_context(cr); }  // the presentation layer's one setup
 
   LayoutPtr layout(std::string_view markup, const TextStyle& style) const {
     GError* error = nullptr;
@@ -322,8 +311,8 @@ struct Canvas::Impl {
           fmt::format("invalid Pango markup \"{}\": {}", std::string(markup), why));
     }
     attrs = rewrite_scripts(attrs, style.size);
-    pango_cairo_update_context(cr, pango);
-    LayoutPtr layout(pango_layout_new(pango));
+    pango_cairo_update_context(cr, pango.get());
+    LayoutPtr layout(pango_layout_new(pango.get()));
     pango_layout_set_text(layout.get(), text, -1);
     pango_layout_set_attributes(layout.get(), attrs);
     pango_attr_list_unref(attrs);
