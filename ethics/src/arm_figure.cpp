@@ -8,7 +8,7 @@
 #include "dynlab/ethics/text.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/plot2d/ticks.hpp"
-#include "pdf_writer.hpp"
+#include "dynlab/util/escape.hpp"
 
 namespace dynlab::ethics::detail {
 

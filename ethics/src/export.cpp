@@ -8,18 +8,17 @@
 #include <sstream>
 
 #include "arm_figure.hpp"
+#include "dynlab/document/document.hpp"
+#include "dynlab/document/markup.hpp"
+#include "dynlab/document/pdf_output.hpp"
 #include "dynlab/ethics/safety.hpp"
 #include "dynlab/ethics/text.hpp"
 #include "dynlab/plot2d/figure.hpp"
+#include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
-#include "pdf_writer.hpp"
 
 namespace dynlab::ethics {
 
-using detail::escape_markup;
-using detail::Font;
-using detail::markdown_inline;
-using detail::PdfWriter;
 
 namespace {
 
@@ -158,167 +157,223 @@ std::string export_markdown(const Catalogue& catalogue, const Scenario& scenario
   return s;
 }
 
-std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
-                       const Reflection& reflection, const GradeReport& report) {
-  PdfWriter pdf(scenario.title, "dynlab · ethics reflection · " + scenario.id);
-  const Font kicker{8, true, false, 0.0, 0.45, 0.70};
-  const Font title{17, true};
-  const Font meta{8.5, false, false, 0.4, 0.4, 0.4};
-  const Font body{9.8};
-  const Font small{8.2, false, false, 0.25, 0.25, 0.25};
-  const Font tiny{7, false, false, 0.42, 0.42, 0.42};
-  const Font heading{12, true, false, 0.0, 0.30, 0.50};
-  const Font question{10.2, true, false, 0.12, 0.12, 0.12};
+namespace {
 
-  pdf.text("ETHICS IN ROBOTICS · REFLECTION", kicker, 3);
-  pdf.text(escape_markup(scenario.title), title, 4);
+using document::Rgb;
+using document::TextStyle;
+
+/// The reflection's type: DejaVu Sans `face` ("", "Bold", "Italic") at `size` points, lines a
+/// quarter of the size apart. A colon does not hold a paragraph back here (the safety list numbers
+/// its lines beside them).
+TextStyle type(double size, const std::string& face = "", Rgb colour = {0.1, 0.1, 0.1}) {
+  TextStyle s;
+  s.font = "DejaVu Sans " + (face.empty() ? "" : face + " ") + fmt::format("{:g}", size);
+  s.colour = colour;
+  s.leading = size * 0.25;
+  s.space_after = 0;
+  s.keep_lines = 1;
+  s.colon_leads_in = false;
+  return s;
+}
+
+/// The reflection PDF's styles and its document, with the one way it sets a paragraph.
+struct ReflectionPdf {
+  document::Document& pdf;
+  const TextStyle kicker = type(8, "Bold", {0.0, 0.45, 0.70});
+  const TextStyle title = type(17, "Bold");
+  const TextStyle meta = type(8.5, "", {0.4, 0.4, 0.4});
+  const TextStyle body = type(9.8);
+  const TextStyle small = type(8.2, "", {0.25, 0.25, 0.25});
+  const TextStyle tiny = type(7, "", {0.42, 0.42, 0.42});
+  const TextStyle heading = type(12, "Bold", {0.0, 0.30, 0.50});
+  const TextStyle question = type(10.2, "Bold", {0.12, 0.12, 0.12});
+
+  /// `markup` in `style` with `after` points below it, at `indent`, `width` wide (0: the rest of
+  /// the column); returns the top of its first line.
+  double text(const std::string& markup, TextStyle style, double after, double indent = 0,
+              double width = 0) {
+    style.space_after = after;
+    style.indent = indent;
+    style.width = width;
+    return pdf.paragraph(markup, style);
+  }
+  double measure(const std::string& markup, TextStyle style, double width = 0) {
+    style.width = width;
+    return pdf.measure(markup, style);
+  }
+};
+
+/// Title, scenario line, and the situation in a tinted box with the principles below it.
+void write_opening(ReflectionPdf& w, const Catalogue& catalogue, const Scenario& scenario,
+                   const Reflection& reflection) {
+  document::Document& pdf = w.pdf;
+  w.text("ETHICS IN ROBOTICS · REFLECTION", w.kicker, 3);
+  w.text(escape_markup(scenario.title), w.title, 4);
   std::string who = "Scenario <tt>" + escape_markup(scenario.id) + "</tt>";
   if (!reflection.student.empty()) who += "  ·  " + escape_markup(reflection.student);
   who += "  ·  Impact areas: " + escape_markup(area_list(catalogue, scenario));
-  pdf.text(who, meta, 10);
+  w.text(who, w.meta, 10);
+  const double pad = 8, inner = pdf.width() - 2 * pad;
+  std::string notes = "<b>Principles:</b> " + escape_markup(principle_list(catalogue, scenario));
+  if (const std::string related = related_line(catalogue, scenario); !related.empty())
+    notes += "\n" + escape_markup(related);
+  const double h = w.measure(escape_markup(scenario.situation), w.small, inner);
+  const double nh = w.measure(notes, w.small, inner);
+  const double box = h + 0.6 * pad + nh + 2 * pad;
+  pdf.ensure(box);
+  const double top = pdf.y();
+  cairo_t* cr = pdf.cr();
+  cairo_set_source_rgb(cr, 0.94, 0.955, 0.97);
+  cairo_rectangle(cr, pdf.left(), top, pdf.width(), box);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.0, 0.45, 0.70);
+  cairo_rectangle(cr, pdf.left(), top, 2.2, box);
+  cairo_fill(cr);
+  pdf.skip(pad);
+  w.text(escape_markup(scenario.situation), w.small, pad * 0.6, pad, inner);
+  w.text(notes, w.small, 0, pad, inner);
+  pdf.skip(std::max(0.0, top + box - pdf.y()) + 12);
+}
 
-  // The situation in a tinted box, with the principles and related themes below it.
-  {
-    const double pad = 8, inner = pdf.width() - 2 * pad;
-    std::string notes = "<b>Principles:</b> " + escape_markup(principle_list(catalogue, scenario));
-    if (const std::string related = related_line(catalogue, scenario); !related.empty())
-      notes += "\n" + escape_markup(related);
-    const double h = pdf.measure(escape_markup(scenario.situation), small, inner);
-    const double nh = pdf.measure(notes, small, inner);
-    const double box = h + 0.6 * pad + nh + 2 * pad;
-    pdf.need(box);
-    const double top = pdf.y();
-    cairo_t* cr = pdf.cairo();
-    cairo_set_source_rgb(cr, 0.94, 0.955, 0.97);
-    cairo_rectangle(cr, pdf.left(), top, pdf.width(), box);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.0, 0.45, 0.70);
-    cairo_rectangle(cr, pdf.left(), top, 2.2, box);
-    cairo_fill(cr);
-    pdf.skip(pad);
-    pdf.text(escape_markup(scenario.situation), small, pad * 0.6, pad, inner);
-    pdf.text(notes, small, 0, pad, inner);
-    pdf.skip(std::max(0.0, top + box - pdf.y()) + 12);
-  }
-
-  if (scenario.safety) {
-    const SafetyExercise& e = *scenario.safety;
-    pdf.need(330);
-    pdf.text("Safety computation", heading, 6);
-    // The task on the left, the figure on the right.
-    const double fig_w = 225, fig_h = 200, gap = 14;
-    const double col = pdf.width() - fig_w - gap;
-    const double top = pdf.y();
-    const plot2d::Diagram d =
-        detail::arm_diagram(catalogue, e, force_label(stated(reflection, "force_along")));
-    plot2d::draw_into(pdf.cairo(), {pdf.left() + col + gap, top, fig_w, fig_h}, d);
-    for (const std::string& line : split_list(describe_safety(catalogue, e), '\n')) {
-      if (line.rfind("Thresholds:", 0) == 0) continue;
-      const bool item =
-          line.size() > 2 && std::isdigit(static_cast<unsigned char>(line[0])) && line[1] == '.';
-      pdf.text(escape_markup(item ? line.substr(3) : line), small, 2.5, item ? 12 : 0,
-               item ? col - 12 : col);
-      if (item)
-        pdf.place(escape_markup(line.substr(0, 2)), small, pdf.left(),
-                  pdf.y() - 2.5 - pdf.measure(escape_markup(line.substr(3)), small, col - 12), 12);
+/// The values the student stated, with the automatic check's verdict, as a striped table.
+void write_stated_values(ReflectionPdf& w, const Reflection& reflection, const GradeReport& report) {
+  document::Document& pdf = w.pdf;
+  const double row = 16;
+  const auto n_rows = static_cast<double>(safety_fields().size());
+  pdf.ensure(row * (n_rows + 1) + 20);
+  const double y0 = pdf.y();
+  cairo_t* cr = pdf.cr();
+  const TextStyle head = type(8.2, "Bold", w.small.colour);
+  pdf.place("stated in the reflection", head, pdf.left() + 5, y0 + 3, 200);
+  pdf.place("check", head, pdf.left() + pdf.width() * 0.62, y0 + 3, 100);
+  cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+  cairo_set_line_width(cr, 0.6);
+  cairo_move_to(cr, pdf.left(), y0 + row);
+  cairo_line_to(cr, pdf.left() + pdf.width(), y0 + row);
+  cairo_stroke(cr);
+  for (std::size_t i = 0; i < safety_fields().size(); ++i) {
+    const SafetyField& f = safety_fields()[i];
+    const std::string v = stated(reflection, f.id);
+    const double y = y0 + row * static_cast<double>(i + 1);
+    if (i % 2 == 1) {
+      cairo_set_source_rgb(cr, 0.955, 0.955, 0.955);
+      cairo_rectangle(cr, pdf.left(), y, pdf.width(), row);
+      cairo_fill(cr);
     }
-    pdf.skip(std::max(0.0, top + fig_h - pdf.y()) + 8);
-    // The values the student stated, with the automatic check's verdict.
-    const double row = 16;
-    const auto n_rows = static_cast<double>(safety_fields().size());
-    pdf.need(row * (n_rows + 1) + 20);
-    const double y0 = pdf.y();
-    cairo_t* cr = pdf.cairo();
-    Font head = small;
-    head.bold = true;
-    pdf.place("stated in the reflection", head, pdf.left() + 5, y0 + 3, 200);
-    pdf.place("check", head, pdf.left() + pdf.width() * 0.62, y0 + 3, 100);
-    cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
-    cairo_set_line_width(cr, 0.6);
-    cairo_move_to(cr, pdf.left(), y0 + row);
-    cairo_line_to(cr, pdf.left() + pdf.width(), y0 + row);
-    cairo_stroke(cr);
-    for (std::size_t i = 0; i < safety_fields().size(); ++i) {
-      const SafetyField& f = safety_fields()[i];
-      const std::string v = stated(reflection, f.id);
-      const double y = y0 + row * static_cast<double>(i + 1);
-      if (i % 2 == 1) {
-        cairo_set_source_rgb(cr, 0.955, 0.955, 0.955);
-        cairo_rectangle(cr, pdf.left(), y, pdf.width(), row);
-        cairo_fill(cr);
-      }
-      const std::string mark = verdict(report, f, v);
-      const CheckResult* c = check_named(report, "safety " + f.key);
-      Font value = small;
-      value.bold = true;
-      Font check = small;
-      if (mark == "✓")
-        check.r = 0.0, check.g = 0.55, check.b = 0.40;
-      else if (mark == "✗")
-        check.r = 0.80, check.g = 0.33, check.b = 0.0;
-      else
-        check.r = check.g = check.b = 0.5;
-      pdf.place(escape_markup(f.key), small, pdf.left() + 5, y + 3, pdf.width() * 0.36);
-      pdf.place(escape_markup(v.empty() ? "—" : v), value, pdf.left() + pdf.width() * 0.38, y + 3,
-                pdf.width() * 0.22);
-      const std::string why =
-          !c || v.empty()
-              ? std::string("not stated")
-              : (c->passed.value_or(false) ? "agrees with dynlab" : "does not agree with dynlab");
-      pdf.place("<b>" + mark + "</b>  " + escape_markup(why), check, pdf.left() + pdf.width() * 0.62,
-                y + 3, pdf.width() * 0.38);
-    }
-    pdf.skip(row * (n_rows + 1) + 6);
-    for (const std::string& p : paragraphs(reflection.safety_notes))
-      pdf.text(markdown_inline(p), small, 4);
-    pdf.skip(2);
-    pdf.text(escape_markup("The reference numbers are not shown. Thresholds: " +
-                    catalogue.thresholds.caveat + " Source: " + catalogue.thresholds.source),
-             tiny, 14);
+    const std::string mark = verdict(report, f, v);
+    const CheckResult* c = check_named(report, "safety " + f.key);
+    const Rgb colour = mark == "✓"   ? Rgb{0.0, 0.55, 0.40}
+                       : mark == "✗" ? Rgb{0.80, 0.33, 0.0}
+                                     : Rgb{0.5, 0.5, 0.5};
+    pdf.place(escape_markup(f.key), w.small, pdf.left() + 5, y + 3, pdf.width() * 0.36);
+    pdf.place(escape_markup(v.empty() ? "—" : v), type(8.2, "Bold", w.small.colour),
+              pdf.left() + pdf.width() * 0.38, y + 3, pdf.width() * 0.22);
+    const std::string why =
+        !c || v.empty()
+            ? std::string("not stated")
+            : (c->passed.value_or(false) ? "agrees with dynlab" : "does not agree with dynlab");
+    pdf.place("<b>" + mark + "</b>  " + escape_markup(why), type(8.2, "", colour),
+              pdf.left() + pdf.width() * 0.62, y + 3, pdf.width() * 0.38);
   }
+  pdf.skip(row * (n_rows + 1) + 6);
+}
 
+/// The safety exercise: the task beside the arm figure, the stated values, the student's notes.
+void write_safety(ReflectionPdf& w, const Catalogue& catalogue, const SafetyExercise& e,
+                  const Reflection& reflection, const GradeReport& report) {
+  document::Document& pdf = w.pdf;
+  pdf.ensure(330);
+  w.text("Safety computation", w.heading, 6);
+  // The task on the left, the figure on the right.
+  const double fig_w = 225, fig_h = 200, gap = 14;
+  const double col = pdf.width() - fig_w - gap;
+  const double top = pdf.y();
+  const plot2d::Diagram d =
+      detail::arm_diagram(catalogue, e, force_label(stated(reflection, "force_along")));
+  plot2d::draw_into(pdf.cr(), {pdf.left() + col + gap, top, fig_w, fig_h}, d);
+  for (const std::string& line : split_list(describe_safety(catalogue, e), '\n')) {
+    if (line.rfind("Thresholds:", 0) == 0) continue;
+    const bool item =
+        line.size() > 2 && std::isdigit(static_cast<unsigned char>(line[0])) && line[1] == '.';
+    const double at = w.text(escape_markup(item ? line.substr(3) : line), w.small, 2.5,
+                             item ? 12 : 0, item ? col - 12 : col);
+    if (item) pdf.place(escape_markup(line.substr(0, 2)), w.small, pdf.left(), at, 12);
+  }
+  pdf.skip(std::max(0.0, top + fig_h - pdf.y()) + 8);
+  write_stated_values(w, reflection, report);
+  for (const std::string& p : paragraphs(reflection.safety_notes))
+    w.text(document::markdown_inline(p), w.small, 4);
+  pdf.skip(2);
+  w.text(escape_markup("The reference numbers are not shown. Thresholds: " +
+                       catalogue.thresholds.caveat + " Source: " + catalogue.thresholds.source),
+         w.tiny, 14);
+}
+
+/// Each question with the student's answer (Markdown paragraphs, ### headings, - items).
+void write_answers(ReflectionPdf& w, const Scenario& scenario, const Reflection& reflection) {
   for (std::size_t i = 0; i < scenario.questions.size(); ++i) {
-    pdf.need(60);
-    pdf.text(fmt::format("Q{}  {}", i + 1, escape_markup(scenario.questions[i])), question, 5);
+    w.pdf.ensure(60);
+    w.text(fmt::format("Q{}  {}", i + 1, escape_markup(scenario.questions[i])), w.question, 5);
     if (!reflection.answered(i)) {
-      pdf.text("(no answer)", Font{9.8, false, true, 0.5, 0.5, 0.5}, 10);
+      w.text("(no answer)", type(9.8, "Italic", {0.5, 0.5, 0.5}), 10);
       continue;
     }
     for (const std::string& p : paragraphs(reflection.answers[i])) {
-      if (p.rfind("### ", 0) == 0) {
-        pdf.text(markdown_inline(p.substr(4)), Font{9.8, true}, 3);
-      } else if (p.rfind("- ", 0) == 0 || p.rfind("* ", 0) == 0) {
-        pdf.text("•  " + markdown_inline(p.substr(2)), body, 3, 8);
-      } else {
-        pdf.text(markdown_inline(p), body, 5);
-      }
+      if (p.rfind("### ", 0) == 0)
+        w.text(document::markdown_inline(p.substr(4)), type(9.8, "Bold"), 3);
+      else if (p.rfind("- ", 0) == 0 || p.rfind("* ", 0) == 0)
+        w.text("•  " + document::markdown_inline(p.substr(2)), w.body, 3, 8);
+      else
+        w.text(document::markdown_inline(p), w.body, 5);
     }
-    pdf.skip(6);
+    w.pdf.skip(6);
   }
+}
 
-  // The automatic checks, compactly.
-  pdf.need(80);
-  pdf.skip(4);
-  pdf.text(fmt::format("Automatic checks: {} of {} points", points(report.automatic_points()),
-                       points(report.automatic_max())),
-           heading, 4);
+/// The automatic checks, compactly, and what the instructor grades.
+void write_checks(ReflectionPdf& w, const Catalogue& catalogue, const GradeReport& report) {
+  w.pdf.ensure(80);
+  w.pdf.skip(4);
+  w.text(fmt::format("Automatic checks: {} of {} points", points(report.automatic_points()),
+                     points(report.automatic_max())),
+         w.heading, 4);
   for (const CheckResult& c : report.checks) {
     if (!c.passed.has_value()) continue;
     const std::string color = *c.passed ? "#009E73" : "#D55E00";
-    pdf.text(fmt::format("<span foreground=\"{}\"><b>{}</b></span>  <b>{}</b>  {}/{}  —  {}", color,
-                         *c.passed ? "✓" : "✗", escape_markup(c.name), points(c.points), points(c.max),
-                         escape_markup(c.message)),
-             small, 2);
+    w.text(fmt::format("<span foreground=\"{}\"><b>{}</b></span>  <b>{}</b>  {}/{}  —  {}", color,
+                       *c.passed ? "✓" : "✗", escape_markup(c.name), points(c.points),
+                       points(c.max), escape_markup(c.message)),
+           w.small, 2);
   }
-  pdf.skip(4);
+  w.pdf.skip(4);
   std::vector<std::string> criteria;
   for (const RubricCriterion& c : catalogue.rubric.criteria) criteria.push_back(lower(c.title));
-  pdf.text(
-      escape_markup(fmt::format("The remaining {} points are graded by the instructor with the rubric: "
-                         "{}.",
-                         points(report.manual_max()), fmt::join(criteria, "; "))),
-      tiny, 0);
-  return pdf.finish();
+  w.text(escape_markup(fmt::format(
+             "The remaining {} points are graded by the instructor with the rubric: {}.",
+             points(report.manual_max()), fmt::join(criteria, "; "))),
+         w.tiny, 0);
+}
+
+}  // namespace
+
+std::string export_pdf(const Catalogue& catalogue, const Scenario& scenario,
+                       const Reflection& reflection, const GradeReport& report) {
+  document::PdfOutput out =
+      document::PdfOutput::memory({scenario.title, "", "dynlab ethics-reflection", ""});
+  {
+    document::PageStyle page;
+    page.margin_left = page.margin_right = page.margin_top = 56;
+    page.margin_bottom = 60;
+    page.footer = "dynlab · ethics reflection · " + scenario.id;
+    document::Document pdf(out.surface(), page);
+    pdf.new_page();
+    ReflectionPdf w{pdf};
+    write_opening(w, catalogue, scenario, reflection);
+    if (scenario.safety) write_safety(w, catalogue, *scenario.safety, reflection, report);
+    write_answers(w, scenario, reflection);
+    write_checks(w, catalogue, report);
+  }
+  return out.finish();
 }
 
 ExportedFiles export_reflection(const Catalogue& catalogue, const Scenario& scenario,
