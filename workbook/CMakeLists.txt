@@ -1,5 +1,5 @@
 # workbook/: the printable A4 workbook of Lecture 14 (student and instructor editions), laid out with
-# Cairo + Pango; every number in it is computed by lib while it is built, figures come from
+# the presentation layer's document engine (figures/document); every number in it is computed by lib while it is built, figures come from
 # dynlab_figures, the exercise list from the grader, the ethics scenarios from dynlab_ethics.
 set(workbook_extra_libs "")
 set(workbook_defs "")
@@ -9,11 +9,15 @@ if(TARGET dynlab_ethics)
 endif()
 
 # The exercise list comes from the grader's assignment table (dynlab_grader).
-add_library(dynlab_workbook STATIC src/document.cpp src/content.cpp src/expected.cpp)
+# The chapters (src/chapters/) print the numbers of one computed-numbers module (src/numbers.cpp)
+# and are laid out with the presentation layer's document engine (dynlab_document).
+file(GLOB workbook_chapters CONFIGURE_DEPENDS src/chapters/*.cpp)
+add_library(dynlab_workbook STATIC src/workbook.cpp src/writer.cpp src/numbers.cpp src/figures.cpp
+                                   src/front_matter.cpp src/expected.cpp ${workbook_chapters})
 target_include_directories(dynlab_workbook PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_workbook PUBLIC dynlab::dynlab
-                      PRIVATE dynlab_grader dynlab_figures dynlab_examples ${workbook_extra_libs}
-                              PkgConfig::CAIRO PkgConfig::PANGOCAIRO dynlab_warnings)
+                      PRIVATE dynlab_document dynlab_grader dynlab_figures dynlab_examples
+                              ${workbook_extra_libs} dynlab_warnings)
 target_compile_definitions(dynlab_workbook PRIVATE ${workbook_defs})
 
 add_executable(workbook src/main.cpp)

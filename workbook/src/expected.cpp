@@ -1,8 +1,6 @@
 // The instructor edition's expected answers, read from the grader's visible cases (see the header).
 #include "dynlab/workbook/expected.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "dynlab/grader/assignment.hpp"
@@ -11,12 +9,7 @@
 
 namespace dynlab::workbook {
 
-std::string number(double x, int digits) {
-  if (std::abs(x) < 0.5 * std::pow(10.0, -digits)) x = 0;  // no "-0.0000"
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
+// number(): the workbook's one number format is defined with the computed numbers (numbers.cpp).
 
 namespace {
 

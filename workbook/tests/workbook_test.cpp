@@ -437,27 +437,36 @@ TEST_CASE("the workbook's worked examples are the examples' one definition",
 }
 
 TEST_CASE("no number is typed into the workbook's prose", "[workbook][prose]") {
-  // Every string literal of the chapters' source, markup removed: a decimal number, or a whole
-  // number with a unit, must come from lib or the examples instead. The exceptions are explicit:
-  // font sizes, table numbers and the lecture's number.
-  std::ifstream in(std::string(DYNLAB_SOURCE_DIR) + "/workbook/src/content.cpp");
-  REQUIRE(in.good());
-  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Every string literal of the chapters' sources (and of the writer, front matter and computed
+  // numbers they use), markup removed: a decimal number, or a whole number with a unit, must come
+  // from lib or the examples instead. The exceptions are explicit: font sizes, table numbers and
+  // the lecture's number.
   const std::regex literal(R"re("((?:[^"\\\n]|\\.)*)")re");
   const std::regex markup(R"(<su[bp]>[^<]*</su[bp]>|<[^>]*>)");
   const std::regex allowed(R"(DejaVu Sans( Bold)? [0-9.]+|Table [0-9A]+\.[0-9]+|Lecture 14)");
   const std::regex decimal(R"((^|[^A-Za-z_0-9.])[0-9]+\.[0-9]+)");
   const std::regex with_unit(R"((^|[^A-Za-z_0-9.])[0-9]+ ?(kg|N·m|N m|N\b|m/s|rad/s|J\b|m\b|°))");
   std::vector<std::string> typed;
-  for (auto it = std::sregex_iterator(source.begin(), source.end(), literal);
-       it != std::sregex_iterator(); ++it) {
-    std::string text = std::regex_replace((*it)[1].str(), markup, "");
-    text = std::regex_replace(text, allowed, "");
-    if (std::regex_search(text, decimal) || std::regex_search(text, with_unit)) {
-      const auto line = std::count(source.begin(), source.begin() + it->position(), '\n') + 1;
-      typed.push_back("content.cpp:" + std::to_string(line) + ": \"" + (*it)[1].str() + "\"");
+  int chapters = 0;
+  const fs::path src = fs::path(DYNLAB_SOURCE_DIR) / "workbook" / "src";
+  for (const auto& entry : fs::recursive_directory_iterator(src)) {
+    if (entry.path().extension() != ".cpp") continue;
+    chapters += entry.path().parent_path().filename() == "chapters";
+    std::ifstream in(entry.path());
+    REQUIRE(in.good());
+    const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string name = fs::relative(entry.path(), src).generic_string();
+    for (auto it = std::sregex_iterator(source.begin(), source.end(), literal);
+         it != std::sregex_iterator(); ++it) {
+      std::string text = std::regex_replace((*it)[1].str(), markup, "");
+      text = std::regex_replace(text, allowed, "");
+      if (std::regex_search(text, decimal) || std::regex_search(text, with_unit)) {
+        const auto line = std::count(source.begin(), source.begin() + it->position(), '\n') + 1;
+        typed.push_back(name + ":" + std::to_string(line) + ": \"" + (*it)[1].str() + "\"");
+      }
     }
   }
+  CHECK(chapters >= 7);  // the chapters' sources were read
   CHECK(typed == std::vector<std::string>{});
   // The test sees what it must: the sentence issue 14 found.
   const std::string old = "\"□ I can explain 253.6866 N = 25.86 kg × 9.81 m/s².\"";

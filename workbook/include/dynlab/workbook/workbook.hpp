@@ -13,6 +13,10 @@
 #include <stdexcept>
 #include <string>
 
+namespace dynlab::document {
+struct FigureArt;  // dynlab/document/document.hpp: a figure's size and how to draw it into a page
+}
+
 namespace dynlab::workbook {
 
 enum class Edition { student, instructor };
@@ -26,8 +30,6 @@ class OutputError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
-
-struct FigureArt;  // document.hpp: a figure's size and how to draw it into a page
 
 /// The lecture's figures, each built once on first use (its numbers computed by lib, its 3D views
 /// rendered at print resolution) and kept for the lifetime of this object, so both editions share
@@ -43,7 +45,7 @@ class Figures {
   Figures(const Figures&) = delete;
   Figures& operator=(const Figures&) = delete;
   /// That figure, built if needed; its `draw` is empty if it could not be built.
-  const FigureArt& art(const std::string& name);
+  const document::FigureArt& art(const std::string& name);
   /// The registry's caption of that figure.
   std::string caption(const std::string& name) const;
   /// How many figures have been built so far (each at most once).

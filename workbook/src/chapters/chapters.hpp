@@ -1,0 +1,25 @@
+// The workbook's chapters, in the lecture's order, and its appendix. Each chapter's prose binds
+// to the computed numbers (numbers.hpp) and the worked examples; none types a number.
+#pragma once
+
+#include <vector>
+
+#include "../writer.hpp"
+
+namespace dynlab::workbook {
+
+Chapter rigid_body_chapter(const Numbers& n);
+Chapter inertia_tensors_chapter(const Numbers& n);
+Chapter newton_euler_chapter(const Numbers& n);
+Chapter equations_of_motion_chapter(const Numbers& n);
+Chapter lagrange_chapter(const Numbers& n);
+Chapter statics_chapter(const Numbers& n);
+Chapter ethics_chapter(const Numbers& n);
+
+/// Every chapter, in order.
+std::vector<Chapter> chapters(const Numbers& n);
+
+/// The appendix: the models' parameters and the notation.
+void write_appendix(Writer& w);
+
+}  // namespace dynlab::workbook

@@ -1,0 +1,77 @@
+// The workbook's chapter on static forces (Lecture 14).
+#include "chapters.hpp"
+
+namespace dynlab::workbook {
+
+namespace {
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, const Numbers& n) {
+  w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
+                   "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
+  w.paper_question("Compute τ for the " + par(n.arm.load_mass) +
+                       " kg example at θ<sub>1</sub> = " + par(n.raised_deg(0)) +
+                       "°, θ<sub>2</sub> = " + par(n.raised_deg(1)) + "°. Explain.",
+                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(n.raised_tau(0), 0) +
+                       ", " + num(n.raised_tau(1), 0) +
+                       ") — the weight acts along the vertical arm, no moment about the joints.",
+                   5);
+}
+
+void body(Writer& w, Document& d, const Numbers& n) {
+  d.paragraph(
+      "<b>Kinematics</b> studies motion without the forces causing it; <b>kinetics</b> (dynamics) "
+      "studies the forces. Statics tells us the joint torques that counteract external "
+      "forces at the end-effector:");
+  d.equations({"τ\t = J(q)<sup>T</sup> F<sub>tip</sub>,   τ: n×1,  J: 6×n,  F<sub>tip</sub>: 6×1"},
+              w.next_eq());
+  d.paragraph(
+      "With forces only (F<sub>x</sub>, F<sub>y</sub>, F<sub>z</sub>) use the upper half "
+      "J<sub>p</sub> of the Jacobian. For the planar two-link arm:");
+  d.math_row({MathItem::t("J<sup>T</sup> = "),
+              MathItem::m({{"−l<sub>1</sub>s<sub>1</sub> − l<sub>2</sub>s<sub>12</sub>",
+                            "l<sub>1</sub>c<sub>1</sub> + l<sub>2</sub>c<sub>12</sub>"},
+                           {"−l<sub>2</sub>s<sub>12</sub>", "l<sub>2</sub>c<sub>12</sub>"}})},
+             w.next_eq());
+  const examples::StaticsArm& arm = n.arm;
+  const std::string F = par(-arm.tip_force()(1));  // the weight m g, printed as the lecture does
+  w.section("Worked example: holding " + par(arm.load_mass) + " kg");
+  d.paragraph("At θ<sub>1</sub> = " + par(arm.theta(0)) + ", θ<sub>2</sub> = " + par(arm.theta(1)) +
+              " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
+              par(arm.tip_force()(1)) + ") N with m = " + par(arm.load_mass) +
+              " kg and g = " + par(arm.g) + " m/s² (" + escape_markup(origin(arm.load)) + "):");
+  d.math_row(
+      {MathItem::t("τ = "),
+       MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
+       MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
+       MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
+      w.next_eq());
+  const std::string f = w.next_fig();
+  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F +
+              " l2. With l<sub>1</sub> = " + par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) +
+              " m (" + escape_markup(origin(arm.arm)) +
+              ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
+              num(n.statics_tau(1), 0) + ") N m, i.e. −" + F +
+              "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
+              "; the lesson and the figure use the same arm).");
+  w.figure(f, "two-link-statics", 0.65);
+  paper_questions(w, n);
+}
+
+}  // namespace
+
+Chapter statics_chapter(const Numbers& n) {
+  return {"Static forces",
+          {"• Relate joint torques and task-space forces: τ = J(q)<sup>T</sup> F<sub>tip</sub>.",
+           "• State the dimensions of τ, J and F.",
+           "• Compute the torques that hold a " + par(n.arm.load_mass) +
+               " kg weight with a two-link arm."},
+          body,
+          "Theory",
+          "statics",
+          {"□ I can write Jᵀ for the two-link arm.", "□ I get " + num(n.statics_tau(0), 0) +
+                                                         " N m for l1 = " + par(n.arm.l1) +
+                                                         " m, l2 = " + par(n.arm.l2) + " m."}};
+}
+
+}  // namespace dynlab::workbook

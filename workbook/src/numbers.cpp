@@ -1,0 +1,148 @@
+#include "numbers.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/gravity.hpp"
+#include "dynlab/dynamics/inertia_matrix.hpp"
+#include "dynlab/dynamics/inertia_solids.hpp"
+#include "dynlab/dynamics/statics.hpp"
+#include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/model/robot_file.hpp"
+#include "dynlab/workbook/expected.hpp"
+
+namespace dynlab::workbook {
+
+// The workbook's one number format (declared in expected.hpp): the switch to the project's
+// number policy is this one function.
+std::string number(double x, int digits) {
+  if (std::abs(x) < 0.5 * std::pow(10.0, -digits)) x = 0;  // a value that rounds to zero: no sign
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+namespace {
+
+Model load(const std::string& name) {
+  return Model(load_robot(name).robot);
+}
+
+VecX config(const Model& m, const char* name) {
+  const VecX* q = m.robot().configuration(name);
+  return q ? *q : VecX::Zero(m.n());
+}
+
+double degrees(double radians) {
+  return radians * 180 / M_PI;
+}
+
+}  // namespace
+
+Numbers::Numbers() : puma(load("puma560")), two(load("twolink")) {
+  qn = config(puma, "qn");
+  qz = config(puma, "qz");
+  qr = config(puma, "qr");
+  const VecX zero = VecX::Zero(puma.n());
+  tau_qn = rne(puma, qn, zero, zero);
+  RneOptions nog;
+  nog.gravity = Vec3::Zero();
+  tau_qn_nograv = rne(puma, qn, zero, zero, nog);
+  qd1 = zero;
+  qd1(0) = 1;
+  tau_qd1 = rne(puma, qn, qd1, zero, nog);
+  G_qn = gravload(puma, qn);
+  M_qn = inertia(puma, qn);
+  InertiaOptions rigid;
+  rigid.motor_inertia = false;
+  M_rigid_qn = inertia(puma, qn, rigid);
+  qd_coriolis = zero;
+  qd_coriolis(session.coriolis_joint) = 1;
+  C_qn = coriolis(puma, qn, qd_coriolis);
+  const Model loaded(with_payload(puma.robot(), session.payload_mass, session.payload_offset));
+  M_loaded = inertia(loaded, qn);
+  NewtonEulerData data;
+  rne(loaded, qn, zero, zero, {}, data);
+  base_wrench = data.base_wrench;
+  loaded_mass = loaded.total_mass();
+  puma_g = loaded.robot().gravity.norm();
+  loaded_weight = loaded_mass * puma_g;
+  const auto traj = jtraj(config(puma, session.jtraj_from.c_str()),
+                          config(puma, session.jtraj_to.c_str()), session.jtraj_steps);
+  q_traj = traj.q;
+  tau_traj = rne_trajectory(puma, q_traj, MatX::Zero(q_traj.rows(), q_traj.cols()),
+                            MatX::Zero(q_traj.rows(), q_traj.cols()));
+  statics_tau = arm.torques();
+  const Eigen::Vector2d raised(M_PI / 2, 0);  // the arm pointing straight up
+  raised_deg = Eigen::Vector2d(degrees(raised(0)), degrees(raised(1)));
+  raised_tau = planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());
+  body_turn_deg = degrees(body.rpy.z());
+  p2 = planar_2r_parameters(two);
+  lag_theta = config(two, "qn");  // the toolbox's qn of mdl_twolink: (π/6, −π/6)
+  lag_thetad = Eigen::Vector2d(1, 0);
+  lag_thetadd = Eigen::Vector2d::Zero();
+  lag = planar_2r_dynamics(p2, lag_theta, lag_thetad, lag_thetadd);
+  box = solid.mass_properties();
+  acc = point_acceleration(body.body, body.point);
+}
+
+const Numbers& numbers() {
+  static const Numbers n;
+  return n;
+}
+
+std::string num(double x, int digits) {
+  return number(x, digits);
+}
+
+std::string par(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", x == 0 ? 0.0 : x);
+  const std::string t = buf;
+  return t[0] == '-' ? "−" + t.substr(1) : t;
+}
+
+std::string par3(const Vec3& v) {
+  return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")";
+}
+
+std::string vec3(const Vec3& v) {
+  return "(" + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + ")";
+}
+
+std::string row_text_commas(const VecX& v) {
+  std::string s;
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + par(v(i));
+  return s;
+}
+
+std::string row_text(const VecX& v, int digits) {
+  std::string s;
+  for (int i = 0; i < v.size(); ++i) s += (i ? "  " : "") + num(v(i), digits);
+  return s;
+}
+
+std::vector<std::string> cells(const VecX& v, int digits) {
+  std::vector<std::string> out;
+  for (int i = 0; i < v.size(); ++i) out.push_back(num(v(i), digits));
+  return out;
+}
+
+std::vector<std::vector<std::string>> matrix_cells(const MatX& m, int digits) {
+  std::vector<std::vector<std::string>> out(static_cast<std::size_t>(m.rows()));
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j)
+      out[static_cast<std::size_t>(i)].push_back(num(m(i, j), digits));
+  return out;
+}
+
+std::string origin(const examples::Provenance& p) {
+  return std::string(examples::to_string(p.source)) + ": " + p.note;
+}
+
+std::string jtraj_call(const examples::ToolboxSession& s) {
+  return "jtraj(" + s.jtraj_from + ", " + s.jtraj_to + ", " + std::to_string(s.jtraj_steps) + ")";
+}
+
+}  // namespace dynlab::workbook
