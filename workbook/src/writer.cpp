@@ -48,11 +48,18 @@ void Writer::begin_chapter(const std::string& title) {
   write_questions(0);
   ++chapter;
   fig = eq = question = 0;
+  equations.clear();
   const std::string dest = "ch" + std::to_string(chapter);
   d.set_header("Chapter " + std::to_string(chapter) + " · " + title);
   d.chapter_heading("Chapter " + std::to_string(chapter), title, dest);
   pages[dest] = d.page();
   outline_parent = d.outline(0, std::to_string(chapter) + ". " + title, dest, true);
+}
+
+std::string Writer::next_eq(const std::string& label) {
+  const std::string number = std::to_string(chapter) + "." + std::to_string(++eq);
+  if (!label.empty()) equations[label] = number;
+  return number;
 }
 
 void Writer::section(const std::string& title) {
@@ -157,7 +164,7 @@ void write_chapter(Writer& w, const Chapter& c) {
   w.begin_chapter(c.title);
   w.d.box("Learning goals", c.goals, goals_fill);
   w.section(c.opening);
-  c.body(w, w.d, w.n);
+  for (const auto& part : c.parts) part(w, w.d, w.n);
   if (!c.assignment.empty()) w.exercises(c.assignment);
   w.section("Paper questions");
   w.check_yourself(c.check);

@@ -4,7 +4,6 @@
 // in the same order in every chapter.
 #pragma once
 
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,9 +26,9 @@ struct Writer;
 struct Chapter {
   std::string title;
   std::vector<std::string> goals;
-  /// Theory and worked examples, after the opening section; queues the paper questions.
-  std::function<void(Writer& w, Document& d, const Numbers& n)> body;
-  std::string opening;             ///< the first section's title ("Theory")
+  std::string opening;  ///< the first section's title ("Theory")
+  /// Theory, worked examples, paper questions (queued for the "Check yourself" box), in order.
+  std::vector<void (*)(Writer& w, Document& d, const Numbers& n)> parts;
   std::string assignment;          ///< the grader's assignment ("": none)
   std::vector<std::string> check;  ///< the "Check yourself" box
 };
@@ -49,12 +48,16 @@ struct Writer {
     int lines;
   };
   std::vector<Question> questions{};  ///< written by check_yourself, the last kept with its box
+  std::map<std::string, std::string> equations{};  ///< label -> number, of this chapter
 
   bool instructor() const { return edition == Edition::instructor; }
   /// Heading, running header, bookmark and contents entry ("ch<number>") of the next chapter.
   void begin_chapter(const std::string& title);
   void section(const std::string& title);
-  std::string next_eq() { return std::to_string(chapter) + "." + std::to_string(++eq); }
+  /// The next equation number of the chapter ("6.2"); a `label` names it for equation().
+  std::string next_eq(const std::string& label = "");
+  /// The number of the chapter's equation labelled `label` (throws std::out_of_range if none).
+  std::string equation(const std::string& label) const { return equations.at(label); }
   std::string next_fig() {
     return "Figure " + std::to_string(chapter) + "." + std::to_string(++fig);
   }

@@ -12,7 +12,7 @@ void Document::bullets(const std::vector<std::string>& items, const std::string&
     ensure(std::min(height_of(l.get()), 40.0));
     LayoutPtr dot(layout("•", font, 0));
     show(dot.get(), left() + 4, y_);
-    draw_paragraph(item, body(font, 16));
+    draw_paragraph(item, body_style(font, 16));
     y_ -= 3;
   }
   y_ += 3;

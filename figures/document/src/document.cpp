@@ -233,7 +233,7 @@ void Document::draw_heading(const std::string& title, const std::string& dest) {
   y_ += height_of(t.get()) + 6;
 }
 
-TextStyle Document::body(const std::string& font, double indent) const {
+TextStyle Document::body_style(const std::string& font, double indent) const {
   TextStyle s;
   s.font = font;
   s.indent = indent;
@@ -246,11 +246,11 @@ double Document::paragraph_height(const std::string& markup, const TextStyle& st
 
 double Document::paragraph_height(const std::string& markup, const std::string& font,
                                   double indent) {
-  return paragraph_height(markup, body(font, indent));
+  return paragraph_height(markup, body_style(font, indent));
 }
 
 void Document::paragraph(const std::string& markup, const std::string& font, double indent) {
-  paragraph(markup, body(font, indent));
+  paragraph(markup, body_style(font, indent));
 }
 
 double Document::paragraph(const std::string& markup, const TextStyle& style) {

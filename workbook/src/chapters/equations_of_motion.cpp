@@ -5,20 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w, const Numbers& n) {
-  w.paper_question(
-      "Why is the vertical base force " + num(n.base_wrench(2)) + " N, independent of the pose?",
-      "At rest the base must carry the weight of every link: Σ m g = " + num(n.loaded_mass, 2) +
-          " × " + par(n.puma_g) + " = " + num(n.loaded_weight) + " N.");
-  w.paper_question(
-      "Which entries of M change most with the payload, and why?",
-      "M<sub>11</sub>, M<sub>22</sub>, M<sub>33</sub> (the big joints) gain most: the payload "
-      "sits far from their axes; M<sub>66</sub> is unchanged because the payload is on joint 6's "
-      "axis.");
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& /*n*/) {
   d.equations({"Q\t = M(q) q̈ + C(q, q̇) q̇ + F(q̇) + G(q) + J(q)<sup>T</sup> W"}, w.next_eq());
   d.paragraph(
       "M is the joint-space inertia matrix, C the Coriolis and centripetal matrix, F the "
@@ -26,6 +13,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
       "end-effector. Each term is one call of inverse dynamics: G(q) = rne(q, 0, 0), "
       "column j of M(q) = rne(q, 0, e<sub>j</sub>) without gravity, C(q, q̇) q̇ = rne(q, q̇, 0) "
       "without gravity.");
+}
+
+void toolbox_session(Writer& w, Document& d, const Numbers& n) {
   w.section("The toolbox session, computed by lib");
   d.paragraph("Gravity load at the nominal pose (<tt>p560.gravload(qn)</tt>):");
   d.math_row({MathItem::t("G(q<sub>n</sub>) = "), MathItem::m({cells(n.G_qn)})});
@@ -62,6 +52,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
       "plotted in " +
       f3 + ".");
   w.figure(f3, "friction-joint1", 0.7);
+}
+
+void payload_and_base_force(Writer& w, Document& d, const Numbers& n) {
   w.section("Payload and base force");
   d.paragraph("After <tt>p560.payload(" + par(n.session.payload_mass) + ", [" +
               par(n.session.payload_offset.x()) + " " + par(n.session.payload_offset.y()) + " " +
@@ -78,7 +71,19 @@ void body(Writer& w, Document& d, const Numbers& n) {
   const std::string f4 = w.next_fig();
   d.paragraph(f4 + " draws this wrench at the base of the loaded arm.");
   w.figure(f4, "base-wrench", 0.7);
-  paper_questions(w, n);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question(
+      "Why is the vertical base force " + num(n.base_wrench(2)) + " N, independent of the pose?",
+      "At rest the base must carry the weight of every link: Σ m g = " + num(n.loaded_mass, 2) +
+          " × " + par(n.puma_g) + " = " + num(n.loaded_weight) + " N.");
+  w.paper_question(
+      "Which entries of M change most with the payload, and why?",
+      "M<sub>11</sub>, M<sub>22</sub>, M<sub>33</sub> (the big joints) gain most: the payload "
+      "sits far from their axes; M<sub>66</sub> is unchanged because the payload is on joint 6's "
+      "axis.");
 }
 
 }  // namespace
@@ -88,8 +93,8 @@ Chapter equations_of_motion_chapter(const Numbers& n) {
           {"• Read the rigid-body equations of motion term by term.",
            "• Obtain M(q), C(q, q̇), G(q), friction and the base wrench from inverse dynamics.",
            "• See the effect of a payload on the inertia and on the base force."},
-          body,
           "Theory",
+          {theory, toolbox_session, payload_and_base_force, paper_questions},
           "equations-of-motion",
           {"□ I can obtain each term of the equations of motion from rne.",
            "□ I can explain " + num(n.base_wrench(2)) + " N = " + num(n.loaded_mass, 2) + " kg × " +

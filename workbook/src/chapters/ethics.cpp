@@ -8,25 +8,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w, const Numbers& n) {
-  w.paper_question(
-      "A collaborative arm holds a " + par(n.arm.load_mass) +
-          " kg part near a worker. Which impact "
-          "areas and principles apply, and which number from Chapter 6 matters?",
-      "Safety first (the arm must exert " + num(n.statics_tau(0), 0) +
-          " N m at joint 1 just to hold the part; a fault "
-          "could release or swing it), then accountability and transparency: the worker must know "
-          "the arm's limits. Look for force limits and a protective stop.",
-      6);
-  w.paper_question(
-      "Name one argument for and one against autonomous weapons, and the principle each uses.",
-      "For: fewer soldiers at risk (beneficence, contested). Against: no human accountable "
-      "for a lethal decision (accountability); calls for international regulation.",
-      6);
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void impact(Writer& /*w*/, Document& d, const Numbers& /*n*/) {
   d.paragraph(
       "Ethics in robotics refers to the moral principles that govern the design, development, "
       "deployment and use of robots and autonomous systems. It involves considering the "
@@ -40,6 +22,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
        {"Autonomy", "Which decisions does it take without a human?"},
        {"Bias", "Does it work equally well for everyone?"}},
       {0.25, 0.75}, "Table 7.1  The lecture's impact areas");
+}
+
+void ethical_dilemmas(Writer& w, Document& d, const Numbers& /*n*/) {
   w.section("Ethical dilemmas");
   d.bullets(
       {"<b>Human-robot interaction.</b> As robots become integrated into society, dilemmas arise "
@@ -48,6 +33,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
        "traditional frameworks.",
        "<b>Autonomous weapons.</b> Delegating life-and-death decisions to machines raises grave "
        "concerns; international regulation to prevent misuse is paramount."});
+}
+
+void principles_and_moving_forward(Writer& w, Document& d, const Numbers& /*n*/) {
   w.section("Principles and moving forward");
   d.paragraph(
       "<b>Principles for ethical robotics:</b> transparency, accountability, privacy, fairness, "
@@ -55,6 +43,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
       "continuous evaluation. Company statements such as Boston Dynamics' ethical principles "
       "(curiosity and respect for humans and animals; the human element in human-robot "
       "partnerships) are one example of putting these into words.");
+}
+
+void scenarios(Writer& w, Document& d, const Numbers& /*n*/) {
   w.section("Scenarios");
   bool listed = false;
 #ifdef DYNLAB_WORKBOOK_HAVE_ETHICS
@@ -78,7 +69,24 @@ void body(Writer& w, Document& d, const Numbers& n) {
           {"The ethics module's scenario list was not available when this workbook was built. "
            "Your instructor will hand out the scenarios; note the one you discuss here."},
           missing_fill);
-  paper_questions(w, n);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question(
+      "A collaborative arm holds a " + par(n.arm.load_mass) +
+          " kg part near a worker. Which impact "
+          "areas and principles apply, and which number from Chapter 6 matters?",
+      "Safety first (the arm must exert " + num(n.statics_tau(0), 0) +
+          " N m at joint 1 just to hold the part; a fault "
+          "could release or swing it), then accountability and transparency: the worker must know "
+          "the arm's limits. Look for force limits and a protective stop.",
+      6);
+  w.paper_question(
+      "Name one argument for and one against autonomous weapons, and the principle each uses.",
+      "For: fewer soldiers at risk (beneficence, contested). Against: no human accountable "
+      "for a lethal decision (accountability); calls for international regulation.",
+      6);
 }
 
 }  // namespace
@@ -88,8 +96,8 @@ Chapter ethics_chapter(const Numbers& /*n*/) {
           {"• Define ethics in robotics and its impact areas.",
            "• Discuss dilemmas of human-robot interaction and autonomous weapons.",
            "• Apply the principles for ethical robotics to a scenario."},
-          body,
           "Understanding the impact",
+          {impact, ethical_dilemmas, principles_and_moving_forward, scenarios, paper_questions},
           "",
           {"□ I can name the five impact areas and the five principles.",
            "□ I can connect a torque or force number to a safety argument."}};

@@ -5,20 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w, const Numbers& n) {
-  w.paper_question("Show that I<sub>xx</sub> of a box with sides a, b, c is m (b² + c²)/12.",
-                   "∭ (y² + z²) ρ dV over the box: ρ a c b³/12 + ρ a b c³/12 = m (b² + c²)/12. For "
-                   "the example: " +
-                       num(n.box.I_com(0, 0), 5) + " kg m².",
-                   5);
-  w.paper_question(
-      "Why are the products of inertia of the box zero in its centre frame?",
-      "The box is symmetric about each coordinate plane through C, so the odd integrands "
-      "x y, x z, y z integrate to zero.");
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& /*n*/) {
   d.paragraph("The inertia tensor of a body in frame {A}:");
   d.math_row({MathItem::t("<sup>A</sup>I = "),
               MathItem::m({{"I<sub>xx</sub>", "−I<sub>xy</sub>", "−I<sub>xz</sub>"},
@@ -38,6 +25,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
   d.equations({"<sup>A</sup>I\t = <sup>C</sup>I + m (P<sub>C</sub><sup>T</sup>P<sub>C</sub> 𝟙 − "
                "P<sub>C</sub>P<sub>C</sub><sup>T</sup>)"},
               w.next_eq());
+}
+
+void worked_example(Writer& w, Document& d, const Numbers& n) {
   const std::string f = w.next_fig();
   w.section("Worked example");
   d.paragraph("A solid box of mass " + par(n.solid.mass) +
@@ -49,7 +39,19 @@ void body(Writer& w, Document& d, const Numbers& n) {
   d.math_row({MathItem::t("<sup>C</sup>I = "), MathItem::m(matrix_cells(n.box.I_com, 5)),
               MathItem::t(" kg m²")});
   w.figure(f, "box-inertia", 0.6);
-  paper_questions(w, n);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question("Show that I<sub>xx</sub> of a box with sides a, b, c is m (b² + c²)/12.",
+                   "∭ (y² + z²) ρ dV over the box: ρ a c b³/12 + ρ a b c³/12 = m (b² + c²)/12. For "
+                   "the example: " +
+                       num(n.box.I_com(0, 0), 5) + " kg m².",
+                   5);
+  w.paper_question(
+      "Why are the products of inertia of the box zero in its centre frame?",
+      "The box is symmetric about each coordinate plane through C, so the odd integrands "
+      "x y, x z, y z integrate to zero.");
 }
 
 }  // namespace
@@ -59,8 +61,8 @@ Chapter inertia_tensors_chapter(const Numbers& /*n*/) {
           {"• Describe the mass distribution of a rigid body by its inertia tensor.",
            "• Compute the moments and products of inertia of a box.",
            "• Move a tensor to another point with the parallel-axis theorem."},
-          body,
           "Theory",
+          {theory, worked_example, paper_questions},
           "inertia-tensors",
           {"□ I know the sign convention of the off-diagonal entries.",
            "□ I can apply the parallel-axis theorem to a tensor."}};

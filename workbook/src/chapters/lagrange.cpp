@@ -5,19 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w, const Numbers& n) {
-  w.paper_question("Show that ∂ℒ/∂θ̇ = M(θ) θ̇ for the two-link arm.",
-                   "k = ½ θ̇<sup>T</sup> M(θ) θ̇ with M symmetric and u independent of θ̇, so "
-                   "∂ℒ/∂θ̇ = ∂k/∂θ̇ = M θ̇. Here: (" +
-                       num(n.lag.dL_dthetad(0)) + ", " + num(n.lag.dL_dthetad(1)) + ").",
-                   5);
-  w.paper_question("When would you prefer Lagrange over Newton-Euler?",
-                   "For closed-form, symbolic models of small arms (insight, control design); "
-                   "Newton-Euler is O(n) and better for numeric inverse dynamics of long chains.");
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& /*n*/) {
   d.equations({"ℒ(Θ, Θ̇)\t = k(Θ, Θ̇) − u(Θ)", "d/dt ∂ℒ/∂Θ̇ − ∂ℒ/∂Θ\t = τ"}, w.next_eq());
   d.paragraph(
       "For the planar two-link arm (θ<sub>1</sub> from x<sub>0</sub>, θ<sub>2</sub> from link 1, "
@@ -43,6 +31,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
        "m<sub>2</sub> l<sub>c2</sub> g c<sub>12</sub>,   G<sub>2</sub> = m<sub>2</sub> "
        "l<sub>c2</sub> g c<sub>12</sub>"},
       w.next_eq());
+}
+
+void worked_example(Writer& w, Document& d, const Numbers& n) {
   w.section("Worked example: the twolink model");
   d.paragraph("With m<sub>1</sub> = " + num(n.p2.m1, 1) + ", m<sub>2</sub> = " + num(n.p2.m2, 1) +
               " kg, l<sub>1</sub> = " + num(n.p2.l1, 1) +
@@ -64,7 +55,18 @@ void body(Writer& w, Document& d, const Numbers& n) {
   const std::string f = w.next_fig();
   d.paragraph(f + " compares the Lagrangian torques with Newton-Euler along a motion.");
   w.figure(f, "ne-vs-lagrange", 0.75);
-  paper_questions(w, n);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question("Show that ∂ℒ/∂θ̇ = M(θ) θ̇ for the two-link arm.",
+                   "k = ½ θ̇<sup>T</sup> M(θ) θ̇ with M symmetric and u independent of θ̇, so "
+                   "∂ℒ/∂θ̇ = ∂k/∂θ̇ = M θ̇. Here: (" +
+                       num(n.lag.dL_dthetad(0)) + ", " + num(n.lag.dL_dthetad(1)) + ").",
+                   5);
+  w.paper_question("When would you prefer Lagrange over Newton-Euler?",
+                   "For closed-form, symbolic models of small arms (insight, control design); "
+                   "Newton-Euler is O(n) and better for numeric inverse dynamics of long chains.");
 }
 
 }  // namespace
@@ -74,8 +76,8 @@ Chapter lagrange_chapter(const Numbers& /*n*/) {
           {"• Build the Lagrangian L = k − u of the two-link arm.",
            "• Apply the Euler-Lagrange equation and collect M, C and G.",
            "• Compare with the Newton-Euler result."},
-          body,
           "Theory",
+          {theory, worked_example, paper_questions},
           "lagrange",
           {"□ I can write k and u for a two-link arm.",
            "□ I know that both formulations give the same τ."}};

@@ -5,18 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w) {
-  w.paper_question(
-      "Why does the algorithm start the outward iterations with v̇<sub>0</sub> = (0, 0, g) "
-      "instead of adding gravity to every link?",
-      "Accelerating the base upward by g is equivalent to gravity acting on every link; "
-      "it propagates through the outward pass at no extra cost.");
-  w.paper_question("What is the cost of RNE for an n-joint arm and why?",
-                   "O(n): one outward and one inward pass, each a fixed amount of work per link.");
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& n) {
   d.equations({"F\t = m v̇<sub>C</sub>", "N\t = <sup>C</sup>I ω̇ + ω × <sup>C</sup>I ω"},
               w.next_eq());
   d.paragraph(
@@ -59,6 +48,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
   const std::string f1 = w.next_fig();
   d.paragraph("The data flow of both passes is drawn in " + f1 + ".");
   w.figure(f1, "newton-euler-flow", 1.0);
+}
+
+void worked_example(Writer& w, Document& d, const Numbers& n) {
   w.section("Worked example: the Puma 560 at qn");
   d.paragraph(
       "At rest (q̇ = q̈ = 0) only gravity loads the joints. lib's <tt>rne</tt> gives, as the "
@@ -72,7 +64,17 @@ void body(Writer& w, Document& d, const Numbers& n) {
   const std::string f2 = w.next_fig();
   d.paragraph("The pose is shown in " + f2 + ".");
   w.figure(f2, "puma-qn", 0.6);
-  paper_questions(w);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& /*n*/) {
+  w.paper_question(
+      "Why does the algorithm start the outward iterations with v̇<sub>0</sub> = (0, 0, g) "
+      "instead of adding gravity to every link?",
+      "Accelerating the base upward by g is equivalent to gravity acting on every link; "
+      "it propagates through the outward pass at no extra cost.");
+  w.paper_question("What is the cost of RNE for an n-joint arm and why?",
+                   "O(n): one outward and one inward pass, each a fixed amount of work per link.");
 }
 
 }  // namespace
@@ -83,8 +85,8 @@ Chapter newton_euler_chapter(const Numbers& n) {
            "• Run the outward iterations (velocities, accelerations) and the inward iterations "
            "(forces, torques).",
            "• Compute the gravity torques of the Puma 560 at its nominal pose."},
-          body,
           "Theory",
+          {theory, worked_example, paper_questions},
           "newton-euler",
           {"□ I can say which quantities flow outward and which inward.",
            "□ I can reproduce τ(q<sub>n</sub>)<sub>2</sub> = " + num(n.tau_qn(1)) + " N m."}};

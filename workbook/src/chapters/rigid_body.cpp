@@ -5,24 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box); `e_lin` is the
-/// number of the linear-acceleration equation.
-void paper_questions(Writer& w, const Numbers& n, const std::string& e_lin) {
-  w.paper_question(
-      "Why does a point fixed in a frame that rotates at constant angular velocity "
-      "still accelerate? Name the term and its direction.",
-      "The centripetal term Ω × (Ω × R Q) is non-zero whenever Ω ≠ 0 and Q is off the "
-      "axis; it points from Q towards the rotation axis (here " +
-          vec3(n.acc.centripetal) + " m/s²).");
-  w.paper_question(
-      "Q moves in {B} with velocity <sup>B</sup>V<sub>Q</sub>. Which two terms must be added "
-      "to Equation " +
-          e_lin + "?",
-      "The Coriolis term 2 Ω × R <sup>B</sup>V<sub>Q</sub> and the relative acceleration "
-      "R <sup>B</sup>V̇<sub>Q</sub>.");
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& /*n*/) {
   d.paragraph(
       "The linear and angular accelerations are the time derivatives of the linear and "
       "angular velocity:");
@@ -33,7 +16,7 @@ void body(Writer& w, Document& d, const Numbers& n) {
                "v̇<sub>A</sub>\t = <sup>U</sup>V̇<sub>AORG</sub>,   ω̇<sub>A</sub> = "
                "<sup>U</sup>Ω̇<sub>A</sub>"},
               w.next_eq());
-  const std::string e_lin = w.next_eq();
+  const std::string e_lin = w.next_eq("linear acceleration");
   d.paragraph(
       "<b>Linear acceleration.</b> For a point Q fixed in {B}, the rate of change of its "
       "velocity seen from {A} is (Equation " +
@@ -53,6 +36,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
   const std::string f1 = w.next_fig();
   d.paragraph("The terms are drawn in " + f1 + ".");
   w.figure(f1, "rigid-body", 0.7);
+}
+
+void worked_example(Writer& w, Document& d, const Numbers& n) {
   w.section("Worked example");
   const examples::RotatingBody& e = n.body;
   d.paragraph("An arm {B} on a turntable is turned by ᴬ<sub>B</sub>R = rpy" + par3(e.rpy) + " (" +
@@ -70,7 +56,22 @@ void body(Writer& w, Document& d, const Numbers& n) {
            {"centripetal", "Ω × (Ω × R Q)", vec3(n.acc.centripetal)},
            {"total", "<sup>A</sup>V̇<sub>Q</sub>", vec3(n.acc.total)}},
           {0.25, 0.35, 0.4});
-  paper_questions(w, n, e_lin);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question(
+      "Why does a point fixed in a frame that rotates at constant angular velocity "
+      "still accelerate? Name the term and its direction.",
+      "The centripetal term Ω × (Ω × R Q) is non-zero whenever Ω ≠ 0 and Q is off the "
+      "axis; it points from Q towards the rotation axis (here " +
+          vec3(n.acc.centripetal) + " m/s²).");
+  w.paper_question(
+      "Q moves in {B} with velocity <sup>B</sup>V<sub>Q</sub>. Which two terms must be added "
+      "to Equation " +
+          w.equation("linear acceleration") + "?",
+      "The Coriolis term 2 Ω × R <sup>B</sup>V<sub>Q</sub> and the relative acceleration "
+      "R <sup>B</sup>V̇<sub>Q</sub>.");
 }
 
 }  // namespace
@@ -80,8 +81,8 @@ Chapter rigid_body_chapter(const Numbers& /*n*/) {
           {"• Define the linear and angular acceleration of a rigid body as time derivatives.",
            "• Compute the acceleration of a point of a rotating frame, term by term.",
            "• Compose the angular accelerations of two frames."},
-          body,
           "Theory",
+          {theory, worked_example, paper_questions},
           "rigid-body-acceleration",
           {"□ I can write <sup>A</sup>V̇<sub>Q</sub> from memory and name each term.",
            "□ I know why the angular accelerations of chained frames need a cross-product term."}};

@@ -5,20 +5,7 @@ namespace dynlab::workbook {
 
 namespace {
 
-/// The chapter's paper questions (written with its "Check yourself" box).
-void paper_questions(Writer& w, const Numbers& n) {
-  w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
-                   "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
-  w.paper_question("Compute τ for the " + par(n.arm.load_mass) +
-                       " kg example at θ<sub>1</sub> = " + par(n.raised_deg(0)) +
-                       "°, θ<sub>2</sub> = " + par(n.raised_deg(1)) + "°. Explain.",
-                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(n.raised_tau(0), 0) +
-                       ", " + num(n.raised_tau(1), 0) +
-                       ") — the weight acts along the vertical arm, no moment about the joints.",
-                   5);
-}
-
-void body(Writer& w, Document& d, const Numbers& n) {
+void theory(Writer& w, Document& d, const Numbers& /*n*/) {
   d.paragraph(
       "<b>Kinematics</b> studies motion without the forces causing it; <b>kinetics</b> (dynamics) "
       "studies the forces. Statics tells us the joint torques that counteract external "
@@ -33,6 +20,9 @@ void body(Writer& w, Document& d, const Numbers& n) {
                             "l<sub>1</sub>c<sub>1</sub> + l<sub>2</sub>c<sub>12</sub>"},
                            {"−l<sub>2</sub>s<sub>12</sub>", "l<sub>2</sub>c<sub>12</sub>"}})},
              w.next_eq());
+}
+
+void worked_example(Writer& w, Document& d, const Numbers& n) {
   const examples::StaticsArm& arm = n.arm;
   const std::string F = par(-arm.tip_force()(1));  // the weight m g, printed as the lecture does
   w.section("Worked example: holding " + par(arm.load_mass) + " kg");
@@ -55,7 +45,19 @@ void body(Writer& w, Document& d, const Numbers& n) {
               "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
               "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
-  paper_questions(w, n);
+}
+
+/// The chapter's paper questions (written with its "Check yourself" box).
+void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
+  w.paper_question("What are the dimensions of τ, J and F for a 6-joint arm and a full wrench?",
+                   "τ is 6×1 (n×1), J is 6×6 (6×n), so Jᵀ is n×6, F is 6×1.");
+  w.paper_question("Compute τ for the " + par(n.arm.load_mass) +
+                       " kg example at θ<sub>1</sub> = " + par(n.raised_deg(0)) +
+                       "°, θ<sub>2</sub> = " + par(n.raised_deg(1)) + "°. Explain.",
+                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(n.raised_tau(0), 0) +
+                       ", " + num(n.raised_tau(1), 0) +
+                       ") — the weight acts along the vertical arm, no moment about the joints.",
+                   5);
 }
 
 }  // namespace
@@ -66,8 +68,8 @@ Chapter statics_chapter(const Numbers& n) {
            "• State the dimensions of τ, J and F.",
            "• Compute the torques that hold a " + par(n.arm.load_mass) +
                " kg weight with a two-link arm."},
-          body,
           "Theory",
+          {theory, worked_example, paper_questions},
           "statics",
           {"□ I can write Jᵀ for the two-link arm.", "□ I get " + num(n.statics_tau(0), 0) +
                                                          " N m for l1 = " + par(n.arm.l1) +

@@ -208,7 +208,8 @@ class Document {
   void place_leads(double following);
   void draw_heading(const std::string& title, const std::string& dest);
   double draw_paragraph(const std::string& markup, const TextStyle& style);
-  TextStyle body(const std::string& font, double indent) const;
+  /// The body text style in `font` at `indent` (the defaults of TextStyle otherwise).
+  TextStyle body_style(const std::string& font, double indent) const;
 
   cairo_surface_t* surface_;
   cairo_t* cr_;
