@@ -7,9 +7,8 @@
 
 int main(int argc, char** argv) {
   using namespace dynlab;
-  CLI::App app{
-      "Writes the Lecture 14 workbook (A4 PDF): chapters, worked examples computed by lib, "
-      "figures, exercises; the instructor edition adds the answers."};
+  CLI::App app{"Writes the Lecture 14 workbook (A4 PDF): chapters, worked examples computed by lib, "
+               "figures, exercises; the instructor edition adds the answers."};
   std::string out, edition = "student", both;
   bool quiet = false;
   app.add_option("--out", out, "the PDF to write");
@@ -27,8 +26,7 @@ int main(int argc, char** argv) {
         workbook::Options o;
         o.edition = e;
         const auto r = workbook::write_workbook(o, figures, path);
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!quiet)
           std::cout << path.string() << ": " << r.pages << " pages, " << workbook::to_string(e)
                     << " edition, " << s << " s\n";
