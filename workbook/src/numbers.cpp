@@ -1,7 +1,6 @@
 #include "numbers.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "dynlab/dynamics/coriolis.hpp"
 #include "dynlab/dynamics/gravity.hpp"
@@ -10,18 +9,13 @@
 #include "dynlab/dynamics/statics.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/expected.hpp"
 
 namespace dynlab::workbook {
 
-// The workbook's one number format (declared in expected.hpp): the switch to the project's
-// number policy is this one function.
-std::string number(double x, int digits) {
-  if (std::abs(x) < 0.5 * std::pow(10.0, -digits)) x = 0;  // a value that rounds to zero: no sign
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
+// The workbook prints through the project's one number policy (dynlab/util/number_format.hpp).
+std::string number(double x, int digits) { return format_number(x, NumberStyle::toolbox(digits)); }
 
 namespace {
 
@@ -96,12 +90,7 @@ std::string num(double x, int digits) {
   return number(x, digits);
 }
 
-std::string par(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", x == 0 ? 0.0 : x);
-  const std::string t = buf;
-  return t[0] == '-' ? "−" + t.substr(1) : t;
-}
+std::string par(double x) { return format_number(x, NumberStyle::shortest().typeset()); }
 
 std::string par3(const Vec3& v) {
   return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")";

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "dynlab/grader/assignment.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/expected.hpp"
 
 namespace dynlab::workbook {
@@ -27,9 +28,9 @@ std::string tolerances(const grader::Assignment& a) {
       const std::pair<double, double> t{o.abs_tol, o.rel_tol};
       if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
       seen.push_back(t);
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "|a − e| ≤ %g + %g |e|", t.first, t.second);
-      out += (out.empty() ? "" : ", or ") + std::string(buf);
+      const NumberStyle bound = NumberStyle::shortest();
+      out += (out.empty() ? "" : ", or ") + std::string("|a − e| ≤ ") + format_number(t.first, bound) + " + " +
+             format_number(t.second, bound) + " |e|";
     }
   return out;
 }

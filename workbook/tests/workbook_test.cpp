@@ -382,9 +382,10 @@ TEST_CASE("the instructor edition's expected answers are the grader's references
         for (double x : values) {
           const std::string shown = dynlab::workbook::number(x);
           CHECK(v.text.find(shown) != std::string::npos);
+          // The toolbox's "format short": an exact zero is "0", a value that rounds to zero has no sign.
           char independent[64];
           std::snprintf(independent, sizeof independent, "%.4f", std::abs(x) < 0.5e-4 ? 0.0 : x);
-          CHECK(shown == independent);
+          CHECK(shown == (x == 0 ? std::string("0") : std::string(independent)));
         }
         CHECK(printed.find(squeeze("Expected " + v.name + " = " + v.text)) != std::string::npos);
         ++outputs;

@@ -11,6 +11,7 @@
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
 #include "dynlab/render3d/render3d.hpp"
+#include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -69,8 +70,8 @@ std::string robot_picture(const CaseResult& c) {
   if (!c.inputs.contains("robot") || !c.inputs.contains("q")) return "";
   try {
     const Model model(load_robot(c.inputs["robot"].get<std::string>()).robot);
-    VecX q(model.n());
-    for (int i = 0; i < model.n(); ++i) q(i) = c.inputs["q"][static_cast<std::size_t>(i)].get<double>();
+    const VecX q = vector_from_json<VecX>(c.inputs["q"], "q");
+    if (q.size() != model.n()) return "";
     render3d::Scene scene;
     scene.add_robot(model, q, {});
     render3d::RenderOptions options;

@@ -40,9 +40,6 @@ const std::vector<Allowed> allowed = {
     {"autograder/grader/src/batch.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/summary.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/arm_figure.cpp", "format_number(", "a figure label through plot2d::format_number"},
-    {"workbook/", "",
-     "not yet switched: the workbook is being split into chapters; then workbook::number() and par() "
-     "become format_number(x, NumberStyle::toolbox(digits)) and NumberStyle::shortest().typeset()"},
     {"lessons/", "",
      "not yet switched: the lessons' own sentences (lessons/*.cpp, commentary.cpp) still use fmt "
      "conversions; lessons/common/lesson.cpp prints through format_number"},

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/numbers.hpp"
 
@@ -122,12 +123,11 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
     if (!m.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
     for (const auto& r : m) {
       if (!r.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
-      VecX v(static_cast<Eigen::Index>(r.size()));
-      for (std::size_t k = 0; k < r.size(); ++k) {
-        if (!r[k].is_number()) throw UsageError(what + ": " + path + ": a value is not a number");
-        v(static_cast<Eigen::Index>(k)) = r[k].get<double>();
+      try {
+        rows.push_back(vector_from_json<VecX>(r, "row " + std::to_string(rows.size() + 1)));
+      } catch (const std::exception& e) {
+        throw UsageError(what + ": " + path + ": " + e.what());
       }
-      rows.push_back(v);
     }
   } else {
     std::istringstream lines(text);
