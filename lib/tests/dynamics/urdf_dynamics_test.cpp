@@ -8,6 +8,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "numeric_jacobian.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -25,22 +26,6 @@ const Model& ur5_urdf() {
 const Model& ur5_dh() {
   static const Model m(load_robot_xml(data("ur5_dh.xml")).robot);
   return m;
-}
-
-/// Jacobian by central differences of fkine (translation rows from positions, rotation rows from
-/// the skew part of dR R^T).
-MatX numeric_jacobian(const Model& m, const VecX& q, double h) {
-  MatX J(6, m.n());
-  for (int i = 0; i < m.n(); ++i) {
-    VecX qp = q, qm = q;
-    qp(i) += h;
-    qm(i) -= h;
-    const Transform Tp = fkine(m, qp), Tm = fkine(m, qm);
-    J.block<3, 1>(0, i) = (Tp.p - Tm.p) / (2 * h);
-    const Mat3 W = (Tp.R - Tm.R) / (2 * h) * fkine(m, q).R.transpose();
-    J.block<3, 1>(3, i) = Vec3(W(2, 1), W(0, 2), W(1, 0));
-  }
-  return J;
 }
 
 const test::Tolerance pose_tol{1e-12, 0};
@@ -181,7 +166,7 @@ TEST_CASE("urdf: jacob0 of imported models matches finite differences of fkine",
     for (unsigned seed = 1; seed <= 3; ++seed) {
       INFO(m->robot().name << " seed " << seed);
       const VecX q = test::random_q(*m, seed);
-      CHECK_CLOSE(jacob0(*m, q), numeric_jacobian(*m, q, 1e-5), (test::Tolerance{1e-8, 0}));
+      CHECK_CLOSE(jacob0(*m, q), test::numeric_jacobian(*m, q, 1e-5), (test::Tolerance{1e-8, 0}));
     }
   }
 }

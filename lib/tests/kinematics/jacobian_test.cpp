@@ -1,29 +1,10 @@
 #include <catch2/catch.hpp>
 
 #include "dynlab/kinematics/jacobian.hpp"
+#include "numeric_jacobian.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
-
-namespace {
-
-/// Jacobian by central differences of fkine: translational rows from positions, rotational rows
-/// from the skew part of dR R^T.
-MatX numeric_jacobian(const Model& m, const VecX& q, double h) {
-  MatX J(6, m.n());
-  for (int i = 0; i < m.n(); ++i) {
-    VecX qp = q, qm = q;
-    qp(i) += h;
-    qm(i) -= h;
-    const Transform Tp = fkine(m, qp), Tm = fkine(m, qm);
-    J.block<3, 1>(0, i) = (Tp.p - Tm.p) / (2 * h);
-    const Mat3 W = (Tp.R - Tm.R) / (2 * h) * fkine(m, q).R.transpose();
-    J.block<3, 1>(3, i) = Vec3(W(2, 1), W(0, 2), W(1, 0));
-  }
-  return J;
-}
-
-}  // namespace
 
 TEST_CASE("two-link jacob0 is the lecture's closed form", "[jacobian]") {
   const Model& arm = test::model("twolink");
@@ -50,7 +31,7 @@ TEST_CASE("jacob0 matches finite differences of fkine on every model", "[jacobia
     const Model& m = test::model(name);
     const VecX q = test::random_q(m, 11);
     // Central differences: error ~ h^2 |f'''| / 6 with |f'''| of order the reach (< 2 m).
-    CHECK_CLOSE(jacob0(m, q), numeric_jacobian(m, q, 1e-5), (test::Tolerance{1e-8, 0}));
+    CHECK_CLOSE(jacob0(m, q), test::numeric_jacobian(m, q, 1e-5), (test::Tolerance{1e-8, 0}));
   }
 }
 
