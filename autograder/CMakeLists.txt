@@ -115,7 +115,8 @@ if(autograder_tests AND DYNLAB_TESTS)
                    ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
-  target_link_libraries(autograder_tests PRIVATE dynlab_html)  # the pages test compares stylesheets
+  # The pages test compares stylesheets; the worked-example cases test reads the examples.
+  target_link_libraries(autograder_tests PRIVATE dynlab_html dynlab_examples)
   add_dependencies(autograder_tests grade make-cases exercises samples)
 endif()
 
