@@ -105,26 +105,9 @@ FigurePtr fig_rigid_body(Context& ctx) {
 }
 
 FigurePtr fig_newton_euler_flow(Context&) {
-  // A small planar 3R arm built in code: links along x (standard DH), rods of uniform mass,
-  // gravity in the plane (−y pulls).
-  Robot robot;
-  robot.name = "planar3";
-  const double lengths[3] = {0.5, 0.4, 0.3}, masses[3] = {4, 3, 2};
-  for (int i = 0; i < 3; ++i) {
-    Link link;
-    link.name = "link" + std::to_string(i + 1);
-    link.dh.a = lengths[i];
-    link.dyn.m = masses[i];
-    link.dyn.r = Vec3(-lengths[i] / 2, 0, 0);  // the rod's middle, in the distal DH frame
-    link.dyn.I = thin_rod(masses[i], lengths[i], Axis::x).I_com;
-    robot.links.push_back(link);
-  }
-  robot.gravity = Vec3(0, 9.81, 0);
-  const Model model(robot);
-  VecX q(3), qd(3), qdd(3);
-  q << 0.3, 0.6, -0.4;
-  qd << 1.0, 0.5, -0.5;
-  qdd << 0.5, 1.0, 0.0;
+  const examples::NewtonEulerArm& arm = examples::newton_euler_arm();
+  const Model model(arm.robot());
+  const VecX q = arm.q, qd = arm.qd, qdd = arm.qdd;
   NewtonEulerData data;
   rne(model, q, qd, qdd, {}, data);
 
@@ -139,7 +122,7 @@ FigurePtr fig_newton_euler_flow(Context&) {
     d.text(V2(x0 + bw / 2, bh - 0.1), "<b>" + head + "</b>", Anchor::top, 0);
     d.text(V2(x0 + bw / 2, bh / 2 - 0.12), body, Anchor::center, 7);
   };
-  box(0, "base", fmt::format("ω<sub>0</sub> = 0\nv̇<sub>0</sub> = {}\n(cancels gravity)", vec2(robot.gravity, "%g")));
+  box(0, "base", fmt::format("ω<sub>0</sub> = 0\nv̇<sub>0</sub> = {}\n(cancels gravity)", vec2(model.robot().gravity, "%g")));
   for (int i = 0; i < 3; ++i) {
     const double x0 = (i + 1) * (bw + gap);
     const int k = i + 1;

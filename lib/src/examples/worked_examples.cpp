@@ -96,4 +96,35 @@ const ToolboxSession& toolbox_session() {
   return example;
 }
 
+Robot NewtonEulerArm::robot() const {
+  Robot arm;
+  arm.name = "planar3";
+  for (int i = 0; i < 3; ++i) {
+    Link link;
+    link.name = "link" + std::to_string(i + 1);
+    link.dh.a = lengths(i);
+    link.dyn.m = masses(i);
+    link.dyn.r = Vec3(-lengths(i) / 2, 0, 0);  // the rod's middle, in its distal DH frame
+    link.dyn.I = thin_rod(masses(i), lengths(i), Axis::x).I_com;
+    arm.links.push_back(link);
+  }
+  arm.gravity = Vec3(0, g, 0);  // the base's upward acceleration: −y pulls
+  return arm;
+}
+
+const NewtonEulerArm& newton_euler_arm() {
+  static const NewtonEulerArm example = [] {
+    NewtonEulerArm e;
+    e.lengths = Vec3(0.5, 0.4, 0.3);
+    e.masses = Vec3(4, 3, 2);
+    e.g = 9.81;
+    e.q = Vec3(0.3, 0.6, -0.4);
+    e.qd = Vec3(1.0, 0.5, -0.5);
+    e.qdd = Vec3(0.5, 1.0, 0.0);
+    e.provenance = {Source::ours, "the lecture draws the recursion without numbers; a small arm that moves every joint"};
+    return e;
+  }();
+  return example;
+}
+
 }  // namespace dynlab::examples

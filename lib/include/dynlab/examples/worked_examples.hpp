@@ -14,6 +14,7 @@
 
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
+#include "dynlab/model/robot.hpp"
 #include "dynlab/types.hpp"
 
 namespace dynlab::examples {
@@ -90,5 +91,19 @@ struct ToolboxSession {
   Provenance provenance;
 };
 const ToolboxSession& toolbox_session();
+
+/// The small arm the Newton-Euler data-flow figure is drawn for (lecture: "The Newton-Euler
+/// Formulation"): three revolute links in a vertical plane (standard DH, links along x), each a
+/// uniform rod, gravity in the plane pulling along −y, at one moving state.
+struct NewtonEulerArm {
+  Vec3 lengths = Vec3::Zero();  ///< a₁, a₂, a₃ (m)
+  Vec3 masses = Vec3::Zero();   ///< m₁, m₂, m₃ (kg)
+  double g = 0;                 ///< m/s²
+  Vec3 q = Vec3::Zero(), qd = Vec3::Zero(), qdd = Vec3::Zero();  ///< rad, rad/s, rad/s²
+  Provenance provenance;
+  /// The arm as a robot lib's algorithms take: rods about their middles, base acceleration g ŷ.
+  Robot robot() const;
+};
+const NewtonEulerArm& newton_euler_arm();
 
 }  // namespace dynlab::examples
