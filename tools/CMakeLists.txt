@@ -1,6 +1,6 @@
 # tools/: the command-line layer shared by every executable (robot/vector options, toolbox-style
 # tables, JSON, exit codes) and the dynlab calculator.
-add_library(dynlab_cli STATIC common/src/cli.cpp common/src/format.cpp)
+add_library(dynlab_cli STATIC common/src/cli.cpp common/src/format.cpp common/src/input_policy.cpp)
 target_include_directories(dynlab_cli PUBLIC common/include)
 target_link_libraries(dynlab_cli PUBLIC dynlab_model CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE dynlab_warnings)

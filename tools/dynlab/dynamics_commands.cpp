@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "dynlab/cli/format.hpp"
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/dynamics/cartesian_inertia.hpp"
 #include "dynlab/dynamics/coriolis.hpp"
 #include "dynlab/dynamics/forward_dynamics.hpp"
@@ -42,8 +43,8 @@ struct DynamicsSwitches {
   }
 };
 
-void add_q(CLI::App* sub, State& s) {
-  sub->add_option("--q", s.q, "joint coordinates: n numbers or a named configuration (default qn, else qz)");
+CLI::Option* add_q(CLI::App* sub, State& s) {
+  return sub->add_option("--q", s.q, "joint coordinates: n numbers or a named configuration (default qn, else qz)");
 }
 
 int run_rne(const Common& c, const State& s, const DynamicsSwitches& sw) {
@@ -84,12 +85,13 @@ void add_dynamics_commands(Registry& registry) {
     auto sw = std::make_shared<DynamicsSwitches>();
     CLI::App* sub = registry.add("rne", "inverse dynamics by Newton-Euler: Q = rne(q, qd, qdd), with motor inertia and friction as the toolbox",
                                  *c, [c, s, sw] { return run_rne(*c, *s, *sw); });
-    add_q(sub, *s);
-    sub->add_option("--qd", s->qd, "joint velocities (default zero)");
-    sub->add_option("--qdd", s->qdd, "joint accelerations (default zero)");
-    sub->add_option("--q-file", s->q_file, "trajectory: a file of M rows of n joint coordinates (text or JSON)");
-    sub->add_option("--qd-file", s->qd_file, "trajectory velocities (default zero)");
-    sub->add_option("--qdd-file", s->qdd_file, "trajectory accelerations (default zero)");
+    CLI::Option* q = add_q(sub, *s);
+    CLI::Option* qd = sub->add_option("--qd", s->qd, "joint velocities (default zero)");
+    CLI::Option* qdd = sub->add_option("--qdd", s->qdd, "joint accelerations (default zero)");
+    CLI::Option* q_file = sub->add_option("--q-file", s->q_file, fmt::format("trajectory: a file of M rows of n joint coordinates (text or JSON; M at most {})", cli::max_samples))
+                              ->excludes(q)->excludes(qd)->excludes(qdd);
+    sub->add_option("--qd-file", s->qd_file, "trajectory velocities (default zero)")->needs(q_file);
+    sub->add_option("--qdd-file", s->qdd_file, "trajectory accelerations (default zero)")->needs(q_file);
     sub->add_option("--gravity", sw->gravity, "X,Y,Z: gravity (the base's upward acceleration; default the robot's, 0,0,9.81)");
     sub->add_option("--fext", sw->fext, "FX,FY,FZ,MX,MY,MZ: wrench the end-effector exerts, in the last link frame");
     sub->add_flag("--base-wrench", sw->base_wrench, "also give the wrench the base exerts on link 1 (frame 0)");

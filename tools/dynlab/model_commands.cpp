@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "dynlab/cli/format.hpp"
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -175,12 +176,11 @@ void add_model_commands(Registry& registry) {
       Trajectory tr;
       if (!a->time.empty()) {
         const VecX t = cli::fixed_vector(a->time, 3, "--time (T0,T1,N)");
-        if (!(t(2) >= 2) || t(2) != std::floor(t(2))) throw cli::UsageError("--time: N must be a whole number >= 2");
+        const int n = cli::checked_count(t(2), "--time: N");
         if (!(t(1) > t(0))) throw cli::UsageError("--time: T1 must be greater than T0");
-        tr = jtraj(q0, q1, VecX::LinSpaced(static_cast<Eigen::Index>(t(2)), t(0), t(1)), v0, v1);
+        tr = jtraj(q0, q1, VecX::LinSpaced(n, t(0), t(1)), v0, v1);
       } else {
-        if (a->steps < 2) throw cli::UsageError("--steps must be at least 2");
-        tr = jtraj(q0, q1, a->steps, v0, v1);
+        tr = jtraj(q0, q1, cli::checked_count(a->steps, "--steps"), v0, v1);
       }
       if (c->json) {
         std::cout << nlohmann::json{{"command", "jtraj"}, {"robot", m.robot().name},
@@ -196,8 +196,8 @@ void add_model_commands(Registry& registry) {
     });
     sub->add_option("--from", a->from, "start configuration (name or numbers)")->capture_default_str();
     sub->add_option("--to", a->to, "end configuration (name or numbers)")->capture_default_str();
-    sub->add_option("--steps", a->steps, "number of points in normalised time 0..1")->capture_default_str();
-    sub->add_option("--time", a->time, "T0,T1,N: N points from T0 to T1 seconds (qd, qdd per second)");
+    CLI::Option* steps = sub->add_option("--steps", a->steps, fmt::format("number of points in normalised time 0..1 (2 to {})", cli::max_samples))->capture_default_str();
+    sub->add_option("--time", a->time, fmt::format("T0,T1,N: N points from T0 to T1 seconds, qd and qdd per second (N from 2 to {})", cli::max_samples))->excludes(steps);
     sub->add_option("--qd0", a->qd0, "initial velocity (default zero)");
     sub->add_option("--qd1", a->qd1, "final velocity (default zero)");
     sub->add_flag("--all", a->all, "also print qd and qdd");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/files.hpp"
@@ -40,6 +41,9 @@ std::string warning_summary(const LoadedRobot& loaded) {
 }
 
 Model load_model(const RobotOptions& options) {
+  const bool urdf = options.robot.size() >= 5 && options.robot.compare(options.robot.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && !(options.base_link.empty() && options.tip_link.empty()))
+    throw UsageError("--base and --tip choose a chain in a .urdf robot; " + options.robot + " is not one");
   LoadedRobot loaded;
   try {
     loaded = load_robot(options.robot, LoadOptions{options.strict, options.base_link, options.tip_link});
@@ -66,10 +70,30 @@ Model load_model(const RobotOptions& options) {
 namespace {
 
 VecX numbers_or_throw(const std::string& text, const std::string& what) {
+  require_no_empty_field(text, what);
   const auto values = parse_number_list(text);
   if (!values || values->empty())
     throw UsageError(fmt::format("{}: \"{}\" is not a list of finite numbers", what, text));
-  return Eigen::Map<const VecX>(values->data(), static_cast<Eigen::Index>(values->size()));
+  const VecX v = Eigen::Map<const VecX>(values->data(), static_cast<Eigen::Index>(values->size()));
+  note_input(what, v);
+  return v;
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string json_reason(const nlohmann::json::exception& e) {
+  const std::string m = e.what();
+  const auto end = m.find("] ");
+  return end == std::string::npos ? m : m.substr(end + 2);
+}
+
+nlohmann::json parse_json_or_throw(const std::string& text, const std::string& path, const std::string& what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::out_of_range& e) {  // 1e400: a number no double holds
+    throw UsageError(fmt::format("{}: {}: a number is too large to be a finite double ({})", what, path, json_reason(e)));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(fmt::format("{}: {}: not valid JSON: {}", what, path, json_reason(e)));
+  }
 }
 
 }  // namespace
@@ -113,12 +137,7 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
   std::vector<VecX> rows;
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw UsageError(fmt::format("{}: {}: not valid JSON: {}", what, path, e.what()));
-    }
+    const nlohmann::json j = parse_json_or_throw(text, path, what);
     const nlohmann::json& m = j.is_object() ? (j.contains("q") ? j["q"] : j["result"]) : j;
     if (!m.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
     for (const auto& r : m) {
@@ -136,7 +155,8 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
     while (std::getline(lines, line)) {
       ++number;
       line = line.substr(0, line.find('#'));
-      if (line.find_first_not_of(" \t\r,") == std::string::npos) continue;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      require_no_empty_field(line, fmt::format("{}: {}:{}", what, path, number));
       const auto values = parse_number_list(line);
       if (!values)
         throw UsageError(fmt::format("{}: {}:{}: not a list of finite numbers", what, path, number));
@@ -144,6 +164,8 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
     }
   }
   if (rows.empty()) throw UsageError(what + ": " + path + " has no rows");
+  if (rows.size() > static_cast<std::size_t>(max_samples))
+    throw UsageError(fmt::format("{}: {} has {} rows: at most {} are computed", what, path, rows.size(), max_samples));
   MatX m(static_cast<Eigen::Index>(rows.size()), model.n());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k].size() != model.n())
@@ -153,6 +175,7 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
       throw UsageError(fmt::format("{}: {}: row {} has a non-finite value", what, path, k + 1));
     m.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
   }
+  note_input(what, m);
   return m;
 }
 
@@ -184,6 +207,12 @@ int parse(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << " (see " << app.get_name()
               << " --help)\n";
+    return 2;
+  }
+  try {
+    refuse_empty_values(app);
+  } catch (const UsageError& e) {
+    std::cerr << app.get_name() << ": error: " << e.what() << "\n";
     return 2;
   }
   return -1;

@@ -1,6 +1,7 @@
 // Output as the toolbox prints it (aligned columns, dynlab's one number policy: 4 decimals, "0"
 // for exact zeros, never "-0.0000"), and as JSON (a matrix is an array of rows; a vector is one
-// row). Both are thin names over the support layer's number_format and eigen_json.
+// row). Both are thin names over the support layer's number_format and eigen_json. Each refuses
+// a matrix holding NaN or infinity (require_finite_result: exit 2, naming the input that overflowed).
 #pragma once
 
 #include <nlohmann/json.hpp>
