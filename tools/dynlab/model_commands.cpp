@@ -168,20 +168,17 @@ void add_model_commands(Registry& registry) {
     };
     auto a = std::make_shared<Args>();
     CLI::App* sub = registry.add("jtraj", "quintic joint-space trajectory, as jtraj(q0, q1, N) or jtraj(q0, q1, t)", *c, [c, a] {
+      // The count first: nothing is loaded or computed for a run that would not be bounded.
+      const bool timed = !a->time.empty();
+      const Vec3 t = timed ? Vec3(cli::fixed_vector(a->time, 3, "--time (T0,T1,N)")) : Vec3(0, 1, a->steps);
+      const int n = cli::checked_count(t(2), timed ? "--time: N" : "--steps");
+      if (!(t(1) > t(0))) throw cli::UsageError("--time: T1 must be greater than T0");
       const Model m = cli::load_model(c->robot);
       const VecX q0 = cli::joint_vector(m, a->from, "--from"), q1 = cli::joint_vector(m, a->to, "--to");
       std::optional<VecX> v0, v1;
       if (!a->qd0.empty()) v0 = cli::joint_vector(m, a->qd0, "--qd0");
       if (!a->qd1.empty()) v1 = cli::joint_vector(m, a->qd1, "--qd1");
-      Trajectory tr;
-      if (!a->time.empty()) {
-        const VecX t = cli::fixed_vector(a->time, 3, "--time (T0,T1,N)");
-        const int n = cli::checked_count(t(2), "--time: N");
-        if (!(t(1) > t(0))) throw cli::UsageError("--time: T1 must be greater than T0");
-        tr = jtraj(q0, q1, VecX::LinSpaced(n, t(0), t(1)), v0, v1);
-      } else {
-        tr = jtraj(q0, q1, cli::checked_count(a->steps, "--steps"), v0, v1);
-      }
+      const Trajectory tr = timed ? jtraj(q0, q1, VecX::LinSpaced(n, t(0), t(1)), v0, v1) : jtraj(q0, q1, n, v0, v1);
       if (c->json) {
         std::cout << nlohmann::json{{"command", "jtraj"}, {"robot", m.robot().name},
                                     {"result", cli::json_rows(tr.q)}, {"qd", cli::json_rows(tr.qd)},
