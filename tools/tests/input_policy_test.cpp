@@ -53,6 +53,7 @@ TEST_CASE("a finite but huge input giving a non-finite result is refused, naming
   }
   check_refused("gravload --robot twolink --gravity 0,0,1e308 --json", "--gravity");
   check_refused("gravload --robot twolink --gravity 0,0,1e308", "--gravity");
+  check_refused("rne --robot twolink --payload 1e300,0,0,0", "mass m = 1e+300");  // the model's range
   // The same commands with ordinary numbers still answer.
   CHECK(run("dynlab", "rne --robot twolink --qd 1e2,0").exit_code == 0);
   CHECK(run("dynlab", "gravload --robot twolink --gravity 0,0,9.81 --json").exit_code == 0);

@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 
 namespace dynlab {
 
@@ -19,6 +22,28 @@ std::string Diagnostic::str() const {
 namespace {
 
 bool finite(const Transform& T) { return T.R.allFinite() && T.p.allFinite(); }
+
+struct NamedValue {
+  const char* name;
+  double value;
+};
+
+/// The first of the values beyond max_parameter_magnitude, if any.
+std::optional<NamedValue> out_of_range(std::initializer_list<NamedValue> values) {
+  for (const NamedValue& v : values)
+    if (std::abs(v.value) > max_parameter_magnitude) return v;
+  return std::nullopt;
+}
+
+std::string range_message(const NamedValue& v) {
+  return fmt::format("{} = {:g} is beyond the physical range of a manipulator (|value| <= {:g} in "
+                     "SI units)", v.name, v.value, max_parameter_magnitude);
+}
+
+template <typename Derived>
+double largest(const Eigen::MatrixBase<Derived>& m) {
+  return m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
+}
 
 bool is_rotation(const Mat3& R) {
   return (R * R.transpose() - Mat3::Identity()).norm() < 1e-9 && R.determinant() > 0;
@@ -48,6 +73,7 @@ class Checker {
       error(l.where, l.name, "a parameter is not a finite number (NaN or infinity)");
       return;
     }
+    if (!in_range(l)) return;
     if (l.convention == Convention::general && (!is_rotation(l.pre.R) || !is_rotation(l.post.R)))
       error(l.where, l.name, "a joint transform's rotation is not orthonormal with determinant +1");
     if (d.m < 0)
@@ -59,6 +85,20 @@ class Checker {
       error(l.where, l.name,
             fmt::format("joint limits lower {:g} > upper {:g}", l.qlim->lower, l.qlim->upper));
     inertia(l, d);
+  }
+
+  /// True when every parameter of l is within max_parameter_magnitude; else one error naming it.
+  bool in_range(const Link& l) {
+    const LinkDynamics& d = l.dyn;
+    const double qlim = l.qlim ? std::max(std::abs(l.qlim->lower), std::abs(l.qlim->upper)) : 0.0;
+    const std::optional<NamedValue> v = out_of_range(
+        {{"theta", l.dh.theta}, {"d", l.dh.d}, {"a", l.dh.a}, {"alpha", l.dh.alpha},
+         {"offset", l.offset}, {"a joint transform's translation", largest(l.pre.p)},
+         {"a joint transform's translation", largest(l.post.p)}, {"mass m", d.m},
+         {"COM r", largest(d.r)}, {"inertia I", largest(d.I)}, {"Jm", d.Jm}, {"B", d.B},
+         {"Tc", d.Tc_pos}, {"Tc", d.Tc_neg}, {"G", d.G}, {"qlim", qlim}});
+    if (v) error(l.where, l.name, range_message(*v));
+    return !v;
   }
 
   void inertia(const Link& l, const LinkDynamics& d) {
@@ -100,6 +140,11 @@ std::vector<Diagnostic> validate(const Robot& robot) {
     check.error(where, "", "base, tool or gravity has a non-finite number");
   else if (!is_rotation(robot.base.R) || !is_rotation(robot.tool.R))
     check.error(where, "", "the base or tool rotation is not orthonormal with determinant +1");
+  else if (const std::optional<NamedValue> v =
+               out_of_range({{"gravity", largest(robot.gravity)},
+                             {"the base translation", largest(robot.base.p)},
+                             {"the tool translation", largest(robot.tool.p)}}))
+    check.error(where, "", range_message(*v));
   for (const Link& l : robot.links) check.link(l);
   for (const NamedConfiguration& c : robot.configurations) {
     if (c.q.size() != robot.n())
@@ -107,6 +152,9 @@ std::vector<Diagnostic> validate(const Robot& robot) {
                                          c.q.size(), robot.n()));
     else if (!c.q.allFinite())
       check.error(where, "", fmt::format("configuration '{}' has a non-finite value", c.name));
+    else if (largest(c.q) > max_parameter_magnitude)
+      check.error(where, "", fmt::format("configuration '{}' has a value beyond {:g}", c.name,
+                                         max_parameter_magnitude));
   }
   return check.found;
 }

@@ -198,3 +198,17 @@ TEST_CASE("payload replaces the last link's mass and COM", "[robot_xml]") {
   CHECK(loaded.links[5].dyn.I == test::robot("puma560").links[5].dyn.I);
   CHECK(Model(loaded).total_mass() == Approx(25.86).epsilon(1e-12));
 }
+
+TEST_CASE("finite numbers beyond a manipulator's range are refused where they stand", "[robot_xml][errors]") {
+  CHECK_THAT(error_of(minimal("    <dh convention=\"standard\" theta=\"0\" d=\"0\" a=\"1e300\" alpha=\"0\"/>")),
+             Catch::StartsWith("test.xml:2:") && Catch::Contains("link 'l1'") &&
+                 Catch::Contains("a = 1e+300") && Catch::Contains("physical range"));
+  CHECK_THAT(error_of(minimal(std::string(dh) + "\n    <dynamics m=\"2e6\"/>")),
+             Catch::StartsWith("test.xml:2:") && Catch::Contains("mass m = 2e+06"));
+  CHECK_THAT(error_of(minimal(std::string(dh) + "\n    <dynamics m=\"1e6\"/>")), Catch::Equals("(no error)"));
+  CHECK_THROWS_WITH(Model(with_payload(test::robot("twolink"), 1e300, Vec3::Zero())),
+                    Catch::Contains("mass m = 1e+300"));
+  Robot r = test::robot("twolink");
+  r.gravity = Vec3(0, 0, -1e308);
+  CHECK_THROWS_WITH(Model(r), Catch::Contains("gravity = 1e+308"));
+}

@@ -616,3 +616,12 @@ TEST_CASE("urdf: non-physical data names the link and the law, at its joint", "[
                   "\"/></joint>\n";
   CHECK_THAT(error_of(urdf(long_chain)), Catch::Contains("17 links: dynlab handles at most 16"));
 }
+
+TEST_CASE("urdf: a finite mass beyond a manipulator's range is refused at its joint", "[urdf][errors]") {
+  const std::string heavy = urdf(
+      "  <link name=\"base\"/>\n  <link name=\"l\"><inertial><mass value=\"1e300\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
+      "  <joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"l\"/></joint>\n");
+  CHECK_THAT(error_of(heavy), Catch::StartsWith("t.urdf:4:") && Catch::Contains("link 'l'") &&
+                                  Catch::Contains("mass m = 1e+300") && Catch::Contains("physical range"));
+}

@@ -28,9 +28,13 @@ class ModelError : public std::runtime_error {
   explicit ModelError(const Diagnostic& d) : std::runtime_error(d.str()) {}
 };
 
+/// The largest magnitude any model parameter may have, in SI units (m, rad, kg, kg m^2, N m, ...).
+/// No manipulator comes near it; larger numbers (a = 1e300) only overflow the dynamics.
+inline constexpr double max_parameter_magnitude = 1e6;
+
 /// Checks the physical laws a model must obey. Errors: negative mass, a non-symmetric or
-/// non-positive-semi-definite inertia tensor, qlim lower > upper, non-finite numbers, an empty
-/// chain or more than max_joints links. Warnings (usable but physically unrealisable data):
+/// non-positive-semi-definite inertia tensor, qlim lower > upper, non-finite numbers, a parameter beyond
+/// max_parameter_magnitude, an empty chain or more than max_joints links. Warnings (usable but physically unrealisable data):
 /// a tensor breaking the triangle inequality, zero mass with non-zero inertia.
 std::vector<Diagnostic> validate(const Robot& robot);
 
