@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "commentary.hpp"
 #include "lesson.hpp"
 
@@ -90,7 +91,8 @@ int run(const Args& a) {
   }
 
   page.section(fmt::format(
-      "rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {:g} rad/s", e1(0)));
+      "rne(q, [1 0 … 0], qz, 'gravity', [0 0 0]): joint 1 turning at {} rad/s",
+      format_number(e1(0), NumberStyle::shortest())));
   const VecX tau_spin = rne(m, q, e1, zero, no_gravity);
   page.vector("Q", tau_spin, tau_unit, lesson::spin_breakdown(tau_spin, friction(m, e1), 0));
   doc["rne_spin"] = cli::json_vector(tau_spin);
@@ -115,11 +117,13 @@ int run(const Args& a) {
 
   page.section("friction: the link dyn display of joint 1, and F(q̇)");
   const LinkDynamics& dyn = m.robot().links[0].dyn;
-  page.text(fmt::format("  Jm = {:g}   Bm = {:g}   Tc = {:g} (+) {:g} (-)   G = {:g}", dyn.Jm, dyn.B, dyn.Tc_pos,
-                        dyn.Tc_neg, dyn.G));
+  const auto as_typed = [](double value) { return format_number(value, NumberStyle::shortest()); };
+  page.text(fmt::format("  Jm = {}   Bm = {}   Tc = {} (+) {} (-)   G = {}", as_typed(dyn.Jm), as_typed(dyn.B),
+                        as_typed(dyn.Tc_pos), as_typed(dyn.Tc_neg), as_typed(dyn.G)));
   page.equation("τ_f = −|G| (B |G| q̇ + Tc)      Tc = Tc⁺ for q̇ > 0, Tc⁻ for q̇ < 0");
   const VecX F1 = friction(m, e1);
-  page.vector("τ_f(q̇ = e₁)", F1, "N·m", fmt::format("= −({:.4f} + {:.4f})", m.body(0).B_link, m.body(0).Tc_pos_link));
+  page.vector("τ_f(q̇ = e₁)", F1, "N·m", fmt::format("= −({} + {})", format_number(m.body(0).B_link),
+                                                        format_number(m.body(0).Tc_pos_link)));
   doc["friction_e1"] = cli::json_vector(F1);
   doc["link1_dyn"] = {{"Jm", dyn.Jm}, {"B", dyn.B}, {"Tc", {dyn.Tc_pos, dyn.Tc_neg}}, {"G", dyn.G}};
 
@@ -142,12 +146,11 @@ int run(const Args& a) {
 
   {
     // Suggest twice this run's payload, and qr only where gravity there really needs little torque.
-    std::string hint = fmt::format("--payload-effect {:g},{:g},{:g},{:g} doubles the payload: watch M₁₁ and the base "
-                                   "moment grow",
-                                   2 * p(0), 2 * p(1), 2 * p(2), 2 * p(3));
+    std::string hint = fmt::format("--payload-effect {} doubles the payload: watch M₁₁ and the base moment grow",
+                                   format_row(2 * p, NumberStyle::shortest(), ","));
     if (qr && gravload(m, *qr).norm() < 0.1 * G.norm())
-      hint += fmt::format(";\n--q qr shows the arm folded up, where gravity needs {:.1f} N·m at most",
-                          gravload(m, *qr).cwiseAbs().maxCoeff());
+      hint += fmt::format(";\n--q qr shows the arm folded up, where gravity needs {} N·m at most",
+                          format_number(gravload(m, *qr).cwiseAbs().maxCoeff(), NumberStyle::decimals(1)));
     page.try_this(hint + ".");
   }
   // The figures draw this run: its robot, pose, Coriolis velocity, payload and trajectory.

@@ -14,6 +14,7 @@
 #include "dynlab/dynamics/solid.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -39,22 +40,26 @@ struct Args {
   bool json = false;
 };
 
+/// A parameter as it was typed (--mass, --size, --radius ...).
+std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
+
 /// What the lesson says about a solid, beside lib's descriptor (dynlab/dynamics/solid.hpp).
 std::string describe(const Solid& s) {
   switch (s.shape) {
     case SolidShape::box:
-      return fmt::format("a box of sides a × b × c = {:g} × {:g} × {:g} m along x, y, z", s.size.x(), s.size.y(),
-                         s.size.z());
-    case SolidShape::cylinder: return fmt::format("a cylinder of radius {:g} m and height {:g} m, axis z", s.radius, s.height);
+      return fmt::format("a box of sides a × b × c = {} × {} × {} m along x, y, z", typed(s.size.x()), typed(s.size.y()),
+                         typed(s.size.z()));
+    case SolidShape::cylinder:
+      return fmt::format("a cylinder of radius {} m and height {} m, axis z", typed(s.radius), typed(s.height));
     case SolidShape::hollow_cylinder:
-      return fmt::format("a tube of radii r₁ = {:g} m and r₂ = {:g} m, height {:g} m, axis z", s.inner_radius, s.radius,
-                         s.height);
-    case SolidShape::sphere: return fmt::format("a sphere of radius {:g} m", s.radius);
-    case SolidShape::rod: return fmt::format("a thin rod of length {:g} m along z", s.length);
+      return fmt::format("a tube of radii r₁ = {} m and r₂ = {} m, height {} m, axis z", typed(s.inner_radius),
+                         typed(s.radius), typed(s.height));
+    case SolidShape::sphere: return fmt::format("a sphere of radius {} m", typed(s.radius));
+    case SolidShape::rod: return fmt::format("a thin rod of length {} m along z", typed(s.length));
     case SolidShape::prism: break;
   }
-  return fmt::format("a {}-sided prism (a bar given only as a triangle mesh), circumradius {:g} m,\n  height {:g} m, axis z",
-                     s.facets, s.radius, s.height);
+  return fmt::format("a {}-sided prism (a bar given only as a triangle mesh), circumradius {} m,\n  height {} m, axis z",
+                     s.facets, typed(s.radius), typed(s.height));
 }
 
 std::string formula(const Solid& s) {
@@ -64,7 +69,8 @@ std::string formula(const Solid& s) {
 
 double relative_error(const Mat3& I, const Mat3& reference) { return (I - reference).norm() / reference.norm(); }
 
-std::string sci(double value) { return value == 0 ? "0" : fmt::format("{:.1e}", value); }
+/// An error's size: two significant digits are all it needs.
+std::string error_size(double value) { return format_number(value, NumberStyle::significant(2)); }
 
 nlohmann::json six_json(const InertiaProducts& s) {
   return {{"Ixx", s.Ixx}, {"Iyy", s.Iyy}, {"Izz", s.Izz}, {"Ixy", s.Ixy}, {"Ixz", s.Ixz}, {"Iyz", s.Iyz}};
@@ -139,8 +145,8 @@ void six_table(lesson::Page& page, const std::vector<std::string>& heads, const 
       }
       double largest = 0;
       for (double v : *c) largest = std::max(largest, std::abs(v));
-      const double v = (*c)[k];  // rounding noise of a zero shows as 0, not -0.000000
-      line += std::abs(v) <= 1e-12 * largest ? fmt::format("{:>16}", "0") : fmt::format("{:>16.6f}", v);
+      // rounding noise of a zero shows as 0, not -0.000000
+      line += fmt::format("{:>16}", format_number((*c)[k], NumberStyle::toolbox(6).clipped_relative_to(largest, 1e-12)));
     }
     page.text(line + (k == 0 ? "   kg·m²" : ""));
   }
@@ -166,7 +172,7 @@ int run(const Args& a) {
   page.equation("Iyy = ∭_V (x² + z²) ρ dV     Ixz = ∭_V xz ρ dV");
   page.equation("Izz = ∭_V (x² + y²) ρ dV     Iyz = ∭_V yz ρ dV");
 
-  page.section(fmt::format("The solid (--solid {}): m = {:g} kg, uniform density", kind, s.mass));
+  page.section(fmt::format("The solid (--solid {}): m = {} kg, uniform density", kind, typed(s.mass)));
   page.text("  " + describe(s) + ",\n  centred on its frame {C}: the origin is the centre of mass.");
 
   page.section("Closed form, about the centre of mass");
@@ -202,7 +208,7 @@ int run(const Args& a) {
       const std::optional<Mat3> exact = tensor_of(solid_voxel_integrals(s, n, VoxelRule::exact_cells));
       const std::optional<Mat3> mesh = tensor_of(solid_mesh_integrals(s, n));
       const long count = solid_voxel_count(solid_voxels(s, n));  // a bore's voxels taken away
-      const auto err = [&](const std::optional<Mat3>& I) { return I ? sci(relative_error(*I, I_c)) : std::string("—"); };
+      const auto err = [&](const std::optional<Mat3>& I) { return I ? error_size(relative_error(*I, I_c)) : std::string("—"); };
       const std::string mesh_note =
           s.shape == SolidShape::box ? fmt::format("  ({} triangles)", solid_meshes(s, n)[0].shape.triangles.size()) : "";
       page.text(fmt::format("  {:>7}  {:>9}  {:>12}  {:>12}  {:>12}{}", n, count, err(mid), err(exact), err(mesh), mesh_note));
@@ -237,7 +243,7 @@ int run(const Args& a) {
                           solid_meshes(s, 0)[0].shape.triangles.size(), is_closed_mesh(solid_meshes(s, 0)[0].shape) ? "yes" : "NO"));
     six_table(page, {"mesh", "cylinder"}, {integrals(I_c), integrals(cylinder.I_com)});
     page.text(fmt::format("  Modelling the bar as its circumscribed cylinder: relative error {}.",
-                          sci(relative_error(cylinder.I_com, I_c))));
+                          error_size(relative_error(cylinder.I_com, I_c))));
     doc["cylinder_error"] = relative_error(cylinder.I_com, I_c);
   }
   doc["refinement"] = refinement;
@@ -262,7 +268,7 @@ int run(const Args& a) {
                                      : fmt::format("voxels, N = {}", finest);
   page.text(fmt::format("  The six integrals about the point itself ({}) give the same tensor:\n"
                         "  ‖difference‖ / ‖ᴬI‖ = {}{}.",
-                        method, sci(relative_error(I_direct, I_about)),
+                        method, error_size(relative_error(I_direct, I_about)),
                         s.shape == SolidShape::box || is_mesh ? ", rounding only" : ", the discretization's error"));
   doc["about"] = {about.x(), about.y(), about.z()};
   doc["steiner_term"] = cli::json_rows(steiner);
@@ -276,8 +282,9 @@ int run(const Args& a) {
   static const char* const pairs[] = {"Ixx  I₁₁", "Iyy  I₂₂", "Izz  I₃₃", "Ixy  I₁₂", "Ixz  I₁₃", "Iyz  I₂₃"};
   six_table(page, {"by Steiner", method, "tensor entry"}, {integrals(I_about), integrals(I_direct), entries(I_about)},
             pairs);
-  page.text(fmt::format("  Ixy = ∭ xy ρ dV = {:.6f} kg·m², and the tensor's entry is ᴬI₁₂ = −Ixy = {:.6f}.",
-                        six.Ixy, I_about(0, 1)));
+  page.text(fmt::format("  Ixy = ∭ xy ρ dV = {} kg·m², and the tensor's entry is ᴬI₁₂ = −Ixy = {}.",
+                        format_number(six.Ixy, NumberStyle::toolbox(6)),
+                        format_number(I_about(0, 1), NumberStyle::toolbox(6))));
   page.text("  Seen from the default box's corner every point of it has x, y, z > 0: the integrals are\n"
             "  positive, the off-diagonal entries negative. Sources differ: some list the integrals,\n"
             "  others the tensor's entries (−Ixy); check which one a data sheet means before copying it.");
@@ -297,7 +304,7 @@ int run(const Args& a) {
   if (by_mesh) {
     I_rot_mesh = tensor_of(solid_mesh_integrals(s, finest, Transform{R, Vec3::Zero()}));
     page.text(fmt::format("  The mesh turned by ᴬ_CR and integrated: ‖difference‖ / ‖ᴬI‖ = {}.",
-                          sci(relative_error(*I_rot_mesh, I_rot))));
+                          error_size(relative_error(*I_rot_mesh, I_rot))));
   } else {
     page.text("  (A voxel grid cannot be turned; a sphere looks the same along any axes anyway.)");
   }
@@ -347,9 +354,9 @@ int run(const Args& a) {
   for (const InertiaViolation& v : check3.violations) messages3.push_back(v.message);
   doc["puma_link3"] = {{"I", cli::json_rows(I_link3)}, {"ok", check3.ok()}, {"violations", messages3}};
 
-  page.try_this(fmt::format("--solid cylinder: the voxels' staircase against the prism's 1/N²; --about 0,0,{:g} puts\n"
-                            "the axis at the end of a {:g} m link; --rpy 0.3,0.2,0.1 gives all three products.",
-                            a.height / 2, a.height));
+  page.try_this(fmt::format("--solid cylinder: the voxels' staircase against the prism's 1/N²; --about 0,0,{} puts\n"
+                            "the axis at the end of a {} m link; --rpy 0.3,0.2,0.1 gives all three products.",
+                            typed(a.height / 2), typed(a.height)));
   // The figure draws this run's box; it has no drawing of the other solids.
   if (!a.figures.empty() && s.shape != SolidShape::box)
     throw cli::UsageError("--figures draws the box (figure box-inertia): use it with --solid box");
@@ -371,9 +378,9 @@ int main(int argc, char** argv) {
       fmt::format(
           "Lesson 2: the inertia tensor of a solid by its closed form and by the six volume\n"
           "integrals (voxels, triangle mesh), shifted, rotated, diagonalised and checked.\n"
-          "Default: a {:g} kg box {:g} × {:g} × {:g} m ({}); about its corner it\n"
+          "Default: a {} kg box {} × {} × {} m ({}); about its corner it\n"
           "gives Craig's example, Ixx = m(b² + c²)/3, Ixy = m a b / 4 (the tensor holds −Ixy).",
-          e.mass, e.size.x(), e.size.y(), e.size.z(), examples::to_string(e.provenance.source)),
+          typed(e.mass), typed(e.size.x()), typed(e.size.y()), typed(e.size.z()), examples::to_string(e.provenance.source)),
       "lesson-inertia-tensors");
   Args a;
   app.add_option("--solid", a.solid, "box, cylinder, hollow-cylinder, sphere, rod or mesh")->capture_default_str();

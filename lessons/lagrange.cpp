@@ -15,6 +15,7 @@
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/planar_2r.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -36,7 +37,11 @@ struct Args {
 
 nlohmann::json v2(const Eigen::Vector2d& v) { return to_json_vector(v); }
 
-std::string sci(double value) { return value == 0 ? "0" : fmt::format("{:.1e}", value); }
+/// An error's or a tolerance's size: two significant digits are all it needs.
+std::string error_size(double value) { return format_number(value, NumberStyle::significant(2)); }
+
+/// A parameter as a person types it: 9.81, 0.4, 12.
+std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
 
 /// "= [ a  b ] unit" for a 2-vector, as Page::vector prints.
 std::string pair(const Eigen::Vector2d& v) { return "[" + cell(v(0)) + cell(v(1)) + " ]"; }
@@ -64,7 +69,7 @@ int run(const Args& a) {
   const VecX qdd = cli::joint_vector(arm, a.qdd, "--qdd");
   constexpr double longest_run = 60;  // s: a longer free swing only takes longer to print
   if (!(a.duration > 0) || !(a.duration <= longest_run))
-    throw cli::UsageError(fmt::format("--duration must be between 0 and {:g} s", longest_run));
+    throw cli::UsageError(fmt::format("--duration must be between 0 and {} s", typed(longest_run)));
   const Planar2rParameters p = planar_2r_parameters(arm);
   const Planar2rTerms t = planar_2r_dynamics(p, q, qd, qdd);
 
@@ -79,9 +84,10 @@ int run(const Args& a) {
   page.equation("d/dt ∂L/∂Θ̇ − ∂L/∂Θ = τ");
 
   page.section(fmt::format("The planar two-link arm ({})", arm.robot().name));
-  page.text(fmt::format("  m₁ = {:g} kg, m₂ = {:g} kg   l₁ = {:g} m   lc₁ = {:g} m, lc₂ = {:g} m (joint to centre of mass)\n"
-                        "  I₁ = {:g}, I₂ = {:g} kg·m² (about the centre of mass)   g = {:g} m/s², pulling along −y₀",
-                        p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2, p.g));
+  page.text(fmt::format("  m₁ = {} kg, m₂ = {} kg   l₁ = {} m   lc₁ = {} m, lc₂ = {} m (joint to centre of mass)\n"
+                        "  I₁ = {}, I₂ = {} kg·m² (about the centre of mass)   g = {} m/s², pulling along −y₀",
+                        typed(p.m1), typed(p.m2), typed(p.l1), typed(p.lc1), typed(p.lc2), typed(p.I1), typed(p.I2),
+                        typed(p.g)));
   page.text("  θ₁ from the x₀ axis, θ₂ from link 1; s₁ = sin θ₁, c₁₂ = cos(θ₁ + θ₂), and so on.");
   page.vector("θ", q, "rad", a.q.empty() ? std::string("--q, default ") + (arm.robot().configuration("qn")   ? "qn"
                                                    : arm.robot().configuration("qz") ? "qz"
@@ -98,8 +104,10 @@ int run(const Args& a) {
   page.equation("k₁ = ½ m₁ lc₁² θ̇₁² + ½ I₁ θ̇₁²");
   page.equation("k₂ = ½ m₂ (l₁² θ̇₁² + lc₂² (θ̇₁ + θ̇₂)² + 2 l₁ lc₂ c₂ θ̇₁ (θ̇₁ + θ̇₂)) + ½ I₂ (θ̇₁ + θ̇₂)²");
   page.equation("u₁ = m₁ g lc₁ s₁,   u₂ = m₂ g (l₁ s₁ + lc₂ s₁₂)       (zero at joint 1's height)");
-  page.text(fmt::format("  k₁ = {:.4f} J   k₂ = {:.4f} J   u₁ = {:.4f} J   u₂ = {:.4f} J", t.k1, t.k2, t.u1, t.u2));
-  page.text(fmt::format("  k = {:.4f} J   u = {:.4f} J   L = k − u = {:.4f} J", t.k, t.u, t.L));
+  page.text(fmt::format("  k₁ = {} J   k₂ = {} J   u₁ = {} J   u₂ = {} J", format_number(t.k1), format_number(t.k2),
+                        format_number(t.u1), format_number(t.u2)));
+  page.text(fmt::format("  k = {} J   u = {} J   L = k − u = {} J", format_number(t.k), format_number(t.u),
+                        format_number(t.L)));
   const LagrangeEnergies e = lagrange_energies(arm, q, qd);
   page.text("  The general code, link by link from each centre of mass's v_C and p_C, ω and I_C:");
   page.vector("k per link", e.k_link, "J", "½ m v_Cᵀ v_C + ½ ωᵀ I ω");
@@ -112,7 +120,7 @@ int run(const Args& a) {
   const auto step = [&](const std::string& label, const Eigen::Vector2d& by_hand, const VecX& general,
                         const std::string& unit) {
     page.text("  " + lesson::pad(label, 12) + "= " + pair(by_hand) + " " + unit + "   general code (autodiff): " +
-              sci(largest_difference(general, by_hand)) + " apart");
+              error_size(largest_difference(general, by_hand)) + " apart");
   };
 
   page.section("Step 2: ∂L/∂θ̇ (u does not depend on θ̇)");
@@ -133,7 +141,7 @@ int run(const Args& a) {
 
   page.section("Step 5: τ = d/dt ∂L/∂θ̇ − ∂L/∂θ, collected as τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + G(θ)");
   step("τ", t.tau, el.tau, "N·m");
-  const auto g = [](double v) { return fmt::format("{:g}", v); };
+  const auto g = typed;
   page.text("  With the link parameters substituted:");
   page.equation("M₁₁ = m₁lc₁² + m₂ (l₁² + lc₂² + 2 l₁lc₂ c₂) + I₁ + I₂");
   page.equation("    = " + g(p.m1) + "·" + g(p.lc1) + "² + " + g(p.m2) +
@@ -147,7 +155,7 @@ int run(const Args& a) {
                 g(p.l1) + ") " + g(p.g) + " c₁ + " + g(p.m2) + "·" + g(p.lc2) + "·" + g(p.g) + " c₁₂");
   page.equation("G₂ = m₂ lc₂ g c₁₂ = " + g(p.m2) + "·" + g(p.lc2) + "·" + g(p.g) + " c₁₂");
   page.matrix("M(θ)", t.M, "kg·m²");
-  page.text(fmt::format("  h = {:.4f} kg·m²", t.h));
+  page.text(fmt::format("  h = {} kg·m²", format_number(t.h)));
   page.matrix("C(θ, θ̇)", t.C, "N·m·s");
   page.vector("G(θ)", t.G, "N·m");
   page.text("  M θ̈ + C θ̇ + G = " + pair(t.M * qdd + t.C * qd + t.G) + " N·m, the τ of step 5");
@@ -176,8 +184,8 @@ int run(const Args& a) {
     const double d_ln = std::abs(lag - ne), d_hl = std::abs(hand - lag);
     worst_lagrange_ne = std::max(worst_lagrange_ne, d_ln);
     worst_hand_lagrange = std::max(worst_hand_lagrange, d_hl);
-    page.text("  " + lesson::pad(name, 10) + cell(hand) + cell(lag) + right(cell(ne), 14) + right(sci(d_ln), 17) +
-              right(sci(d_hl), 21) + "   " + unit);
+    page.text("  " + lesson::pad(name, 10) + cell(hand) + cell(lag) + right(cell(ne), 14) + right(error_size(d_ln), 17) +
+              right(error_size(d_hl), 21) + "   " + unit);
     rows.push_back({{"name", name}, {"by_hand", hand}, {"lagrange", lag}, {"newton_euler", ne}});
   };
   for (int i = 0; i < 2; ++i) row("τ" + lesson::sub(std::to_string(i + 1)), t.tau(i), tau_lagrange(i), tau_ne(i), "N·m");
@@ -190,7 +198,7 @@ int run(const Args& a) {
   for (int i = 0; i < 2; ++i) row("G" + lesson::sub(std::to_string(i + 1)), t.G(i), lt.G(i), G_ne(i), "N·m");
   page.text(fmt::format("  Largest difference: {} between Lagrange and Newton-Euler, {} between the hand\n"
                         "  derivation and the general code: rounding, the last digits of a double.",
-                        sci(worst_lagrange_ne), sci(worst_hand_lagrange)));
+                        error_size(worst_lagrange_ne), error_size(worst_hand_lagrange)));
   doc["comparison"] = rows;
   doc["tau"] = {{"by_hand", v2(t.tau)}, {"lagrange", cli::json_vector(tau_lagrange)},
                 {"newton_euler", cli::json_vector(tau_ne)}};
@@ -198,14 +206,14 @@ int run(const Args& a) {
   doc["newton_euler_terms"] = {{"M", cli::json_rows(M_ne)}, {"C", cli::json_rows(C_ne)}, {"G", cli::json_vector(G_ne)}};
   doc["largest_difference"] = {{"lagrange_vs_newton_euler", worst_lagrange_ne}, {"by_hand_vs_lagrange", worst_hand_lagrange}};
 
-  page.section(fmt::format("Energy is conserved: fdyn with τ = 0 from (θ, θ̇) for {:g} s", a.duration));
+  page.section(fmt::format("Energy is conserved: fdyn with τ = 0 from (θ, θ̇) for {} s", typed(a.duration)));
   FdynOptions free_swing;
   free_swing.dynamics.friction = false;
   free_swing.abs_tol = free_swing.rel_tol = 1e-10;
   free_swing.samples = 201;
   page.text(fmt::format("  With no torque and no friction the arm swings freely, trading k for u; k + u stays put up to\n"
                         "  the integrator's error (Dormand-Prince 5(4), tolerances {} absolute, {} relative).",
-                        sci(free_swing.abs_tol), sci(free_swing.rel_tol)));
+                        error_size(free_swing.abs_tol), error_size(free_swing.rel_tol)));
   const FdynResult swing = fdyn(arm, a.duration, q, qd, nullptr, free_swing);
   page.text("  " + right("t (s)", 7) + " " + right("θ₁", 10) + right("θ₂", 10) + right("k", 10) + right("u", 10) +
             right("k + u", 10) + right("k + u − E₀", 14));
@@ -217,14 +225,15 @@ int run(const Args& a) {
     ks.push_back(k);
     us.push_back(u);
     if (s % 25 == 0)
-      page.text(fmt::format("  {:>7.3f} {}{}{}{}{}{}  J", swing.t(s), cell(swing.q(s, 0)), cell(swing.q(s, 1)),
-                            cell(k), cell(u), cell(E), right(sci(E - audit.E0), 14)));
+      page.text(fmt::format("  {:>7} {}{}{}{}{}{}  J", format_number(swing.t(s), NumberStyle::decimals(3)),
+                            cell(swing.q(s, 0)), cell(swing.q(s, 1)),
+                            cell(k), cell(u), cell(E), right(error_size(E - audit.E0), 14)));
   }
-  page.text(fmt::format("  Largest drift |k + u − E₀| = {} J over {} samples, while {:.4f} J is traded between k\n"
+  page.text(fmt::format("  Largest drift |k + u − E₀| = {} J over {} samples, while {} J is traded between k\n"
                         "  and u. The stated bound, {} of the energy traded plus rounding ({} |E₀|), is {} J:\n"
                         "  {}.",
-                        sci(audit.drift), swing.t.size(), audit.scale, sci(energy_drift_allowed),
-                        sci(energy_rounding_allowed), sci(audit.bound),
+                        error_size(audit.drift), swing.t.size(), format_number(audit.scale), error_size(energy_drift_allowed),
+                        error_size(energy_rounding_allowed), error_size(audit.bound),
                         audit.conserved() ? "it holds; a wrong term in M, C or G would break it at the first digit"
                                           : "it is BROKEN: check M, C and G"));
   doc["energy"] = {{"t", times}, {"k", ks},           {"u", us},
@@ -237,7 +246,7 @@ int run(const Args& a) {
   drawn.robot = std::make_shared<const Model>(arm);
   lesson::FigureState::Motion motion{swing.t, swing.q, swing.qd,
                                      MatX(swing.q.rows(), swing.q.cols()),
-                                     fmt::format("this lesson's free swing ({:g} s)", a.duration)};
+                                     fmt::format("this lesson's free swing ({} s)", typed(a.duration))};
   for (Eigen::Index s = 0; s < swing.t.size(); ++s)
     motion.qdd.row(s) = accel(arm, swing.q.row(s).transpose(), swing.qd.row(s).transpose(),
                               VecX::Zero(arm.n()), free_swing.dynamics)
@@ -261,8 +270,8 @@ int main(int argc, char** argv) {
           "the\n"
           "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u "
           "along fdyn.\n"
-          "Default: twolink ({:g} kg, {:g} m links) at qn = [{:.4f} {:.4f}], θ̇ = [{}], θ̈ = [{}].",
-          p.m1, p.l1, qn(0), qn(1), a.qd, a.qdd),
+          "Default: twolink ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}].",
+          typed(p.m1), typed(p.l1), format_row(qn), a.qd, a.qdd),
       "lesson-lagrange");
   app.add_option("--q", a.q, "θ1,θ2 (rad) or a named configuration (default qn)");
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "commentary.hpp"
 #include "lesson.hpp"
 
@@ -54,7 +55,7 @@ int run(const Args& a) {
   for (int i = 0; i < m.n(); ++i) {
     const std::string k = std::to_string(i + 1);
     const Body& b = m.body(i);
-    page.text(fmt::format("\n  link {}  (i = {}):  m = {:g} kg", k, i, b.m));
+    page.text(fmt::format("\n  link {}  (i = {}):  m = {} kg", k, i, format_number(b.m, NumberStyle::shortest())));
     page.vector(framed("P", std::to_string(i), k), d.P[i], "m", "origin of {" + k + "} in {" + std::to_string(i) + "}");
     page.vector(framed("P", k, "C" + k), b.P_c, "m", "centre of mass in {" + k + "}");
     page.vector(framed("ω", k, k), d.omega[i], "rad/s", "(1)");
@@ -106,9 +107,9 @@ int run(const Args& a) {
     }();
     // Joint 1's own torque in that spin is its friction alone: say so only where there is some.
     const std::string spin_effect =
-        std::abs(joint1) > 1e-9 ? fmt::format("joint 1's\nfriction ({:.1f} N·m here) and the centripetal forces it causes in the "
+        std::abs(joint1) > 1e-9 ? fmt::format("joint 1's\nfriction ({} N·m here) and the centripetal forces it causes in the "
                                               "links beyond",
-                                              joint1)
+                                              format_number(joint1, NumberStyle::decimals(1)))
                                 : "the\ncentripetal forces joint 1's spin causes in the links beyond (it has no friction)";
     page.try_this(fmt::format("--gravity 0,0,0 makes every torque vanish at rest; --qd {} shows {}.", spin_qd,
                               spin_effect));
@@ -140,15 +141,16 @@ int main(int argc, char** argv) {
   const VecX tau = rne(puma, qn, zero, zero);
   const Vec3& g = puma.robot().gravity;
   CLI::App app(fmt::format("Lesson 3: the iterative Newton-Euler algorithm, every outward and inward step printed.\n"
-                           "Default: {} at qn at rest, ending in τ₂ = {:.4f} and τ₃ = {:.4f} N·m.",
-                           puma.robot().name, tau(1), tau(2)),
+                           "Default: {} at qn at rest, ending in τ₂ = {} and τ₃ = {} N·m.",
+                           puma.robot().name, format_number(tau(1)), format_number(tau(2))),
                "lesson-newton-euler");
   cli::add_robot_options(app, a.robot);
   app.add_option("--q", a.q, "joint coordinates (numbers or a named configuration; default qn)");
   app.add_option("--qd", a.qd, "joint velocities (default zero)");
   app.add_option("--qdd", a.qdd, "joint accelerations (default zero)");
   app.add_option("--gravity", a.gravity,
-                 fmt::format("X,Y,Z (default the robot's own; {}: {:g},{:g},{:g})", puma.robot().name, g.x(), g.y(), g.z()));
+                 fmt::format("X,Y,Z (default the robot's own; {}: {})", puma.robot().name,
+                             format_row(g, NumberStyle::shortest(), ",")));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;

@@ -8,6 +8,7 @@
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/motion_sampling.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -34,7 +35,11 @@ nlohmann::json v3(const Vec3& v) { return to_json_vector(v); }
 
 using lesson::csv;
 
-std::string sci(double value) { return fmt::format("{:.1e}", value); }
+/// An error's size: two significant digits are all it needs.
+std::string error_size(double value) { return format_number(value, NumberStyle::significant(2)); }
+
+/// A parameter as a person types it: 30, 0.5, 1e-05.
+std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
 
 nlohmann::json fd_json(const FiniteDifference& d, const Vec3& formula) {
   return {{"value", v3(d.value)}, {"error_bound", d.error_bound}, {"h", d.h},
@@ -57,7 +62,7 @@ int run(const Args& a) {
              c_omega_dot = lesson::vector_or(a.c_omega_dot, "--c-omega-dot", e.wheel_omegadot);
   constexpr double longest_step = 0.5;  // s: beyond it the differences say nothing about t = 0
   if (!(a.h > 0) || !std::isfinite(a.h) || a.h > longest_step)
-    throw cli::UsageError(fmt::format("--h must be a positive step of at most {:g} s", longest_step));
+    throw cli::UsageError(fmt::format("--h must be a positive step of at most {} s", typed(longest_step)));
   const bool fixed = Q.velocity.isZero(0) && Q.acceleration.isZero(0);
 
   lesson::Page page(a.json);
@@ -66,11 +71,12 @@ int run(const Args& a) {
   page.text("A body {B} moves relative to a frame {A}: its origin accelerates, it turns with ᴬΩ_B and\n"
             "spins up with ᴬΩ̇_B. How fast does a point Q of the body accelerate, seen from {A}?");
   page.text(fmt::format(
-      "The worked example (the defaults): an arm on a turntable, {:g}° round from {{A}}'s x axis,\n"
-      "turning at {:g} rad/s and speeding up at {:g} rad/s², on a cart accelerating at {:g} m/s²;\n"
-      "Q sits {:g} m out on it. Its numbers are {}:\n{}.",
-      e.rpy.z() * 180 / M_PI, e.body.omega.norm(), e.body.omegadot.norm(), e.body.vdot.norm(),
-      e.point.position.norm(), examples::to_string(e.provenance.source), e.provenance.note));
+      "The worked example (the defaults): an arm on a turntable, {}° round from {{A}}'s x axis,\n"
+      "turning at {} rad/s and speeding up at {} rad/s², on a cart accelerating at {} m/s²;\n"
+      "Q sits {} m out on it. Its numbers are {}:\n{}.",
+      typed(e.rpy.z() * 180 / M_PI), typed(e.body.omega.norm()), typed(e.body.omegadot.norm()),
+      typed(e.body.vdot.norm()), typed(e.point.position.norm()), examples::to_string(e.provenance.source),
+      e.provenance.note));
 
   page.section("Definitions: accelerations are the time derivatives of velocities");
   page.equation("ᴮV̇_Q = d/dt ᴮV_Q = lim_{Δt→0} (ᴮV_Q(t + Δt) − ᴮV_Q(t)) / Δt");
@@ -105,9 +111,9 @@ int run(const Args& a) {
   page.vector("relative", t.relative, "m/s²", fixed ? "ᴬ_BR ᴮV̇_Q: zero as well" : "ᴬ_BR ᴮV̇_Q");
   page.vector("ᴬV̇_Q", t.total, "m/s²", "the sum");
   page.vector("ᴬV_Q", vel.total, "m/s", "Q's velocity, for comparison");
-  page.text(fmt::format("  |ᴬV̇_Q| = {:.4f} m/s². Neither the origin's velocity ᴬV_BORG nor Q's velocity ᴬV_Q\n"
+  page.text(fmt::format("  |ᴬV̇_Q| = {} m/s². Neither the origin's velocity ᴬV_BORG nor Q's velocity ᴬV_Q\n"
                         "  enters: only Q's velocity within the body, ᴮV_Q, does (in the Coriolis term).",
-                        t.total.norm()));
+                        format_number(t.total.norm())));
   doc["linear"] = {{"r", v3(B.R * Q.position)}, {"origin", v3(t.origin)}, {"tangential", v3(t.tangential)},
                    {"centripetal", v3(t.centripetal)}, {"coriolis", v3(t.coriolis)},
                    {"relative", v3(t.relative)}, {"total", v3(t.total)}, {"velocity", v3(vel.total)}};
@@ -121,9 +127,9 @@ int run(const Args& a) {
   const PathFunction Q_of_t = quadratic_path(Q.position, Q.velocity, Q.acceleration);
   const FiniteDifference fd = finite_difference_point_acceleration(B_of_t, Q_of_t, 0, a.h);
   page.vector("formula", t.total, "m/s²");
-  page.vector(fmt::format("h = {:g} s", a.h), fd.value, "m/s²", "finite difference");
+  page.vector(fmt::format("h = {} s", typed(a.h)), fd.value, "m/s²", "finite difference");
   page.text(fmt::format("  |difference| = {} m/s²  ≤  bound {} m/s²  (Richardson: h against 2h, + rounding)",
-                        sci((fd.value - t.total).norm()), sci(fd.error_bound)));
+                        error_size((fd.value - t.total).norm()), error_size(fd.error_bound)));
   page.text("\n  The error of the central difference falls as h²: ten times smaller h, a hundred times\n"
             "  smaller error, until rounding (≈ ε|x|/h²) takes over.");
   page.text("        h      |difference|     bound");
@@ -131,7 +137,7 @@ int run(const Args& a) {
   for (double h : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
     const FiniteDifference d = finite_difference_point_acceleration(B_of_t, Q_of_t, 0, h);
     const double error = (d.value - t.total).norm();
-    page.text(fmt::format("  {:>9g}   {:>12}   {:>9}  m/s²", h, sci(error), sci(d.error_bound)));
+    page.text(fmt::format("  {:>9}   {:>12}   {:>9}  m/s²", typed(h), error_size(error), error_size(d.error_bound)));
     convergence.push_back({{"h", h}, {"difference", error}, {"error_bound", d.error_bound}});
   }
   doc["linear_fd"] = fd_json(fd, t.total);
@@ -156,9 +162,9 @@ int run(const Args& a) {
       quadratic_pose(Mat3::Identity(), Q.position, Vec3::Zero(), Vec3::Zero(), c_omega, c_omega_dot);
   const FiniteDifference fd_w = finite_difference_angular_acceleration(compose_poses(B_of_t, C_in_B), 0, a.h);
   page.equation("ᴬΩ̇_C ≈ (ᴬΩ_C(h) − ᴬΩ_C(−h)) / 2h,   ᴬΩ_C(t) ≈ log(ᴬ_CR(t + h) ᴬ_CR(t − h)ᵀ) / 2h");
-  page.vector(fmt::format("h = {:g} s", a.h), fd_w.value, "rad/s²", "finite difference of ᴬ_CR = ᴬ_BR ᴮ_CR");
-  page.text(fmt::format("  |difference| = {} rad/s²  ≤  bound {} rad/s²", sci((fd_w.value - wd.total).norm()),
-                        sci(fd_w.error_bound)));
+  page.vector(fmt::format("h = {} s", typed(a.h)), fd_w.value, "rad/s²", "finite difference of ᴬ_CR = ᴬ_BR ᴮ_CR");
+  page.text(fmt::format("  |difference| = {} rad/s²  ≤  bound {} rad/s²", error_size((fd_w.value - wd.total).norm()),
+                        error_size(fd_w.error_bound)));
   doc["angular_velocity"] = {{"frame", v3(w.frame)}, {"relative", v3(w.relative)}, {"total", v3(w.total)}};
   doc["angular"] = {{"c_omega", v3(c_omega)}, {"c_omega_dot", v3(c_omega_dot)}, {"frame", v3(wd.frame)},
                     {"relative", v3(wd.relative)}, {"cross", v3(wd.cross)}, {"total", v3(wd.total)}};
@@ -186,10 +192,10 @@ int main(int argc, char** argv) {
       fmt::format(
           "Lesson 1: the acceleration of a point of a moving body, term by term, and the\n"
           "composition of angular accelerations, each checked against finite differences.\n"
-          "Default: an arm at {:g}° turning at Ω = [{}] rad/s, Ω̇ = [{}] rad/s², on a cart\n"
-          "accelerating at {:g} m/s²; Q = [{}] m in the arm; a wheel spinning at {:g} rad/s on it.",
-          e.rpy.z() * 180 / M_PI, csv(e.body.omega), csv(e.body.omegadot), e.body.vdot.norm(),
-          csv(e.point.position), e.wheel_omega.norm()),
+          "Default: an arm at {}° turning at Ω = [{}] rad/s, Ω̇ = [{}] rad/s², on a cart\n"
+          "accelerating at {} m/s²; Q = [{}] m in the arm; a wheel spinning at {} rad/s on it.",
+          typed(e.rpy.z() * 180 / M_PI), csv(e.body.omega), csv(e.body.omegadot), typed(e.body.vdot.norm()),
+          csv(e.point.position), typed(e.wheel_omega.norm())),
       "lesson-rigid-body-acceleration");
   Args a;
   app.add_option("--omega", a.omega, "ᴬΩ_B, X,Y,Z (rad/s, in {A})")->default_str(csv(e.body.omega));

@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "commentary.hpp"
 #include "lesson.hpp"
 
@@ -30,6 +31,9 @@ struct Args {
   bool json = false;
 };
 
+/// A parameter as a person types it: 10, 9.8, 0.5.
+std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
+
 int run(const Args& a) {
   const VecX theta = cli::fixed_vector(a.angles, 2, "--angles");
   if (!(a.l1 > 0 && a.l2 > 0)) throw cli::UsageError("--l1 and --l2 must be positive lengths");
@@ -37,8 +41,8 @@ int run(const Args& a) {
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
   page.title("Lesson 6 — Static forces: τ = J(q)ᵀ F_tip");
-  page.text(fmt::format("What joint torques hold a {:g} kg weight at the tip of the two-link arm?",
-                        a.mass));
+  page.text(fmt::format("What joint torques hold a {} kg weight at the tip of the two-link arm?",
+                        typed(a.mass)));
 
   page.section("Dimensions");
   page.text("  τ is n×1, J is 6×n, F is 6×1: Jᵀ (n×6) times F (6×1) gives n torques.\n"
@@ -49,27 +53,29 @@ int run(const Args& a) {
   page.equation("J = [ −l₁s₁ − l₂s₁₂   −l₂s₁₂ ;  l₁c₁ + l₂c₁₂   l₂c₁₂ ]");
   page.equation("Jᵀ = [ −l₁s₁ − l₂s₁₂   l₁c₁ + l₂c₁₂ ;  −l₂s₁₂   l₂c₁₂ ]");
   const double weight = a.mass * a.g;
-  page.text(fmt::format("  F_tip = [0, −m g] = [0, −{:g}] N   (m = {:g} kg, g = {:g} m/s²)", weight, a.mass, a.g));
+  page.text(fmt::format("  F_tip = [0, −m g] = [0, −{}] N   (m = {} kg, g = {} m/s²)", typed(weight), typed(a.mass),
+                        typed(a.g)));
   const examples::StaticsArm& e = example();
   page.text(fmt::format(
       "  Where the example's numbers come from:\n"
-      "    m = {:g} kg, θ₁ = {:g}, θ₂ = {:g}, g = {:g} m/s² (m g = {:g} N): {}\n      ({})\n"
-      "    l₁ = {:g} m, l₂ = {:g} m, links of {:g} kg: {}\n      ({})",
-      e.load_mass, e.theta(0), e.theta(1), e.g, -e.tip_force()(1),
-      examples::to_string(e.load.source), e.load.note, e.l1, e.l2, e.link_mass,
+      "    m = {} kg, θ₁ = {}, θ₂ = {}, g = {} m/s² (m g = {} N): {}\n      ({})\n"
+      "    l₁ = {} m, l₂ = {} m, links of {} kg: {}\n      ({})",
+      typed(e.load_mass), typed(e.theta(0)), typed(e.theta(1)), typed(e.g), typed(-e.tip_force()(1)),
+      examples::to_string(e.load.source), e.load.note, typed(e.l1), typed(e.l2), typed(e.link_mass),
       examples::to_string(e.arm.source), e.arm.note));
 
   page.section("At θ₁ = θ₂ = 0");
   page.equation(fmt::format(
-      "τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0:g}] = [ −{0:g} (l₁ + l₂) ; −{0:g} l₂ ]", weight));
+      "τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0}] = [ −{0} (l₁ + l₂) ; −{0} l₂ ]", typed(weight)));
   const Eigen::Vector2d F(0, -weight);
   const Eigen::Vector2d tau0 = planar_2r_statics(a.l1, a.l2, 0, 0, F);
-  page.text(fmt::format("  with l₁ = {:g} m, l₂ = {:g} m:  τ = [ {:.4f}, {:.4f} ] N·m", a.l1, a.l2, tau0(0), tau0(1)));
+  page.text(fmt::format("  with l₁ = {} m, l₂ = {} m:  τ = [ {} ] N·m", typed(a.l1), typed(a.l2),
+                        format_row(tau0, NumberStyle::toolbox(), ", ")));
   doc["tau_zero"] = {tau0(0), tau0(1)};
 
-  page.section(fmt::format("At θ₁ = {:g}, θ₂ = {:g} rad (--angles)", theta(0), theta(1)));
+  page.section(fmt::format("At θ₁ = {}, θ₂ = {} rad (--angles)", typed(theta(0)), typed(theta(1))));
   const Eigen::Vector2d tau = planar_2r_statics(a.l1, a.l2, theta(0), theta(1), F);
-  page.text(fmt::format("  τ = Jᵀ F = [ {:.4f}, {:.4f} ] N·m", tau(0), tau(1)));
+  page.text(fmt::format("  τ = Jᵀ F = [ {} ] N·m", format_row(tau, NumberStyle::toolbox(), ", ")));
   page.text("  Only the horizontal lever arms count: raising the arm towards vertical unloads the joints.\n"
             "  Sign: F_tip is the weight itself, so τ is the weight's moment about each joint; the motors\n"
             "  hold the load with torques of the same size and the opposite sign.");
@@ -93,8 +99,8 @@ int run(const Args& a) {
   const VecX q_robot = cli::joint_vector(robot, "", "--robot");  // qn, else qz, else zeros
   const Vec3& g_world = robot.robot().gravity;  // the base's upward acceleration: "up" is along it
   const Vec3 hold = g_world.norm() > 0 ? Vec3(a.payload * g_world) : Vec3::Zero();
-  page.section(fmt::format("The {} at {} holding {:g} kg: the tool pushes up, F = m g = [{:g} {:g} {:g}] N",
-                           robot.robot().name, pose, a.payload, hold.x(), hold.y(), hold.z()));
+  page.section(fmt::format("The {} at {} holding {} kg: the tool pushes up, F = m g = [{}] N",
+                           robot.robot().name, pose, typed(a.payload), format_row(hold, NumberStyle::shortest())));
   const VecX tau_puma = statics_force(robot, q_robot, hold);
   const std::string tau_unit = lesson::joint_units(robot, "N·m", "N");
   page.vector("τ = J_pᵀ F", tau_puma, tau_unit, "what the motors add to hold the load");
@@ -106,9 +112,9 @@ int run(const Args& a) {
     const Eigen::Vector2d tau_up = planar_2r_statics(a.l1, a.l2, elbow_up(0), elbow_up(1), F);
     // Link 2 vertical puts the load on joint 2's axis: its lever arm, and τ₂, vanish (to rounding).
     const bool vanishes = std::abs(tau_up(1)) <= 1e-12 * (std::abs(weight) * a.l2 + 1);
-    const std::string effect = vanishes ? "τ₂ drops to zero" : fmt::format("τ₂ = {:.4f} N·m", tau_up(1));
-    page.try_this(fmt::format("--angles {:g},{:.4f} bends the elbow up: {}. Which pose needs least torque?",
-                              elbow_up(0), elbow_up(1), effect));
+    const std::string effect = vanishes ? "τ₂ drops to zero" : fmt::format("τ₂ = {} N·m", format_number(tau_up(1)));
+    page.try_this(fmt::format("--angles {},{} bends the elbow up: {}. Which pose needs least torque?",
+                              typed(elbow_up(0)), format_number(elbow_up(1)), effect));
   }
   doc["lesson"] = "statics";
   lesson::FigureState drawn;  // the figure draws this run's arm, load and pose
@@ -128,10 +134,11 @@ int main(int argc, char** argv) {
   const examples::StaticsArm& e = example();
   CLI::App app(
       fmt::format(
-          "Lesson 6: static forces τ = JᵀF — the two-link arm holding {0:g} kg at its tip.\n"
-          "Default: the lecture's example, l1 = {1:g} m, l2 = {2:g} m, θ1 = {3:g}, θ2 = {4:g},\n"
-          "F_tip = [0 {5:g}] N (g = {6:g} m/s²).",
-          e.load_mass, e.l1, e.l2, e.theta(0), e.theta(1), e.tip_force()(1), e.g),
+          "Lesson 6: static forces τ = JᵀF — the two-link arm holding {0} kg at its tip.\n"
+          "Default: the lecture's example, l1 = {1} m, l2 = {2} m, θ1 = {3}, θ2 = {4},\n"
+          "F_tip = [0 {5}] N (g = {6} m/s²).",
+          typed(e.load_mass), typed(e.l1), typed(e.l2), typed(e.theta(0)), typed(e.theta(1)),
+          typed(e.tip_force()(1)), typed(e.g)),
       "lesson-statics");
   Args a;
   app.add_option("--l1", a.l1, "length of link 1 (m)")->capture_default_str();

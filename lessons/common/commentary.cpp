@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "dynlab/util/number_format.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -25,23 +27,30 @@ std::string joint_list(const std::vector<int>& joints) {
   return s;
 }
 
+/// A change with its sign always shown: "+3.1416", "-0.5000" (toolbox digits).
+std::string signed_change(double value) {
+  const std::string text = format_number(value);
+  return text[0] == '-' ? text : "+" + text;
+}
+
 }  // namespace
 
 std::string base_load(const Vec6& base_wrench, const Vec3& gravity, double total_mass, bool at_rest) {
   const Vec3 f = base_wrench.head<3>();
   const double g = gravity.norm();
-  if (g == 0) return fmt::format("no gravity: the base carries no weight (|f| = {:.4f} N, the links' motion)", f.norm());
+  if (g == 0) return fmt::format("no gravity: the base carries no weight (|f| = {} N, the links' motion)",
+                                   format_number(f.norm()));
   const Vec3 up = gravity / g;
   const double along = f.dot(up), weight = total_mass * g, rest = along - weight;
   const std::string name = component_name(up);
   if (at_rest)
-    return fmt::format("at rest the base carries the weight: {} = {:.4f} N = m g ({:.4f} kg × {:.4f} m/s²)", name,
-                       along, total_mass, g);
+    return fmt::format("at rest the base carries the weight: {} = {} N = m g ({} kg × {} m/s²)", name,
+                       format_number(along), format_number(total_mass), format_number(g));
   if (std::abs(rest) <= 1e-9 * (1 + weight))
-    return fmt::format("the base carries {} = {:.4f} N along gravity: m g alone (no acceleration along it)", name,
-                       along);
-  return fmt::format("the base carries {} = {:.4f} N along gravity: m g = {:.4f} N, {:+.4f} N of acceleration", name,
-                     along, weight, rest);
+    return fmt::format("the base carries {} = {} N along gravity: m g alone (no acceleration along it)", name,
+                       format_number(along));
+  return fmt::format("the base carries {} = {} N along gravity: m g = {} N, {} N of acceleration", name,
+                     format_number(along), format_number(weight), signed_change(rest));
 }
 
 std::string heaviest_joint(const MatX& torques) {
@@ -50,8 +59,8 @@ std::string heaviest_joint(const MatX& torques) {
   torques.row(0).cwiseAbs().maxCoeff(&joint);
   const double start = torques(0, joint), end = torques(torques.rows() - 1, joint);
   const char* trend = std::abs(end) < std::abs(start) ? "falling" : std::abs(end) > std::abs(start) ? "rising" : "staying";
-  return fmt::format("joint {} carries the most weight at first ({:.4f} N·m), {} to {:.4f} N·m", joint + 1, start,
-                     trend, end);
+  return fmt::format("joint {} carries the most weight at first ({} N·m), {} to {} N·m", joint + 1,
+                     format_number(start), trend, format_number(end));
 }
 
 std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joint) {
@@ -64,7 +73,8 @@ std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joi
   else if (std::abs(total - from_friction) <= 1e-9 * (1 + std::abs(total)))
     share = "entirely friction";
   else
-    share = fmt::format("{:.0f} % friction", 100 * std::abs(from_friction) / std::abs(total));
+    share = fmt::format("{} % friction", format_number(100 * std::abs(from_friction) / std::abs(total),
+                                                       NumberStyle::decimals(0)));
   std::vector<int> loaded;
   for (Eigen::Index k = 0; k < tau.size(); ++k)
     if (k != j && std::abs(tau(k)) > scale) loaded.push_back(static_cast<int>(k));
