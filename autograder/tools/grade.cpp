@@ -19,6 +19,7 @@
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/gradescope_package.hpp"
 #include "dynlab/grader/report.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -109,9 +110,9 @@ int run_batch(const Args& args, const Assignment& a) {
   };
   const BatchSummary s = grade_batch(a, load_sets(a, which), o);
   if (!args.quiet)
-    std::cout << fmt::format("{} students: {} graded, {} already graded before, {} errors in {:.1f} s\n"
+    std::cout << fmt::format("{} students: {} graded, {} already graded before, {} errors in {} s\n"
                              "  gradebook: {}   class report: {}\n",
-                             s.students, s.graded, s.skipped, s.errors, s.seconds,
+                             s.students, s.graded, s.skipped, s.errors, format_number(s.seconds, NumberStyle::decimals(1)),
                              (fs::path(args.out) / "gradebook.csv").string(),
                              (fs::path(args.out) / "class-report.html").string());
   return s.errors ? 1 : 0;

@@ -9,6 +9,7 @@
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/escape.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::ethics::detail {
 
@@ -60,7 +61,8 @@ plot2d::Diagram arm_diagram(const Catalogue& catalogue, const SafetyExercise& ex
   const Vector2d u(exercise.direction(a), exercise.direction(b));
   const ForceThreshold* threshold = catalogue.thresholds.find(exercise.region);
   const std::string region =
-      threshold ? fmt::format("{}\n{:g} N threshold", escape_markup(threshold->title), threshold->force)
+      threshold ? fmt::format("{}\n{} N threshold", escape_markup(threshold->title),
+                                format_number(threshold->force, NumberStyle::shortest()))
                 : std::string();
   const std::string label = trim(stated_force).empty()
                                 ? std::string("<i>u</i>")

@@ -10,6 +10,7 @@
 
 #include "dynlab/ethics/safety.hpp"
 #include "dynlab/ethics/text.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::ethics {
 
@@ -48,7 +49,7 @@ std::optional<bool> stated_verdict(const std::string& text) {
 }
 
 std::string force_text(double f) {
-  return std::isinf(f) ? std::string("unlimited") : fmt::format("{:.1f} N", f);
+  return std::isinf(f) ? std::string("unlimited") : format_number(f, NumberStyle::decimals(1)) + " N";
 }
 
 
@@ -160,12 +161,12 @@ std::vector<CheckResult> check_safety(const CheckInput& in, const AutomaticCheck
                                                 : "wrong: check whether any joint feels it");
       } else {
         r.passed = std::abs(*f - expected) <= std::max(tol * std::abs(expected), 0.05);
-        r.message = *r.passed ? fmt::format("{} agrees with dynlab's value (within {:g} %)",
-                                            stated, 100 * tol)
+        r.message = *r.passed ? fmt::format("{} agrees with dynlab's value (within {} %)",
+                                            stated, format_number(100 * tol, NumberStyle::shortest()))
                               : fmt::format(
-                                    "{} differs from dynlab's value by more than {:g} %: check "
+                                    "{} differs from dynlab's value by more than {} %: check "
                                     "J_pᵀu, the torque limits and which joint saturates first",
-                                    stated, 100 * tol);
+                                    stated, format_number(100 * tol, NumberStyle::shortest()));
       }
     } else if (field.id == "limiting_joint") {
       const auto j = stated_joint(stated);
@@ -184,8 +185,9 @@ std::vector<CheckResult> check_safety(const CheckInput& in, const AutomaticCheck
         r.message = *r.passed ? "agrees with the threshold comparison"
                               : fmt::format(
                                     "disagrees with comparing the forces with the {} "
-                                    "threshold ({:g} N)",
-                                    lower(ref.threshold.title), ref.threshold.force);
+                                    "threshold ({} N)",
+                                    lower(ref.threshold.title),
+                                    format_number(ref.threshold.force, NumberStyle::shortest()));
       }
     }
     if (in.options.reveal_reference && !reference.empty())
@@ -207,8 +209,8 @@ const std::map<std::string, CheckFunction>& automatic_checks() {
 }
 
 std::string format_points(double x) {
-  const double r = std::round(x * 100) / 100;
-  return std::abs(r - std::round(r)) < 1e-9 ? fmt::format("{:.0f}", r) : fmt::format("{:g}", r);
+  // To the hundredth, as typed: "4", "2.5", "1.33" (never "4.00" or "-0").
+  return format_number(std::round(x * 100) / 100, NumberStyle::shortest());
 }
 
 }  // namespace dynlab::ethics

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "arm_figure.hpp"
+#include "checks.hpp"
 #include "dynlab/document/document.hpp"
 #include "dynlab/document/markup.hpp"
 #include "dynlab/document/pdf_output.hpp"
@@ -16,6 +17,7 @@
 #include "dynlab/plot2d/figure.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::ethics {
 
@@ -80,11 +82,6 @@ std::string area_list(const Catalogue& c, const Scenario& s) {
   return out;
 }
 
-std::string points(double x) {
-  const double r = std::round(x * 100) / 100;
-  return std::abs(r - std::round(r)) < 1e-9 ? fmt::format("{:.0f}", r) : fmt::format("{:g}", r);
-}
-
 /// The stated force as the figure's label: "300" -> "300 N".
 std::string force_label(const std::string& value) {
   const auto f = parse_stated_force(value);
@@ -141,19 +138,19 @@ std::string export_markdown(const Catalogue& catalogue, const Scenario& scenario
     s += fmt::format("## Q{}: {}\n\n", i + 1, scenario.questions[i]);
     s += reflection.answered(i) ? trim(reflection.answers[i]) + "\n\n" : "*(no answer)*\n\n";
   }
-  s += fmt::format("## Automatic checks: {} of {} points\n\n", points(report.automatic_points()),
-                   points(report.automatic_max()));
+  s += fmt::format("## Automatic checks: {} of {} points\n\n", format_points(report.automatic_points()),
+                   format_points(report.automatic_max()));
   s += "| check | points | |\n|---|---|---|\n";
   for (const CheckResult& c : report.checks) {
     if (!c.passed.has_value()) continue;
     std::string message = c.message;
     for (std::size_t p = 0; (p = message.find('|', p)) != std::string::npos; p += 2)
       message.replace(p, 1, "\\|");
-    s += fmt::format("| {} {} | {}/{} | {} |\n", *c.passed ? "✓" : "✗", c.name, points(c.points),
-                     points(c.max), message);
+    s += fmt::format("| {} {} | {}/{} | {} |\n", *c.passed ? "✓" : "✗", c.name, format_points(c.points),
+                     format_points(c.max), message);
   }
   s += fmt::format("\nThe remaining {} points are graded by the instructor with the rubric.\n",
-                   points(report.manual_max()));
+                   format_points(report.manual_max()));
   return s;
 }
 
@@ -167,7 +164,7 @@ using document::TextStyle;
 /// its lines beside them).
 TextStyle type(double size, const std::string& face = "", Rgb colour = {0.1, 0.1, 0.1}) {
   TextStyle s;
-  s.font = "DejaVu Sans " + (face.empty() ? "" : face + " ") + fmt::format("{:g}", size);
+  s.font = "DejaVu Sans " + (face.empty() ? "" : face + " ") + format_number(size, NumberStyle::shortest());
   s.colour = colour;
   s.leading = size * 0.25;
   s.space_after = 0;
@@ -334,15 +331,15 @@ void write_answers(ReflectionPdf& w, const Scenario& scenario, const Reflection&
 void write_checks(ReflectionPdf& w, const Catalogue& catalogue, const GradeReport& report) {
   w.pdf.ensure(80);
   w.pdf.skip(4);
-  w.text(fmt::format("Automatic checks: {} of {} points", points(report.automatic_points()),
-                     points(report.automatic_max())),
+  w.text(fmt::format("Automatic checks: {} of {} points", format_points(report.automatic_points()),
+                     format_points(report.automatic_max())),
          w.heading, 4);
   for (const CheckResult& c : report.checks) {
     if (!c.passed.has_value()) continue;
     const std::string color = *c.passed ? "#009E73" : "#D55E00";
     w.text(fmt::format("<span foreground=\"{}\"><b>{}</b></span>  <b>{}</b>  {}/{}  —  {}", color,
-                       *c.passed ? "✓" : "✗", escape_markup(c.name), points(c.points),
-                       points(c.max), escape_markup(c.message)),
+                       *c.passed ? "✓" : "✗", escape_markup(c.name), format_points(c.points),
+                       format_points(c.max), escape_markup(c.message)),
            w.small, 2);
   }
   w.pdf.skip(4);
@@ -350,7 +347,7 @@ void write_checks(ReflectionPdf& w, const Catalogue& catalogue, const GradeRepor
   for (const RubricCriterion& c : catalogue.rubric.criteria) criteria.push_back(lower(c.title));
   w.text(escape_markup(fmt::format(
              "The remaining {} points are graded by the instructor with the rubric: {}.",
-             points(report.manual_max()), fmt::join(criteria, "; "))),
+             format_points(report.manual_max()), fmt::join(criteria, "; "))),
          w.tiny, 0);
 }
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "checks.hpp"
 #include "dynlab/ethics/grading.hpp"
 #include "dynlab/ethics/reflection.hpp"
 #include "dynlab/ethics/safety.hpp"
@@ -477,10 +478,10 @@ class Session {
       out_ << "\n"
            << bold("All questions answered.")
            << fmt::format(
-                  " Automatic checks: {:g} of {:g} points; the rest ({:g} points) is graded by "
+                  " Automatic checks: {} of {} points; the rest ({} points) is graded by "
                   "your instructor.\n",
-                  std::round(report.automatic_points() * 10) / 10, report.automatic_max(),
-                  report.manual_max());
+                  format_points(report.automatic_points()), format_points(report.automatic_max()),
+                  format_points(report.manual_max()));
       out_ << "Details: ethics-reflection --answers " << file_.path() << "\n"
            << "PDF and Markdown: ethics-reflection --answers " << file_.path() << " --export DIR\n";
       out_ << dim("You can still change answers: :edit N, :edit safety, :show; :quit or Ctrl-D "

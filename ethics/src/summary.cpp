@@ -17,6 +17,7 @@
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::ethics {
 
@@ -43,6 +44,16 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Automatic points in a table column: "2.5 of 4" (one decimal, the maximum as typed).
+std::string score(double points, double max) {
+  return format_number(points, NumberStyle::decimals(1)) + " of " + format_number(max, NumberStyle::shortest());
+}
+
+/// A reference force: "213.4 N", or "unlimited" when no joint limits it.
+std::string force(double newtons) {
+  return std::isinf(newtons) ? std::string("unlimited") : format_number(newtons, NumberStyle::decimals(1)) + " N";
 }
 
 /// Replaces whole-word, case-insensitive occurrences of `word` in `text`.
@@ -195,10 +206,8 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     }
     completion_table.row({Cell::text(id), Cell::text(std::to_string(list.size()), "n"),
                           Cell::text(std::to_string(all), "n"),
-                          Cell::text(fmt::format("{:.0f}", median(w)), "n"),
-                          Cell::text(fmt::format("{:.1f} of {:g}",
-                                                 pts / static_cast<double>(list.size()), max),
-                                     "n")});
+                          Cell::text(format_number(median(w), NumberStyle::decimals(0)), "n"),
+                          Cell::text(score(pts / static_cast<double>(list.size()), max), "n")});
     completion.categories.push_back(escape_markup(id));
     submitted.push_back(static_cast<double>(list.size()));
     done.push_back(all);
@@ -220,7 +229,7 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
     lengths.show_counts = true;
     const double mean =
         std::accumulate(words.begin(), words.end(), 0.0) / static_cast<double>(words.size());
-    lengths.reference_lines = {{mean, fmt::format("mean {:.0f}", mean)}};
+    lengths.reference_lines = {{mean, "mean " + format_number(mean, NumberStyle::decimals(0))}};
     figures += image(lengths, 330, 220, "histogram: words per reflection");
   }
   page.markup(figures + "</div>\n");
@@ -292,14 +301,10 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
       safety.row(row);
       Cell reference = Cell::text(
           fmt::format("reference ({}): force along u {}, limiting joint {}, strongest {}, safe: {} "
-                      "(threshold {:g} N, {})",
-                      s.safety->robot,
-                      std::isinf(ref.force_along) ? std::string("unlimited")
-                                                  : fmt::format("{:.1f} N", ref.force_along),
-                      ref.limiting_joint,
-                      std::isinf(ref.strongest) ? std::string("unlimited")
-                                                : fmt::format("{:.1f} N", ref.strongest),
-                      ref.safe ? "yes" : "no", ref.threshold.force, ref.threshold.title),
+                      "(threshold {} N, {})",
+                      s.safety->robot, force(ref.force_along), ref.limiting_joint, force(ref.strongest),
+                      ref.safe ? "yes" : "no", format_number(ref.threshold.force, NumberStyle::shortest()),
+                      ref.threshold.title),
           "meta");
       reference.colspan = 5;
       safety.row({reference});
@@ -339,9 +344,7 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
         {Cell::text(e.label), Cell::text(e.scenario->id),
          Cell::text(fmt::format("{} of {}", e.report.answered, e.report.questions), "n"),
          Cell::text(std::to_string(e.words), "n"),
-         Cell::text(fmt::format("{:.1f} of {:g}", e.report.automatic_points(),
-                                e.report.automatic_max()),
-                    "n"),
+         Cell::text(score(e.report.automatic_points(), e.report.automatic_max()), "n"),
          Cell::text(tied_names)});
   }
   page.table(reflections);

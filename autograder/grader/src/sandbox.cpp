@@ -1,6 +1,7 @@
 #include "dynlab/grader/sandbox.hpp"
 
 #include "dynlab/grader/confinement.hpp"
+#include "dynlab/util/number_format.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -234,7 +235,7 @@ std::string RunResult::describe() const {
 }
 
 std::string RunResult::describe_end() const {
-  if (timed_out) return fmt::format("timed out after {:.1f} s (an endless loop?)", seconds);
+  if (timed_out) return fmt::format("timed out after {} s (an endless loop?)", format_number(seconds, NumberStyle::decimals(1)));
   if (cpu_exceeded) return "used more CPU time than allowed (an endless loop?)";
   if (signal != 0) {
     const char* name = signal == SIGSEGV ? "segmentation fault"

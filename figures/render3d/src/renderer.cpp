@@ -3,6 +3,7 @@
 // translucent groups back to front (each: depth pre-pass, then blended, so a ghost shows only its
 // front surface), markers on top; then a resolve blit and glReadPixels.
 #include "dynlab/render3d/renderer.hpp"
+#include "dynlab/util/number_format.hpp"
 
 #include <fmt/format.h>
 
@@ -241,11 +242,12 @@ Camera resolve_camera(const BuiltScene& built, const RenderOptions& o) {
     if (outside > 0)
       throw ViewError(fmt::format(
           "the model's links would not fit the view: {} of {} link points fall outside the {}x{} "
-          "image or behind the camera ({} at world ({:.3f}, {:.3f}, {:.3f}) {}); move the eye back, "
+          "image or behind the camera ({} at world ({}) {}); move the eye back, "
           "aim it at the robot, widen fov_y_deg, or use a ViewPreset",
-          outside, built.link_points.size(), o.width, o.height, first->name, first->point.x(),
-          first->point.y(), first->point.z(),
-          first_at.in_front ? fmt::format("lands at pixel ({:.0f}, {:.0f})", first_at.x, first_at.y)
+          outside, built.link_points.size(), o.width, o.height, first->name,
+          format_row(first->point, NumberStyle::toolbox(3), ", "),
+          first_at.in_front ? fmt::format("lands at pixel ({}, {})", format_number(first_at.x, NumberStyle::decimals(0)),
+                                          format_number(first_at.y, NumberStyle::decimals(0)))
                             : std::string("is behind the eye")));
     return cam;
   }

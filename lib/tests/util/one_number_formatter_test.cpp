@@ -40,19 +40,8 @@ const std::vector<Allowed> allowed = {
     {"autograder/grader/src/batch.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/summary.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/arm_figure.cpp", "format_number(", "a figure label through plot2d::format_number"},
-    {"lessons/", "",
-     "not yet switched: the lessons' own sentences (lessons/*.cpp, commentary.cpp) still use fmt "
-     "conversions; lessons/common/lesson.cpp prints through format_number"},
-    {"ethics/src/summary.cpp", "", "not yet switched: the class summary's counts and forces"},
-    {"ethics/src/checks.cpp", "", "not yet switched: the ethics checks' feedback numbers"},
-    {"ethics/src/export.cpp", "", "not yet switched: the export's point counts"},
-    {"ethics/src/session.cpp", "", "not yet switched: the session's point counts"},
-    {"ethics/src/arm_figure.cpp", "{:g} N threshold", "not yet switched: a figure label's threshold"},
-    {"autograder/grader/src/sandbox.cpp", "", "not yet switched: a timeout's duration in its message"},
-    {"autograder/tools/grade.cpp", "", "not yet switched: the batch run's duration"},
     {"lib/src/model/diagnostics.cpp", "", "diagnostics quote the offending number as typed (%g)"},
     {"lib/src/dynamics/inertia_tensor.cpp", "", "error messages name the failing value (%g)"},
-    {"figures/render3d/src/renderer.cpp", "", "not yet switched: the renderer's diagnostics"},
     {"bench/", "", "the benchmark's own timing table, not courseware output"},
 };
 
