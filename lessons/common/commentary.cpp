@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include "dynlab/util/number_format.hpp"
-
 #include <cmath>
 #include <vector>
+
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::lesson {
 
