@@ -42,7 +42,6 @@ const std::vector<Allowed> allowed = {
     {"ethics/src/arm_figure.cpp", "format_number(", "a figure label through plot2d::format_number"},
     {"lib/src/model/diagnostics.cpp", "", "diagnostics quote the offending number as typed (%g)"},
     {"lib/src/dynamics/inertia_tensor.cpp", "", "error messages name the failing value (%g)"},
-    {"tools/common/src/input_policy.cpp", "", "usage errors quote the offending input as typed (%g)"},
     {"bench/", "", "the benchmark's own timing table, not courseware output"},
 };
 

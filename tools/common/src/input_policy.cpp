@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dynlab/cli/cli.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::cli {
 
@@ -31,7 +32,7 @@ std::string overflow_culprit() {
     if (!top || in.largest > top->largest) top = &in;
   if (!top || top->largest < suspect_magnitude)
     return "the robot's parameters and the inputs give an overflow";
-  return fmt::format("{} holds {:g}, too large to compute with", top->what, top->largest);
+  return fmt::format("{} holds {}, too large to compute with", top->what, format_number(top->largest, NumberStyle::shortest()));
 }
 
 void check_option(const CLI::Option& option) {
@@ -46,9 +47,9 @@ void check_option(const CLI::Option& option) {
 
 int checked_count(double value, const std::string& what) {
   if (!(value >= 2) || value != std::floor(value))
-    throw UsageError(fmt::format("{}: {:g} points: give a whole number of at least 2", what, value));
+    throw UsageError(fmt::format("{}: {} points: give a whole number of at least 2", what, format_number(value, NumberStyle::shortest())));
   if (value > max_samples)
-    throw UsageError(fmt::format("{}: {:g} points: at most {} are computed", what, value, max_samples));
+    throw UsageError(fmt::format("{}: {} points: at most {} are computed", what, format_number(value, NumberStyle::shortest()), max_samples));
   return static_cast<int>(value);
 }
 
