@@ -6,6 +6,7 @@
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/figures/figures.hpp"
+#include "dynlab/util/number_format.hpp"
 
 int main(int argc, char** argv) {
   using namespace dynlab;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
     }
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << names.size() << " figure(s) in " << out << " (" << s << " s)\n";
+    std::cout << names.size() << " figure(s) in " << out << " (" << format_number(s, NumberStyle::decimals(1)) << " s)\n";
     return 0;
   });
 }

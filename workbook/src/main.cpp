@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dynlab/cli/cli.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/workbook.hpp"
 
 int main(int argc, char** argv) {
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!quiet)
           std::cout << path.string() << ": " << r.pages << " pages, " << workbook::to_string(e)
-                    << " edition, " << s << " s\n";
+                    << " edition, " << format_number(s, NumberStyle::decimals(1)) << " s\n";
       };
       if (!out.empty()) one(ed, out);
       if (!both.empty()) {
