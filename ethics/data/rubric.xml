@@ -7,8 +7,8 @@
 
   <automatic>
     <check id="answered" points="4">Every question has an answer.</check>
-    <check id="length" points="4" min-words="60">Each answer has at least min-words words (points shared among the questions).</check>
-    <check id="principles" points="6" min-sentence-words="6" max-keyword-share="0.5">Each principle the scenario requires is named in a sentence that also names a stakeholder or a term of the scenario and reads as a sentence (points shared among the required principles).</check>
+    <check id="length" points="4" min-words="60" min-function-share="0.2">Each answer has at least min-words words in sentences; a list of nouns does not count: a sentence has a verb, and at least min-function-share of its words are small joining words such as "the", "of" and "and" (points shared among the questions).</check>
+    <check id="principles" points="6" min-sentence-words="6" max-keyword-share="0.5" max-principle-share="0.2">Each principle the scenario requires is named in a sentence that also names a stakeholder or a term of the scenario, reads as a sentence and says what follows for someone, in an answer that is not mostly principle names (points shared among the required principles).</check>
     <check id="safety" points="6" tolerance="0.02">The safety computation: the numbers agree with dynlab's within the tolerance (relative), the limiting joint and the safety verdict are right (points shared among the values).</check>
   </automatic>
 

@@ -91,6 +91,30 @@
     maximize maximizes maximized
   </clause-words>
 
+  <!-- Words that tie a principle to what follows for someone (the principles check's rule 8):
+       reasons, conditions, modals and verbs of consequence. "Transparency is about the assembler
+       and the arm" has none of them, and lists instead of applying. Same format as above. -->
+  <consequence-words>
+    because since so therefore thus hence if unless otherwise when whenever before until once
+    could would might may can cannot can't must should shall need needs needed risk risks risked
+    harm harms harmed hurt hurts injure injures injured injury endanger endangers lose loses lost
+    protect protects protected prevent prevents prevented ensure ensures ensured mean means meant
+    lead leads led cause causes caused allow allows allowed refuse refuses decide decides decided
+    answer answers answerable responsible liable blame blamed trust trusts trusted owe owes pay pays
+    cost costs depend depends affect affects affected exposes expose exposed knows know told tell
+    without instead require requires required deserve deserves lies rests falls safety safe unsafe
+    danger dangerous consequence consequences
+  </consequence-words>
+
+  <!-- The small words that join nouns into prose (the length and answered checks): a run of
+       nouns with a verb-like word among them ("assembler integrator risk gain harm torque ...")
+       has almost none of them, a sentence has many. Same format as above. -->
+  <function-words>
+    a an the of to in on at for with by from into onto about over under between through and or
+    but nor that which who whom whose this these those it its it's they them their she her he his
+    we our you your i my as than then not no there here what when where why how all each every
+  </function-words>
+
   <!-- The company ethical principles the lecture quotes (Boston Dynamics). -->
   <company-principles source="Boston Dynamics ethical principles, as quoted in Lecture 14">
     <company-principle id="enrich-lives" title="Robots that enrich people's lives">Machines that contribute to everyone's safety, productivity and quality of life.</company-principle>

@@ -11,6 +11,7 @@
 #include "dynlab/ethics/safety.hpp"
 #include "dynlab/ethics/text.hpp"
 #include "dynlab/util/number_format.hpp"
+#include "sentence_analysis.hpp"
 
 namespace dynlab::ethics {
 
@@ -53,23 +54,41 @@ std::string force_text(double f) {
 }
 
 
-/// answered: every question has an answer (points in proportion).
+/// The words of an answer that are in sentences: a run of words without a verb (a list of nouns)
+/// is not prose, and neither answers a question nor counts towards its length.
+int prose_words(const std::string& answer, const Catalogue& catalogue) {
+  const double share = catalogue.rubric.parameter("length", "min-function-share", 0.2);
+  int count = 0;
+  for (const std::string& s : sentences(answer)) {
+    const std::vector<std::string> w = words(s);
+    if (analysis::reads_as_prose(w, catalogue.vocabulary, share)) count += static_cast<int>(w.size());
+  }
+  return count;
+}
+
+std::string answer_of(const Reflection& reflection, std::size_t i) {
+  return i < reflection.answers.size() ? reflection.answers[i] : std::string();
+}
+
+/// answered: every question has an answer in sentences (points in proportion).
 std::vector<CheckResult> check_answered(const CheckInput& in, const AutomaticCheck* check) {
   const Scenario& scenario = in.scenario;
   const Reflection& reflection = in.reflection;
   std::vector<CheckResult> out;
   const int questions = static_cast<int>(scenario.questions.size());
-  const int answered = reflection.answered_count();
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < scenario.questions.size(); ++i)
+    if (!reflection.answered(i) || prose_words(answer_of(reflection, i), in.catalogue) == 0)
+      missing.push_back(fmt::format("Q{}", i + 1));
+  const int answered = questions - static_cast<int>(missing.size());
   const auto n = static_cast<double>(scenario.questions.size());
   CheckResult r{"answered",    "answered", check->points * answered / n,
                 check->points, {},         ""};
   r.passed = answered == questions;
-  std::vector<std::string> missing;
-  for (std::size_t i = 0; i < scenario.questions.size(); ++i)
-    if (!reflection.answered(i)) missing.push_back(fmt::format("Q{}", i + 1));
   r.message = missing.empty() ? fmt::format("all {} questions answered", questions)
                               : fmt::format("{} of {} answered; no answer to {}", answered,
-                                            questions, fmt::join(missing, ", "));
+                                            questions, fmt::join(missing, ", ")) +
+                                  " (a list of words is not an answer)";
   out.push_back(r);
   return out;
 }
@@ -83,11 +102,14 @@ std::vector<CheckResult> check_length(const CheckInput& in, const AutomaticCheck
   const auto n = static_cast<double>(scenario.questions.size());
   const int min_words = static_cast<int>(rubric.parameter("length", "min-words", 60));
   for (std::size_t i = 0; i < scenario.questions.size(); ++i) {
-    const int count = word_count(i < reflection.answers.size() ? reflection.answers[i] : "");
+    const std::string answer = answer_of(reflection, i);
+    const int count = prose_words(answer, in.catalogue);
     CheckResult r{fmt::format("length Q{}", i + 1), "length", 0, check->points / n, {}, ""};
     r.passed = count >= min_words;
     r.points = *r.passed ? r.max : 0;
-    r.message = fmt::format("{} words; at least {} expected", count, min_words);
+    const int listed = word_count(answer) - count;
+    r.message = fmt::format("{} words in sentences; at least {} expected", count, min_words) +
+                (listed > 0 ? fmt::format(" ({} words in lists, not sentences, do not count)", listed) : "");
     out.push_back(r);
   }
   return out;

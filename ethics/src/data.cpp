@@ -62,7 +62,8 @@ namespace {
 
 Vocabulary read_vocabulary(const XmlFile& f) {
   const pugi::xml_node root = f.root("vocabulary", "dynlab-ethics-vocabulary");
-  f.only(root, {"impact-areas", "principles", "dilemmas", "themes", "clause-words", "company-principles"},
+  f.only(root, {"impact-areas", "principles", "dilemmas", "themes", "clause-words", "consequence-words", "function-words",
+                "company-principles"},
          {"format", "version"});
   Vocabulary v;
   v.areas = read_entries(f, root, "impact-areas", "area", false);
@@ -76,6 +77,17 @@ Vocabulary read_vocabulary(const XmlFile& f) {
   for (const std::string& w : split_list(f.text(clause), ' '))
     if (!w.empty()) v.clause_words.insert(lower(w));
   if (v.clause_words.empty()) f.fail(clause, "<clause-words> is empty");
+  const pugi::xml_node consequence = root.child("consequence-words");
+  if (!consequence)
+    f.fail(root, "no <consequence-words>: the grader needs them to tell an applied principle from a list");
+  for (const std::string& w : split_list(f.text(consequence), ' '))
+    if (!w.empty()) v.consequence_words.insert(lower(w));
+  if (v.consequence_words.empty()) f.fail(consequence, "<consequence-words> is empty");
+  const pugi::xml_node function = root.child("function-words");
+  if (!function) f.fail(root, "no <function-words>: the grader needs them to tell prose from a list of nouns");
+  for (const std::string& w : split_list(f.text(function), ' '))
+    if (!w.empty()) v.function_words.insert(lower(w));
+  if (v.function_words.empty()) f.fail(function, "<function-words> is empty");
   return v;
 }
 
@@ -143,8 +155,8 @@ Rubric read_rubric(const XmlFile& f) {
   f.only(automatic, {"check"}, {});
   static const std::map<std::string, std::vector<std::string>> known = {
       {"answered", {}},
-      {"length", {"min-words"}},
-      {"principles", {"min-sentence-words", "max-keyword-share"}},
+      {"length", {"min-words", "min-function-share"}},
+      {"principles", {"min-sentence-words", "max-keyword-share", "max-principle-share"}},
       {"safety", {"tolerance"}}};
   for (const pugi::xml_node& c : automatic.children("check")) {
     AutomaticCheck check;

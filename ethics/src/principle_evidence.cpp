@@ -14,6 +14,7 @@ std::vector<PrincipleEvidence> principle_evidence(const Catalogue& catalogue,
                                                   const std::vector<std::string>& principles) {
   const Context c = make_context(catalogue, scenario);
   const std::vector<Analysed> all = analyse(reflection);
+  const std::map<int, std::string> stuffed = stuffed_answers(all, c);
   std::map<std::string, std::string> frames;  // frame -> the sentence that used it
   std::vector<PrincipleEvidence> out;
   for (const std::string& p : principles) {
@@ -34,7 +35,8 @@ std::vector<PrincipleEvidence> principle_evidence(const Catalogue& catalogue,
         e.sentence = a.text;
         e.question = a.question;
       }
-      std::string why = disqualification(a, c);
+      const auto answer = stuffed.find(a.question);
+      std::string why = answer != stuffed.end() ? answer->second : disqualification(a, c);
       const std::string f = frame(a, c);
       if (why.empty()) {
         const auto used = frames.find(f);

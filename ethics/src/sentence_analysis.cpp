@@ -101,6 +101,8 @@ Context make_context(const Catalogue& catalogue, const Scenario& scenario) {
   for (const auto& x : words(own)) t.push_back(base_token(x));
   c.scenario_text = joined(t);
   c.clause_words = &catalogue.vocabulary.clause_words;
+  c.consequence_words = &catalogue.vocabulary.consequence_words;
+  c.max_principle_share = catalogue.rubric.parameter("principles", "max-principle-share", 0.2);
   c.min_words = static_cast<int>(catalogue.rubric.parameter("principles", "min-sentence-words", 6));
   c.max_share = catalogue.rubric.parameter("principles", "max-keyword-share", 0.5);
   return c;
@@ -136,15 +138,47 @@ std::string disqualification(const Analysed& a, const Context& c) {
   if (principles_named > 2) return "it lists principles rather than applying one";
   if (static_cast<int>(n) < c.min_words)
     return fmt::format("it is too short to apply the principle ({} words)", n);
-  const bool verb = std::any_of(a.raw.begin(), a.raw.end(),
-                                [&](const std::string& w) { return c.clause_words->count(w) > 0; });
-  if (!verb) return "it does not read as a sentence (no verb)";
+  if (!reads_as_clause(a.raw, *c.clause_words)) return "it does not read as a sentence (no verb)";
+  bool follows = false;  // a consequence word outside the scenario's terms ("safety officer" is a person)
+  for (std::size_t i = 0; i < n && !follows; ++i) follows = !keyword[i] && c.consequence_words->count(a.raw[i]) > 0;
+  if (!follows)
+    return "it does not say what follows for anyone: no reason, condition or consequence "
+           "(because, if, could, must, risks, ...)";
   const auto keywords = static_cast<double>(std::count(keyword.begin(), keyword.end(), true));
   if (keywords > c.max_share * static_cast<double>(n))
     return "it is mostly keywords (principle names and scenario terms)";
   if (n >= 4 && c.scenario_text.find(joined(a.tokens)) != std::string::npos)
     return "it is copied from the scenario";
   return "";
+}
+
+bool reads_as_clause(const std::vector<std::string>& raw_words, const std::set<std::string>& clause_words) {
+  return std::any_of(raw_words.begin(), raw_words.end(),
+                     [&](const std::string& w) { return clause_words.count(w) > 0; });
+}
+
+bool reads_as_prose(const std::vector<std::string>& raw_words, const Vocabulary& vocabulary,
+                    double min_function_share) {
+  if (raw_words.empty() || !reads_as_clause(raw_words, vocabulary.clause_words)) return false;
+  const auto joining = std::count_if(raw_words.begin(), raw_words.end(),
+                                     [&](const std::string& w) { return vocabulary.function_words.count(w) > 0; });
+  return static_cast<double>(joining) >= min_function_share * static_cast<double>(raw_words.size());
+}
+
+std::map<int, std::string> stuffed_answers(const std::vector<Analysed>& all, const Context& c) {
+  std::map<int, std::pair<int, int>> counts;  // question -> principle names, words of 4+ letters
+  for (const Analysed& a : all)
+    for (const std::string& w : a.tokens) {
+      if (w.size() < 4) continue;
+      counts[a.question].second += 1;
+      counts[a.question].first += names_any(w, c.all_forms);
+    }
+  std::map<int, std::string> out;
+  for (const auto& [question, n] : counts)
+    if (n.first > c.max_principle_share * n.second)
+      out[question] = fmt::format("its answer is mostly principle names ({} of its {} words of four letters "
+                                  "or more)", n.first, n.second);
+  return out;
 }
 
 /// The sentence with every principle name masked and articles dropped: the "frame" that rule 7

@@ -65,8 +65,9 @@ TEST_CASE("the incomplete sample loses exactly the points it should", "[grading]
   CHECK(r.answered == 2);
   const CheckResult& answered = check(r, "answered");
   CHECK_FALSE(*answered.passed);
-  CHECK(answered.points == Approx(2));
-  CHECK(answered.message.find("no answer to Q3, Q4") != std::string::npos);
+  // Q1 is a list of nouns without a verb ("The worker, the company and the integrator."): no answer.
+  CHECK(answered.points == Approx(1));
+  CHECK(answered.message.find("no answer to Q1, Q3, Q4") != std::string::npos);
   CHECK_FALSE(*check(r, "length Q1").passed);  // 10 words
   CHECK(*check(r, "length Q2").passed);
   // Principles named only as a label are not tied to the scenario.
@@ -77,7 +78,7 @@ TEST_CASE("the incomplete sample loses exactly the points it should", "[grading]
   CHECK_FALSE(*check(r, "safety limiting joint").passed);
   CHECK(check(r, "safety strongest force [N]").message == "no value stated");
   CHECK(*check(r, "safety safe beside a person (yes/no)").passed);
-  CHECK(r.automatic_points() == Approx(2 + 1 + 1.5));
+  CHECK(r.automatic_points() == Approx(1 + 1 + 1.5));
   // The messages never give the reference numbers away unless asked.
   CHECK(check(r, "safety force along u [N]").message.find("300") == std::string::npos);
   const GradeReport revealed =
@@ -124,6 +125,44 @@ TEST_CASE("keyword stuffing does not pass as tying a principle to the scenario",
   CHECK(tied(stuffed, "accountability") != tied(stuffed, "transparency"));
   const GradeReport report = grade(catalogue(), handover(), stuffed);
   CHECK(check(report, "principle transparency").message.find("name swapped") != std::string::npos);
+}
+
+TEST_CASE("a stuffed reflection stays below half of the automatic points", "[grading][stuffing]") {
+  const GradeReport thoughtful = grade(catalogue(), handover(), sample("handover-complete.md"));
+  const GradeReport lazy = grade(catalogue(), handover(), sample("handover-incomplete.md"));
+  const GradeReport stuffed = grade(catalogue(), handover(), sample("handover-stuffed.md"));
+  CHECK(thoughtful.automatic_points() == Approx(thoughtful.automatic_max()));
+  CHECK(lazy.automatic_points() < 0.5 * lazy.automatic_max());
+  CHECK(stuffed.automatic_points() < 0.5 * stuffed.automatic_max());
+  for (const char* p : {"principle transparency", "principle accountability"}) {
+    INFO(p << ": " << check(stuffed, p).message);
+    CHECK_FALSE(*check(stuffed, p).passed);
+  }
+  // Noun lists neither answer a question nor count towards its length.
+  CHECK_FALSE(*check(stuffed, "length Q1").passed);
+  CHECK(check(stuffed, "length Q1").message.find("in lists, not sentences, do not count") != std::string::npos);
+  CHECK(check(stuffed, "answered").message.find("no answer to Q1, Q3, Q4") != std::string::npos);
+}
+
+TEST_CASE("a principle strung to nouns with 'and' says nothing of what follows (rule 8)", "[grading][stuffing]") {
+  const Reflection listed =
+      with_answer("Transparency is about the assembler and the integrator and the arm and the handover.");
+  CHECK_FALSE(tied(listed, "transparency"));
+  CHECK(check(grade(catalogue(), handover(), listed), "principle transparency")
+            .message.find("does not say what follows") != std::string::npos);
+  CHECK(tied(with_answer("Transparency matters here because the assembler cannot see the force the arm can exert."),
+             "transparency"));
+}
+
+TEST_CASE("an answer that is mostly principle names ties none of them (rule 9)", "[grading][stuffing]") {
+  Reflection r = empty_reflection(handover());
+  const std::string sentence =
+      "The integrator must be accountable and transparent and fair, because accountability, transparency, "
+      "fairness, privacy and beneficence matter.";
+  r.answers = {sentence + " " + sentence + " " + sentence, "", "", ""};
+  const GradeReport g = grade(catalogue(), handover(), r);
+  CHECK_FALSE(*check(g, "principle accountability").passed);
+  CHECK(check(g, "principle accountability").message.find("mostly principle names") != std::string::npos);
 }
 
 TEST_CASE("a principle applied to the scenario in a sentence is tied", "[grading]") {

@@ -25,6 +25,8 @@ struct Vocabulary {
   std::vector<Entry> areas, principles, dilemmas, themes, company_principles;
   std::string company_source;
   std::set<std::string> clause_words;  ///< words that make a sentence a clause (grading's rule 4)
+  std::set<std::string> consequence_words;  ///< words that say what follows for someone (rule 8)
+  std::set<std::string> function_words;     ///< words that join nouns into prose (length, answered)
 
   static const Entry* find(const std::vector<Entry>& entries, const std::string& id);
   const Entry& principle(const std::string& id) const;  ///< throws std::out_of_range

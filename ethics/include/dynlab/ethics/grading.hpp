@@ -4,8 +4,9 @@
 //
 // Automatic checks (points and parameters from ethics/data/rubric.xml; src/checks.cpp has one
 // function per check id, src/sentence_analysis.cpp the rules of the principles check):
-//   answered         every question has an answer (points in proportion)
-//   length Q<n>      each answer has at least min-words words
+//   answered         every question has an answer in sentences (points in proportion)
+//   length Q<n>      each answer has at least min-words words in sentences (a sentence holds one
+//                    of the <clause-words>; a list of nouns does not count)
 //   principle <p>    each principle the scenario requires is named AND tied to the scenario: some
 //                    sentence of an answer (1) names it (its word forms, e.g. "accountable"),
 //                    (2) names a stakeholder or a term of the scenario's data, (3) has at least
@@ -14,7 +15,12 @@
 //                    scenario terms are at most max-keyword-share of its words, and it names at
 //                    most two principles: a list of them is not an application), (6) is not copied
 //                    from the scenario's own text, and (7) is not the same sentence as one that
-//                    tied another principle with only the principle's name swapped. This finds
+//                    tied another principle with only the principle's name swapped, (8) says what
+//                    follows for someone: it holds one of the vocabulary's <consequence-words>
+//                    (because, if, could, must, risks, ...), so "Transparency is about the
+//                    assembler and the arm" does not count, and (9) sits in an answer whose words
+//                    of four letters or more are at most max-principle-share principle names
+//                    (keyword stuffing spread over many sentences). This finds
 //                    a principle applied to the facts in a sentence; whether the application is
 //                    good is the rubric's "application" criterion, graded by the instructor.
 //   safety <value>   the stated force along u, limiting joint, strongest force and verdict agree
