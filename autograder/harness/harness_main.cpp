@@ -17,8 +17,8 @@ namespace dynlab::harness {
 
 // The adapters' names for dynlab's one Eigen<->JSON codec (dynlab/util/eigen_json.hpp). A case's
 // inputs are the grader's: one of the wrong size is refused with the codec's message. A
-// submission's outputs may hold NaN or infinity: they go out as null, which the grader reads as
-// NaN and reports.
+// submission's outputs may hold NaN or infinity: they go out as the text "NaN", "inf" or "-inf",
+// which the grader reports as such.
 VecX vec(const json& j) { return vector_from_json<VecX>(j, "case input"); }
 
 Vec3 vec3(const json& j) { return vector_from_json<Vec3>(j, "case input"); }
@@ -27,13 +27,13 @@ MatX mat(const json& j) { return matrix_from_json<MatX>(j, "case input"); }
 
 Mat3 mat3(const json& j) { return matrix_from_json<Mat3>(j, "case input"); }
 
-json to_json(const VecX& v) { return to_json_vector(v, NonFinite::as_null, "output"); }
+json to_json(const VecX& v) { return to_json_vector(v, NonFinite::as_text, "output"); }
 
-json to_json(const MatX& m) { return to_json_rows(m, NonFinite::as_null, "output"); }
+json to_json(const MatX& m) { return to_json_rows(m, NonFinite::as_text, "output"); }
 
 json to_json(const std::vector<Vec3>& per_link) {
   json a = json::array();
-  for (const Vec3& v : per_link) a.push_back(to_json_vector(v, NonFinite::as_null, "output"));
+  for (const Vec3& v : per_link) a.push_back(to_json_vector(v, NonFinite::as_text, "output"));
   return a;
 }
 

@@ -2,12 +2,16 @@
 // submission (mistakes, compile errors, crashes, endless loops, forbidden calls), the result
 // formats, and the grader's own exit codes.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
+#include "dynlab/grader/variant_change.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -91,8 +95,13 @@ TEST_CASE("typical mistakes: the first wrong link and quantity, with the lecture
   REQUIRE(rne);
   CHECK((*rne)["status"] == "failed");
   const std::string out = (*rne)["output"];
-  CHECK_THAT(out, Catch::Contains("The first wrong value is v̇ of link 1 (v_dot)") &&
-                      Catch::Contains("the sign is flipped") && Catch::Contains("ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR"));
+  CHECK_THAT(out, Catch::Contains("The first wrong value is v̇ of link 1, z (v_dot)") &&
+                      Catch::Contains("ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR"));
+  // Everything a student reads names elements as the lecture does, from 1: never v_dot[0][2].
+  for (const json& t : r["tests"]) {
+    INFO(t["output"]);
+    CHECK_THAT(t["output"].get<std::string>(), !Catch::Contains("[0]") && !Catch::Contains("[1]"));
+  }
   // inward_pass gets correct F and N as inputs, so its own mistake (R for Rᵀ) shows alone.
   const json* inward = test_named(r, "inward_pass: puma560-qn-rest");
   REQUIRE(inward);
@@ -148,12 +157,73 @@ Eigen::Vector2d two_link_tip_torques(double, double, double, double, const Eigen
   throw std::runtime_error("my own error"); }
 })";
   const json r = grade_json("--assignment statics --cases visible --submission " + dir);
-  CHECK_THAT(test_named(r, "joint_torques: puma560-qn")->at("output").get<std::string>(), Catch::Contains("the sign is flipped"));
+  CHECK_THAT(test_named(r, "joint_torques: puma560-qn")->at("output").get<std::string>(),
+             Catch::Contains("τ₁ (tau): expected") && Catch::Contains("every value has the opposite sign"));
   CHECK_THAT(test_named(r, "joint_torques_from_force: puma560-qn-weight")->at("output").get<std::string>(),
              Catch::Contains("NaN never passes"));
   CHECK_THAT(test_named(r, "two_link_tip_torques: lecture-10kg-at-zero")->at("output").get<std::string>(),
              Catch::Contains("threw an exception: my own error"));
   CHECK(r["score"].get<double>() == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an infinite output reads as inf, not as NaN", "[autograder]") {
+  const std::string dir = "/tmp/dynlab-statics-inf-" + std::to_string(::getpid());
+  fs::create_directories(dir);
+  std::ofstream(dir + "/statics.cpp") << R"(#include <limits>
+#include "statics.hpp"
+namespace dynlab::exercise {
+VecX joint_torques(const MatX& J, const Vec6& F) {
+  VecX t = J.transpose() * F; t(2) = -std::numeric_limits<double>::infinity(); return t; }
+VecX joint_torques_from_force(const MatX& J, const Vec3& F) { return J.topRows(3).transpose() * F; }
+Eigen::Vector2d two_link_tip_torques(double, double, double, double, const Eigen::Vector2d&) { return {0, 0}; }
+})";
+  const json r = grade_json("--assignment statics --cases visible --submission " + dir);
+  CHECK_THAT(test_named(r, "joint_torques: puma560-qn")->at("output").get<std::string>(),
+             Catch::Contains("τ₃ (tau): expected") && Catch::Contains("got -inf (an infinite value never passes)"));
+  CHECK(test_named(r, "joint_torques_from_force: puma560-qn-weight")->at("status") == "passed");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a known mistake's diagnosis is in the terminal, and no sign remark contradicts it", "[autograder]") {
+  // R where Rᵀ belongs: on the two-link arm some values come out negated, which once read as
+  // "(the sign is flipped)" and sent students to gravity.
+  const std::string dir = "/tmp/dynlab-r-not-transpose-" + std::to_string(::getpid());
+  const std::string out = dir + "-out";
+  fs::create_directories(dir);
+  const auto change = dynlab::grader::read_variant_change(std::string(DYNLAB_SOURCE_DIR) +
+                                                          "/autograder/fingerprints/newton-euler/r-not-transpose.change");
+  std::ifstream model(std::string(DYNLAB_SOURCE_DIR) + "/solutions/newton-euler/newton_euler.cpp");
+  const std::string answer((std::istreambuf_iterator<char>(model)), std::istreambuf_iterator<char>());
+  std::ofstream(dir + "/newton_euler.cpp")
+      << dynlab::grader::apply_hunks(answer, change.files.at("newton_euler.cpp"), "r-not-transpose");
+  const auto r = run("grade", "--assignment newton-euler --cases visible --submission " + dir + " --out " + out);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("Likely mistake: " + change.message));
+  CHECK_THAT(r.out, Catch::Contains("more failed case"));  // the summary counts what it does not show
+  std::ifstream results(out + "/results.json");
+  const json j = json::parse(results);
+  for (const json& t : j["tests"]) {
+    INFO(t["name"] << ": " << t["output"]);
+    CHECK_THAT(t["output"].get<std::string>(), !Catch::Contains("opposite sign") && !Catch::Contains("flipped"));
+  }
+  fs::remove_all(dir);
+  fs::remove_all(out);
+}
+
+TEST_CASE("a misspelt function is named, with the header that declares it", "[autograder]") {
+  const std::string dir = "/tmp/dynlab-misspelt-" + std::to_string(::getpid());
+  fs::create_directories(dir);
+  std::ifstream model(std::string(DYNLAB_SOURCE_DIR) + "/solutions/newton-euler/newton_euler.cpp");
+  std::string text((std::istreambuf_iterator<char>(model)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = text.find("outward_pass(")) != std::string::npos;) text.replace(at, 13, "outward_pas(");
+  std::ofstream(dir + "/newton_euler.cpp") << text;
+  const json r = grade_json("--assignment newton-euler --cases visible --submission " + dir);
+  const std::string said = r["output"];
+  CHECK_THAT(said, Catch::Contains("missing or misspelt function outward_pass (declared in newton_euler.hpp)") &&
+                       Catch::Contains("dynlab::exercise::outward_pass(dynlab::Model const&"));
+  CHECK_THAT(said, !Catch::Contains("collect2") && !Catch::Contains(".text+"));
   fs::remove_all(dir);
 }
 

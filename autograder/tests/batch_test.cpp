@@ -103,7 +103,16 @@ TEST_CASE("grade --batch grades a class, resumes, and --force regrades", "[batch
   CHECK(r.out.find("building the known mistakes") != std::string::npos);
   std::ifstream report(out / "class-report.html");
   const std::string html((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
-  CHECK(count(html, "data:image/png;base64,") >= 3);
+  CHECK(count(html, "data:image/png;base64,") >= 2);  // the scores, the kinds of failure
+  // Failures grouped by diagnosis, each with the students it names; scores beside every student.
+  CHECK(html.find("<td>likely mistake: with gravity") != std::string::npos);
+  CHECK(html.find("<td>crash</td>") != std::string::npos);
+  CHECK(html.find("<td>timeout</td>") != std::string::npos);
+  CHECK(html.find("<td>compile error (compile)</td>") != std::string::npos);
+  CHECK(html.find("<a href=\"gina/report.html\">gina</a>") != std::string::npos);
+  CHECK(html.find("outputs wrong") == std::string::npos);
+  CHECK(html.find("<td>outward_pass: puma560-qn-rest</td><td><meter") != std::string::npos);  // bars named by test
+  CHECK(count(html, " / 40.00</td>") == 7);
 
   r = run("grade", args);  // everything graded: all skipped
   CHECK(r.exit_code == 0);

@@ -1,5 +1,6 @@
 // The ethics assignment through the grader: automatic checks scored, the rubric left for manual
-// grading (0 of its points, "manual grading" in the output), an unreadable reflection a clear 0.
+// grading (shown as 0 of 0 points with no status, "manual grading" in its name and output), an
+// unreadable reflection a clear 0.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -37,8 +38,11 @@ TEST_CASE("ethics: a complete reflection scores its automatic checks, the rubric
   for (const json& t : complete["tests"]) {
     if (t["output"].get<std::string>().find("manual grading") == std::string::npos) continue;
     ++manual;
+    // Waiting for the instructor is not failing: no status, 0 of 0 points, the name says so.
     CHECK(t["score"].get<double>() == 0);
-    CHECK(t["max_score"].get<double>() > 0);
+    CHECK(t["max_score"].get<double>() == 0);
+    CHECK_FALSE(t.contains("status"));
+    CHECK_THAT(t["name"].get<std::string>(), Catch::EndsWith("(manual grading)"));
   }
   CHECK(manual >= 4);  // the rubric's four criteria
 }

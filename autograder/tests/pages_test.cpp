@@ -59,6 +59,6 @@ TEST_CASE("the student and class reports share the one stylesheet and escape nam
   CHECK(cls.find("<a href=\"&lt;script&gt;alert(2)/report.html\">") != std::string::npos);
   CHECK(cls.find("<td>gravload: &lt;script&gt;alert(1)&lt;/script&gt;</td>") != std::string::npos);  // the test
   CHECK(cls.find("1 of 1 students graded.") != std::string::npos);
-  CHECK(count(cls, "data:image/png;base64,") >= 2);
+  CHECK(count(cls, "data:image/png;base64,") >= 2);  // the scores, the kinds of failure
   fs::remove_all(out);
 }

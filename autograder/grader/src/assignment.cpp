@@ -6,42 +6,44 @@ namespace dynlab::grader {
 
 namespace {
 
-OutputSpec out(const std::string& name, const std::string& equation) { return {name, 1e-6, 1e-6, equation}; }
+OutputSpec out(const std::string& name, const std::string& symbol, Layout layout, const std::string& equation) {
+  return {name, 1e-6, 1e-6, equation, symbol, layout};
+}
 
 std::vector<Assignment> make() {
   return {
       {"rigid-body-acceleration", "rigid_body_acceleration", "Acceleration of a rigid body", false,
        {{"point_acceleration", 10,
-         {out("A_vdot_Q", "ᴬV̇_Q = ᴬV̇_BORG + ᴬΩ_B × (ᴬΩ_B × ᴬ_BR ᴮQ) + ᴬΩ̇_B × ᴬ_BR ᴮQ")}},
-        {"angular_acceleration", 10, {out("A_omegadot_C", "ᴬΩ̇_C = ᴬΩ̇_B + ᴬ_BR ᴮΩ̇_C + ᴬΩ_B × ᴬ_BR ᴮΩ_C")}}}},
+         {out("A_vdot_Q", "ᴬV̇_Q", Layout::components, "ᴬV̇_Q = ᴬV̇_BORG + ᴬΩ_B × (ᴬΩ_B × ᴬ_BR ᴮQ) + ᴬΩ̇_B × ᴬ_BR ᴮQ")}},
+        {"angular_acceleration", 10, {out("A_omegadot_C", "ᴬΩ̇_C", Layout::components, "ᴬΩ̇_C = ᴬΩ̇_B + ᴬ_BR ᴮΩ̇_C + ᴬΩ_B × ᴬ_BR ᴮΩ_C")}}}},
       {"inertia-tensors", "inertia_tensors", "Inertia tensors", false,
-       {{"box_inertia", 10, {out("I", "Ixx = ∭(y² + z²) ρ dV, Ixy = ∭ x y ρ dV, tensor with −Ixy off the diagonal")}},
-        {"parallel_axis", 10, {out("I_A", "ᴬI = ᶜI + m (P_Cᵀ P_C 1 − P_C P_Cᵀ)")}}}},
+       {{"box_inertia", 10, {out("I", "I", Layout::matrix, "Ixx = ∭(y² + z²) ρ dV, Ixy = ∭ x y ρ dV, tensor with −Ixy off the diagonal")}},
+        {"parallel_axis", 10, {out("I_A", "ᴬI", Layout::matrix, "ᴬI = ᶜI + m (P_Cᵀ P_C 1 − P_C P_Cᵀ)")}}}},
       {"newton-euler", "newton_euler", "The iterative Newton-Euler formulation", false,
        {{"outward_pass", 10,
-         {out("omega", "ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR ⁱωᵢ + θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
-          out("omega_dot", "ⁱ⁺¹ω̇ᵢ₊₁ = ⁱ⁺¹ᵢR ⁱω̇ᵢ + ⁱ⁺¹ᵢR ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ + θ̈ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
-          out("v_dot", "ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR (ⁱω̇ᵢ × ⁱPᵢ₊₁ + ⁱωᵢ × (ⁱωᵢ × ⁱPᵢ₊₁) + ⁱv̇ᵢ)"),
-          out("v_dot_c", "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_C + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_C) + ⁱ⁺¹v̇ᵢ₊₁"),
-          out("F", "ⁱ⁺¹Fᵢ₊₁ = mᵢ₊₁ ⁱ⁺¹v̇_Cᵢ₊₁"),
-          out("N", "ⁱ⁺¹Nᵢ₊₁ = ᶜI ⁱ⁺¹ω̇ᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × ᶜI ⁱ⁺¹ωᵢ₊₁")}},
+         {out("omega", "ω", Layout::per_link, "ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR ⁱωᵢ + θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
+          out("omega_dot", "ω̇", Layout::per_link, "ⁱ⁺¹ω̇ᵢ₊₁ = ⁱ⁺¹ᵢR ⁱω̇ᵢ + ⁱ⁺¹ᵢR ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ + θ̈ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
+          out("v_dot", "v̇", Layout::per_link, "ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR (ⁱω̇ᵢ × ⁱPᵢ₊₁ + ⁱωᵢ × (ⁱωᵢ × ⁱPᵢ₊₁) + ⁱv̇ᵢ)"),
+          out("v_dot_c", "v̇_C", Layout::per_link, "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_C + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_C) + ⁱ⁺¹v̇ᵢ₊₁"),
+          out("F", "F", Layout::per_link, "ⁱ⁺¹Fᵢ₊₁ = mᵢ₊₁ ⁱ⁺¹v̇_Cᵢ₊₁"),
+          out("N", "N", Layout::per_link, "ⁱ⁺¹Nᵢ₊₁ = ᶜI ⁱ⁺¹ω̇ᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × ᶜI ⁱ⁺¹ωᵢ₊₁")}},
         {"inward_pass", 10,
-         {out("f", "ⁱfᵢ = ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁ + ⁱFᵢ"),
-          out("n", "ⁱnᵢ = ⁱNᵢ + ⁱᵢ₊₁R ⁱ⁺¹nᵢ₊₁ + ⁱP_Cᵢ × ⁱFᵢ + ⁱPᵢ₊₁ × ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁"),
-          out("tau", "τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}},
-        {"rne", 20, {out("tau", "outward iterations, then inward iterations, τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}}}},
+         {out("f", "f", Layout::per_link, "ⁱfᵢ = ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁ + ⁱFᵢ"),
+          out("n", "n", Layout::per_link, "ⁱnᵢ = ⁱNᵢ + ⁱᵢ₊₁R ⁱ⁺¹nᵢ₊₁ + ⁱP_Cᵢ × ⁱFᵢ + ⁱPᵢ₊₁ × ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁"),
+          out("tau", "τ", Layout::per_joint, "τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}},
+        {"rne", 20, {out("tau", "τ", Layout::per_joint, "outward iterations, then inward iterations, τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}}}},
       {"equations-of-motion", "equations_of_motion", "The equations of motion from inverse dynamics", true,
-       {{"inertia_matrix", 10, {out("M", "column j of M(q) = rne(q, 0, e_j) without gravity")}},
-        {"gravity_torque", 10, {out("G", "G(q) = rne(q, 0, 0)")}},
-        {"velocity_torque", 10, {out("Cqd", "C(q, q̇) q̇ = rne(q, q̇, 0) without gravity")}}}},
+       {{"inertia_matrix", 10, {out("M", "M", Layout::matrix, "column j of M(q) = rne(q, 0, e_j) without gravity")}},
+        {"gravity_torque", 10, {out("G", "G", Layout::per_joint, "G(q) = rne(q, 0, 0)")}},
+        {"velocity_torque", 10, {out("Cqd", "C q̇", Layout::per_joint, "C(q, q̇) q̇ = rne(q, q̇, 0) without gravity")}}}},
       {"lagrange", "lagrange", "The Lagrangian formulation of the two-link arm", false,
-       {{"two_link_inertia", 10, {out("M", "k = ½ θ̇ᵀ M(θ) θ̇")}},
-        {"two_link_gravity", 10, {out("G", "G = ∂u/∂θ")}},
-        {"two_link_kinetic_energy", 10, {out("k", "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}}}},
+       {{"two_link_inertia", 10, {out("M", "M", Layout::matrix, "k = ½ θ̇ᵀ M(θ) θ̇")}},
+        {"two_link_gravity", 10, {out("G", "G", Layout::per_joint, "G = ∂u/∂θ")}},
+        {"two_link_kinetic_energy", 10, {out("k", "k", Layout::scalar, "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}}}},
       {"statics", "statics", "Static forces", false,
-       {{"joint_torques", 10, {out("tau", "τ = J(q)ᵀ F")}},
-        {"joint_torques_from_force", 10, {out("tau", "τ = J_pᵀ F (the upper half of J)")}},
-        {"two_link_tip_torques", 10, {out("tau", "τ = Jᵀ F_tip, Jᵀ = [−l₁s₁ − l₂s₁₂, l₁c₁ + l₂c₁₂; −l₂s₁₂, l₂c₁₂]")}}}},
+       {{"joint_torques", 10, {out("tau", "τ", Layout::per_joint, "τ = J(q)ᵀ F")}},
+        {"joint_torques_from_force", 10, {out("tau", "τ", Layout::per_joint, "τ = J_pᵀ F (the upper half of J)")}},
+        {"two_link_tip_torques", 10, {out("tau", "τ", Layout::per_joint, "τ = Jᵀ F_tip, Jᵀ = [−l₁s₁ − l₂s₁₂, l₁c₁ + l₂c₁₂; −l₂s₁₂, l₂c₁₂]")}}}},
   };
 }
 

@@ -28,39 +28,8 @@ namespace dynlab::grader {
 
 namespace {
 
-using dynlab::escape_markup;
-
-/// A chart as an embedded PNG, or a line saying why it could not be drawn.
-void add_image(html::Page& page, const plot2d::Figure& figure, plot2d::Size size, const std::string& alt) {
-  try {
-    page.image(plot2d::render_figure(figure, plot2d::Format::png, size), alt);
-  } catch (const std::exception& e) {
-    page.paragraph("(" + alt + ": " + e.what() + ")");
-  }
-}
-
-/// A CSV field as spreadsheets need it: quoted when it holds a comma, quote or line break, and a
-/// leading = + - @ (or tab, CR) defused with an apostrophe so that no cell becomes a formula.
-std::string csv_field(const std::string& s) {
-  std::string text = s;
-  if (!text.empty() && std::string("=+-@\t\r").find(text[0]) != std::string::npos) text = "'" + text;
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-/// A score in dynlab's number policy: `decimals` decimals (3 in the class's CSV).
+/// A score in dynlab's number policy: `decimals` decimals.
 std::string number(double v, int decimals = 3) { return format_number(v, NumberStyle::decimals(decimals)); }
-
-/// A failing test's reason: the first line of its output, after the case's note.
-std::string failure_reason(const json& test) {
-  std::string out = test.value("output", "");
-  out = out.substr(0, out.find('\n'));
-  const std::size_t dash = out.rfind(" — ");
-  if (dash != std::string::npos) out = out.substr(dash + std::string(" — ").size());
-  return out;
-}
 
 std::string first_grader_failure(const GradeResult& g) {
   for (const CaseResult& c : g.cases)
@@ -149,117 +118,6 @@ bool already_graded(const std::string& dir) {
   } catch (const std::exception&) {
     return false;
   }
-}
-
-void write_class_files(const std::vector<Student>& students, const std::string& out_dir, const std::string& title) {
-  std::vector<std::string> columns;
-  std::map<std::string, std::pair<int, int>> pass_rate;  // test -> passed, graded
-  std::map<std::string, int> reasons;
-  std::vector<double> percents;
-  std::string rows;
-  std::size_t graded = 0;
-  for (const Student& s : students) {
-    const fs::path dir = fs::path(out_dir) / s.name;
-    if (!already_graded(dir.string())) {
-      std::error_code ec;
-      const std::string status = fs::exists(dir / "error.txt", ec) ? "error" : "not graded";
-      rows += csv_field(s.name) + ",,," + std::string(columns.size(), ',') + status + "\n";
-      continue;
-    }
-    const json r = json::parse(read_file((dir / "results.json").string()));
-    ++graded;
-    if (columns.empty())
-      for (const json& t : r["tests"]) columns.push_back(t.value("name", ""));
-    double max = 0;
-    std::map<std::string, double> scores;
-    int failed = 0;
-    for (const json& t : r["tests"]) {
-      const std::string name = t.value("name", "");
-      scores[name] = t.value("score", 0.0);
-      max += t.value("max_score", 0.0);
-      const bool passed = t.value("status", "") == "passed";
-      pass_rate[name].first += passed;
-      pass_rate[name].second += 1;
-      if (!passed) {
-        ++failed;
-        ++reasons[failure_reason(t)];
-      }
-    }
-    const double score = r.value("score", 0.0);
-    percents.push_back(max > 0 ? 100 * score / max : 0);
-    const std::string output = r.value("output", "");
-    const std::string status = output.find("did not build") != std::string::npos ? "did not build"
-                               : failed == 0                                      ? "all passed"
-                                                                                  : fmt::format("{} failed", failed);
-    std::string row = csv_field(s.name) + "," + number(score) + "," + number(max);
-    for (const std::string& c : columns) row += "," + (scores.count(c) ? number(scores[c]) : std::string());
-    rows += row + "," + csv_field(status) + "\n";
-  }
-  std::string header = "student,score,max";
-  for (const std::string& c : columns) header += "," + csv_field(c);
-  write_file_atomically((fs::path(out_dir) / "gradebook.csv").string(), header + ",status\n" + rows);
-
-  using html::Cell;
-  html::Page page(title + " — class report");
-  page.heading(1, title + " — class report");
-  page.paragraph(fmt::format("{} of {} students graded.", graded, students.size()));
-  if (!percents.empty()) {
-    plot2d::Histogram hist;
-    hist.values = percents;
-    hist.min = 0;
-    hist.max = 100;
-    hist.bin_width = 10;
-    hist.title = "Scores";
-    hist.x.label = "score (% of the maximum)";
-    hist.y.label = "students";
-    hist.show_counts = true;
-    page.heading(2, "Score distribution");
-    add_image(page, hist, {460, 240}, "score histogram");
-    plot2d::BarChart rate;
-    rate.title = "Pass rate per test";
-    std::vector<double> values;
-    for (const std::string& c : columns) {
-      rate.categories.push_back(escape_markup(std::to_string(rate.categories.size() + 1)));
-      values.push_back(pass_rate[c].second ? 100.0 * pass_rate[c].first / pass_rate[c].second : 0);
-    }
-    rate.add("passed (%)", values);
-    rate.y.label = "% of students";
-    rate.x_label = "test number (see the table)";
-    page.heading(2, "Pass rate per test");
-    add_image(page, rate, {620, 240}, "pass rate per test");
-    html::Table tests({"#", "test", "passed"});
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      tests.row({Cell::text(std::to_string(i + 1)), Cell::text(columns[i]),
-                 Cell::text(fmt::format("{} / {}", pass_rate[columns[i]].first, pass_rate[columns[i]].second))});
-    page.table(tests);
-    std::vector<std::pair<std::string, int>> common(reasons.begin(), reasons.end());
-    std::sort(common.begin(), common.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
-    if (common.size() > 8) common.resize(8);
-    if (!common.empty()) {
-      plot2d::BarChart why;
-      why.title = "Most common failure reasons";
-      std::vector<double> counts;
-      for (std::size_t i = 0; i < common.size(); ++i) {
-        why.categories.push_back(std::to_string(i + 1));
-        counts.push_back(common[i].second);
-      }
-      why.add("failed cases", counts);
-      why.y.label = "failed cases";
-      why.value_format = "%.0f";
-      page.heading(2, "Most common failure reasons");
-      add_image(page, why, {620, 240}, "most common failure reasons");
-      std::vector<std::string> items;
-      for (const auto& [reason, count] : common)
-        items.push_back(fmt::format("{} <span class=\"meta\">({} cases)</span>", escape_markup(reason), count));
-      page.list_markup(items, true);
-    }
-  }
-  page.heading(2, "Students");
-  html::Table list({"student", "report"});
-  for (const Student& s : students)
-    list.row({Cell::text(s.name), Cell::raw("<a href=\"" + escape_markup(s.name) + "/report.html\">report</a>")});
-  page.table(list);
-  write_file_atomically((fs::path(out_dir) / "class-report.html").string(), page.str());
 }
 
 BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, const BatchOptions& o) {

@@ -201,6 +201,32 @@ std::string trim_diagnostics(const std::string& text, const std::string& work_di
   return out;
 }
 
+/// The linker's "undefined reference to `dynlab::exercise::rne(...)'" lines, each symbol once, as
+/// a student reads them: which function is missing or misspelt, where it is declared, and the exact
+/// signature the harness calls. Other lines of the linker (collect2, offsets) are left out.
+std::string explain_undefined(const std::string& message, const std::string& header) {
+  std::vector<std::string> seen;
+  std::string out;
+  std::istringstream in(message);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("undefined reference to `");
+    if (at == std::string::npos) continue;
+    const std::size_t from = at + std::string("undefined reference to `").size();
+    const std::string symbol = line.substr(from, line.find('\'', from) - from);
+    if (std::find(seen.begin(), seen.end(), symbol) != seen.end()) continue;
+    seen.push_back(symbol);
+    const std::string qualified = symbol.substr(0, symbol.find('('));
+    const std::string name = qualified.substr(qualified.rfind("::") == std::string::npos ? 0 : qualified.rfind("::") + 2);
+    if (qualified.rfind("dynlab::exercise::", 0) == 0)
+      out += "missing or misspelt function " + name + " (declared in " + header + "); it is called as\n    " +
+             symbol + "\n";
+    else
+      out += "function " + name + " is used but defined nowhere; it is called as\n    " + symbol + "\n";
+  }
+  if (out.empty()) return message;
+  return out + "Check that each definition has exactly this name and these parameter types.\n";
+}
+
 std::string which(const std::string& tool) {
   for (const char* dir : {"/usr/bin", "/bin", "/usr/local/bin"}) {
     const std::string path = std::string(dir) + "/" + tool;
@@ -438,7 +464,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     b.stage = "link";
     b.message = trim_diagnostics(r.output, work_dir);
     if (b.message.find("undefined reference") != std::string::npos)
-      b.message = "a function of " + a.stem + ".hpp is missing or misspelt:\n" + b.message;
+      b.message = explain_undefined(b.message, a.stem + ".hpp");
     return done(b);
   }
   b.ok = true;

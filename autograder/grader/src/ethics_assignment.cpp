@@ -1,6 +1,10 @@
 #include "dynlab/grader/ethics_assignment.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
+
+#include "dynlab/util/number_format.hpp"
 
 #ifdef DYNLAB_GRADER_HAVE_ETHICS
 #include "dynlab/ethics/catalogue.hpp"
@@ -57,11 +61,14 @@ GradeResult grade_ethics(const std::string& submission_dir) {
       c.id = check.name;
       c.function = check.category;
       c.set = "visible";
-      c.max_score = check.max;
-      c.score = check.points;
+      c.manual = !check.passed.has_value();
+      // A rubric criterion waits for the instructor: shown, worth nothing here, never "failed".
+      c.max_score = c.manual ? 0 : check.max;
+      c.score = c.manual ? 0 : check.points;
       c.passed = check.passed.value_or(false);
-      c.reason = check.passed.has_value() ? (c.passed ? "correct" : check.message)
-                                          : "manual grading: " + check.message;
+      c.reason = c.manual ? fmt::format("manual grading ({} points, by the instructor): {}",
+                                        format_number(check.max, NumberStyle::shortest()), check.message)
+                          : c.passed ? "correct" : check.message;
       if (check.passed.has_value() && c.passed) c.note = check.message;
       g.score += c.score;
       g.max_score += c.max_score;

@@ -163,7 +163,12 @@ void add_likely_mistakes(const Assignment& a, const std::vector<CaseSet>& sets, 
       if (index >= g.cases.size()) return;
       CaseResult& r = g.cases[index++];
       if (r.passed || r.id != c.id || r.actual.is_null()) continue;
-      for (const Fingerprint* f : cache.matches(c, r.actual))
+      const auto found = cache.matches(c, r.actual);
+      if (found.empty()) continue;
+      // The diagnosis speaks for this case: a remark from the values alone could contradict it.
+      for (std::size_t at; (at = r.details.find(sign_remark)) != std::string::npos;)
+        r.details.erase(at, std::string(sign_remark).size());
+      for (const Fingerprint* f : found)
         if (said.insert(f->name).second) r.details += "Likely mistake: " + f->message + "\n";
     }
   }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <filesystem>
 #include <sstream>
@@ -26,7 +27,8 @@ namespace dynlab::grader {
 
 namespace {
 
-/// All numbers of a value, row by row.
+/// All numbers of a value, row by row. The harness writes a non-finite output as the text "NaN",
+/// "inf" or "-inf" (JSON has no such numbers); an older null reads as NaN.
 std::vector<double> numbers(const json& v) {
   std::vector<double> out;
   if (v.is_number()) {
@@ -36,8 +38,12 @@ std::vector<double> numbers(const json& v) {
       const auto inner = numbers(e);
       out.insert(out.end(), inner.begin(), inner.end());
     }
+  } else if (v.is_string()) {
+    const std::string t = v.get<std::string>();
+    const double inf = std::numeric_limits<double>::infinity();
+    out.push_back(t == "inf" ? inf : t == "-inf" ? -inf : std::nan(""));
   } else if (v.is_null()) {
-    out.push_back(std::nan(""));  // JSON has no NaN: the harness's NaN arrives as null
+    out.push_back(std::nan(""));
   }
   return out;
 }
@@ -48,52 +54,80 @@ std::string shape(const json& v) {
   return "a number";
 }
 
-std::string element(const json& v, std::size_t k) {
-  if (v.is_array() && !v.empty() && v[0].is_array()) {
-    const std::size_t cols = v[0].size();
-    return fmt::format("[{}][{}]", k / cols, k % cols);
-  }
-  if (v.is_array()) return fmt::format("[{}]", k);
-  return "";
+std::string axis(std::size_t k) { return k < 3 ? std::string(1, char('x' + k)) : std::to_string(k + 1); }
+
+std::string subscript(std::size_t i) {
+  static const char* const digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string out;
+  for (const char d : std::to_string(i)) out += digits[d - '0'];
+  return out;
 }
 
-/// One output: empty when within tolerance, else what is wrong.
-std::string compare_one(const OutputSpec& spec, const json& expected, const json& actual) {
-  if (actual.is_null() && !expected.is_null()) return spec.name + ": missing from the result";
-  const auto e = numbers(expected), a = numbers(actual);
-  if (e.size() != a.size())
-    return fmt::format("{}: expected {}, got {}", spec.name, shape(expected), shape(actual));
+/// The lecture's 1-based name of element k of an output: "v̇ of link 2, z", "τ₂", "M(1,2)".
+/// `link` names the link of a per-link output given for one link only (the trace, link by link).
+std::string element_name(const OutputSpec& spec, const json& v, std::size_t k, std::size_t link) {
+  const bool rows = v.is_array() && !v.empty() && v[0].is_array();
+  const std::size_t cols = rows ? v[0].size() : 1;
+  const std::size_t r = k / cols, c = k % cols;
+  const bool one_word = spec.symbol.find(' ') == std::string::npos;
+  switch (spec.layout) {
+    case Layout::per_link:
+      return rows ? fmt::format("{} of link {}, {}", spec.symbol, r + 1, axis(c))
+                  : fmt::format("{} of link {}, {}", spec.symbol, link, axis(k));
+    case Layout::per_joint: return (one_word ? spec.symbol : "(" + spec.symbol + ")") + subscript(k + 1);
+    case Layout::components: return spec.symbol + " " + axis(k);
+    case Layout::scalar: return spec.symbol;
+    case Layout::matrix: break;
+  }
+  return rows ? fmt::format("{}({},{})", spec.symbol, r + 1, c + 1) : fmt::format("{}({})", spec.symbol, k + 1);
+}
+
+/// Whether the whole output is the expected one negated (and not all zero): a sign slip.
+bool every_sign_flipped(const std::vector<double>& e, const std::vector<double>& a, const OutputSpec& spec) {
+  bool some_nonzero = false;
   for (std::size_t k = 0; k < e.size(); ++k) {
     const double allowed = spec.abs_tol + spec.rel_tol * std::abs(e[k]);
-    // Values beside the tolerance: rounding noise far below it reads as 0, not as 1e-17.
-    const NumberStyle value = NumberStyle::significant(6).clipped_relative_to(allowed, 1e-6);
+    if (!(std::abs(a[k] + e[k]) <= allowed)) return false;
+    some_nonzero = some_nonzero || std::abs(e[k]) > allowed;
+  }
+  return some_nonzero;
+}
+
+}  // namespace
+
+const char* const sign_remark = " (every value has the opposite sign)";
+
+namespace {
+
+/// One output: empty when within tolerance, else the first wrong element, by its lecture name.
+std::string compare_one(const OutputSpec& spec, const json& expected, const json& actual, std::size_t link = 0) {
+  const std::string what = spec.symbol.empty() ? spec.name : spec.symbol + " (" + spec.name + ")";
+  if (actual.is_null() && !expected.is_null()) return what + ": missing from the result";
+  const auto e = numbers(expected), a = numbers(actual);
+  if (e.size() != a.size()) return fmt::format("{}: expected {}, got {}", what, shape(expected), shape(actual));
+  double scale = 0;
+  for (const double x : e) scale = std::max(scale, std::abs(x));
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double allowed = spec.abs_tol + spec.rel_tol * std::abs(e[k]);
+    // Rounding noise far below the output's scale and its tolerance reads as 0, not as 3.55e-15.
+    const NumberStyle value =
+        NumberStyle::significant(6).clipped_relative_to(spec.abs_tol + spec.rel_tol * scale, 1e-2);
     const NumberStyle bound = NumberStyle::significant(3);
+    const std::string name = element_name(spec, expected, k, link) + " (" + spec.name + ")";
     if (std::isnan(a[k]))
-      return fmt::format("{}{}: expected {}, got NaN (NaN never passes)", spec.name, element(expected, k),
-                         format_number(e[k], value));
-    if (!(std::abs(a[k] - e[k]) <= allowed)) {
-      std::string hint;
-      if (std::abs(a[k] + e[k]) <= allowed && std::abs(e[k]) > allowed) hint = " (the sign is flipped)";
-      return fmt::format("{}{}: expected {}, got {}{} — error {}, allowed {}", spec.name, element(expected, k),
-                         format_number(e[k], value), format_number(a[k], value), hint,
+      return fmt::format("{}: expected {}, got NaN (NaN never passes)", name, format_number(e[k], value));
+    if (std::isinf(a[k]))
+      return fmt::format("{}: expected {}, got {} (an infinite value never passes)", name,
+                         format_number(e[k], value), a[k] > 0 ? "inf" : "-inf");
+    if (!(std::abs(a[k] - e[k]) <= allowed))
+      return fmt::format("{}: expected {}, got {}{} — error {}, allowed {}", name, format_number(e[k], value),
+                         format_number(a[k], value), every_sign_flipped(e, a, spec) ? sign_remark : "",
                          format_number(std::abs(a[k] - e[k]), bound), format_number(allowed, bound));
-    }
   }
   return "";
 }
 
 const char* const outward_order[] = {"omega", "omega_dot", "v_dot", "v_dot_c", "F", "N"};
-const char* symbol_of(const std::string& q) {
-  if (q == "omega") return "ω";
-  if (q == "omega_dot") return "ω̇";
-  if (q == "v_dot") return "v̇";
-  if (q == "v_dot_c") return "v̇_C";
-  if (q == "F") return "F";
-  if (q == "N") return "N";
-  if (q == "f") return "f";
-  if (q == "n") return "n";
-  return "τ";
-}
 
 /// Newton-Euler feedback: walk the trace in the algorithm's order and name the first wrong
 /// (link, quantity), with the lecture equation for it.
@@ -103,7 +137,7 @@ std::string first_wrong_in_trace(const json& expected, const json& actual) {
     for (const char* fn : {"outward_pass", "inward_pass"})
       for (const OutputSpec& o : ne.function(fn).outputs)
         if (o.name == q) return o;
-    return {q, 1e-6, 1e-6, ""};
+    return {q, 1e-6, 1e-6, "", q, Layout::per_link};
   };
   if (!actual.contains("trace.omega"))
     return "No trace to compare: outward_pass or inward_pass did not run (not done yet, or an exception).";
@@ -113,10 +147,9 @@ std::string first_wrong_in_trace(const json& expected, const json& actual) {
     if (!actual.contains(key) || actual[key].size() != n)
       return fmt::format("The trace has no {} per link.", q);
     const OutputSpec spec = spec_of(q);
-    const std::string wrong = compare_one(spec, expected[key][link], actual[key][link]);
+    const std::string wrong = compare_one(spec, expected[key][link], actual[key][link], link + 1);
     if (wrong.empty()) return "";
-    return fmt::format("The first wrong value is {}{} of link {} ({}): {}.\n    Check: {}", symbol_of(q), "",
-                       link + 1, q, wrong.substr(wrong.find(':') + 2), spec.equation);
+    return fmt::format("The first wrong value is {}.\n    Check: {}", wrong, spec.equation);
   };
   for (std::size_t link = 0; link < n; ++link)
     for (const char* q : outward_order)

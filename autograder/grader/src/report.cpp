@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "dynlab/html/page.hpp"
 #include "dynlab/model/model.hpp"
@@ -34,7 +36,7 @@ std::string points(double score, double max_score, int decimals = 2) {
 std::string case_name(const CaseResult& c) { return c.function + ": " + c.id; }
 
 std::string case_output(const CaseResult& c) {
-  std::string s = c.passed ? "correct" : c.reason;
+  std::string s = c.passed || c.manual ? (c.manual ? c.reason : "correct") : c.reason;
   if (!c.note.empty()) s = c.note + " — " + s;
   if (!c.details.empty()) s += "\n" + c.details;
   return s;
@@ -117,13 +119,15 @@ json gradescope_results(const GradeResult& g) {
   json tests = json::array();
   int number = 1;
   for (const CaseResult& c : g.cases) {
-    tests.push_back({{"name", case_name(c)},
-                     {"number", std::to_string(number++)},
-                     {"score", c.score},  // unrounded: the per-test values add up to the total exactly
-                     {"max_score", c.max_score},
-                     {"status", c.passed ? "passed" : "failed"},
-                     {"output", case_output(c)},
-                     {"visibility", c.set == "hidden" ? "after_due_date" : "visible"}});
+    json t = {{"name", case_name(c) + (c.manual ? " (manual grading)" : "")},
+              {"number", std::to_string(number++)},
+              {"score", c.score},  // unrounded: the per-test values add up to the total exactly
+              {"max_score", c.max_score},
+              {"output", case_output(c)},
+              {"visibility", c.set == "hidden" ? "after_due_date" : "visible"}};
+    // A criterion graded by hand has no status: Gradescope shows it as information, 0 of 0 points.
+    if (!c.manual) t["status"] = c.passed ? "passed" : "failed";
+    tests.push_back(std::move(t));
   }
   std::string output = g.title + ": " + points(g.score, g.max_score);
   if (!g.build.ok) output += "\nThe submission did not build (" + g.build.stage + "):\n" + g.build.message;
@@ -141,10 +145,11 @@ std::string html_report(const GradeResult& g) {
   }
   bool pictured = false;
   for (const CaseResult& c : g.cases) {
-    std::string h = "<div class=\"case " + std::string(c.passed ? "passed" : "failed") + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
+    const char* state = c.manual ? "manual" : c.passed ? "passed" : "failed";
+    std::string h = "<div class=\"case " + std::string(state) + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
     h += "<span class=\"meta\">" + points(c.score, c.max_score) + " · " + escape_markup(c.set) + "</span>";
     if (!c.note.empty()) h += "<div class=\"meta\">" + escape_markup(c.note) + "</div>";
-    h += "<div>" + escape_markup(c.passed ? "correct" : c.reason) + "</div>";
+    h += "<div>" + escape_markup(c.passed && !c.manual ? "correct" : c.reason) + "</div>";
     if (!c.details.empty()) h += "<pre>" + escape_markup(c.details) + "</pre>";
     if (!c.passed && !c.actual.is_null()) {
       h += comparison_chart(c);
@@ -163,6 +168,31 @@ std::string html_report(const GradeResult& g) {
   return page.str();
 }
 
+namespace {
+
+/// The line of a failed case's details a student should read first: the Newton-Euler diagnosis
+/// when there is one, else the first wrong value.
+std::string first_detail(const CaseResult& c) {
+  if (c.details.empty()) return "";
+  const std::size_t diag = c.details.find("The first wrong value");
+  const std::size_t from = diag == std::string::npos ? 0 : c.details.rfind('\n', diag) + 1;
+  return c.details.substr(from, c.details.find('\n', from) - from);
+}
+
+/// Every distinct "Likely mistake: ..." line of the cases, in order.
+std::vector<std::string> likely_mistakes(const GradeResult& g) {
+  std::vector<std::string> out;
+  for (const CaseResult& c : g.cases) {
+    std::istringstream lines(c.details);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("Likely mistake:", 0) == 0 && std::find(out.begin(), out.end(), line) == out.end())
+        out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string terminal_summary(const GradeResult& g, bool color) {
   const auto paint = [&](const char* code, const std::string& s) {
     return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s;
@@ -170,21 +200,36 @@ std::string terminal_summary(const GradeResult& g, bool color) {
   std::string out = fmt::format("{} ({}): {}\n", g.title, g.assignment,
                                 paint("1", points(g.score, g.max_score)));
   if (!g.build.ok) out += paint("31", "did not build (" + g.build.stage + "):") + "\n" + g.build.message + "\n";
-  int passed = 0;
+  for (const std::string& m : likely_mistakes(g)) out += "  " + paint("33", m) + "\n";
+  // Per function, its first failed cases in full; the rest are counted (every one is in the report).
+  constexpr int shown_per_function = 2;
+  std::map<std::string, int> shown, hidden;
+  int passed = 0, automatic = 0;
+  std::vector<std::string> by_hand;
   for (const CaseResult& c : g.cases) {
+    if (c.manual) {
+      by_hand.push_back(case_name(c));
+      continue;
+    }
+    ++automatic;
     if (c.passed) {
       ++passed;
       continue;
     }
     if (!g.build.ok) continue;
-    out += "  " + paint("31", "✗") + " " + case_name(c) + ": " + c.reason + "\n";
-    if (!c.details.empty()) {  // the first wrong value, or the Newton-Euler diagnosis when there is one
-      const std::size_t diag = c.details.find("The first wrong value");
-      const std::size_t from = diag == std::string::npos ? 0 : c.details.rfind('\n', diag) + 1;
-      out += "      " + c.details.substr(from, c.details.find('\n', from) - from) + "\n";
+    if (shown[c.function] >= shown_per_function) {
+      ++hidden[c.function];
+      continue;
     }
+    ++shown[c.function];
+    out += "  " + paint("31", "✗") + " " + case_name(c) + ": " + c.reason + "\n";
+    if (const std::string d = first_detail(c); !d.empty()) out += "      " + d + "\n";
   }
-  out += fmt::format("  {} of {} cases passed\n", passed, g.cases.size());
+  for (const auto& [function, count] : hidden)
+    out += fmt::format("  {} {}: {} more failed case{} (see the report)\n", paint("31", "✗"), function, count,
+                       count == 1 ? "" : "s");
+  for (const std::string& name : by_hand) out += "  ◦ " + name + ": manual grading, by the instructor\n";
+  out += fmt::format("  {} of {} {} passed\n", passed, automatic, by_hand.empty() ? "cases" : "automatic checks");
   return out;
 }
 

@@ -38,7 +38,7 @@ const std::string& stylesheet() {
       ".figures{display:flex;flex-wrap:wrap;gap:1em}.figures img{min-width:0}\n"
       "blockquote{margin:.5em 0;padding:.4em .8em;background:#f6f8fa;border-left:3px solid #0072b2}\n"
       ".case{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:.8em 0}"
-      ".passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}\n"
+      ".passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}.manual{border-left:6px solid #56B4E9}\n"
       ".score{font-size:1.3em;font-weight:bold}.meta{color:#666;font-size:.9em}.warn{color:#b25400}\n"
       "@media (max-width:480px){body{margin:1em auto;padding:0 .6em}th,td{padding:.25em .4em}"
       ".case{padding:.5em .6em}}\n";

@@ -59,7 +59,7 @@ TEST_CASE("what is not an array of numbers is refused", "[eigen_json]") {
   CHECK_THROWS_WITH(matrix_from_json<Eigen::MatrixXd>(json::array({1, 2}), "M"), Contains("M[0]: expected an array"));
 }
 
-TEST_CASE("non-finite values: refused both ways, or written as null when asked", "[eigen_json]") {
+TEST_CASE("non-finite values: refused both ways, or written as null or text when asked", "[eigen_json]") {
   const double inf = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d bad(1, std::nan(""), inf);
   CHECK_THROWS_WITH(to_json_vector(bad, NonFinite::refuse, "tau"), Contains("tau[1]") && Contains("NaN"));
@@ -69,4 +69,7 @@ TEST_CASE("non-finite values: refused both ways, or written as null when asked",
   CHECK(written[1].is_null());
   CHECK(written[2].is_null());
   CHECK_THROWS_WITH(vector_from_json<Eigen::Vector3d>(written, "tau"), Contains("tau[1]") && Contains("null"));
+  const json text = to_json_vector(Eigen::Vector3d(std::nan(""), inf, -inf), NonFinite::as_text);
+  CHECK(text == json::array({"NaN", "inf", "-inf"}));
+  CHECK_THROWS_WITH(vector_from_json<Eigen::Vector3d>(text, "tau"), Contains("tau[0]") && Contains("expected a number"));
 }

@@ -6,8 +6,8 @@
 // [[row 1], [row 2], ...]. Decoding refuses, with an error naming the value: anything that is not
 // an array of numbers, a size that does not fit the fixed-size type asked for, ragged rows, and
 // non-finite numbers (JSON has none; a null stands for one). Encoding refuses non-finite values
-// unless told to write them as null (the harness does so for a submission's outputs: the grader
-// reads such a null back as NaN and says so).
+// unless told to write them as null or as text (the harness writes a submission's outputs as
+// text, "NaN", "inf" or "-inf", so that the grader can say which it got).
 //
 // Example:
 //   const nlohmann::json j = to_json_vector(Vec3(0, 0, 2));       // [0.0, 0.0, 2.0]
@@ -34,7 +34,8 @@ class EigenJsonError : public std::runtime_error {
 /// What an encoder does with NaN and infinity.
 enum class NonFinite {
   refuse,   ///< throw EigenJsonError (the default: dynlab's own results are finite)
-  as_null,  ///< write null (a submission's outputs, which the grader reads back as NaN)
+  as_null,  ///< write null
+  as_text,  ///< write "NaN", "inf" or "-inf" (a submission's outputs: the grader says which)
 };
 
 namespace json_detail {
@@ -46,6 +47,7 @@ inline std::string where(const std::string& what, Eigen::Index i) {
 inline nlohmann::json encode(double x, NonFinite non_finite, const std::string& what) {
   if (std::isfinite(x)) return x;
   if (non_finite == NonFinite::as_null) return nullptr;
+  if (non_finite == NonFinite::as_text) return std::isnan(x) ? "NaN" : x > 0 ? "inf" : "-inf";
   throw EigenJsonError(what + ": " + (std::isnan(x) ? "NaN" : "an infinite value") +
                        " cannot be written as JSON");
 }

@@ -7,12 +7,23 @@
 
 namespace dynlab::grader {
 
+/// How the elements of an output are named to a student, in the lecture's 1-based names.
+enum class Layout {
+  per_link,    ///< one 3-vector per link, in that link's frame: "v̇ of link 2, z"
+  per_joint,   ///< one value per joint: "τ₂"
+  components,  ///< one 3-vector: "ᴬV̇_Q y"
+  matrix,      ///< rows and columns: "M(1,2)"
+  scalar,      ///< one number: "k"
+};
+
 /// One output of a function, compared with an explicit tolerance: |a - e| <= abs + rel |e|.
 struct OutputSpec {
   std::string name;  ///< key in the harness's outputs ("tau", "omega", ...)
   double abs_tol = 1e-6;
   double rel_tol = 1e-6;
   std::string equation;  ///< the lecture equation, for feedback
+  std::string symbol;    ///< the lecture's symbol ("v̇", "τ"), for feedback
+  Layout layout = Layout::matrix;
 };
 
 struct FunctionSpec {

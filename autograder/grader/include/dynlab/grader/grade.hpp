@@ -17,6 +17,7 @@ struct CaseResult {
   std::string id, function, set, note;
   double score = 0, max_score = 0;
   bool passed = false;
+  bool manual = false;   ///< graded by hand later (the ethics rubric): neither passed nor failed, 0 of 0 points
   std::string reason;    ///< one line: "not done yet", "crashed (signal 11, ...)", "2 of 3 outputs wrong"
   std::string details;   ///< the element, expected and actual values; the first wrong quantity
   json expected, actual; ///< flattened outputs, for diagrams
@@ -66,8 +67,13 @@ json run_case(const std::string& harness, const Case& c, const Limits& limits, s
 void run_one(const std::string& binary, const Assignment& assignment, const Case& c, const Limits& limits,
              CaseResult& r, GradeResult& g);
 
+/// The remark on a wrong output that is the expected one with every sign flipped. A diagnosis
+/// (a known mistake's fingerprint) replaces it: add_likely_mistakes removes it where one matches.
+extern const char* const sign_remark;
+
 /// Compares actual with expected outputs under the function's tolerances; fills the result's
-/// score fraction, reason and details.
+/// score fraction, reason and details. Elements are named as the lecture does, 1-based
+/// ("v̇ of link 2, z (v_dot)", "τ₂ (tau)", "M(1,2) (M)").
 void compare_outputs(const FunctionSpec& function, const json& expected, const json& actual, CaseResult& result);
 
 }  // namespace dynlab::grader
