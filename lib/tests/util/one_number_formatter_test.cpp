@@ -37,7 +37,7 @@ const std::vector<Allowed> allowed = {
     {"figures/generator/src/fig_", "",
      "figure labels call num(x, \"%.2f\") with the shorthand that registry.cpp translates to NumberStyle"},
     {"autograder/grader/src/report.cpp", "value_format = \"%.1f\"", "a plot2d bar chart's label format"},
-    {"autograder/grader/src/batch.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
+    {"autograder/grader/src/class_report.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/summary.cpp", "value_format = \"%.0f\"", "a plot2d bar chart's label format"},
     {"ethics/src/arm_figure.cpp", "format_number(", "a figure label through plot2d::format_number"},
     {"lib/src/model/diagnostics.cpp", "", "diagnostics quote the offending number as typed (%g)"},
