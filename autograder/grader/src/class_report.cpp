@@ -65,7 +65,7 @@ std::string diagnosis(const json& test) {
   if (out.find("not done yet") != std::string::npos) return "not done yet";
   if (out.find("threw an exception") != std::string::npos) return "exception";
   if (const std::string w = after(out, "The first wrong value is ", ",("); !w.empty())
-    return "first wrong value: " + w;
+    return "first wrong value: " + w + " in " + test.value("name", "").substr(0, test.value("name", "").find(':'));
   const std::size_t line = out.find('\n');
   if (line != std::string::npos)
     if (const std::string w = out.substr(line + 1, out.find(':', line) - line - 1); !w.empty())
@@ -154,12 +154,13 @@ void add_diagnoses(html::Page& page, const ClassTally& t) {
   page.heading(2, "What went wrong, by diagnosis");
   // The picture: students per kind of failure (the kind is the diagnosis up to its colon).
   std::map<std::string, std::set<std::string>> by_kind;
-  for (const auto& [what, who] : common) by_kind[what.substr(0, what.find(':'))].insert(who.begin(), who.end());
+  for (const auto& [what, who] : common)
+    by_kind[what.substr(0, std::min(what.find(':'), what.find(" (")))].insert(who.begin(), who.end());
   plot2d::BarChart kinds;
   kinds.title = "Students per kind of failure";
   std::vector<double> counts;
   for (const auto& [kind, who] : by_kind) {
-    kinds.categories.push_back(escape_markup(kind.substr(0, kind.find(" ("))));
+    kinds.categories.push_back(escape_markup(kind));
     counts.push_back(static_cast<double>(who.size()));
   }
   kinds.add("students", counts);

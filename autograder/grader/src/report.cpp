@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -43,15 +44,26 @@ std::string case_output(const CaseResult& c) {
 }
 
 /// Expected vs actual for the first vector-valued output of a failing case.
-std::string comparison_chart(const CaseResult& c) {
+/// The lecture's symbol of an output (τ for "tau"), as markup; the key itself when none is known.
+std::string symbol_markup(const std::string& assignment, const std::string& function, const std::string& key) {
+  try {
+    for (const OutputSpec& o : find_assignment(assignment).function(function).outputs)
+      if (o.name == key && !o.symbol.empty()) return escape_markup(o.symbol);
+  } catch (const std::invalid_argument&) {
+  }
+  return escape_markup(key);
+}
+
+std::string comparison_chart(const std::string& assignment, const CaseResult& c) {
   for (const auto& [key, e] : c.expected.items()) {
     if (key.rfind("trace.", 0) == 0 || !e.is_array() || e.empty() || e[0].is_array()) continue;
     if (!c.actual.contains(key) || !c.actual[key].is_array() || c.actual[key].size() != e.size()) continue;
     plot2d::BarChart chart;
-    chart.title = fmt::format("{}: expected and yours", escape_markup(key));
+    const std::string symbol = symbol_markup(assignment, c.function, key);
+    chart.title = fmt::format("{}: expected and yours", symbol);
     std::vector<double> ev, av;
     for (std::size_t i = 0; i < e.size(); ++i) {
-      chart.categories.push_back(fmt::format("{}<sub>{}</sub>", escape_markup(key), i + 1));
+      chart.categories.push_back(fmt::format("{}<sub>{}</sub>", symbol, i + 1));
       ev.push_back(e[i].get<double>());
       const json& a = c.actual[key][i];
       av.push_back(a.is_number() && std::isfinite(a.get<double>()) ? a.get<double>() : 0.0);
@@ -152,7 +164,7 @@ std::string html_report(const GradeResult& g) {
     h += "<div>" + escape_markup(c.passed && !c.manual ? "correct" : c.reason) + "</div>";
     if (!c.details.empty()) h += "<pre>" + escape_markup(c.details) + "</pre>";
     if (!c.passed && !c.actual.is_null()) {
-      h += comparison_chart(c);
+      h += comparison_chart(g.assignment, c);
       if (!pictured) {
         const std::string pic = robot_picture(c);
         if (!pic.empty()) {
