@@ -1,37 +1,135 @@
-// Lecture: "Coriolis matrix" — C(q, q̇) from rne calls at zero acceleration, no gravity, no
-// friction (the toolbox's method). rne(q, e_j, 0) gives the q̇_j² terms (column j times q̇_j);
-// rne(q, e_j + e_k, 0) minus both squares gives twice the q̇_j q̇_k cross terms, shared equally
-// between columns j and k. The result is the Christoffel-symbol matrix.
+// Lecture: "Coriolis matrix" — C(q, q̇) in O(n²) from one outward pass, in spatial vectors written
+// as pairs of 3-vectors, every one in the base frame {0} and about its origin (so composites are
+// plain sums, no transforms). Body k's spatial velocity is v_k = Σ_{j≤k} S_j q̇_j, with joint j's
+// axis S_j = (ẑ_j, o_j × ẑ_j) (revolute) or (0, ẑ_j) (prismatic), and M = Σ_k J_kᵀ I_k J_k with
+// J_k = [S_0 .. S_k 0 ..]. The Christoffel C is (Echeandia and Wensing 2021)
+//     C = Σ_k J_kᵀ (I_k J̇_k + B_k J_k),   J̇_k's columns Ṡ_j = v_j × S_j,
+//     B_k = ½ (İ_k + (I_k v_k) ×̄*),       (h ×̄*) s = s ×* h,   İ_k = v_k ×* I_k - I_k v_k ×.
+// Both sums run over k ≥ max(i, j), so with the composites I^C_i = Σ_{k≥i} I_k, İ^C_i and the
+// composite momentum h^C_i = Σ_{k≥i} I_k v_k (all O(n)), each entry is one dot product:
+//     C_ji = S_jᵀ (I^C_i Ṡ_i + ½ İ^C_i S_i + ½ S_i ×* h^C_i)          for j ≤ i,
+//     C_ij = (I^C_i S_i)ᵀ Ṡ_j + (½ İ^C_i S_i - ½ S_i ×* h^C_i)ᵀ S_j   for j < i.
 #include "dynlab/dynamics/coriolis.hpp"
 
-#include "dynlab/dynamics/newton_euler.hpp"
+#include <array>
+
 #include "dynlab/kinematics/fkine.hpp"
+#include "dynlab/kinematics/parent_from_body.hpp"
 
 namespace dynlab {
 
-MatX coriolis(const Model& model, const VecX& q, const VecX& qd) {
-  check_size(model, qd, "qd");
+namespace {
+
+/// A spatial motion: angular velocity ω, and v, the velocity of the body point at the origin.
+struct Motion {
+  Vec3 omega = Vec3::Zero(), v = Vec3::Zero();
+};
+/// A spatial force: moment n about the origin, and force f.
+struct Force {
+  Vec3 n = Vec3::Zero(), f = Vec3::Zero();
+};
+
+Motion operator*(const Motion& s, double x) { return {s.omega * x, s.v * x}; }
+Motion operator+(const Motion& a, const Motion& b) { return {a.omega + b.omega, a.v + b.v}; }
+Force operator+(const Force& a, const Force& b) { return {a.n + b.n, a.f + b.f}; }
+Force operator-(const Force& a, const Force& b) { return {a.n - b.n, a.f - b.f}; }
+Force operator*(double x, const Force& a) { return {x * a.n, x * a.f}; }
+/// sᵀ h, the power of a force along a motion.
+double dot(const Motion& s, const Force& h) { return s.omega.dot(h.n) + s.v.dot(h.f); }
+/// u × s (motion cross motion).
+Motion cross(const Motion& u, const Motion& s) {
+  return {u.omega.cross(s.omega), u.omega.cross(s.v) + u.v.cross(s.omega)};
+}
+/// u ×* h (motion cross force).
+Force cross_star(const Motion& u, const Force& h) {
+  return {u.omega.cross(h.n) + u.v.cross(h.f), u.omega.cross(h.f)};
+}
+
+/// A spatial inertia about the origin: mass m, first moment h = m c, rotational inertia J about
+/// the origin. Its time derivative İ has the same form (with m = 0).
+struct Inertia {
+  double m = 0;
+  Vec3 h = Vec3::Zero();
+  Mat3 J = Mat3::Zero();
+  /// I s: the momentum (n, f) = (J ω + h × v, m v - h × ω).
+  Force operator*(const Motion& s) const { return {J * s.omega + h.cross(s.v), m * s.v - h.cross(s.omega)}; }
+  Inertia& operator+=(const Inertia& o) {
+    m += o.m, h += o.h, J += o.J;
+    return *this;
+  }
+};
+
+/// Body b at pose T ({0} <- {i}) as an Inertia about the origin of {0}.
+Inertia inertia_in_base(const Body& b, const Transform& T) {
+  const Vec3 c = T * b.P_c;
+  const Mat3 I_c = T.R * b.I_c * T.R.transpose();
+  return {b.m, b.m * c, I_c + b.m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose())};
+}
+
+/// İ = v ×* I - I v × for a body moving with v: ḣ = ω × h + m v, and
+/// J̇ = ω× J - J ω× + 2 (v·h) 1 - (h vᵀ + v hᵀ).
+Inertia inertia_rate(const Inertia& I, const Motion& v) {
+  Mat3 W;  // ω× J; J ω× = -(ω× J)ᵀ since J is symmetric
+  for (int c = 0; c < 3; ++c) W.col(c) = v.omega.cross(I.J.col(c));
+  const Mat3 hv = I.h * v.v.transpose();
+  return {0.0, v.omega.cross(I.h) + I.m * v.v,
+          W + W.transpose() + 2 * v.v.dot(I.h) * Mat3::Identity() - (hv + hv.transpose())};
+}
+
+void check_state(const Model& model, const VecX& q, const VecX& qd) {
+  if (q.size() != model.n() || !q.allFinite()) check_size(model, q, "q");  // throws
+  if (qd.size() != model.n() || !qd.allFinite()) check_size(model, qd, "qd");
+}
+
+}  // namespace
+
+void coriolis(const Model& model, const VecX& q, const VecX& qd, JointMat& C) {
+  check_state(model, q, qd);
   const int n = model.n();
-  RneOptions rigid;
-  rigid.gravity = Vec3::Zero();
-  rigid.friction = false;
-  const VecX zero = VecX::Zero(n);
-  NewtonEulerData data;
-  MatX squares(n, n);  // column j: rne(q, e_j, 0)
-  for (int j = 0; j < n; ++j) {
-    rne(model, q, VecX::Unit(n, j), zero, rigid, data);
-    squares.col(j) = data.tau;
+  JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
+  joint_angles(model, q, angle);
+
+  // Outward: each joint's axis S_i and its rate Ṡ_i, each body's I, İ and momentum I v.
+  std::array<Motion, max_joints> S, S_dot;
+  std::array<Inertia, max_joints> I, I_dot;  // then the composites I^C, İ^C
+  std::array<Force, max_joints> h;           // then the composite momentum h^C
+  Transform T;  // {0} <- {i}
+  Motion v;     // v_i
+  for (int i = 0; i < n; ++i) {
+    const Body& b = model.body(i);
+    Transform X;  // ^{i-1}_{i}T
+    parent_from_body(b, angle[i], X);
+    T = T * X;
+    const Vec3 z = T.R.col(2), o = T.p;
+    S[i] = b.type == JointType::revolute ? Motion{z, o.cross(z)} : Motion{Vec3::Zero(), z};
+    v = v + S[i] * qd(i);           // v_i = v_{i-1} + S_i q̇_i
+    S_dot[i] = cross(v, S[i]);      // Ṡ_i = v_i × S_i
+    I[i] = inertia_in_base(b, T);
+    I_dot[i] = inertia_rate(I[i], v);
+    h[i] = I[i] * v;                // momentum I_i v_i
   }
-  MatX C = MatX::Zero(n, n);
-  for (int j = 0; j < n; ++j) {
-    for (int k = j + 1; k < n; ++k) {
-      rne(model, q, VecX::Unit(n, j) + VecX::Unit(n, k), zero, rigid, data);
-      const VecX cross = data.tau - squares.col(j) - squares.col(k);  // 2 c_jk
-      C.col(k) += cross * qd(j) / 2;
-      C.col(j) += cross * qd(k) / 2;
-    }
+  // Inward: the composites of bodies i..n-1.
+  for (int i = n - 2; i >= 0; --i) {
+    I[i] += I[i + 1];
+    I_dot[i] += I_dot[i + 1];
+    h[i] = h[i] + h[i + 1];
   }
-  return C + squares * qd.asDiagonal();
+  // C, column i above and on the diagonal, row i left of it.
+  C.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    const Force half_I_dot_S = 0.5 * (I_dot[i] * S[i]);
+    const Force half_S_h = 0.5 * cross_star(S[i], h[i]);
+    const Force column = I[i] * S_dot[i] + half_I_dot_S + half_S_h;
+    for (int j = 0; j <= i; ++j) C(j, i) = dot(S[j], column);
+    const Force I_S = I[i] * S[i], row = half_I_dot_S - half_S_h;
+    for (int j = 0; j < i; ++j) C(i, j) = dot(S_dot[j], I_S) + dot(S[j], row);
+  }
+}
+
+MatX coriolis(const Model& model, const VecX& q, const VecX& qd) {
+  JointMat C;
+  coriolis(model, q, qd, C);
+  return C;
 }
 
 }  // namespace dynlab

@@ -1,5 +1,6 @@
-// The allocation-free forms really are allocation-free: rne(model, q, qd, qdd, options, data) and
-// inertia(model, q, options, crba_data) with preallocated inputs make no heap allocation per call.
+// The allocation-free forms really are allocation-free: rne(model, q, qd, qdd, options, data),
+// inertia(model, q, options, crba_data), gravload(model, q, G), jacob0/jacobe(model, q, J) and
+// coriolis(model, q, qd, C) with preallocated inputs make no heap allocation per call.
 //
 // Two kinds of heap allocation have to be seen, so this file counts both for the whole
 // dynamics_tests binary (the replacements only count and pass straight through, with relaxed
@@ -19,8 +20,11 @@
 #include <sstream>
 #include <string>
 
+#include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "test_support.hpp"
 
@@ -287,5 +291,46 @@ TEST_CASE("inertia(model, q, options, crba_data) makes no heap allocation", "[no
       INFO(describe(motor ? "inertia (with motor inertia)" : "inertia (rigid body)", name, a));
       CHECK(a.none());
     }
+  }
+}
+
+TEST_CASE("gravload(model, q, G) makes no heap allocation", "[no_allocation]") {
+  for (const char* name : model_names) {
+    const Model& m = test::model(name);
+    const VecX q = test::random_q(m, 12);
+    JointVec G;
+    const Allocations a = allocations_of([&] { gravload(m, q, G); });
+    INFO(describe("gravload (the robot's gravity)", name, a));
+    CHECK(a.none());
+    const Vec3 g(0.5, 0, -9.81);
+    const Allocations b = allocations_of([&] { gravload(m, q, G, g); });
+    INFO(describe("gravload (explicit gravity)", name, b));
+    CHECK(b.none());
+  }
+}
+
+TEST_CASE("jacob0(model, q, J) and jacobe(model, q, J) make no heap allocation", "[no_allocation]") {
+  for (const char* name : model_names) {
+    const Model& m = test::model(name);
+    const VecX q = test::random_q(m, 13);
+    JointJacobian J;
+    const Allocations a0 = allocations_of([&] { jacob0(m, q, J); });
+    INFO(describe("jacob0", name, a0));
+    CHECK(a0.none());
+    const Allocations ae = allocations_of([&] { jacobe(m, q, J); });
+    INFO(describe("jacobe", name, ae));
+    CHECK(ae.none());
+  }
+}
+
+TEST_CASE("coriolis(model, q, qd, C) makes no heap allocation", "[no_allocation]") {
+  for (const char* name : model_names) {
+    const Model& m = test::model(name);
+    const VecX q = test::random_q(m, 14);
+    const VecX qd = test::random_vector(m.n(), 1.0, 15);
+    JointMat C;
+    const Allocations a = allocations_of([&] { coriolis(m, q, qd, C); });
+    INFO(describe("coriolis", name, a));
+    CHECK(a.none());
   }
 }

@@ -55,3 +55,19 @@ TEST_CASE("Puma 560 jacob0 at qz is the toolbox's", "[jacobian]") {
                                     {1, 0, 0, 1, 0, 1}});
   CHECK_CLOSE(J, expected, (test::Tolerance{1e-12, 0}));
 }
+
+TEST_CASE("the fixed-size jacob0 and jacobe equal the convenience forms on every model", "[jacobian]") {
+  for (const char* name : {"puma560", "puma560akb", "stanford", "twolink"}) {
+    INFO(name);
+    const Model& m = test::model(name);
+    const VecX q = test::random_q(m, 17);
+    JointJacobian J;
+    jacob0(m, q, J);
+    REQUIRE(J.cols() == m.n());
+    CHECK_CLOSE(MatX(J), jacob0(m, q), (test::Tolerance{0, 0}));
+    jacobe(m, q, J);
+    const Mat3 R = fkine(m, q).R;
+    CHECK_CLOSE(R * J.topRows(3), jacob0(m, q).topRows(3), (test::Tolerance{1e-12, 1e-12}));
+    CHECK_CLOSE(R * J.bottomRows(3), jacob0(m, q).bottomRows(3), (test::Tolerance{1e-12, 1e-12}));
+  }
+}
