@@ -16,12 +16,16 @@
 //   inertia   dynlab inertia(model, q, options, crba_data), no motor inertia (the CRBA)
 //             KDL    ChainDynParam::JntToMass
 //             MuJoCo mj_kinematics + mj_comPos + mj_crb + mj_fullM (dense, as the others)
-//   gravload  dynlab gravload(model, q) (returns a VecX); KDL JntToGravity;
+//   gravload  dynlab gravload(model, q, G) (a JointVec); KDL JntToGravity;
 //             MuJoCo mj_kinematics + mj_comPos + mj_comVel + mj_rne(flg_acc = 0) at qvel = 0
-//   jacob0    dynlab jacob0(model, q) (returns a MatX); KDL ChainJntToJacSolver::JntToJac;
+//   jacob0    dynlab jacob0(model, q, J) (a JointJacobian); KDL ChainJntToJacSolver::JntToJac;
 //             MuJoCo mj_kinematics + mj_comPos + mj_jac at the last body's origin
-//   coriolis  dynlab coriolis(model, q, qd), the n x n matrix (no peer computes that matrix)
-//   rne_trajectory/M  dynlab rne_trajectory on M x 6 inputs
+//   jacobe    dynlab jacobe(model, q, J); KDL has no jacobe: JntToJac, ChainFkSolverPos_recursive
+//             and Jacobian::changeBase into the tool frame, as a KDL user writes it
+//   coriolis  dynlab coriolis(model, q, qd, C), the n x n matrix (no peer computes that matrix:
+//             its goal is a ratio to KDL's rne)
+//   rne_trajectory/M  dynlab rne_trajectory on M x 6 inputs; rne_per_row/M the same rows through
+//             one allocation-free rne call each (copying each row into a VecX, as it does)
 // MuJoCo reads its inputs from mjData, so its timings include copying q (qd, qdd) there.
 #include <benchmark/benchmark.h>
 
@@ -50,6 +54,7 @@
 #ifdef DYNLAB_BENCH_HAVE_KDL
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #endif
@@ -157,11 +162,13 @@ struct KdlPuma {
   std::unique_ptr<KDL::ChainIdSolver_RNE> id;
   std::unique_ptr<KDL::ChainDynParam> dyn;
   std::unique_ptr<KDL::ChainJntToJacSolver> jac;
+  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
   std::vector<KDL::JntArray> q, qd, qdd;  // the states, converted once
   KDL::Wrenches fext;
   KDL::JntArray tau, g;
   KDL::JntSpaceInertiaMatrix M;
   KDL::Jacobian J;
+  KDL::Frame tip;
 
   explicit KdlPuma(const Robot& robot) {
     require_standard_dh_revolute(robot);
@@ -181,6 +188,7 @@ struct KdlPuma {
     id = std::make_unique<KDL::ChainIdSolver_RNE>(chain, grav);
     dyn = std::make_unique<KDL::ChainDynParam>(chain, grav);
     jac = std::make_unique<KDL::ChainJntToJacSolver>(chain);
+    fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(chain);
     const unsigned n = chain.getNrOfJoints();
     fext.assign(chain.getNrOfSegments(), KDL::Wrench::Zero());
     tau = KDL::JntArray(n);
@@ -218,6 +226,16 @@ struct KdlPuma {
   }
   MatX jacob0(std::size_t k) {
     ok(jac->JntToJac(q[k], J), "JntToJac");
+    return J.data;
+  }
+  /// The Jacobian in the tool frame: KDL's JntToJac (base frame), rotated by the tip's pose.
+  void jacobe_into(std::size_t k) {
+    fk->JntToCart(q[k], tip);
+    jac->JntToJac(q[k], J);
+    J.changeBase(tip.M.Inverse());
+  }
+  MatX jacobe(std::size_t k) {
+    jacobe_into(k);
     return J.data;
   }
 };
@@ -429,8 +447,30 @@ bool check_agreement() {
     double tolerance;
   };
   std::vector<Check> checks;
-  auto dyn_grav = [](std::size_t k) { return MatX(gravload(puma(), states().q[k])); };
-  auto dyn_jac = [](std::size_t k) { return jacob0(puma(), states().q[k]); };
+  // dynlab's results in the allocation-free forms that are timed.
+  auto dyn_grav = [](std::size_t k) {
+    JointVec G;
+    gravload(puma(), states().q[k], G);
+    return MatX(G);
+  };
+  auto dyn_jac = [](std::size_t k) {
+    JointJacobian J;
+    jacob0(puma(), states().q[k], J);
+    return MatX(J);
+  };
+  auto dyn_jace = [](std::size_t k) {
+    JointJacobian J;
+    jacobe(puma(), states().q[k], J);
+    return MatX(J);
+  };
+  checks.push_back({"coriolis  by rne vs dynlab",
+                    [](std::size_t k) { return coriolis_by_rne(puma(), states().q[k], states().qd[k]); },
+                    [](std::size_t k) {
+                      JointMat C;
+                      coriolis(puma(), states().q[k], states().qd[k], C);
+                      return MatX(C);
+                    },
+                    1e-12});
 #ifdef DYNLAB_BENCH_HAVE_KDL
   checks.push_back({"rne       KDL vs dynlab", [](std::size_t k) { return MatX(kdl().rne(k)); },
                     dynlab_rne, 1e-9});
@@ -440,6 +480,8 @@ bool check_agreement() {
                     [](std::size_t k) { return MatX(kdl().gravload(k)); }, dyn_grav, 1e-9});
   checks.push_back(
       {"jacob0    KDL vs dynlab", [](std::size_t k) { return kdl().jacob0(k); }, dyn_jac, 1e-9});
+  checks.push_back(
+      {"jacobe    KDL vs dynlab", [](std::size_t k) { return kdl().jacobe(k); }, dyn_jace, 1e-9});
 #endif
 #ifdef DYNLAB_BENCH_HAVE_MUJOCO
   checks.push_back({"rne       MuJoCo vs dynlab",
@@ -488,6 +530,24 @@ bool check_agreement() {
 // ---------------------------------------------------------------------------------------------
 // The benchmarks. Each cycles through the same pool of states.
 
+constexpr int trajectory_rows[] = {10, 100, 1000};
+
+/// M rows of the pool's states, as rne_trajectory takes them.
+struct TrajectoryInputs {
+  MatX Q, Qd, Qdd;
+};
+TrajectoryInputs trajectory_inputs(const Model& m, int rows) {
+  const States& S = states();
+  TrajectoryInputs in{MatX(rows, m.n()), MatX(rows, m.n()), MatX(rows, m.n())};
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t k = static_cast<std::size_t>(r) & (pool_size - 1);
+    in.Q.row(r) = S.q[k].transpose();
+    in.Qd.row(r) = S.qd[k].transpose();
+    in.Qdd.row(r) = S.qdd[k].transpose();
+  }
+  return in;
+}
+
 template <typename F>
 void cycle(benchmark::State& state, F&& f) {
   std::size_t k = 0;
@@ -520,44 +580,63 @@ void register_benchmarks() {
     });
   })->Unit(ns);
   benchmark::RegisterBenchmark("gravload/dynlab", [&S, &m](benchmark::State& st) {
+    JointVec G;
     cycle(st, [&](std::size_t k) {
-      VecX g = gravload(m, S.q[k]);
-      benchmark::DoNotOptimize(g.data());
+      gravload(m, S.q[k], G);
+      benchmark::DoNotOptimize(G.data());
     });
   })->Unit(ns);
   benchmark::RegisterBenchmark("jacob0/dynlab", [&S, &m](benchmark::State& st) {
+    JointJacobian J;
     cycle(st, [&](std::size_t k) {
-      MatX J = jacob0(m, S.q[k]);
+      jacob0(m, S.q[k], J);
+      benchmark::DoNotOptimize(J.data());
+    });
+  })->Unit(ns);
+  benchmark::RegisterBenchmark("jacobe/dynlab", [&S, &m](benchmark::State& st) {
+    JointJacobian J;
+    cycle(st, [&](std::size_t k) {
+      jacobe(m, S.q[k], J);
       benchmark::DoNotOptimize(J.data());
     });
   })->Unit(ns);
   benchmark::RegisterBenchmark("coriolis/dynlab", [&S, &m](benchmark::State& st) {
+    JointMat C;
     cycle(st, [&](std::size_t k) {
-      MatX C = coriolis(m, S.q[k], S.qd[k]);
+      coriolis(m, S.q[k], S.qd[k], C);
       benchmark::DoNotOptimize(C.data());
     });
   })->Unit(ns);
-  for (const int rows : {10, 100, 1000}) {
-    benchmark::RegisterBenchmark("rne_trajectory/dynlab",
-                                 [&S, &m, rows](benchmark::State& st) {
-                                   MatX Q(rows, m.n()), Qd(rows, m.n()), Qdd(rows, m.n());
-                                   for (int r = 0; r < rows; ++r) {
-                                     const std::size_t k =
-                                         static_cast<std::size_t>(r) & (pool_size - 1);
-                                     Q.row(r) = S.q[k].transpose();
-                                     Qd.row(r) = S.qd[k].transpose();
-                                     Qdd.row(r) = S.qdd[k].transpose();
-                                   }
-                                   const RneOptions o = rigid_rne();
-                                   for (auto _ : st) {
-                                     MatX tau = rne_trajectory(m, Q, Qd, Qdd, o);
-                                     benchmark::DoNotOptimize(tau.data());
-                                     benchmark::ClobberMemory();
-                                   }
-                                   st.SetItemsProcessed(st.iterations() * rows);
-                                 })
-        ->Arg(rows)
-        ->Unit(rows >= 1000 ? benchmark::kMicrosecond : ns);
+  for (const int rows : trajectory_rows) {
+    benchmark::RegisterBenchmark("rne_trajectory/dynlab", [&m, rows](benchmark::State& st) {
+      const TrajectoryInputs in = trajectory_inputs(m, rows);
+      const RneOptions o = rigid_rne();
+      for (auto _ : st) {
+        MatX tau = rne_trajectory(m, in.Q, in.Qd, in.Qdd, o);
+        benchmark::DoNotOptimize(tau.data());
+        benchmark::ClobberMemory();
+      }
+      st.SetItemsProcessed(st.iterations() * rows);
+    })->Arg(rows)->Unit(rows >= 1000 ? benchmark::kMicrosecond : ns);
+    benchmark::RegisterBenchmark("rne_per_row/dynlab", [&m, rows](benchmark::State& st) {
+      const TrajectoryInputs in = trajectory_inputs(m, rows);
+      const RneOptions o = rigid_rne();
+      NewtonEulerData data;
+      VecX q(m.n()), qd(m.n()), qdd(m.n());
+      MatX tau(rows, m.n());
+      for (auto _ : st) {
+        for (int r = 0; r < rows; ++r) {
+          q = in.Q.row(r).transpose();
+          qd = in.Qd.row(r).transpose();
+          qdd = in.Qdd.row(r).transpose();
+          rne(m, q, qd, qdd, o, data);
+          tau.row(r) = data.tau.transpose();
+        }
+        benchmark::DoNotOptimize(tau.data());
+        benchmark::ClobberMemory();
+      }
+      st.SetItemsProcessed(st.iterations() * rows);
+    })->Arg(rows)->Unit(rows >= 1000 ? benchmark::kMicrosecond : ns);
   }
 
 #ifdef DYNLAB_BENCH_HAVE_KDL
@@ -586,6 +665,13 @@ void register_benchmarks() {
     KdlPuma& K = kdl();
     cycle(st, [&](std::size_t k) {
       K.jac->JntToJac(K.q[k], K.J);
+      benchmark::DoNotOptimize(K.J.data.data());
+    });
+  })->Unit(ns);
+  benchmark::RegisterBenchmark("jacobe/kdl", [](benchmark::State& st) {
+    KdlPuma& K = kdl();
+    cycle(st, [&](std::size_t k) {
+      K.jacobe_into(k);
       benchmark::DoNotOptimize(K.J.data.data());
     });
   })->Unit(ns);
@@ -713,31 +799,64 @@ std::string percent(double x) {
   return buf;
 }
 
+/// The issue's goals: dynlab's time over a KDL time, at most `limit`.
+struct Goal {
+  const char* row;       ///< the table's row (dynlab's benchmark is row/dynlab)
+  const char* kdl_row;   ///< the KDL benchmark it is divided by (kdl_row/kdl)
+  double limit;
+};
+constexpr Goal goals[] = {{"rne", "rne", 0.22},       {"inertia", "inertia", 0.20},
+                          {"gravload", "gravload", 0.20}, {"jacob0", "jacob0", 0.20},
+                          {"jacobe", "jacobe", 0.20}, {"coriolis", "rne", 1.0}};
+
+std::string verdict(bool met) { return met ? "met" : "MISSED"; }
+
 void print_summary(const Collector& c) {
-  const char* const algorithms[] = {"rne", "inertia", "gravload", "jacob0", "coriolis"};
   std::printf("\nMedians of CPU time per call over %zu repetition(s), same process\n",
               c.repetitions("rne/dynlab"));
-  std::printf("%-9s %9s %9s %9s  %10s %13s\n", "", "dynlab", "KDL", "MuJoCo", "dynlab/KDL",
-              "dynlab/MuJoCo");
-  for (const char* algo : algorithms) {
-    const std::string a = algo;
+  std::printf("%-9s %9s %9s %9s  %10s %13s   %s\n", "", "dynlab", "KDL", "MuJoCo", "dynlab/KDL",
+              "dynlab/MuJoCo", "goal (the issue)");
+  for (const Goal& g : goals) {
+    const std::string a = g.row;
     const double d = c.median(a + "/dynlab");
-    const double k = c.median(a + "/kdl"), j = c.median(a + "/mujoco");
+    const double k = c.median(std::string(g.kdl_row) + "/kdl"), j = c.median(a + "/mujoco");
     if (!std::isfinite(d) && !std::isfinite(k) && !std::isfinite(j)) continue;
-    std::printf("%-9s %9s %9s %9s  %10s %13s\n", algo, cell(d).c_str(), cell(k).c_str(),
-                cell(j).c_str(), ratio(d, k).c_str(), ratio(d, j).c_str());
+    std::string goal = "-";
+    if (std::isfinite(d) && std::isfinite(k)) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "dynlab <= %.2f x KDL %s: %s", g.limit, g.kdl_row,
+                    verdict(d / k <= g.limit).c_str());
+      goal = buf;
+    }
+    // coriolis has no peer of its own: its ratio is to KDL's rne.
+    const double k_shown = a == g.kdl_row ? k : NAN;
+    std::printf("%-9s %9s %9s %9s  %10s %13s   %s\n", g.row, cell(d).c_str(), cell(k_shown).c_str(),
+                cell(j).c_str(), ratio(d, k).c_str(), ratio(d, j).c_str(), goal.c_str());
   }
-  bool any_trajectory = false;
-  for (const int rows : {10, 100, 1000}) {
-    const std::string key = "rne_trajectory/dynlab/" + std::to_string(rows);
-    const double t = c.median(key);
+  // rne_trajectory: linear in the rows (ns per row flat from 10 to 1000 rows, within 10%) and no
+  // dearer than calling rne per row (within 10%).
+  const double one = c.median("rne/dynlab");
+  double first_per_row = NAN, last_per_row = NAN;
+  bool any = false, no_dearer = true;
+  for (const int rows : trajectory_rows) {
+    const std::string suffix = "/dynlab/" + std::to_string(rows);
+    const double t = c.median("rne_trajectory" + suffix), p = c.median("rne_per_row" + suffix);
     if (!std::isfinite(t)) continue;
-    if (!any_trajectory)
+    if (!any)
       std::printf("\nrne_trajectory (rigid body), M rows; one rne/dynlab call: %s\n",
-                  cell(c.median("rne/dynlab")).c_str());
-    any_trajectory = true;
-    std::printf("  M = %-5d %10s  = %4.0f ns per row\n", rows, cell(t).c_str(), t / rows);
+                  cell(one).c_str());
+    any = true;
+    if (!std::isfinite(first_per_row)) first_per_row = t / rows;
+    last_per_row = t / rows;
+    if (std::isfinite(p) && t > 1.1 * p) no_dearer = false;
+    std::printf("  M = %-5d %10s  = %4.0f ns per row;  rne per row: %10s  trajectory/per-row %s\n",
+                rows, cell(t).c_str(), t / rows, cell(p).c_str(), ratio(t, p).c_str());
   }
+  if (any)
+    std::printf("  goal: linear in M (ns per row at the most rows <= 1.10 x at the fewest: %s) and "
+                "<= 1.10 x rne per row: %s\n",
+                ratio(last_per_row, first_per_row).c_str(),
+                verdict(last_per_row <= 1.1 * first_per_row && no_dearer).c_str());
   // How noisy: (max - min) / median over the repetitions, per benchmark.
   std::string noise;
   double worst = 0;
@@ -750,19 +869,6 @@ void print_summary(const Collector& c) {
   if (!noise.empty())
     std::printf("\nSpread (max - min) / median over the repetitions, worst %s: %s\n",
                 percent(worst).c_str(), noise.c_str());
-  const double rne_d = c.median("rne/dynlab"), rne_k = c.median("rne/kdl");
-  const double m_d = c.median("inertia/dynlab"), m_k = c.median("inertia/kdl");
-  if (std::isfinite(rne_k) || std::isfinite(m_k)) {
-    std::printf(
-        "\nGoals (the issue): rigid-body rne <= 0.25 x KDL, M(q) by the CRBA <= 0.30 x KDL\n");
-    auto goal = [](const char* what, double d, double k, double limit) {
-      if (!std::isfinite(d) || !std::isfinite(k)) return;
-      std::printf("  %-5s dynlab/KDL = %s (%s)\n", what, ratio(d, k).c_str(),
-                  d / k <= limit ? "met" : "MISSED");
-    };
-    goal("rne", rne_d, rne_k, 0.25);
-    goal("M(q)", m_d, m_k, 0.30);
-  }
 }
 
 }  // namespace
