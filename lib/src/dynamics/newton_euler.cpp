@@ -46,13 +46,12 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
   // rest (ω₀ = ω̇₀ = 0) and accelerating upward at g (⁰v̇₀ = 'gravity': the lecture's trick).
   const Vec3 v_dot_0 =
       options.gravity ? Vec3(model.base().R.transpose() * *options.gravity) : model.gravity_base();
-  std::array<Transform, max_joints + 1> steps;  // ^{i-1}_{i}T for every body, then the tip's
+  Transform X;  // ^{i-1}_{i}T, this iteration's step (kept in d.R, d.P for the inward pass)
   Vec3 omega = Vec3::Zero(), omega_dot = Vec3::Zero(), v_dot = v_dot_0;
   for (int i = 0; i <= last; ++i) {
     const Body& b = model.body(i);
     // The parent's ^{i}ω_{i}, ^{i}ω̇_{i}, ^{i}v̇_{i} (the lecture's i, this body's i-1).
     const Vec3 omega_p = omega, omega_dot_p = omega_dot, v_dot_p = v_dot;
-    Transform& X = steps[i];  // ^{i-1}_{i}T
     parent_from_body(b, angle[i], X);
     const auto R = X.R.transpose();  // ^{i+1}_{i}R in the lecture's numbering
     const Vec3& P = X.p;             // ^{i}P_{i+1}
@@ -79,12 +78,12 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
   // Inward iterations i : last -> 0 (the lecture's i : 6 -> 1). Beyond the last link is the
   // environment, which the tip pushes with fext: the f, n of "link n+1", in the last link frame,
   // whose pose in {last} is X_link.
-  steps[last + 1] = model.body(last).X_link;
   Vec3 f = options.fext.head<3>(), n = options.fext.tail<3>();
   for (int i = last; i >= 0; --i) {
     const Body& b = model.body(i);
-    const Mat3& R = steps[i + 1].R;  // ^{i}_{i+1}R
-    const Vec3& P = steps[i + 1].p;  // ^{i}P_{i+1}
+    // The step to body i+1 (the outward pass's, which d.R holds transposed), or X_link at the tip.
+    const Mat3 R = i < last ? Mat3(d.R[i + 1].transpose()) : b.X_link.R;  // ^{i}_{i+1}R
+    const Vec3 P = i < last ? d.P[i + 1] : b.X_link.p;                     // ^{i}P_{i+1}
     const Vec3 R_f = R * f;          // ^{i}_{i+1}R ^{i+1}f_{i+1}
     f = R_f + d.F[i];                                                            // (7)
     n = d.N[i] + R * n + b.P_c.cross(d.F[i]) + P.cross(R_f);                     // (8)
@@ -102,8 +101,9 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
   }
   // The base wrench: what the base exerts on link 1 (f, n above), carried into frame {0} as (7)
   // and (8) carry them, moment about the origin of {0}.
-  const Vec3 f_0 = steps[0].R * f;
-  d.base_wrench << f_0, steps[0].R * n + steps[0].p.cross(f_0);
+  const auto R_0 = d.R[0].transpose();  // ^{0}_{1}R
+  const Vec3 f_0 = R_0 * f;
+  d.base_wrench << f_0, R_0 * n + d.P[0].cross(f_0);
 }
 
 VecX rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
