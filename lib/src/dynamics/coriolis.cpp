@@ -4,11 +4,13 @@
 // axis S_j = (ẑ_j, o_j × ẑ_j) (revolute) or (0, ẑ_j) (prismatic), and M = Σ_k J_kᵀ I_k J_k with
 // J_k = [S_0 .. S_k 0 ..]. The Christoffel C is (Echeandia and Wensing 2021)
 //     C = Σ_k J_kᵀ (I_k J̇_k + B_k J_k),   J̇_k's columns Ṡ_j = v_j × S_j,
-//     B_k = ½ (İ_k + (I_k v_k) ×̄*),       (h ×̄*) s = s ×* h,   İ_k = v_k ×* I_k - I_k v_k ×.
+//     B_k = ½ (İ_k + (I_k v_k) ×̄*),       (μ ×̄*) s = s ×* μ,   İ_k = v_k ×* I_k - I_k v_k ×.
 // Both sums run over k ≥ max(i, j), so with the composites I^C_i = Σ_{k≥i} I_k, İ^C_i and the
-// composite momentum h^C_i = Σ_{k≥i} I_k v_k (all O(n)), each entry is one dot product:
-//     C_ji = S_jᵀ (I^C_i Ṡ_i + ½ İ^C_i S_i + ½ S_i ×* h^C_i)          for j ≤ i,
-//     C_ij = (I^C_i S_i)ᵀ Ṡ_j + (½ İ^C_i S_i - ½ S_i ×* h^C_i)ᵀ S_j   for j < i.
+// composite momentum μ^C_i = Σ_{k≥i} I_k v_k (all O(n)), each entry is one dot product:
+//     C_ji = S_jᵀ (I^C_i Ṡ_i + ½ İ^C_i S_i + ½ S_i ×* μ^C_i)          for j ≤ i,
+//     C_ij = (I^C_i S_i)ᵀ Ṡ_j + (½ İ^C_i S_i - ½ S_i ×* μ^C_i)ᵀ S_j   for j < i.
+// (The O(n²) dot products are the only part that is not per link; the per-link part is about
+// as much work as one rne.)
 #include "dynlab/dynamics/coriolis.hpp"
 
 #include <array>
@@ -20,39 +22,56 @@ namespace dynlab {
 
 namespace {
 
+// The types below are left uninitialised by default, as Eigen's are: coriolis() fills its per-link
+// arrays before reading them, and zeroing 16 links of them on every call would cost time.
+
 /// A spatial motion: angular velocity ω, and v, the velocity of the body point at the origin.
 struct Motion {
-  Vec3 omega = Vec3::Zero(), v = Vec3::Zero();
+  Vec3 omega, v;
 };
 /// A spatial force: moment n about the origin, and force f.
 struct Force {
-  Vec3 n = Vec3::Zero(), f = Vec3::Zero();
+  Vec3 n, f;
 };
 
-Motion operator*(const Motion& s, double x) { return {s.omega * x, s.v * x}; }
-Motion operator+(const Motion& a, const Motion& b) { return {a.omega + b.omega, a.v + b.v}; }
-Force operator+(const Force& a, const Force& b) { return {a.n + b.n, a.f + b.f}; }
-Force operator-(const Force& a, const Force& b) { return {a.n - b.n, a.f - b.f}; }
-Force operator*(double x, const Force& a) { return {x * a.n, x * a.f}; }
-/// sᵀ h, the power of a force along a motion.
-double dot(const Motion& s, const Force& h) { return s.omega.dot(h.n) + s.v.dot(h.f); }
+Motion operator*(const Motion& s, double x) {
+  return {s.omega * x, s.v * x};
+}
+Motion operator+(const Motion& a, const Motion& b) {
+  return {a.omega + b.omega, a.v + b.v};
+}
+Force operator+(const Force& a, const Force& b) {
+  return {a.n + b.n, a.f + b.f};
+}
+Force operator-(const Force& a, const Force& b) {
+  return {a.n - b.n, a.f - b.f};
+}
+Force operator*(double x, const Force& a) {
+  return {x * a.n, x * a.f};
+}
+/// sᵀ w, the power of a force along a motion.
+double dot(const Motion& s, const Force& w) {
+  return s.omega.dot(w.n) + s.v.dot(w.f);
+}
 /// u × s (motion cross motion).
 Motion cross(const Motion& u, const Motion& s) {
   return {u.omega.cross(s.omega), u.omega.cross(s.v) + u.v.cross(s.omega)};
 }
-/// u ×* h (motion cross force).
-Force cross_star(const Motion& u, const Force& h) {
-  return {u.omega.cross(h.n) + u.v.cross(h.f), u.omega.cross(h.f)};
+/// u ×* w (motion cross force).
+Force cross_star(const Motion& u, const Force& w) {
+  return {u.omega.cross(w.n) + u.v.cross(w.f), u.omega.cross(w.f)};
 }
 
 /// A spatial inertia about the origin: mass m, first moment h = m c, rotational inertia J about
 /// the origin. Its time derivative İ has the same form (with m = 0).
 struct Inertia {
-  double m = 0;
-  Vec3 h = Vec3::Zero();
-  Mat3 J = Mat3::Zero();
+  double m;
+  Vec3 h;
+  Mat3 J;
   /// I s: the momentum (n, f) = (J ω + h × v, m v - h × ω).
-  Force operator*(const Motion& s) const { return {J * s.omega + h.cross(s.v), m * s.v - h.cross(s.omega)}; }
+  Force operator*(const Motion& s) const {
+    return {J * s.omega + h.cross(s.v), m * s.v - h.cross(s.omega)};
+  }
   Inertia& operator+=(const Inertia& o) {
     m += o.m, h += o.h, J += o.J;
     return *this;
@@ -92,9 +111,9 @@ void coriolis(const Model& model, const VecX& q, const VecX& qd, JointMat& C) {
   // Outward: each joint's axis S_i and its rate Ṡ_i, each body's I, İ and momentum I v.
   std::array<Motion, max_joints> S, S_dot;
   std::array<Inertia, max_joints> I, I_dot;  // then the composites I^C, İ^C
-  std::array<Force, max_joints> h;           // then the composite momentum h^C
-  Transform T;  // {0} <- {i}
-  Motion v;     // v_i
+  std::array<Force, max_joints> mu;          // momentum I v, then the composite μ^C
+  Transform T;                               // {0} <- {i}
+  Motion v{Vec3::Zero(), Vec3::Zero()};      // v_i, from the base at rest
   for (int i = 0; i < n; ++i) {
     const Body& b = model.body(i);
     Transform X;  // ^{i-1}_{i}T
@@ -102,26 +121,26 @@ void coriolis(const Model& model, const VecX& q, const VecX& qd, JointMat& C) {
     T = T * X;
     const Vec3 z = T.R.col(2), o = T.p;
     S[i] = b.type == JointType::revolute ? Motion{z, o.cross(z)} : Motion{Vec3::Zero(), z};
-    v = v + S[i] * qd(i);           // v_i = v_{i-1} + S_i q̇_i
-    S_dot[i] = cross(v, S[i]);      // Ṡ_i = v_i × S_i
+    v = v + S[i] * qd(i);       // v_i = v_{i-1} + S_i q̇_i
+    S_dot[i] = cross(v, S[i]);  // Ṡ_i = v_i × S_i
     I[i] = inertia_in_base(b, T);
     I_dot[i] = inertia_rate(I[i], v);
-    h[i] = I[i] * v;                // momentum I_i v_i
+    mu[i] = I[i] * v;  // μ_i = I_i v_i
   }
   // Inward: the composites of bodies i..n-1.
   for (int i = n - 2; i >= 0; --i) {
     I[i] += I[i + 1];
     I_dot[i] += I_dot[i + 1];
-    h[i] = h[i] + h[i + 1];
+    mu[i] = mu[i] + mu[i + 1];
   }
   // C, column i above and on the diagonal, row i left of it.
   C.resize(n, n);
   for (int i = 0; i < n; ++i) {
     const Force half_I_dot_S = 0.5 * (I_dot[i] * S[i]);
-    const Force half_S_h = 0.5 * cross_star(S[i], h[i]);
-    const Force column = I[i] * S_dot[i] + half_I_dot_S + half_S_h;
+    const Force half_S_mu = 0.5 * cross_star(S[i], mu[i]);
+    const Force column = I[i] * S_dot[i] + half_I_dot_S + half_S_mu;
     for (int j = 0; j <= i; ++j) C(j, i) = dot(S[j], column);
-    const Force I_S = I[i] * S[i], row = half_I_dot_S - half_S_h;
+    const Force I_S = I[i] * S[i], row = half_I_dot_S - half_S_mu;
     for (int j = 0; j < i; ++j) C(i, j) = dot(S_dot[j], I_S) + dot(S[j], row);
   }
 }

@@ -14,8 +14,10 @@
 namespace dynlab {
 
 void gravload(const Model& model, const VecX& q, JointVec& G, const std::optional<Vec3>& gravity) {
-  if (q.size() != model.n() || !q.allFinite()) check_size(model, q, "q");  // throws, with the message
-  if (gravity && !gravity->allFinite()) throw std::invalid_argument("gravity has a non-finite value");
+  if (q.size() != model.n() || !q.allFinite())
+    check_size(model, q, "q");  // throws, with the message
+  if (gravity && !gravity->allFinite())
+    throw std::invalid_argument("gravity has a non-finite value");
   const int last = model.n() - 1;
   JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
   joint_angles(model, q, angle);
@@ -26,8 +28,8 @@ void gravload(const Model& model, const VecX& q, JointVec& G, const std::optiona
   Vec3 v_dot = gravity ? Vec3(model.base().R.transpose() * *gravity) : model.gravity_base();
   for (int i = 0; i <= last; ++i) {
     parent_from_body(model.body(i), angle[i], steps[i]);
-    v_dot = steps[i].R.transpose() * v_dot;                                  // (3)
-    F[i] = model.body(i).m * v_dot;                                          // (5)
+    v_dot = steps[i].R.transpose() * v_dot;  // (3)
+    F[i] = model.body(i).m * v_dot;          // (5)
   }
 
   // Inward: (7)-(9) with N = 0; beyond the last link nothing pushes (f = n = 0, no fext).
@@ -38,9 +40,9 @@ void gravload(const Model& model, const VecX& q, JointVec& G, const std::optiona
     const Mat3& R = steps[i + 1].R;  // ^{i}_{i+1}R
     const Vec3& P = steps[i + 1].p;  // ^{i}P_{i+1}
     const Vec3 R_f = R * f;
-    f = R_f + F[i];                                                          // (7)
-    n = R * n + b.P_c.cross(F[i]) + P.cross(R_f);                            // (8)
-    G(i) = b.type == JointType::revolute ? dot(n, Z) : dot(f, Z);            // (9)
+    f = R_f + F[i];                                                // (7)
+    n = R * n + b.P_c.cross(F[i]) + P.cross(R_f);                  // (8)
+    G(i) = b.type == JointType::revolute ? dot(n, Z) : dot(f, Z);  // (9)
   }
 }
 

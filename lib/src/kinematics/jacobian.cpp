@@ -20,7 +20,8 @@ void jacobian_column(JointType type, const Vec3& z, const Vec3& o, const Vec3& p
 
 /// jacob0 into J; returns the tool frame's world rotation (jacobe's).
 Mat3 jacob0_and_tool_rotation(const Model& model, const VecX& q, JointJacobian& J) {
-  if (q.size() != model.n() || !q.allFinite()) check_size(model, q, "q");  // throws, with the message
+  if (q.size() != model.n() || !q.allFinite())
+    check_size(model, q, "q");  // throws, with the message
   const int n = model.n();
   JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
   joint_angles(model, q, angle);

@@ -1,8 +1,9 @@
 // The O(n²) Coriolis matrix against the toolbox's construction from rne calls (coriolis_by_rne),
 // and the gravity-only pass against rne(q, 0, 0), on random states of every shipped model.
+#include "dynlab/dynamics/coriolis.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "dynlab/dynamics/coriolis.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "test_support.hpp"

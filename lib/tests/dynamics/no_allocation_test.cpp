@@ -309,7 +309,8 @@ TEST_CASE("gravload(model, q, G) makes no heap allocation", "[no_allocation]") {
   }
 }
 
-TEST_CASE("jacob0(model, q, J) and jacobe(model, q, J) make no heap allocation", "[no_allocation]") {
+TEST_CASE("jacob0(model, q, J) and jacobe(model, q, J) make no heap allocation",
+          "[no_allocation]") {
   for (const char* name : model_names) {
     const Model& m = test::model(name);
     const VecX q = test::random_q(m, 13);

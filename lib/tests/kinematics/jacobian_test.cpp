@@ -1,6 +1,7 @@
+#include "dynlab/kinematics/jacobian.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "dynlab/kinematics/jacobian.hpp"
 #include "numeric_jacobian.hpp"
 #include "test_support.hpp"
 
@@ -20,7 +21,10 @@ TEST_CASE("two-link jacob0 is the lecture's closed form", "[jacobian]") {
     J.bottomRows(3) = arm.base().R.transpose() * J0.bottomRows(3);
     const MatX lecture = test::rows({{-a1 * s1 - a2 * s12, -a2 * s12},
                                      {a1 * c1 + a2 * c12, a2 * c12},
-                                     {0, 0}, {0, 0}, {0, 0}, {1, 1}});
+                                     {0, 0},
+                                     {0, 0},
+                                     {0, 0},
+                                     {1, 1}});
     CHECK_CLOSE(J, lecture, (test::Tolerance{1e-12, 0}));
   }
 }
@@ -56,7 +60,8 @@ TEST_CASE("Puma 560 jacob0 at qz is the toolbox's", "[jacobian]") {
   CHECK_CLOSE(J, expected, (test::Tolerance{1e-12, 0}));
 }
 
-TEST_CASE("the fixed-size jacob0 and jacobe equal the convenience forms on every model", "[jacobian]") {
+TEST_CASE("the fixed-size jacob0 and jacobe equal the convenience forms on every model",
+          "[jacobian]") {
   for (const char* name : {"puma560", "puma560akb", "stanford", "twolink"}) {
     INFO(name);
     const Model& m = test::model(name);

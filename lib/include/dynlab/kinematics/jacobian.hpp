@@ -2,7 +2,8 @@
 // [v; omega] = J(q) qd. Statics uses them as tau = J^T F (lecture: Static Forces).
 //
 // Example (dynlab jacob0 --robot twolink --q 0,0): for the planar arm with link lengths a1, a2
-//   J = [-a1 s1 - a2 s12, -a2 s12;  a1 c1 + a2 c12, a2 c12;  0 0; 0 0; 0 0; 1 1]  (in the arm's plane)
+//   J = [-a1 s1 - a2 s12, -a2 s12;  a1 c1 + a2 c12, a2 c12;  0 0; 0 0; 0 0; 1 1]  (in the arm's
+//   plane)
 // Cost: one outward pass, O(n); the JointJacobian forms make no heap allocation.
 #pragma once
 
