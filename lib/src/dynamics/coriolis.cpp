@@ -9,8 +9,7 @@
 // composite momentum μ^C_i = Σ_{k≥i} I_k v_k (all O(n)), each entry is one dot product:
 //     C_ji = S_jᵀ (I^C_i Ṡ_i + ½ İ^C_i S_i + ½ S_i ×* μ^C_i)          for j ≤ i,
 //     C_ij = (I^C_i S_i)ᵀ Ṡ_j + (½ İ^C_i S_i - ½ S_i ×* μ^C_i)ᵀ S_j   for j < i.
-// (The O(n²) dot products are the only part that is not per link; the per-link part is about
-// as much work as one rne.)
+// Only those dot products are O(n²); on the Puma 560 the whole costs about two rne calls.
 #include "dynlab/dynamics/coriolis.hpp"
 
 #include <array>

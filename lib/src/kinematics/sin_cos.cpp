@@ -16,7 +16,10 @@ constexpr double round_shift = 0x1.8p52;  // (x + 1.5 * 2^52) - 1.5 * 2^52 round
 
 }  // namespace
 
-void sin_cos(const double* x, double* s, double* c, int count) {
+// __restrict__: the three arrays never overlap (the header's contract), so the loop below needs no
+// run-time overlap check before it is vectorised.
+void sin_cos(const double* __restrict__ x, double* __restrict__ s, double* __restrict__ c,
+             int count) {
   bool in_range = true;
   for (int i = 0; i < count; ++i) in_range &= std::abs(x[i]) <= 1e5;
   if (!in_range) {  // NaN, infinity or a huge angle: libm

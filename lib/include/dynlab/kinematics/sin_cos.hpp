@@ -7,7 +7,7 @@
 
 namespace dynlab {
 
-/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < count.
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < count; x, s and c must not overlap.
 void sin_cos(const double* x, double* s, double* c, int count);
 
 }  // namespace dynlab
