@@ -46,6 +46,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/version.hpp"
 
 #ifdef DYNLAB_BENCH_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -768,6 +769,7 @@ void print_summary(const Collector& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (dynlab::answered_version(argc, argv)) return 0;
   // --check: only the agreement checks (ctest runs this), no timing.
   bool check_only = false;
   int kept = 1;

@@ -24,6 +24,7 @@
 #include "dynlab/grader/report.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/render3d/render3d.hpp"
+#include "dynlab/version.hpp"
 
 namespace {
 
@@ -149,4 +150,12 @@ BENCHMARK(render_puma)->Name("render/puma-1024x768")->Unit(benchmark::kMilliseco
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN's body, after --version (which Google Benchmark does not know).
+int main(int argc, char** argv) {
+  if (dynlab::answered_version(argc, argv)) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

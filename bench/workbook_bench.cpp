@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "dynlab/version.hpp"
 #include "dynlab/workbook/workbook.hpp"
 
 namespace {
@@ -47,4 +48,12 @@ BENCHMARK(both_editions)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN's body, after --version (which Google Benchmark does not know).
+int main(int argc, char** argv) {
+  if (dynlab::answered_version(argc, argv)) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

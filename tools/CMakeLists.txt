@@ -1,6 +1,7 @@
 # tools/: the command-line layer shared by every executable (robot/vector options, toolbox-style
 # tables, JSON, exit codes) and the dynlab calculator.
-add_library(dynlab_cli STATIC common/src/cli.cpp common/src/format.cpp common/src/input_policy.cpp)
+add_library(dynlab_cli STATIC common/src/cli.cpp common/src/completion.cpp common/src/format.cpp
+                              common/src/input_policy.cpp)
 target_include_directories(dynlab_cli PUBLIC common/include)
 target_link_libraries(dynlab_cli PUBLIC dynlab_model CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE dynlab_warnings)
@@ -13,4 +14,8 @@ file(GLOB tool_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(tool_tests AND DYNLAB_TESTS)
   dynlab_add_tests(tools_tests SOURCES ${tool_tests} tests/run_support.cpp LIBS dynlab_cli)
   add_dependencies(tools_tests dynlab)
+endif()
+if(DYNLAB_TESTS)
+  add_test(NAME "bash completion: dynlab r<TAB> offers rne"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/check-completion $<TARGET_FILE:dynlab>)
 endif()

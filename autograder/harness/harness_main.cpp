@@ -12,6 +12,7 @@
 #include "harness.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/eigen_json.hpp"
+#include "dynlab/version.hpp"
 
 namespace dynlab::harness {
 
@@ -64,8 +65,9 @@ void report(const std::string& token, const nlohmann::json& body) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   using dynlab::harness::json;
+  if (dynlab::answered_version(argc, argv)) return 0;
   std::string input((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
   std::fclose(stdin);
   json request;

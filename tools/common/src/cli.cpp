@@ -4,15 +4,18 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dynlab/cli/completion.hpp"
 #include "dynlab/cli/input_policy.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/numbers.hpp"
+#include "dynlab/version.hpp"
 
 namespace dynlab::cli {
 
@@ -197,12 +200,37 @@ int guarded(const std::string& program, const std::function<int()>& body) {
   }
 }
 
+namespace {
+
+/// The name a program shows in --help, --version and its messages: the one it was given, else
+/// the file name it was run by (never the whole path).
+void name_program(CLI::App& app, const char* argv0) {
+  if (app.get_name().empty() && argv0) app.name(std::filesystem::path(argv0).filename().string());
+}
+
+/// `PROGRAM --completion bash`: hidden (no user types it; the build installs its output).
+int completion(const CLI::App& app, const std::string& shell) {
+  if (shell != "bash") {
+    std::cerr << app.get_name() << ": error: --completion: \"" << shell << "\" is not a known shell (known: bash)\n";
+    return 2;
+  }
+  std::cout << bash_completion(app);
+  return 0;
+}
+
+}  // namespace
+
 int parse(CLI::App& app, int argc, char** argv) {
+  name_program(app, argc > 0 ? argv[0] : nullptr);
+  app.set_version_flag("--version", version_line(app.get_name()));
+  if (argc == 3 && std::string(argv[1]) == "--completion") return completion(app, argv[2]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << " (see " << app.get_name()

@@ -1,5 +1,6 @@
 // What every dynlab executable shares on the command line: --robot and friends, joint vectors as
-// numbers or named configurations, one-line errors with exit code 2, --help.
+// numbers or named configurations, one-line errors with exit code 2, --help, --version and shell
+// completion.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -48,8 +49,10 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
 /// std::invalid_argument print "<program>: error: <message>" and give 2; other exceptions 1.
 int guarded(const std::string& program, const std::function<int()>& body);
 
-/// Parses argv with CLI11: --help prints help and gives 0; a parse error prints one line plus a
-/// hint and gives 2. Returns -1 when parsing succeeded.
+/// Parses argv with CLI11: --help and --version ("NAME dynlab 0.1.0", the project's version)
+/// print and give 0; a parse error prints one line plus a hint and gives 2; the hidden
+/// `--completion bash` prints the bash completion script made from app (cli/completion.hpp).
+/// An app without a name takes argv[0]'s file name. Returns -1 when parsing succeeded.
 int parse(CLI::App& app, int argc, char** argv);
 
 /// True when stdout is a terminal and NO_COLOR is unset (then ANSI styles may be used).
