@@ -37,13 +37,15 @@ enable_testing()
 
 # Each room adds itself when it has a CMakeLists.txt; the order follows the layers.
 # -DDYNLAB_ROOMS="lib;tools" builds a subset (faster while working on the lower layers).
-set(DYNLAB_ROOMS "lib;tools;figures;lessons;exercises;solutions;ethics;autograder;workbook;bench"
+set(DYNLAB_ROOMS "lib;tools;figures;lessons;exercises;solutions;ethics;autograder;workbook;bench;python"
     CACHE STRING "The top-level folders to build, in layer order")
 foreach(room ${DYNLAB_ROOMS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
 endforeach()
+include(DynlabVersion)    # dynlab/version.hpp, from project(VERSION)
+include(DynlabManPages)  # man pages, bash completions, the --version test: after every executable
 
 # The archive an instructor hands out (build/dynlab-student.tar.gz): exercises, visible cases,
 # lessons, the grader in student mode, the workbook's student edition. Defined after every room so
