@@ -1,12 +1,31 @@
 // figures: writes the lecture's figures. `figures --out DIR [--only NAME] [--format png|svg|pdf]`,
-// `figures --list`.
+// `figures --list [--json]`.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/util/number_format.hpp"
+
+namespace {
+
+/// `figures --list`: "name  caption" lines, or with --json one object for scripts.
+void print_list(bool json) {
+  using dynlab::figures::Kind;
+  if (!json) {
+    for (const auto& spec : dynlab::figures::registry()) std::cout << spec.name << "  " << spec.caption << "\n";
+    return;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& spec : dynlab::figures::registry())
+    list.push_back({{"name", spec.name}, {"caption", spec.caption},
+                    {"kind", spec.kind == Kind::plot ? "plot" : "render"}});
+  std::cout << nlohmann::json{{"figures", list}}.dump(2) << "\n";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace dynlab;
@@ -17,12 +36,14 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "draw only this figure (see --list)");
   app.add_option("--format", format, "png, svg or pdf (3D figures: image inside an SVG/PDF page)")
       ->capture_default_str();
-  app.add_flag("--list", list, "print each figure's name and caption");
+  bool json = false;
+  CLI::Option* list_flag = app.add_flag("--list", list, "print each figure's name and caption");
+  app.add_flag("--json", json, "with --list: print one JSON object, {\"figures\": [{name, caption, kind}]}")
+      ->needs(list_flag);
   if (int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
   return cli::guarded("figures", [&] {
     if (list) {
-      for (const auto& spec : figures::registry())
-        std::cout << spec.name << "  " << spec.caption << "\n";
+      print_list(json);
       return 0;
     }
     plot2d::Format fmt;

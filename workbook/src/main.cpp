@@ -1,6 +1,7 @@
 // workbook: writes the Lecture 14 workbook as an A4 PDF (student or instructor edition, or both).
 #include <chrono>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -11,24 +12,29 @@ int main(int argc, char** argv) {
   CLI::App app{"Writes the Lecture 14 workbook (A4 PDF): chapters, worked examples computed by lib, "
                "figures, exercises; the instructor edition adds the answers."};
   std::string out, edition = "student", both;
-  bool quiet = false;
+  bool quiet = false, json = false;
   app.add_option("--out", out, "the PDF to write");
   app.add_option("--edition", edition, "student or instructor")->capture_default_str();
   app.add_option("--both", both, "write workbook-student.pdf and workbook-instructor.pdf into DIR");
   app.add_flag("--quiet", quiet, "no summary line");
+  app.add_flag("--json", json,
+               "the summary as one JSON object: {\"workbooks\": [{path, edition, pages, chapters, seconds}]}");
   if (const int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
   return cli::guarded("workbook", [&]() {
     try {
       if (out.empty() && both.empty()) throw cli::UsageError("give --out FILE or --both DIR");
       const workbook::Edition ed = workbook::parse_edition(edition);
       workbook::Figures figures;
+      nlohmann::json written = nlohmann::json::array();
       auto one = [&](workbook::Edition e, const std::filesystem::path& path) {
         const auto start = std::chrono::steady_clock::now();
         workbook::Options o;
         o.edition = e;
         const auto r = workbook::write_workbook(o, figures, path);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!quiet)
+        written.push_back({{"path", path.string()}, {"edition", workbook::to_string(e)},
+                           {"pages", r.pages}, {"chapters", r.chapters}, {"seconds", s}});
+        if (!quiet && !json)
           std::cout << path.string() << ": " << r.pages << " pages, " << workbook::to_string(e)
                     << " edition, " << format_number(s, NumberStyle::decimals(1)) << " s\n";
       };
@@ -37,6 +43,7 @@ int main(int argc, char** argv) {
         one(workbook::Edition::student, std::filesystem::path(both) / "workbook-student.pdf");
         one(workbook::Edition::instructor, std::filesystem::path(both) / "workbook-instructor.pdf");
       }
+      if (json) std::cout << nlohmann::json{{"workbooks", written}}.dump(2) << "\n";
     } catch (const workbook::OutputError& e) {
       throw cli::UsageError(e.what());
     } catch (const std::invalid_argument& e) {

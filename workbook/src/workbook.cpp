@@ -33,7 +33,8 @@ std::vector<Chapter> chapters(const Numbers& n) {
 
 namespace {
 
-void render(Writer& w) {
+/// Writes the whole workbook; returns its number of chapters.
+int render(Writer& w) {
   title_page(w);
   const std::vector<Chapter> all = chapters(w.n);
   std::vector<TocEntry> toc;
@@ -44,21 +45,24 @@ void render(Writer& w) {
   for (const Chapter& c : all) write_chapter(w, c);
   write_appendix(w);
   w.d.flush_floats();
+  return static_cast<int>(all.size());
 }
 
 std::string edition_label(Edition e) {
   return e == Edition::student ? "Student edition" : "Instructor edition";
 }
 
-/// One pass over the workbook on `surface`; returns its page count.
-int lay_out(cairo_surface_t* surface, bool dry, const Options& options, Figures& figures,
-            std::map<std::string, int>& pages) {
+/// One pass over the workbook on `surface`; returns its page and chapter counts.
+Result lay_out(cairo_surface_t* surface, bool dry, const Options& options, Figures& figures,
+               std::map<std::string, int>& pages) {
   document::PageStyle page;
   page.header_right = "dynlab workbook · Lecture 14 · " + edition_label(options.edition);
   Document d(surface, page, dry);
   Writer w{d, figures, options.edition, numbers(), pages};
-  render(w);
-  return d.page();
+  Result r;
+  r.chapters = render(w);
+  r.pages = d.page();
+  return r;
 }
 
 void check_folder(const fs::path& out) {
@@ -97,7 +101,7 @@ Result write_workbook(const Options& options, Figures& figures, const fs::path& 
         }
       }();
       std::map<std::string, int> pages2 = pages;
-      result.pages = lay_out(pdf.surface(), false, options, figures, pages2);
+      result = lay_out(pdf.surface(), false, options, figures, pages2);
       try {
         pdf.finish();
       } catch (const std::runtime_error& e) {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -40,15 +41,22 @@ std::string run(const std::string& command, int* status = nullptr) {
   return out;
 }
 
+/// The numbered chapters, in order.
+const std::vector<std::string> chapter_titles = {
+    "Rigid-body acceleration", "Inertia tensors", "Newton-Euler", "The equations of motion",
+    "The Lagrangian formulation", "Static forces", "Ethics in robotics"};
+
 struct Built {
   fs::path dir;
   std::string student_text, instructor_text;
+  nlohmann::json summary;  ///< what --json printed
   Built() {
     dir = fs::temp_directory_path() / ("workbook-test-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     int rc = -1;
-    run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --both " + dir.string() + " 2>&1", &rc);
+    const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
     REQUIRE(rc == 0);
+    summary = nlohmann::json::parse(out);  // stdout is the JSON object alone
     student_text = run("pdftotext -layout " + (dir / "workbook-student.pdf").string() + " -");
     instructor_text = run("pdftotext -layout " + (dir / "workbook-instructor.pdf").string() + " -");
   }
@@ -174,12 +182,24 @@ TEST_CASE("both editions open and have a sensible page count", "[workbook]") {
   CHECK(page_count(built().instructor()) >= page_count(built().student()) - 2);
 }
 
+TEST_CASE("--json summarises each edition written: path, pages, chapters, time", "[workbook]") {
+  const nlohmann::json& written = built().summary.at("workbooks");
+  REQUIRE(written.size() == 2);
+  const fs::path pdfs[] = {built().student(), built().instructor()};
+  const char* editions[] = {"student", "instructor"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(written[i].at("path").get<std::string>() == pdfs[i].string());
+    CHECK(written[i].at("edition").get<std::string>() == editions[i]);
+    CHECK(written[i].at("pages").get<int>() == page_count(pdfs[i]));
+    CHECK(written[i].at("chapters").get<std::size_t>() == chapter_titles.size());
+    CHECK(written[i].at("seconds").get<double>() > 0);
+  }
+}
+
 TEST_CASE("text has every chapter and the lecture's numbers", "[workbook]") {
   const std::string& t = built().student_text;
-  for (const char* title : {"Rigid-body acceleration", "Inertia tensors", "Newton-Euler",
-                            "The equations of motion", "The Lagrangian formulation", "Static forces",
-                            "Ethics in robotics", "Contents", "Puma 560", "Notation"})
-    CHECK(t.find(title) != std::string::npos);
+  for (const std::string& title : chapter_titles) CHECK(t.find(title) != std::string::npos);
+  for (const char* title : {"Contents", "Puma 560", "Notation"}) CHECK(t.find(title) != std::string::npos);
   for (const char* number : {"31.6399", "6.0351", "253.6866", "25.86", "3.6594", "4.4137", "0.9378",
                              "0.1925", "0.1713", "0.1941", "-196"})
     CHECK(squeeze(t).find(number) != std::string::npos);

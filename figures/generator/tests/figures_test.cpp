@@ -6,7 +6,9 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
@@ -168,4 +170,28 @@ TEST_CASE("the figures executable: --list, exit code 2 on bad input") {
   CHECK(run("--out " + (out_dir() / "not-a-folder" / "x").string()) == 2);
   CHECK(run("--out " + out_dir().string() + " --only friction-joint1 --format svg") == 0);
   CHECK(fs::exists(out_dir() / "friction-joint1.svg"));
+}
+
+TEST_CASE("figures --list --json names every figure of the registry, in order") {
+  const fs::path exe = fs::path(DYNLAB_BINARY_DIR) / "bin" / "figures";
+  REQUIRE(fs::exists(exe));
+  std::string out;
+  FILE* p = popen((exe.string() + " --list --json").c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = pclose(p);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const nlohmann::json list = nlohmann::json::parse(out).at("figures");
+  const auto& registry = figures::registry();
+  REQUIRE(list.size() == registry.size());
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    CHECK(list[i].at("name").get<std::string>() == registry[i].name);
+    CHECK(list[i].at("caption").get<std::string>() == registry[i].caption);
+    CHECK(list[i].at("kind").get<std::string>() == (registry[i].kind == figures::Kind::plot ? "plot" : "render"));
+  }
+  // --json belongs to --list: alone it is a usage error (exit 2), and --list alone stays text.
+  CHECK(WEXITSTATUS(std::system((exe.string() + " --json >/dev/null 2>&1").c_str())) == 2);
+  CHECK(WEXITSTATUS(std::system((exe.string() + " --list | grep -q '^{' ").c_str())) == 1);
 }

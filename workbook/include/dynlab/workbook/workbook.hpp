@@ -63,6 +63,7 @@ struct Options {
 /// Statistics of one written workbook.
 struct Result {
   int pages = 0;
+  int chapters = 0;  ///< numbered chapters (the appendix not counted)
 };
 
 /// Lays out and writes the workbook atomically (temporary file beside `out`, then rename).
