@@ -34,4 +34,8 @@ if(DYNLAB_TESTS)
                    ${PROJECT_SOURCE_DIR}/examples/lecture14.py)
   set_tests_properties("python: the lecture's session numbers" "python: examples/lecture14.py replays the session"
                        PROPERTIES ENVIRONMENT "${python_env}")
+  # The same numbers with the module imported from an installed prefix (cmake --install).
+  add_test(NAME "python: the lecture's session numbers from an installed prefix"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/installed_test.py ${CMAKE_COMMAND}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed-prefix)
 endif()

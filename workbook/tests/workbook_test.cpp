@@ -182,7 +182,7 @@ TEST_CASE("both editions open and have a sensible page count", "[workbook]") {
   CHECK(page_count(built().instructor()) >= page_count(built().student()) - 2);
 }
 
-TEST_CASE("--json summarises each edition written: path, pages, chapters, time", "[workbook]") {
+TEST_CASE("the --json summary: each edition written, its path, pages, chapters and time", "[workbook]") {
   const nlohmann::json& written = built().summary.at("workbooks");
   REQUIRE(written.size() == 2);
   const fs::path pdfs[] = {built().student(), built().instructor()};
