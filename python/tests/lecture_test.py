@@ -4,6 +4,7 @@ The expected values are the ones lib's C++ tests check (lib/tests/dynamics/*_tes
 lecture prints them: 4 decimals, so each is compared within half a unit of the last printed digit
 (absolute 0.5e-4 + 1e-12, relative 0). Run with PYTHONPATH=build/python.
 """
+import os
 import unittest
 
 import numpy as np
@@ -125,6 +126,28 @@ class LectureSession(unittest.TestCase):
 
     def test_version(self):
         self.assertRegex(dynlab.__version__, r"^\d+\.\d+\.\d+$")
+
+
+class LoadingRobots(unittest.TestCase):
+    """load_robot takes a shipped name, a dynlab XML file or a URDF cut by base= and tip=."""
+    DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "lib", "tests", "data")
+
+    def test_urdf_with_tip(self):
+        ur5 = dynlab.load_robot(os.path.join(self.DATA, "ur5.urdf"), tip="tool0")
+        self.assertEqual((ur5.name, ur5.n), ("ur5", 6))
+        # lib's urdf test: the chain to tool0 weighs 16.9939 kg (masses as written in the file)
+        np.testing.assert_allclose(sum(ur5.link_masses), 16.9939, rtol=1e-14, atol=0)
+        self.assertEqual(ur5.rne(np.zeros(6), np.zeros(6), np.zeros(6)).shape, (6,))
+
+    def test_urdf_to_a_finger_warns(self):
+        arm = dynlab.load_robot(os.path.join(self.DATA, "ur5.urdf"), tip="finger_right")
+        self.assertEqual(arm.n, 7)
+        self.assertEqual(len(arm.warnings), 1)
+        self.assertIn("finger_right", arm.warnings[0])
+
+    def test_robot_xml_file(self):
+        ur5 = dynlab.load_robot(os.path.join(self.DATA, "ur5_dh.xml"))
+        self.assertEqual(ur5.n, 6)
 
 
 if __name__ == "__main__":
