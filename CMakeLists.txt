@@ -27,6 +27,12 @@ if(CCACHE_PROGRAM)
       "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime" ${CCACHE_PROGRAM})
 endif()
 
+# Each room adds itself when it has a CMakeLists.txt; the order follows the layers.
+# -DDYNLAB_ROOMS="lib;tools" builds a subset (faster while working on the lower layers).
+set(DYNLAB_ROOMS "lib;tools;figures;lessons;exercises;solutions;ethics;autograder;workbook;bench"
+    CACHE STRING "The top-level folders to build, in layer order")
+# Only the rooms built find their dependencies (-DDYNLAB_ROOMS=lib needs Eigen, pugixml, fmt, Boost).
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DynlabDependencies)
 include(DynlabWarnings)
@@ -35,15 +41,14 @@ include(DynlabAssignments)
 
 enable_testing()
 
-# Each room adds itself when it has a CMakeLists.txt; the order follows the layers.
-# -DDYNLAB_ROOMS="lib;tools" builds a subset (faster while working on the lower layers).
-set(DYNLAB_ROOMS "lib;tools;figures;lessons;exercises;solutions;ethics;autograder;workbook;bench"
-    CACHE STRING "The top-level folders to build, in layer order")
 foreach(room ${DYNLAB_ROOMS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
 endforeach()
+
+# install(), the exported CMake package (find_package(dynlab)), dynlab.pc and the .deb (CPack).
+include(DynlabInstall)
 
 # The archive an instructor hands out (build/dynlab-student.tar.gz): exercises, visible cases,
 # lessons, the grader in student mode, the workbook's student edition. Defined after every room so

@@ -1,18 +1,54 @@
 # All third-party dependencies, found through their CMake targets (Debian packages; see
-# scripts/install-deps).
+# scripts/install-deps). Each is looked for only when a room that needs it is built
+# (DYNLAB_ROOMS): lib alone needs Eigen, pugixml, fmt and Boost, nothing else.
+# Imported targets are GLOBAL, so a room's targets are visible to the rooms above it.
+set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)
+
+# dynlab_rooms_include(out room...): out is TRUE when one of the rooms is built.
+function(dynlab_rooms_include out)
+  set(found FALSE)
+  foreach(room ${ARGN})
+    if(room IN_LIST DYNLAB_ROOMS)
+      set(found TRUE)
+    endif()
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+
+# lib (the mathematics): Eigen, pugixml, fmt, Boost (header-only). nlohmann-json is optional for
+# lib alone: only the header-only Eigen<->JSON codec uses it.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml 1.11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# tools (the command-line layer, which every room above lib uses): CLI11 and nlohmann-json.
+dynlab_rooms_include(dynlab_need_cli tools figures lessons exercises solutions ethics autograder workbook)
+if(dynlab_need_cli)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+else()
+  find_package(nlohmann_json 3 QUIET)
+endif()
+
 option(DYNLAB_TESTS "Build the test binaries (needs Catch2 2); OFF for the Gradescope image" ON)
 if(DYNLAB_TESTS)
   find_package(Catch2 2 REQUIRED)
 endif()
-find_package(Boost 1.74 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png)
-pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
-find_package(benchmark QUIET)
-find_package(orocos_kdl QUIET)
+
+# The presentation layer (figures/: plot2d and document on Cairo + Pango, render3d on OSMesa),
+# used by the figures, ethics, autograder and workbook rooms; the autograder's own pkg-config
+# modules (libseccomp, libarchive) are found in its folder.
+dynlab_rooms_include(dynlab_need_pkgconfig figures ethics autograder workbook)
+dynlab_rooms_include(dynlab_need_2d figures ethics autograder workbook)
+dynlab_rooms_include(dynlab_need_3d figures autograder workbook)
+if(dynlab_need_pkgconfig)
+  find_package(PkgConfig REQUIRED)
+endif()
+if(dynlab_need_2d)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo cairo-pdf cairo-svg cairo-png)
+  pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET GLOBAL pangocairo)
+endif()
+if(dynlab_need_3d)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+endif()

@@ -5,33 +5,64 @@
 # with their provenance, for lessons, figures and the workbook (lib's own layers never use it).
 # Each layer's sources are the files under src/<layer>/ (one algorithm per file); its tests are
 # tests/<layer>/*_test.cpp, one test binary per layer.
+#
+# The four layers are installed and exported (cmake/DynlabInstall.cmake) as dynlab::support,
+# dynlab::model, dynlab::kinematics and dynlab::dynamics; the same names are aliases here, for
+# projects that add dynlab with add_subdirectory. Their only third-party dependencies are Eigen,
+# pugixml, fmt (compiled) and Boost (header-only, inside dynamics' sources).
 
-set(DYNLAB_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
+# Where the shipped models are when nothing else says (load_robot.cpp tries DYNLAB_MODELS_DIR and
+# <prefix>/share/dynlab/models beside the running binary first). The answer lives in one tiny
+# library with two builds: the build tree's names the source folder, the installed one names the
+# install prefix, so an installed libdynlab_model.a never points into a source tree.
+add_library(dynlab_location_build_tree STATIC src/location/models_location.cpp)
+target_compile_definitions(dynlab_location_build_tree PRIVATE
+                           DYNLAB_FALLBACK_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+add_library(dynlab_location STATIC src/location/models_location.cpp)
+target_compile_definitions(dynlab_location PRIVATE
+                           DYNLAB_FALLBACK_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/dynlab/models")
+foreach(location dynlab_location_build_tree dynlab_location)
+  target_link_libraries(${location} PRIVATE $<BUILD_INTERFACE:dynlab_warnings>)
+endforeach()
 
 # The support layer under them all (no mathematics): files and the one atomic write, the XML
 # scaffold (one file:line:column rule), the one markup escape, base64, number parsing. Every room
 # that writes or reads files uses it.
 file(GLOB support_sources CONFIGURE_DEPENDS src/util/*.cpp)
 add_library(dynlab_support STATIC ${support_sources})
-target_include_directories(dynlab_support PUBLIC include)
+target_include_directories(dynlab_support PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # It also holds the one number display policy (util/number_format) and the one header-only
-# Eigen<->JSON codec (util/eigen_json.hpp), hence Eigen and nlohmann-json.
-target_link_libraries(dynlab_support PUBLIC pugixml::pugixml Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE fmt::fmt dynlab_warnings)
+# Eigen<->JSON codec (util/eigen_json.hpp), hence Eigen and nlohmann-json. The codec is a header
+# no lib source includes: nlohmann-json is optional for lib alone (dynlabConfig adds it when found).
+target_link_libraries(dynlab_support PUBLIC pugixml::pugixml Eigen3::Eigen
+                      PRIVATE fmt::fmt $<BUILD_INTERFACE:dynlab_warnings>)
+if(TARGET nlohmann_json::nlohmann_json)
+  target_link_libraries(dynlab_support PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+endif()
 
 file(GLOB model_sources CONFIGURE_DEPENDS src/types.cpp src/model/*.cpp)
 add_library(dynlab_model STATIC ${model_sources})
-target_include_directories(dynlab_model PUBLIC include)
-target_link_libraries(dynlab_model PUBLIC Eigen3::Eigen dynlab_support PRIVATE pugixml::pugixml fmt::fmt dynlab_warnings)
-target_compile_definitions(dynlab_model PRIVATE DYNLAB_DEFAULT_MODELS_DIR="${DYNLAB_MODELS_DIR}")
+target_link_libraries(dynlab_model PUBLIC Eigen3::Eigen dynlab_support
+                      PRIVATE pugixml::pugixml fmt::fmt ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:dynlab_warnings>
+                              $<BUILD_INTERFACE:dynlab_location_build_tree> $<INSTALL_INTERFACE:dynlab::location>)
+target_include_directories(dynlab_model PRIVATE src/location)
 
 file(GLOB kinematics_sources CONFIGURE_DEPENDS src/kinematics/*.cpp)
 add_library(dynlab_kinematics STATIC ${kinematics_sources})
-target_link_libraries(dynlab_kinematics PUBLIC dynlab_model PRIVATE fmt::fmt dynlab_warnings)
+target_link_libraries(dynlab_kinematics PUBLIC dynlab_model PRIVATE fmt::fmt $<BUILD_INTERFACE:dynlab_warnings>)
 
 file(GLOB dynamics_sources CONFIGURE_DEPENDS src/dynamics/*.cpp)
 add_library(dynlab_dynamics STATIC ${dynamics_sources})
-target_link_libraries(dynlab_dynamics PUBLIC dynlab_kinematics PRIVATE fmt::fmt Boost::boost dynlab_warnings)
+# Boost is header-only and used inside the sources only: an installed dynamics does not need it.
+target_link_libraries(dynlab_dynamics PUBLIC dynlab_kinematics
+                      PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:dynlab_warnings>)
+
+foreach(layer support model kinematics dynamics)
+  set_target_properties(dynlab_${layer} PROPERTIES EXPORT_NAME ${layer})
+  add_library(dynlab::${layer} ALIAS dynlab_${layer})
+endforeach()
+set_target_properties(dynlab_location PROPERTIES EXPORT_NAME location)
 
 file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
 add_library(dynlab_examples STATIC ${examples_sources})
@@ -41,8 +72,10 @@ foreach(layer model kinematics dynamics)
   target_precompile_headers(dynlab_${layer} PRIVATE <Eigen/Dense> <string> <vector>)
 endforeach()
 
+# dynlab::dynlab, the umbrella of the existing users (and of installed ones): all four layers.
 add_library(dynlab_lib INTERFACE)
 target_link_libraries(dynlab_lib INTERFACE dynlab_dynamics)
+set_target_properties(dynlab_lib PROPERTIES EXPORT_NAME dynlab)
 add_library(dynlab::dynlab ALIAS dynlab_lib)
 
 # The support layer's own tests (tests/util): the number policy, the JSON codec, and the check

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include "dynlab/model/robot_file.hpp"
@@ -42,9 +43,19 @@ std::string related_line(const Catalogue& catalogue, const Scenario& scenario) {
   return line;
 }
 
+// $DYNLAB_ETHICS_DIR, then an installed copy (<prefix>/bin/ethics-reflection beside
+// <prefix>/share/dynlab/ethics), then the source folder this was built from.
 std::string default_data_dir() {
   const char* env = std::getenv("DYNLAB_ETHICS_DIR");
-  return env && *env ? env : DYNLAB_ETHICS_DEFAULT_DIR;
+  if (env && *env) return env;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "dynlab" / "ethics";
+    if (fs::is_regular_file(installed / "data" / "vocabulary.xml", ec)) return installed.string();
+  }
+  return DYNLAB_ETHICS_DEFAULT_DIR;
 }
 
 Catalogue load_catalogue(const std::string& root) {

@@ -27,7 +27,8 @@ struct Catalogue {
 /// ("Moving forward: Continuous evaluation. Company principles: ..."), or "" when it has none.
 std::string related_line(const Catalogue& catalogue, const Scenario& scenario);
 
-/// $DYNLAB_ETHICS_DIR if set, else the ethics folder of the source tree this was built from.
+/// $DYNLAB_ETHICS_DIR if set, else <prefix>/share/dynlab/ethics beside an installed executable,
+/// else the ethics folder of the source tree this was built from.
 std::string default_data_dir();
 
 /// Loads <root>/data/*.xml and <root>/scenarios/*.xml and checks that every safety exercise names

@@ -1,0 +1,76 @@
+# What `cmake --install` puts under the prefix, the CMake package a consumer finds with
+# find_package(dynlab COMPONENTS dynamics), dynlab.pc for pkg-config, and the .deb (cpack -G DEB).
+#   include/dynlab/...                    lib's headers (the worked examples are course content, not installed)
+#   lib/libdynlab_{support,model,kinematics,dynamics,location}.a
+#   lib/cmake/dynlab/                     dynlabConfig.cmake, dynlabConfigVersion.cmake, dynlabTargets.cmake
+#   lib/pkgconfig/dynlab.pc
+#   share/dynlab/models                   the shipped robots (load_robot finds them from bin/ or lib/)
+#   share/dynlab/ethics                   the scenarios and data of ethics-reflection
+#   bin/                                  the calculator, the lessons, figures, ethics-reflection, workbook
+include(CMakePackageConfigHelpers)
+set(dynlab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/dynlab)
+
+# lib's layers, exported as dynlab::support, ::model, ::kinematics, ::dynamics and the umbrella
+# dynlab::dynlab. dynlab_location is the installed answer to "where are the models" (lib/CMakeLists.txt).
+install(TARGETS dynlab_support dynlab_location dynlab_model dynlab_kinematics dynlab_dynamics dynlab_lib
+        EXPORT dynlabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/include/dynlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN examples EXCLUDE)
+install(EXPORT dynlabTargets NAMESPACE dynlab:: DESTINATION ${dynlab_cmake_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/dynlabConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/package/dynlabConfig.cmake INSTALL_DESTINATION ${dynlab_cmake_dir})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/package/dynlabConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/package/dynlabConfig.cmake ${CMAKE_BINARY_DIR}/package/dynlabConfigVersion.cmake
+        DESTINATION ${dynlab_cmake_dir})
+
+# dynlab.pc, relocatable: its prefix is found from the file's own folder.
+file(RELATIVE_PATH dynlab_pc_to_prefix ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" dynlab_pc_to_prefix "${dynlab_pc_to_prefix}")
+set(dynlab_pc_dl "")
+if(CMAKE_DL_LIBS)
+  set(dynlab_pc_dl "-l${CMAKE_DL_LIBS}")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/dynlab.pc.in ${CMAKE_BINARY_DIR}/package/dynlab.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/package/dynlab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dynlab/models
+        FILES_MATCHING PATTERN "*.xml" PATTERN "README.md")
+
+# The executables of the rooms built that work from an installed prefix (the grader and its
+# helpers need a source tree, so they stay in build/bin).
+foreach(folder tools lessons figures/generator ethics workbook)
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt OR NOT TARGET dynlab_cli)
+    continue()
+  endif()
+  get_property(known DIRECTORY ${PROJECT_SOURCE_DIR}/${folder} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${known})
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    endif()
+  endforeach()
+endforeach()
+if(TARGET dynlab_ethics)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/ethics/scenarios ${PROJECT_SOURCE_DIR}/ethics/data
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/dynlab/ethics)
+endif()
+
+# The .deb for lab machines: `cpack -G DEB` in a tree configured with -DCMAKE_INSTALL_PREFIX=/usr
+# (scripts/check-deb builds and inspects one). Run-time dependencies come from dpkg-shlibdeps; the
+# development packages a find_package(dynlab) user needs are recommended.
+set(CPACK_PACKAGE_NAME dynlab)
+set(CPACK_PACKAGE_VENDOR "dynlab")
+set(CPACK_PACKAGE_CONTACT "dynlab maintainers <dynlab@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION "The mathematics of Lecture 14 as a C++17 library (headers, static libraries, CMake package, pkg-config), the dynlab calculator, the lessons, the figures, the ethics reflection and the workbook, with the shipped robot models and ethics scenarios.")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libpugixml-dev, libfmt-dev, nlohmann-json3-dev")
+set(CPACK_GENERATOR DEB)
+include(CPack)
