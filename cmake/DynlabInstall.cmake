@@ -74,3 +74,15 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libpugixml-dev, libfmt-dev, nlohmann-json3-dev")
 set(CPACK_GENERATOR DEB)
 include(CPack)
+
+# The package from a user's side (scripts/check-package): lib alone configures with the
+# presentation libraries and the rooms' dependencies hidden, installs into a temporary prefix, and
+# a 10-line consumer project outside the tree prints rne(qn) = 31.6399. Its lib build sits beside
+# this build folder (build-package beside build/), so ccache answers its compiler calls.
+if(DYNLAB_TESTS)
+  add_test(NAME "package: lib alone installs and a consumer project prints rne(qn)"
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-package ${CMAKE_BINARY_DIR}-package
+                   -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DDYNLAB_WERROR=${DYNLAB_WERROR})
+  set_tests_properties("package: lib alone installs and a consumer project prints rne(qn)"
+                       PROPERTIES LABELS package TIMEOUT 1200)
+endif()
