@@ -42,7 +42,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/models/ DESTINATION ${CMAKE_INSTALL_
 # The executables of the rooms built that work from an installed prefix (the grader and its
 # helpers need a source tree, so they stay in build/bin).
 foreach(folder tools lessons figures/generator ethics workbook)
-  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt OR NOT TARGET dynlab_cli)
+  string(REGEX REPLACE "/.*" "" room ${folder})
+  if(NOT room IN_LIST DYNLAB_ROOMS OR NOT EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     continue()
   endif()
   get_property(known DIRECTORY ${PROJECT_SOURCE_DIR}/${folder} PROPERTY BUILDSYSTEM_TARGETS)
