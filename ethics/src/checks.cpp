@@ -70,6 +70,18 @@ std::string answer_of(const Reflection& reflection, std::size_t i) {
   return i < reflection.answers.size() ? reflection.answers[i] : std::string();
 }
 
+}  // namespace
+
+std::vector<std::size_t> unanswered_questions(const Catalogue& catalogue, const Scenario& scenario,
+                                              const Reflection& reflection) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < scenario.questions.size(); ++i)
+    if (!reflection.answered(i) || prose_words(answer_of(reflection, i), catalogue) == 0) out.push_back(i);
+  return out;
+}
+
+namespace {
+
 /// answered: every question has an answer in sentences (points in proportion).
 std::vector<CheckResult> check_answered(const CheckInput& in, const AutomaticCheck* check) {
   const Scenario& scenario = in.scenario;
@@ -77,9 +89,8 @@ std::vector<CheckResult> check_answered(const CheckInput& in, const AutomaticChe
   std::vector<CheckResult> out;
   const int questions = static_cast<int>(scenario.questions.size());
   std::vector<std::string> missing;
-  for (std::size_t i = 0; i < scenario.questions.size(); ++i)
-    if (!reflection.answered(i) || prose_words(answer_of(reflection, i), in.catalogue) == 0)
-      missing.push_back(fmt::format("Q{}", i + 1));
+  for (const std::size_t i : unanswered_questions(in.catalogue, scenario, reflection))
+    missing.push_back(fmt::format("Q{}", i + 1));
   const int answered = questions - static_cast<int>(missing.size());
   const auto n = static_cast<double>(scenario.questions.size());
   CheckResult r{"answered",    "answered", check->points * answered / n,

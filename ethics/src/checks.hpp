@@ -27,6 +27,11 @@ using CheckFunction = std::function<std::vector<CheckResult>(const CheckInput& i
 /// answered, length, principles, safety.
 const std::map<std::string, CheckFunction>& automatic_checks();
 
+/// The questions (0-based) whose answer has no prose: empty, or only lists of words without a
+/// sentence (the answered check's rule; the summary counts answers the same way).
+std::vector<std::size_t> unanswered_questions(const Catalogue& catalogue, const Scenario& scenario,
+                                              const Reflection& reflection);
+
 /// Points as a report prints them: "4", "2.5", "1.33".
 std::string format_points(double points);
 

@@ -19,7 +19,8 @@ GradeReport grade(const Catalogue& catalogue, const Scenario& scenario, const Re
   report.title = scenario.title;
   report.student = reflection.student;
   report.questions = static_cast<int>(scenario.questions.size());
-  report.answered = reflection.answered_count();
+  report.answered = report.questions -
+                    static_cast<int>(unanswered_questions(catalogue, scenario, reflection).size());
   const CheckInput input{catalogue, scenario, reflection, options};
   for (const AutomaticCheck& check : rubric.automatic) {
     const auto it = automatic_checks().find(check.id);

@@ -62,7 +62,7 @@ TEST_CASE("the complete sample gets every automatic point", "[grading]") {
 
 TEST_CASE("the incomplete sample loses exactly the points it should", "[grading]") {
   const GradeReport r = grade(catalogue(), handover(), sample("handover-incomplete.md"));
-  CHECK(r.answered == 2);
+  CHECK(r.answered == 1);  // only Q2: Q1 is a list of nouns, Q3 and Q4 are empty
   const CheckResult& answered = check(r, "answered");
   CHECK_FALSE(*answered.passed);
   // Q1 is a list of nouns without a verb ("The worker, the company and the integrator."): no answer.
