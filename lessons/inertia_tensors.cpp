@@ -9,6 +9,7 @@
 #include <cmath>
 #include <optional>
 
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/inertia_tensor.hpp"
 #include "dynlab/dynamics/solid.hpp"
@@ -153,6 +154,10 @@ void six_table(lesson::Page& page, const std::vector<std::string>& heads, const 
 }
 
 int run(const Args& a) {
+  // The plain numbers too, so that an overflow they cause is refused naming them.
+  for (const auto& [what, value] : {std::pair{"--mass", a.mass}, {"--radius", a.radius}, {"--inner-radius", a.inner_radius},
+                                    {"--height", a.height}, {"--length", a.length}})
+    cli::note_input(what, MatX::Constant(1, 1, value));
   const Solid s = make_solid(a);
   const Vec3 about = lesson::vector_or(a.about, "--about", example().about);
   const Vec3 rpy = lesson::vector_or(a.rpy, "--rpy", example().rpy);

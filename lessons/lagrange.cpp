@@ -35,7 +35,7 @@ struct Args {
   bool json = false;
 };
 
-nlohmann::json v2(const Eigen::Vector2d& v) { return to_json_vector(v); }
+nlohmann::json v2(const Eigen::Vector2d& v) { return cli::json_vector(v); }  // refuses NaN and infinity
 
 /// An error's or a tolerance's size: two significant digits are all it needs.
 std::string error_size(double value) { return format_number(value, NumberStyle::significant(2)); }

@@ -21,7 +21,7 @@ struct Args {
   bool json = false;
 };
 
-nlohmann::json v3(const Vec3& v) { return to_json_vector(v); }
+nlohmann::json v3(const Vec3& v) { return cli::json_vector(v); }  // refuses NaN and infinity
 
 int run(const Args& a) {
   const Model m = cli::load_model(a.robot);

@@ -31,7 +31,7 @@ struct Args {
   bool json = false;
 };
 
-nlohmann::json v3(const Vec3& v) { return to_json_vector(v); }
+nlohmann::json v3(const Vec3& v) { return cli::json_vector(v); }  // refuses NaN and infinity
 
 using lesson::csv;
 

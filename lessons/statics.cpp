@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
@@ -38,6 +39,9 @@ int run(const Args& a) {
   const VecX theta = cli::fixed_vector(a.angles, 2, "--angles");
   if (!(a.l1 > 0 && a.l2 > 0)) throw cli::UsageError("--l1 and --l2 must be positive lengths");
   if (a.mass < 0) throw cli::UsageError("--mass must not be negative");
+  // The plain numbers too, so that an overflow they cause is refused naming them.
+  for (const auto& [what, value] : {std::pair{"--l1", a.l1}, {"--l2", a.l2}, {"--mass", a.mass}})
+    cli::note_input(what, MatX::Constant(1, 1, value));
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
   page.title("Lesson 6 — Static forces: τ = J(q)ᵀ F_tip");

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "dynlab/cli/format.hpp"
+#include "dynlab/cli/input_policy.hpp"
 #include "dynlab/util/number_format.hpp"
 #ifdef DYNLAB_HAVE_FIGURES
 #include "dynlab/figures/figures.hpp"
@@ -52,7 +53,10 @@ Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& exa
   return text.empty() ? example_value : Vec3(cli::fixed_vector(text, 3, what));
 }
 
-std::string cell(double value) { return fmt::format("{:>10}", format_number(value)); }
+std::string cell(double value) {
+  cli::require_finite_result(MatX::Constant(1, 1, value));
+  return fmt::format("{:>10}", format_number(value));
+}
 
 std::size_t display_width(const std::string& text) {
   std::size_t width = 0;
@@ -130,6 +134,7 @@ void Page::equation(const std::string& formula) { out_ += "    " + style("36", f
 
 void Page::vector(const std::string& label, const VecX& v, const std::string& unit,
                   const std::string& note) {
+  cli::require_finite_result(v);
   std::string cells;
   for (Eigen::Index i = 0; i < v.size(); ++i) cells += cell(v(i));
   std::string line = "  " + pad(label, 12) + "= [" + cells + " ]";
@@ -144,6 +149,7 @@ void Page::vector(const std::string& label, const VecX& v, const std::string& un
 }
 
 void Page::matrix(const std::string& label, const MatX& m, const std::string& unit) {
+  cli::require_finite_result(m);
   out_ += "  " + label + (unit.empty() ? "" : "  [" + unit + "]") + " =\n";
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     std::string cells;
@@ -156,7 +162,19 @@ void Page::try_this(const std::string& suggestion) {
   out_ += "\n" + style("1;32", "Try this: ") + suggestion + "\n";
 }
 
+namespace {
+
+/// Every number of a document, so that a scalar put in it directly is checked as a vector is.
+void require_finite_document(const nlohmann::json& j) {
+  if (j.is_number_float()) cli::require_finite_result(MatX::Constant(1, 1, j.get<double>()));
+  if (j.is_structured())
+    for (const nlohmann::json& child : j) require_finite_document(child);
+}
+
+}  // namespace
+
 int Page::finish() {
+  require_finite_document(doc_);
   if (json_)
     std::cout << doc_.dump() << "\n";
   else

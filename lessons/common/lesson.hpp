@@ -25,7 +25,9 @@ std::string sub(const std::string& text);
 /// The lecture's pre-superscript frame notation: framed("ω", "i+1", "i+1") -> "ⁱ⁺¹ωᵢ₊₁".
 std::string framed(const std::string& symbol, const std::string& frame, const std::string& index);
 
-/// Collects the text (or, with json, the document) of one lesson run.
+/// Collects the text (or, with json, the document) of one lesson run. Every number it is given
+/// passes the input policy's result check (cli::require_finite_result): a NaN or an infinity is
+/// refused with exit code 2, naming the input that overflowed, never printed.
 class Page {
  public:
   explicit Page(bool json);
@@ -93,7 +95,7 @@ std::string csv(const Vec3& v);
 Vec3 vector_or(const std::string& text, const std::string& what, const Vec3& example_value);
 
 /// One number in dynlab's one policy (4 decimals, "0" for an exact zero, never "-0.0000"),
-/// right-aligned in 10 columns.
+/// right-aligned in 10 columns. A non-finite value is refused (cli::require_finite_result).
 std::string cell(double value);
 /// Terminal columns of UTF-8 text (combining marks such as the dot of q̇ take none).
 std::size_t display_width(const std::string& text);

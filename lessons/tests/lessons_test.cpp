@@ -134,3 +134,29 @@ TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("--figures"));
 }
+
+TEST_CASE("every lesson refuses a finite but huge input with one line and exit code 2, naming it", "[lessons][errors]") {
+  // Each overflows to NaN or infinity somewhere in the lesson's numbers (lesson 4's huge --qd only
+  // gives a huge finite C); the shared result check
+  // of lessons/common (Page, cell, the document) refuses it before anything is printed.
+  const std::vector<std::pair<std::string, std::string>> huge = {
+      {"lesson-newton-euler", "--qd 1e200,0,0,0,0,0"},
+      {"lesson-newton-euler", "--gravity 0,0,1e308"},
+      {"lesson-lagrange", "--qd 1e200,0"},
+      {"lesson-rigid-body-acceleration", "--omega 1e200,0,0"},
+      {"lesson-inertia-tensors", "--mass 1e308"},
+      {"lesson-statics", "--mass 1e308"},
+  };
+  for (const auto& [lesson, args] : huge) {
+    const std::string option = args.substr(0, args.find(' '));
+    for (const char* json : {"", " --json"}) {
+      INFO(lesson << " " << args << json);
+      const auto r = run(lesson, args + json);
+      INFO("stderr: " << r.err);
+      CHECK(r.exit_code == 2);
+      CHECK(r.out.empty());
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK_THAT(r.err, Catch::Contains("error:") && Catch::Contains(option));
+    }
+  }
+}
