@@ -45,20 +45,36 @@ class XmlReader {
     throw ModelError(Diagnostic{Severity::error, where(node), link, message});
   }
 
+  /// Refuses an attribute or child element not named, and a second child of a name not in
+  /// `repeatable` (a second <dh> would otherwise be ignored silently).
   void allow(const pugi::xml_node& node, std::initializer_list<const char*> attributes,
-             std::initializer_list<const char*> children) const {
+             std::initializer_list<const char*> children,
+             std::initializer_list<const char*> repeatable = {}) const {
     for (const pugi::xml_attribute& a : node.attributes()) {
       bool known = false;
       for (const char* name : attributes) known = known || std::string(a.name()) == name;
       if (!known)
         fail(node, fmt::format("unknown attribute '{}' on <{}>", a.name(), node.name()));
     }
+    std::set<std::string> seen;
     for (const pugi::xml_node& c : node.children()) {
       if (c.type() != pugi::node_element) continue;
-      bool known = false;
+      bool known = false, repeats = false;
       for (const char* name : children) known = known || std::string(c.name()) == name;
+      for (const char* name : repeatable) repeats = repeats || std::string(c.name()) == name;
       if (!known) fail(c, fmt::format("unknown element <{}> in <{}>", c.name(), node.name()));
+      if (!seen.insert(c.name()).second && !repeats)
+        fail(c, fmt::format("a second <{}> in <{}> (give it once)", c.name(), node.name()));
     }
+  }
+
+  /// format="dynlab-robot" and version="1" where given: a newer file is refused, not half-read.
+  void check_format(const pugi::xml_node& root) const {
+    const pugi::xml_attribute format = root.attribute("format"), version = root.attribute("version");
+    if (format && std::string(format.value()) != "dynlab-robot")
+      fail(root, fmt::format("format=\"{}\": this reader reads format=\"dynlab-robot\"", format.value()));
+    if (version && std::string(version.value()) != "1")
+      fail(root, fmt::format("version=\"{}\": this reader reads version 1 of the dynlab robot format", version.value()));
   }
 
   std::vector<double> numbers(const pugi::xml_node& node, const char* attribute,
@@ -110,7 +126,8 @@ class XmlReader {
 
   Robot robot(const pugi::xml_node& root) {
     allow(root, {"name", "manufacturer", "format", "version"},
-          {"comment", "base", "tool", "gravity", "link", "configuration"});
+          {"comment", "base", "tool", "gravity", "link", "configuration"}, {"link", "configuration"});
+    check_format(root);
     Robot r;
     r.where = SourceLocation{origin_, 0, 0};
     r.name = root.attribute("name").value();
@@ -161,8 +178,9 @@ class XmlReader {
       if (convention == "standard") l.convention = Convention::standard_dh;
       else if (convention == "modified") l.convention = Convention::modified_dh;
       else fail(dh, "convention must be \"standard\" or \"modified\"", l.name);
-      l.dh = {number(dh, "theta", 0), number(dh, "d", 0), number(dh, "a", 0),
-              number(dh, "alpha", 0)};
+      // All four are required: a missing one read as 0 would be a different robot, silently.
+      l.dh = {numbers(dh, "theta", 1)[0], numbers(dh, "d", 1)[0], numbers(dh, "a", 1)[0],
+              numbers(dh, "alpha", 1)[0]};
       if (node.child("pre") || node.child("post"))
         fail(node, "a link takes <dh> or <pre>/<post>, not both", l.name);
     } else if (node.child("pre") || node.child("post")) {

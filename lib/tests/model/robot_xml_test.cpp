@@ -212,3 +212,24 @@ TEST_CASE("finite numbers beyond a manipulator's range are refused where they st
   r.gravity = Vec3(0, 0, -1e308);
   CHECK_THROWS_WITH(Model(r), Catch::Contains("gravity = 1e+308"));
 }
+
+TEST_CASE("a second <dh>, a missing DH parameter and an unknown version are refused where they stand", "[robot_xml][errors]") {
+  CHECK_THAT(error_of(minimal(std::string(dh) + "\n" + dh)),
+             Catch::StartsWith("test.xml:4:6:") && Catch::Contains("a second <dh> in <link>"));
+  CHECK_THAT(error_of(minimal(std::string(dh) + "\n    <dynamics m=\"1\"/>\n    <dynamics m=\"2\"/>")),
+             Catch::StartsWith("test.xml:5:") && Catch::Contains("a second <dynamics>"));
+  CHECK_THAT(error_of(minimal("    <dh convention=\"standard\" theta=\"0\" d=\"0\" alpha=\"0\"/>")),
+             Catch::StartsWith("test.xml:3:6:") && Catch::Contains("<dh> needs the attribute 'a'"));
+  CHECK_THAT(error_of(minimal("    <dh convention=\"standard\" theta=\"0\" a=\"1\" alpha=\"0\"/>")),
+             Catch::Contains("<dh> needs the attribute 'd'"));
+  const std::string two = "<robot name=\"t\" format=\"dynlab-robot\" version=\"2\">" + minimal(dh).substr(16);
+  CHECK_THAT(error_of(two), Catch::StartsWith("test.xml:1:2:") && Catch::Contains("version=\"2\""));
+  const std::string other = "<robot name=\"t\" format=\"sdf\">" + minimal(dh).substr(16);
+  CHECK_THAT(error_of(other), Catch::Contains("format=\"sdf\""));
+  const std::string one = "<robot name=\"t\" format=\"dynlab-robot\" version=\"1\">" + minimal(dh).substr(16);
+  CHECK(error_of(one) == "(no error)");
+  // Links and configurations repeat by design (every shipped model has several of each).
+  std::string two_links = minimal(dh);
+  two_links.insert(two_links.rfind("</robot>"), std::string("  <link name=\"l2\" joint=\"revolute\">\n") + dh + "\n  </link>\n");
+  CHECK(error_of(two_links) == "(no error)");
+}
