@@ -117,8 +117,10 @@ void add_model_commands(Registry& registry) {
   {
     auto c = std::make_shared<Common>();
     auto link = std::make_shared<int>(0);
-    CLI::App* sub = registry.add("show", "print the model as the toolbox displays it (p560, p560.links(j).dyn)", *c,
-                                 [c, link] {
+    CLI::App* sub = registry.add("show", "print the model as the toolbox displays it (p560, p560.links(j).dyn), and "
+                                         "its data warnings on stderr",
+                                 *c, [c, link] {
+      c->robot.verbose = true;  // show is where a robot's data is looked at: its warnings belong here
       const Model m = cli::load_model(c->robot);
       if (*link < 0 || *link > m.n())
         throw cli::UsageError(fmt::format("--link {}: {} has links 1..{}", *link, m.robot().name, m.n()));

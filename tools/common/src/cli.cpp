@@ -26,6 +26,10 @@ void add_robot_options(CLI::App& app, RobotOptions& options) {
                  "URDF: the chain's last link (default: the end of the longest path)");
   app.add_flag("--strict", options.strict,
                "treat physically unrealisable parameters (warnings) as errors");
+  app.add_flag("--verbose", options.verbose,
+               "print the robot's data warnings on stderr. The published Puma 560 data has two (link 1: "
+               "zero mass with inertia; link 3: a tensor breaking the triangle inequality), used as given as "
+               "the toolbox does; other runs stay quiet about them (dynlab show always lists them)");
   app.add_option("--payload", options.payload,
                  "M,X,Y,Z: replace the last link's mass and COM, as the toolbox's payload(M, [X Y Z])");
 }
@@ -51,7 +55,7 @@ Model load_model(const RobotOptions& options) {
     throw UsageError(e.what());
   }
   static bool warned = false;
-  if (!warned && !loaded.warnings.empty()) {
+  if (options.verbose && !warned && !loaded.warnings.empty()) {
     std::cerr << warning_summary(loaded) << "\n";
     warned = true;
   }

@@ -22,16 +22,18 @@ struct RobotOptions {
   std::string robot = "puma560";  ///< shipped name, dynlab XML file or URDF
   std::string base_link, tip_link;
   bool strict = false;
+  bool verbose = false;  ///< print the robot's data warnings (always with `dynlab show`)
   std::string payload;  ///< "M,X,Y,Z": the toolbox's payload(M, [X Y Z])
 };
 
-/// Adds --robot, --base, --tip, --strict and --payload to app (or a subcommand).
+/// Adds --robot, --base, --tip, --strict, --verbose and --payload to app (or a subcommand).
 void add_robot_options(CLI::App& app, RobotOptions& options);
 
 /// One line naming each warning of a loaded robot (the details: `dynlab show`).
 std::string warning_summary(const LoadedRobot& loaded);
 
-/// Loads the robot (the warning summary to stderr, once per process), applies --payload, compiles it.
+/// Loads the robot, applies --payload, compiles it. The warning summary goes to stderr (once per
+/// process) only with --verbose: otherwise a run's stderr is empty or its one error line.
 /// Throws UsageError for anything wrong with the input.
 Model load_model(const RobotOptions& options);
 
