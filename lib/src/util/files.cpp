@@ -165,36 +165,85 @@ void write_file_atomically_with(const std::string& path, const std::function<voi
   commit(tmp, path);
 }
 
+namespace {
+
+std::runtime_error read_error(const std::string& path, const std::string& why) {
+  return std::runtime_error("cannot read " + path + ": " + why);
+}
+
+std::runtime_error too_large(const std::string& path, std::size_t max_bytes) {
+  return read_error(path, "larger than " + std::to_string(max_bytes >> 10) + " KiB");
+}
+
+/// A read-only descriptor of a regular file (a FIFO is not waited for, a device not read).
+class RegularFile {
+ public:
+  RegularFile(const std::string& path, std::size_t max_bytes) : path_(path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd_ < 0) throw read_error(path, std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      throw read_error(path, S_ISDIR(st.st_mode) ? "it is a folder, not a file" : "it is not a regular file (a device or FIFO?)");
+    }
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ > max_bytes) {
+      ::close(fd_);
+      throw too_large(path, max_bytes);
+    }
+  }
+  ~RegularFile() { ::close(fd_); }
+  RegularFile(const RegularFile&) = delete;
+  RegularFile& operator=(const RegularFile&) = delete;
+  std::size_t size() const { return size_; }
+  /// The next bytes into buf (0 at the end).
+  std::size_t read(char* buf, std::size_t capacity) {
+    while (true) {
+      const ssize_t got = ::read(fd_, buf, capacity);
+      if (got >= 0) return static_cast<std::size_t>(got);
+      if (errno != EINTR) throw read_error(path_, std::strerror(errno));
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
+
 std::string read_file(const std::string& path, std::size_t max_bytes) {
-  const auto fail_read = [&](const std::string& why) { return std::runtime_error("cannot read " + path + ": " + why); };
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) throw fail_read(std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw fail_read(S_ISDIR(st.st_mode) ? "it is a folder, not a file" : "it is not a regular file (a device or FIFO?)");
-  }
-  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
-    ::close(fd);
-    throw fail_read("larger than " + std::to_string(max_bytes >> 10) + " KiB");
-  }
+  RegularFile file(path, max_bytes);
   std::string out;
-  out.reserve(static_cast<std::size_t>(st.st_size));
+  out.reserve(file.size());
   char buf[65536];
-  for (ssize_t got; (got = ::read(fd, buf, sizeof buf)) != 0;) {
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      throw fail_read(std::strerror(errno));
-    }
-    out.append(buf, static_cast<std::size_t>(got));
-    if (out.size() > max_bytes) {
-      ::close(fd);
-      throw fail_read("larger than " + std::to_string(max_bytes >> 10) + " KiB");
+  for (std::size_t got; (got = file.read(buf, sizeof buf)) != 0;) {
+    out.append(buf, got);
+    if (out.size() > max_bytes) throw too_large(path, max_bytes);  // it grew while read
+  }
+  return out;
+}
+
+void for_each_line(const std::string& path, const std::function<bool(const std::string& line)>& each,
+                   std::size_t max_bytes) {
+  RegularFile file(path, max_bytes);
+  std::string line;
+  std::size_t total = 0;
+  char buf[65536];
+  for (std::size_t got; (got = file.read(buf, sizeof buf)) != 0;) {
+    total += got;
+    if (total > max_bytes) throw too_large(path, max_bytes);
+    for (std::size_t k = 0; k < got; ++k) {
+      if (buf[k] != '\n') {
+        line.push_back(buf[k]);
+        continue;
+      }
+      if (!each(line)) return;
+      line.clear();
     }
   }
-  ::close(fd);
-  return out;
+  if (!line.empty()) each(line);
 }
 
 }  // namespace dynlab

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 
 #include "dynlab/cli/input_policy.hpp"
 #include "dynlab/model/robot_file.hpp"
@@ -131,45 +131,73 @@ VecX joint_vector(const Model& model, const std::string& text, const std::string
   return v;
 }
 
-MatX joint_matrix_file(const Model& model, const std::string& path, const std::string& what) {
+namespace {
+
+/// The rows of a JSON q-file: {"q": rows}, {"result": rows} or rows.
+std::vector<VecX> json_rows_of(const std::string& path, const std::string& what) {
   std::string text;
   try {
     text = read_file(path);
   } catch (const std::runtime_error& e) {
     throw UsageError(what + ": " + e.what());
   }
+  const nlohmann::json j = parse_json_or_throw(text, path, what);
+  const nlohmann::json& m = j.is_object() ? (j.contains("q") ? j["q"] : j["result"]) : j;
+  if (!m.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
+  if (m.size() > static_cast<std::size_t>(max_samples))
+    throw UsageError(fmt::format("{}: {} has {} rows: at most {} are computed", what, path, m.size(), max_samples));
   std::vector<VecX> rows;
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
-    const nlohmann::json j = parse_json_or_throw(text, path, what);
-    const nlohmann::json& m = j.is_object() ? (j.contains("q") ? j["q"] : j["result"]) : j;
-    if (!m.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
-    for (const auto& r : m) {
-      if (!r.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
-      try {
-        rows.push_back(vector_from_json<VecX>(r, "row " + std::to_string(rows.size() + 1)));
-      } catch (const std::exception& e) {
-        throw UsageError(what + ": " + path + ": " + e.what());
-      }
-    }
-  } else {
-    std::istringstream lines(text);
-    std::string line;
-    int number = 0;
-    while (std::getline(lines, line)) {
-      ++number;
-      line = line.substr(0, line.find('#'));
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      require_no_empty_field(line, fmt::format("{}: {}:{}", what, path, number));
-      const auto values = parse_number_list(line);
-      if (!values)
-        throw UsageError(fmt::format("{}: {}:{}: not a list of finite numbers", what, path, number));
-      rows.push_back(Eigen::Map<const VecX>(values->data(), static_cast<Eigen::Index>(values->size())));
+  for (const auto& r : m) {
+    if (!r.is_array()) throw UsageError(what + ": " + path + ": expected an array of rows");
+    try {
+      rows.push_back(vector_from_json<VecX>(r, "row " + std::to_string(rows.size() + 1)));
+    } catch (const std::exception& e) {
+      throw UsageError(what + ": " + path + ": " + e.what());
     }
   }
+  return rows;
+}
+
+/// The rows of a text q-file, counted as they are read: reading stops at the first row beyond
+/// max_samples. Returns nullopt when the file's first text is '{' or '[' (it is JSON).
+std::optional<std::vector<VecX>> text_rows_of(const std::string& path, const std::string& what) {
+  std::vector<VecX> rows;
+  bool json = false;
+  int number = 0;
+  const auto row = [&](const std::string& raw) {
+    ++number;
+    const std::string line = raw.substr(0, raw.find('#'));
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) return true;
+    if (rows.empty() && (line[first] == '{' || line[first] == '[')) {
+      json = true;
+      return false;
+    }
+    if (rows.size() == static_cast<std::size_t>(max_samples))
+      throw UsageError(fmt::format("{}: {} has more than {} rows: at most {} are computed", what, path, max_samples,
+                                   max_samples));
+    require_no_empty_field(line, fmt::format("{}: {}:{}", what, path, number));
+    const auto values = parse_number_list(line);
+    if (!values) throw UsageError(fmt::format("{}: {}:{}: not a list of finite numbers", what, path, number));
+    rows.push_back(Eigen::Map<const VecX>(values->data(), static_cast<Eigen::Index>(values->size())));
+    return true;
+  };
+  try {
+    for_each_line(path, row);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const UsageError*>(&e)) throw;
+    throw UsageError(what + ": " + e.what());
+  }
+  if (json) return std::nullopt;
+  return rows;
+}
+
+}  // namespace
+
+MatX joint_matrix_file(const Model& model, const std::string& path, const std::string& what) {
+  std::optional<std::vector<VecX>> text_rows = text_rows_of(path, what);
+  const std::vector<VecX> rows = text_rows ? std::move(*text_rows) : json_rows_of(path, what);
   if (rows.empty()) throw UsageError(what + ": " + path + " has no rows");
-  if (rows.size() > static_cast<std::size_t>(max_samples))
-    throw UsageError(fmt::format("{}: {} has {} rows: at most {} are computed", what, path, rows.size(), max_samples));
   MatX m(static_cast<Eigen::Index>(rows.size()), model.n());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k].size() != model.n())

@@ -38,4 +38,10 @@ constexpr std::size_t default_read_limit = std::size_t(64) << 20;
 /// once), and at most max_bytes of it. Throws std::runtime_error("cannot read <path>: <reason>").
 std::string read_file(const std::string& path, std::size_t max_bytes = default_read_limit);
 
+/// Calls each(line) for every line of the file (without its '\n'), as it is read, under the same
+/// rules as read_file: a reader that counts what it reads can stop early (each returns false)
+/// instead of holding the whole file first. Throws std::runtime_error as read_file.
+void for_each_line(const std::string& path, const std::function<bool(const std::string& line)>& each,
+                   std::size_t max_bytes = default_read_limit);
+
 }  // namespace dynlab
