@@ -1,6 +1,8 @@
 // dynlab rne, gravload, inertia, coriolis, friction, itorque, accel, statics, cinertia.
 #include <fmt/format.h>
 
+#include <Eigen/SVD>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -15,6 +17,8 @@
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/kinematics/jacobian.hpp"
+#include "dynlab/util/number_format.hpp"
 
 namespace dynlab::calculator {
 
@@ -42,6 +46,23 @@ struct DynamicsSwitches {
     return o;
   }
 };
+
+/// Beyond this condition number of J (σ_max / σ_min), J⁻¹ and so Mx grow as 1/σ_min and 1/σ_min²:
+/// the pose is near a singularity and Mx says more about it than about the arm's inertia.
+constexpr double near_singular_condition = 1e6;
+
+/// One warning line on stderr when J is near singular at q (the result is still printed: it is
+/// what the toolbox computes there).
+void warn_if_near_singular(const Model& m, const VecX& q) {
+  const Eigen::JacobiSVD<MatX> svd(jacob0(m, q));
+  const VecX sigma = svd.singularValues();
+  const double condition = sigma(sigma.size() - 1) > 0 ? sigma(0) / sigma(sigma.size() - 1) : INFINITY;
+  if (condition < near_singular_condition) return;
+  std::cerr << fmt::format("dynlab: warning: cinertia: J is near singular at this q (condition number {}, over {}): "
+                           "Mx grows without bound there, its large entries reflect the singularity\n",
+                           std::isfinite(condition) ? format_number(condition, NumberStyle::significant(2)) : "infinite",
+                           format_number(near_singular_condition, NumberStyle::shortest()));
+}
 
 CLI::Option* add_q(CLI::App* sub, State& s) {
   return sub->add_option("--q", s.q, "joint coordinates: n numbers or a named configuration (default qn, else qz)");
@@ -210,12 +231,15 @@ void add_dynamics_commands(Registry& registry) {
     auto s = std::make_shared<State>();
     CLI::App* sub = registry.add("cinertia", "Cartesian inertia Mx = J^-T M J^-1 (6-joint robots)", *c, [c, s] {
       const Model m = cli::load_model(c->robot);
+      const VecX q = cli::joint_vector(m, s->q, "--q");
       MatX Mx;
       try {
-        Mx = cinertia(m, cli::joint_vector(m, s->q, "--q"));
+        Mx = cinertia(m, q);
       } catch (const std::runtime_error& e) {
         throw cli::UsageError(e.what());
       }
+      cli::require_finite_result(Mx);  // before the warning: a refusal stays one line
+      warn_if_near_singular(m, q);
       emit(*c, "cinertia", m, "Mx", Mx);
       return 0;
     });

@@ -21,7 +21,7 @@ int line_count(const std::string& text) {
 }
 
 /// dynlab with the arguments is refused: exit 2, nothing on stdout, one error line naming `named`.
-/// --robot twolink keeps stderr free of the Puma's data warning, so the error is the only line.
+/// The Puma's data warning is printed only with show or --verbose, so the error is the only line.
 void check_refused(const std::string& args, const std::string& named) {
   INFO("dynlab " << args);
   const auto r = run("dynlab", args);
@@ -45,12 +45,7 @@ std::string temp_file(const std::string& name, const std::string& contents) {
 
 TEST_CASE("a finite but huge input giving a non-finite result is refused, naming the input", "[input]") {
   check_refused("rne --robot twolink --qd 1e200,0", "--qd");
-  {  // twolink has no friction; the Puma's adds a data warning line before the error
-    const auto r = run("dynlab", "friction --robot puma560 --qd 1e308,0,0,0,0,0");
-    CHECK(r.exit_code == 2);
-    CHECK(r.out.empty());
-    CHECK_THAT(r.err, Catch::Contains("error: the result is not a finite number") && Catch::Contains("--qd holds 1e+308"));
-  }
+  check_refused("friction --robot puma560 --qd 1e308,0,0,0,0,0", "--qd holds 1e+308");  // no data warning first
   check_refused("gravload --robot twolink --gravity 0,0,1e308 --json", "--gravity");
   check_refused("gravload --robot twolink --gravity 0,0,1e308", "--gravity");
   check_refused("rne --robot twolink --payload 1e300,0,0,0", "mass m = 1e+300");  // the model's range
@@ -116,4 +111,55 @@ TEST_CASE("a number no double holds and a folder as robot read as what they are"
   check_refused("rne --robot /tmp/", "folder");
   std::remove(huge.c_str());
   std::remove(broken.c_str());
+}
+
+TEST_CASE("the Puma's data warning is printed only by show and --verbose, and --help says so", "[input]") {
+  const auto quiet = run("dynlab", "rne --robot puma560");
+  CHECK(quiet.exit_code == 0);
+  CHECK(quiet.err.empty());
+  const auto verbose = run("dynlab", "rne --robot puma560 --verbose");
+  CHECK(verbose.exit_code == 0);
+  CHECK(line_count(verbose.err) == 1);
+  CHECK_THAT(verbose.err, Catch::Contains("warning: puma560: physically unrealisable data"));
+  const auto show = run("dynlab", "show --robot puma560");
+  CHECK(show.exit_code == 0);
+  CHECK_THAT(show.err, Catch::Contains("warning: puma560"));
+  CHECK(run("dynlab", "show --robot twolink").err.empty());  // twolink's data has no warning
+  check_refused("rne --robot puma560 --q 1,2", "--q has 2 values");  // one line: the refusal alone
+  CHECK_THAT(run("dynlab", "rne --help").out, Catch::Contains("--verbose") && Catch::Contains("Puma 560"));
+  for (const char* lesson : {"lesson-newton-euler", "lesson-equations-of-motion"}) {
+    INFO(lesson);
+    CHECK(run(lesson, "").err.empty());
+    CHECK_THAT(run(lesson, "--verbose").err, Catch::Contains("warning: puma560"));
+  }
+}
+
+TEST_CASE("cinertia near a singularity warns in one line with J's condition number, and answers", "[input]") {
+  const auto near = run("dynlab", "cinertia --robot puma560 --q 0,0.5,0.5,0,1e-9,0");
+  INFO(near.err);
+  CHECK(near.exit_code == 0);
+  CHECK_THAT(near.out, Catch::Contains("Mx ="));
+  CHECK(line_count(near.err) == 1);
+  CHECK_THAT(near.err, Catch::Contains("warning: cinertia: J is near singular") && Catch::Contains("condition number"));
+  const auto fine = run("dynlab", "cinertia --robot puma560 --q qn");
+  CHECK(fine.exit_code == 0);
+  CHECK(fine.err.empty());
+}
+
+TEST_CASE("a --q-file's rows are counted as it is read, and reading stops at the maximum", "[input]") {
+  // max_samples + 1 rows and then a line that is not numbers: the count refuses first, so the
+  // file was not read whole before its rows were counted.
+  std::string text;
+  text.reserve(static_cast<std::size_t>(dynlab::cli::max_samples + 2) * 4);
+  for (int k = 0; k <= dynlab::cli::max_samples; ++k) text += "0 0\n";
+  text += "not numbers\n";
+  const std::string many = temp_file("many.txt", text);
+  check_refused("rne --robot twolink --q-file " + many, "more than " + std::to_string(dynlab::cli::max_samples) + " rows");
+  text.resize(text.size() - std::string("not numbers\n").size() - 2 * 4);  // max_samples - 1 rows
+  const std::string enough = temp_file("enough.txt", text + "# a comment is no row\n0 0 # the last\n");
+  const auto r = run("dynlab", "rne --robot twolink --json --q-file " + enough);
+  CHECK(r.exit_code == 0);
+  check_refused("rne --robot twolink --q-file /dev/null", "not a regular file");
+  std::remove(many.c_str());
+  std::remove(enough.c_str());
 }
