@@ -100,7 +100,8 @@ int question_number(const std::string& heading) {
 }  // namespace
 
 bool Reflection::answered(std::size_t i) const {
-  return i < answers.size() && !trim(answers[i]).empty();
+  // Without trimming a copy: a long answer is asked this after every line typed.
+  return i < answers.size() && answers[i].find_first_not_of(" \t\n\r\f\v") != std::string::npos;
 }
 
 int Reflection::answered_count() const {

@@ -1,8 +1,15 @@
 #include "dynlab/ethics/session.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -22,10 +29,146 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The most bytes one typed line may hold; a longer one (binary input) is refused, not kept.
+constexpr std::size_t max_line_bytes = 64 * 1024;
+
+/// An exclusive lock on a session file, so that two sessions never write one file: flock on a
+/// hidden ".NAME.lock" beside it (the file itself is replaced on every save, so it cannot carry
+/// the lock). The lock file is removed at the end; a session killed leaves it unlocked.
+class SessionLock {
+ public:
+  explicit SessionLock(const std::string& session_path) : path_(lock_path(session_path)) {
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
+      if (fd_ < 0)
+        throw ReflectionError(fmt::format("cannot write {}: cannot create its lock file {}: {}", session_path,
+                                          path_, std::strerror(errno)));
+      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd_);
+        fd_ = -1;
+        throw ReflectionError(fmt::format("{} is open in another ethics-reflection session; finish that "
+                                          "session (or use another --session file) first",
+                                          session_path));
+      }
+      // The previous holder may have removed the file between our open and our lock: then the
+      // lock is on a file nobody else will see, and we take the one at the path anew.
+      struct stat held {}, at_path {};
+      if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &at_path) == 0 && held.st_ino == at_path.st_ino &&
+          held.st_dev == at_path.st_dev)
+        return;
+      ::close(fd_);
+      fd_ = -1;
+    }
+    throw ReflectionError("cannot lock " + session_path + ": its lock file keeps changing");
+  }
+  ~SessionLock() {
+    if (fd_ < 0) return;
+    ::unlink(path_.c_str());  // while still holding the lock (see the constructor)
+    ::close(fd_);
+  }
+  SessionLock(const SessionLock&) = delete;
+  SessionLock& operator=(const SessionLock&) = delete;
+
+ private:
+  static std::string lock_path(const std::string& session_path) {
+    const fs::path p(session_path);
+    return (p.parent_path() / ("." + p.filename().string() + ".lock")).string();
+  }
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// The lines of an answer being typed, appended as they come ("<question> <line>" per record) to
+/// "<file>.journal", so that a long answer costs one short write a line, not a rewrite and flush
+/// of the whole file. A full save of the file folds the journal in and removes it; a session
+/// killed leaves it, and the next session replays it.
+class Journal {
+ public:
+  explicit Journal(std::string session_path) : path_(std::move(session_path) + ".journal") {}
+  ~Journal() { close(); }
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  /// The records left by a session that was killed: (question index, line).
+  std::vector<std::pair<std::size_t, std::string>> replay() const {
+    std::vector<std::pair<std::size_t, std::string>> records;
+    std::error_code ec;
+    if (!fs::exists(path_, ec)) return records;
+    std::string text;
+    try {
+      text = read_file(path_);
+    } catch (const std::runtime_error& e) {
+      throw ReflectionError(e.what());
+    }
+    if (const auto bad = find_invalid_utf8(text))
+      throw ReflectionError(fmt::format("{}:{}:{}: not valid UTF-8 (byte 0x{:02X}); remove the file to start "
+                                        "the unfinished answer again", path_, bad->line, bad->column, bad->byte));
+    std::size_t at = 0;
+    for (std::size_t end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) {  // a torn last record is dropped
+      const std::string record = text.substr(at, end - at);
+      const auto space = record.find(' ');
+      std::size_t question = 0;
+      const auto [ptr, err] = std::from_chars(record.data(), record.data() + std::min(space, record.size()), question);
+      if (space == std::string::npos || err != std::errc() || ptr != record.data() + space)
+        throw ReflectionError(fmt::format("{}: not a session journal; remove it to start the unfinished answer again",
+                                          path_));
+      records.emplace_back(question, record.substr(space + 1));
+    }
+    return records;
+  }
+
+  void append(std::size_t question, const std::string& line) {
+    if (fd_ < 0) fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0600);
+    const std::string record = std::to_string(question) + " " + line + "\n";
+    if (fd_ < 0 || ::write(fd_, record.data(), record.size()) != static_cast<ssize_t>(record.size()))
+      throw ReflectionError(fmt::format("cannot write {}: {}", path_, std::strerror(errno)));
+  }
+
+  /// After a full save: the file holds everything the journal did.
+  void remove() {
+    close();
+    ::unlink(path_.c_str());
+  }
+
+ private:
+  void close() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// "<path>.recovered", or ".recovered.2", ... : the first name not taken, so a rescue never
+/// replaces an earlier one.
+std::string free_rescue_name(const std::string& path) {
+  std::string rescue = path + ".recovered";
+  std::error_code ec;
+  for (int k = 2; fs::exists(fs::symlink_status(rescue, ec)); ++k) rescue = fmt::format("{}.recovered.{}", path, k);
+  return rescue;
+}
+
 /// The session file on disk: saved atomically, and never over someone else's changes.
 class SessionFile {
  public:
   explicit SessionFile(std::string path) : path_(std::move(path)) {}
+
+  /// Refuses, before anything is asked, a path that cannot be a session file: a folder, a
+  /// device, a link, a read-only file, or a place where no file can be created.
+  void check_usable() const {
+    try {
+      check_writable_target(path_);
+    } catch (const WriteError& e) {
+      throw ReflectionError(e.what());
+    }
+    const fs::path parent = fs::path(path_).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    if (ec) throw ReflectionError(fmt::format("cannot write {}: cannot create the folder {}: {}", path_, parent.string(),
+                                              ec.message()));
+  }
 
   /// The current content, or nullopt when there is no file.
   std::optional<std::string> read() {
@@ -51,25 +194,29 @@ class SessionFile {
         throw ReflectionError(e.what());
       }
       if (!on_disk_ || now != *on_disk_) {  // changed, or created, by someone else
-        const std::string rescue = path_ + ".recovered";
-        write_file_atomically(rescue, text);
+        const std::string rescue = free_rescue_name(path_);
+        write(rescue, text);
         throw ReflectionError(fmt::format(
             "{} was changed by another program during this session; it was left as it is and this "
             "session's answers were saved to {}",
             path_, rescue));
       }
-    } else {
-      const fs::path parent = fs::path(path_).parent_path();
-      if (!parent.empty()) fs::create_directories(parent, ec);
     }
     if (on_disk_ && text == *on_disk_) return;
-    write_file_atomically(path_, text);
+    write(path_, text);
     on_disk_ = text;
   }
 
   const std::string& path() const { return path_; }
 
  private:
+  static void write(const std::string& path, const std::string& text) {
+    try {
+      write_file_atomically(path, text);
+    } catch (const WriteError& e) {
+      throw ReflectionError(e.what());
+    }
+  }
   std::string path_;
   std::optional<std::string> on_disk_;
 };
@@ -125,7 +272,7 @@ Parsed parse_line(const std::string& line) {
 
 const char* help_text =
     "Type an answer over as many lines as you like; a line containing only \".\" ends it.\n"
-    "Your file is saved after every line, so you can stop at any time (Ctrl-C, :quit, Ctrl-D)\n"
+    "Every line is kept as you type it, so you can stop at any time (Ctrl-C, :quit, Ctrl-D)\n"
     "and run the same command again to continue.\n"
     "Commands, on a line of their own:\n"
     "  :edit N       change your answer to question N (the old one stays until you end the new "
@@ -146,9 +293,12 @@ class Session {
         options_(options),
         in_(in),
         out_(out),
-        file_(options.path) {}
+        file_(options.path),
+        journal_(options.path) {}
 
   int run() {
+    file_.check_usable();
+    lock_.emplace(file_.path());
     load();
     introduce();
     while (true) {
@@ -198,6 +348,24 @@ class Session {
     }
     if (!options_.student.empty()) reflection_.student = options_.student;
     reflection_.scenario = scenario_.id;
+    // The lines a killed session had journaled continue its unfinished answer.
+    for (const auto& [question, line] : journal_.replay())
+      if (question < scenario_.questions.size()) journal_pending_ = add_line(question, line) || journal_pending_;
+  }
+
+  /// One more line of answer i's text (the answer is unfinished until "." ends it). Returns false
+  /// for a blank first line, which starts nothing.
+  bool add_line(std::size_t i, const std::string& text) {
+    std::string& a = reflection_.answers[i];
+    if (!reflection_.answered(i)) {
+      if (trim(text).empty()) return false;
+      a = text;
+    } else {
+      a += '\n';
+      a += text;
+    }
+    reflection_.unfinished[i] = true;
+    return true;
   }
 
   void save() {
@@ -209,6 +377,8 @@ class Session {
       original_.reset();
     }
     file_.save(render_reflection(catalogue_, scenario_, reflection_));
+    journal_.remove();  // the file holds what it held
+    journal_pending_ = false;
   }
 
   std::string progress() const {
@@ -258,11 +428,46 @@ class Session {
     return std::nullopt;
   }
 
+  /// The next line typed that is text: a line that is not UTF-8, holds a control character (binary
+  /// input) or is longer than max_line_bytes is refused at the prompt and the next one read, so
+  /// that nothing the session could not read back is ever saved. False at the end of input.
   bool read_line(std::string& line) {
-    out_.flush();
-    if (!std::getline(in_, line)) return false;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
+    while (true) {
+      out_.flush();
+      bool too_long = false;
+      if (!bounded_getline(line, too_long)) return false;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const std::string why = too_long ? fmt::format("is longer than {} KiB", max_line_bytes / 1024)
+                              : find_invalid_utf8(line) ? std::string("is not UTF-8 text")
+                              : has_control_character(line) ? std::string("holds control characters")
+                                                            : std::string();
+      if (why.empty()) return true;
+      out_ << "(that line " << why << " (binary input?); it was not kept: type it again)\n";
+    }
+  }
+
+  /// std::getline with a bound: the rest of an overlong line is read and dropped.
+  bool bounded_getline(std::string& line, bool& too_long) {
+    line.clear();
+    std::streambuf* buf = in_.rdbuf();
+    bool any = false;
+    for (int c; (c = buf->sbumpc()) != std::char_traits<char>::eof();) {
+      any = true;
+      if (c == '\n') return true;
+      if (line.size() < max_line_bytes)
+        line.push_back(static_cast<char>(c));
+      else
+        too_long = true;
+    }
+    in_.setstate(std::ios::eofbit);
+    return any;
+  }
+
+  static bool has_control_character(const std::string& line) {
+    return std::any_of(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return (u < 0x20 && c != '\t') || u == 0x7F;
+    });
   }
 
   void show() {
@@ -392,14 +597,9 @@ class Session {
         out_ << dim("saved: " + progress()) << "\n";
         return Outcome::next;
       }
-      std::string& a = reflection_.answers[i];
-      a = reflection_.answered(i) ? a + "\n" + p.text : p.text;
-      if (trim(a).empty()) {
-        a.clear();
-        continue;
-      }
-      reflection_.unfinished[i] = true;
-      save();
+      if (!add_line(i, p.text)) continue;
+      journal_.append(i, p.text);  // one short write; the whole file is saved when "." ends it
+      journal_pending_ = true;
     }
   }
 
@@ -468,7 +668,9 @@ class Session {
   }
 
   int finish(bool reached_end) {
-    // Every change was saved when it was made.
+    // Every change was saved when it was made, the lines of an unfinished answer in the journal:
+    // fold them into the file now that the session ends normally.
+    if (journal_pending_) save();
     const bool complete =
         reflection_.answered_count() == static_cast<int>(scenario_.questions.size()) &&
         (!scenario_.safety ||
@@ -515,6 +717,9 @@ class Session {
   std::istream& in_;
   std::ostream& out_;
   SessionFile file_;
+  Journal journal_;
+  std::optional<SessionLock> lock_;  ///< held from the start to the end of the session
+  bool journal_pending_ = false;     ///< the journal holds lines the file does not
   Reflection reflection_;
   bool resumed_ = false;
   bool safety_shown_ = false;

@@ -1,4 +1,7 @@
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "dynlab/ethics/reflection.hpp"
@@ -10,6 +13,8 @@ using dynlab::ethics::test::quote;
 using dynlab::ethics::test::run_tool;
 
 namespace {
+
+namespace fs = std::filesystem;
 
 int lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
@@ -75,6 +80,20 @@ TEST_CASE("bad input gives one-line errors and exit code 2, nothing lost", "[cli
   expect_error("--template", "--scenario ID is needed");
   expect_error("--bogus", "bogus");
   expect_error("--list --template", "excludes");
+  // Files that are not regular files are refused at once, and nothing is waited for or read.
+  expect_error("--answers /dev/zero", "not a regular file");
+  const std::string fifo = dir + "/fifo.md";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  expect_error("--answers " + quote(fifo), "not a regular file");
+  // A session file that cannot be one: refused before anything is asked.
+  expect_error("--scenario handover --session " + quote(dir), "folder");
+  expect_error("--scenario handover --session " + quote(fifo), "FIFO");
+  expect_error("--scenario handover --session /proc/self/no-such-folder/s.md", "cannot create the folder");
+  test::write(dir + "/readonly.md", "");
+  fs::permissions(dir + "/readonly.md", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  expect_error("--scenario handover --session " + quote(dir + "/readonly.md"), "read-only");
+  fs::create_symlink(dir + "/empty.md", dir + "/link.md");
+  expect_error("--scenario handover --session " + quote(dir + "/link.md"), "symbolic link");
   // The files given are never changed.
   CHECK(test::read(dir + "/no-heading.md") == no_heading);
   CHECK(test::read(dir + "/empty.md").empty());

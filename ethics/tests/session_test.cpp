@@ -149,7 +149,9 @@ TEST_CASE("a killed session loses nothing already typed", "[session]") {
   const std::string path = dir + "/killed.md";
   auto [pid, fd] = start_tool(path, dir);
   send(fd, std::string(safety_values) + "Answer one.\n.\nAnswer two.\n.\nHalf of answer three,\n");
-  const bool got = wait_for(path, "Half of answer three,");
+  // The lines of an answer being typed go to the journal (one short write each), not into a
+  // rewrite of the whole file.
+  const bool got = wait_for(path + ".journal", "Half of answer three,");
   ::kill(pid, SIGKILL);
   ::close(fd);
   int status = 0;
@@ -158,8 +160,7 @@ TEST_CASE("a killed session loses nothing already typed", "[session]") {
   Reflection r = saved(path);
   CHECK(r.answers[0] == "Answer one.");
   CHECK(r.answers[1] == "Answer two.");
-  CHECK(r.answers[2] == "Half of answer three,");
-  CHECK(r.unfinished[2]);
+  CHECK_FALSE(r.answered(2));  // in the journal only
   // Resuming continues the unfinished answer.
   const test::Run run = test::run_tool("--scenario handover --session " + test::quote(path),
                                        "and its end.\n.\nFour.\n.\n", dir);
@@ -207,6 +208,7 @@ TEST_CASE("a session never overwrites a file it cannot read or that changed unde
   }
   SECTION("a file changed by another program during the session is left alone") {
     const std::string path = dir + "/shared.md";
+    test::write(path + ".recovered", "an earlier rescue\n");  // never replaced by a later one
     auto [pid, fd] = start_tool(path, dir);
     send(fd, "300\n");
     REQUIRE(wait_for(path, "force along u [N]: 300"));
@@ -219,7 +221,8 @@ TEST_CASE("a session never overwrites a file it cannot read or that changed unde
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 2);
     CHECK(test::read(path) == theirs);
-    const Reflection rescued = saved(path + ".recovered");
+    CHECK(test::read(path + ".recovered") == "an earlier rescue\n");
+    const Reflection rescued = saved(path + ".recovered.2");
     CHECK(rescued.safety.at("force_along") == "300");
     CHECK(rescued.safety.at("limiting_joint") == "2");
   }
@@ -232,4 +235,60 @@ TEST_CASE("a session never overwrites a file it cannot read or that changed unde
     CHECK(test::read(path + ".orig") == t);
     CHECK(saved(path).safety.at("force_along") == "300");
   }
+}
+
+TEST_CASE("a line that is not text is refused at the prompt and the session goes on", "[session][errors]") {
+  const std::string path = test::scratch_dir() + "/binary.md";
+  const std::string binary = std::string("\x00\x01\xff\xfe", 4) + "\n";
+  const std::string out =
+      session(path, binary + "300\n" + "\x1b[31mred\n" + "2\n493.4\nno\n" + "caf\xE9\n" + "Answer one.\n" +
+                        std::string(70 * 1024, 'x') + "\n.\n:quit\n");
+  CHECK(out.find("(that line is not UTF-8 text (binary input?); it was not kept") != std::string::npos);
+  CHECK(out.find("(that line holds control characters") != std::string::npos);
+  CHECK(out.find("(that line is longer than 64 KiB") != std::string::npos);
+  // The file is one the tool reads back, holding only what was text.
+  const Reflection r = saved(path);
+  CHECK(r.safety.at("force_along") == "300");
+  CHECK(r.safety.at("limiting_joint") == "2");
+  CHECK(r.answers[0] == "Answer one.");
+  const test::Run again = test::run_tool("--answers " + test::quote(path));
+  CHECK(again.exit_code == 0);
+}
+
+TEST_CASE("a second session on the same file is refused while the first holds it", "[session][errors]") {
+  const std::string dir = test::scratch_dir();
+  const std::string path = dir + "/one.md";
+  auto [pid, fd] = start_tool(path, dir);
+  send(fd, "300\n");
+  REQUIRE(wait_for(path, "force along u [N]: 300"));
+  const test::Run second = test::run_tool("--scenario handover --session " + test::quote(path), "7\n", dir);
+  CHECK(second.exit_code == 2);
+  CHECK(std::count(second.err.begin(), second.err.end(), '\n') == 1);
+  CHECK(second.err.find("is open in another ethics-reflection session") != std::string::npos);
+  send(fd, "2\n:quit\n");
+  ::close(fd);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(saved(path).safety.at("force_along") == "300");  // the second session wrote nothing
+  CHECK(saved(path).safety.at("limiting_joint") == "2");
+  // Once the first has ended, the file is free again, and no lock file is left.
+  CHECK(test::run_tool("--scenario handover --session " + test::quote(path), ":quit\n", dir).exit_code == 0);
+  CHECK_FALSE(fs::exists(dir + "/.one.md.lock"));
+}
+
+TEST_CASE("a 10,000-line answer is kept whole, and journaled rather than rewritten per line", "[session]") {
+  const std::string path = test::scratch_dir() + "/long.md";
+  std::string lines;
+  for (int k = 1; k <= 10000; ++k) lines += "line " + std::to_string(k) + "\n";
+  session(path, std::string(safety_values) + lines + ":quit\n");  // ended unfinished: saved at :quit
+  Reflection r = saved(path);
+  CHECK(r.unfinished[0]);
+  CHECK(std::count(r.answers[0].begin(), r.answers[0].end(), '\n') == 9999);
+  CHECK_FALSE(fs::exists(path + ".journal"));  // folded into the file
+  session(path, "line 10001\n.\n:quit\n");
+  r = saved(path);
+  CHECK_FALSE(r.unfinished[0]);
+  CHECK(r.answers[0].substr(r.answers[0].size() - 21) == "line 10000\nline 10001");
 }
