@@ -1,6 +1,8 @@
 // The autograder end to end: cases and references, the model answers, the stubs, every sample
 // submission (mistakes, compile errors, crashes, endless loops, forbidden calls), the result
 // formats, and the grader's own exit codes.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -185,4 +187,32 @@ TEST_CASE("the grader's exit codes and listings", "[autograder][errors]") {
   const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   CHECK_THAT(page, Catch::Contains("<img") && Catch::Contains("data:image/png;base64,"));
   fs::remove_all("/tmp/dynlab-grade-text");
+}
+
+TEST_CASE("grade --out refuses a file that is not the grader's, before grading, in one line", "[autograder][errors]") {
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-grade-out-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path notours = dir / "passwd";
+  std::ofstream(notours) << "root:x:0:0\n";
+  const auto content = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const auto refused = [](const std::string& args, const std::string& reason) {
+    const auto r = run("grade", args);
+    INFO("grade " << args << "\nstderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Catch::Contains("--out") && Catch::Contains(reason));
+  };
+  refused("--assignment statics --solution --out " + notours.string(), "not a folder");
+  refused("--assignment ethics --submission " + dir.string() + " --out " + notours.string(), "not a folder");
+  refused("package --gradescope statics --out " + notours.string(), "not a zip");
+  CHECK(content(notours) == "root:x:0:0\n");
+  fs::create_directories(dir / "out");
+  fs::create_symlink(notours, dir / "out" / "results.json");
+  refused("--assignment statics --solution --out " + (dir / "out").string(), "symbolic link");
+  CHECK(content(notours) == "root:x:0:0\n");
+  refused("--assignment statics --solution --out /proc/self/no-such-folder", "cannot create the folder");
+  fs::remove_all(dir);
 }

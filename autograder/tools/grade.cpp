@@ -19,6 +19,7 @@
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/gradescope_package.hpp"
 #include "dynlab/grader/report.hpp"
+#include "dynlab/util/files.hpp"
 #include "dynlab/util/number_format.hpp"
 
 namespace fs = std::filesystem;
@@ -36,10 +37,49 @@ struct Args {
   std::string gradescope;  ///< with the package subcommand: the assignment to package
 };
 
+/// --out of a grading run, before any work: a new path or a folder, whose results.json and
+/// report.html (the grader's outputs) may be replaced. Any other file is not ours: refused.
+void check_out_folder(const std::string& out) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(out, ec)) && !fs::is_directory(fs::status(out, ec)))
+    throw cli::UsageError(fmt::format("--out {}: it is a file, not a folder: the grader writes results.json and "
+                                      "report.html into a folder and replaces no other file",
+                                      out));
+  fs::create_directories(out, ec);
+  if (ec) throw cli::UsageError(fmt::format("--out {}: cannot create the folder: {}", out, ec.message()));
+  for (const char* name : {"results.json", "report.html"}) {
+    try {
+      check_writable_target((fs::path(out) / name).string());
+    } catch (const WriteError& e) {
+      throw cli::UsageError(std::string("--out: ") + e.what());
+    }
+  }
+}
+
+/// --out of `grade package`: a new path or a zip (a file starting "PK\3\4"), never another file.
+void check_out_zip(const std::string& out) {
+  try {
+    check_writable_target(out);
+  } catch (const WriteError& e) {
+    throw cli::UsageError(std::string("--out: ") + e.what());
+  }
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return;
+  std::string head;
+  try {
+    head = read_file(out).substr(0, 4);
+  } catch (const std::runtime_error& e) {
+    throw cli::UsageError(std::string("--out: ") + e.what());
+  }
+  if (head != std::string("PK\3\4", 4))
+    throw cli::UsageError(fmt::format("--out {}: it exists and is not a zip; the package replaces only a zip", out));
+}
+
 /// grade package --gradescope NAME --out FILE
 int run_package(const Args& args) {
   if (args.gradescope.empty()) throw cli::UsageError("package needs --gradescope NAME (grade --list shows them)");
   const std::string out = args.out.empty() ? "autograder.zip" : args.out;
+  check_out_zip(out);
   std::size_t files = 0;
   try {
     files = write_gradescope_package(args.gradescope, out, source_tree());
@@ -75,6 +115,7 @@ std::string clock(double seconds) {
 
 int run_batch(const Args& args, const Assignment& a) {
   if (args.out.empty()) throw cli::UsageError("--batch needs --out DIR");
+  check_out_folder(args.out);
   if (!fs::is_directory(args.batch)) throw cli::UsageError("no folder " + args.batch);
   if (args.jobs < 1) throw cli::UsageError("--jobs takes a positive number");
   const std::string which = args.cases.empty() ? "all" : args.cases;
@@ -122,8 +163,9 @@ int run_batch(const Args& args, const Assignment& a) {
 int run_ethics(const Args& args) {
   if (args.submission.empty()) throw cli::UsageError("--assignment ethics needs --submission DIR (the folder of the reflection)");
   if (!fs::is_directory(args.submission)) throw cli::UsageError("no folder " + args.submission);
-  const GradeResult result = grade_ethics(args.submission);
   const std::string out = args.out.empty() ? "grade-out/ethics" : args.out;
+  check_out_folder(out);
+  const GradeResult result = grade_ethics(args.submission);
   write_reports(result, out);
   if (args.json_out)
     std::cout << gradescope_results(result).dump(2) << "\n";
@@ -173,8 +215,9 @@ int run(const Args& args) {
   options.limits.cpu_seconds = args.cpu;
   options.limits.wall_seconds = args.wall;
   options.budget_seconds = args.budget;
-  const GradeResult result = grade_submission(*a, fs::absolute(submission).string(), sets, options);
   const std::string out = args.out.empty() ? "grade-out/" + a->name : args.out;
+  check_out_folder(out);  // before the build and the cases, not after them
+  const GradeResult result = grade_submission(*a, fs::absolute(submission).string(), sets, options);
   write_reports(result, out);
   if (args.json_out) {
     std::cout << gradescope_results(result).dump(2) << "\n";
