@@ -27,6 +27,18 @@ int main(int argc, char** argv) {
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("make-cases", [&] {
     const std::string dir = out.empty() ? toolchain().cases_dir : out;
+    if (!only.empty()) {
+      try {
+        find_assignment(only);  // an unknown name would write nothing and say nothing
+      } catch (const std::invalid_argument& e) {
+        throw cli::UsageError(e.what());
+      }
+    }
+    // Every file is checked before the first is written (a link, a FIFO, a read-only file).
+    for (const Assignment& a : assignments())
+      for (const char* set : {"visible", "hidden"})
+        if (!check && (only.empty() || a.name == only))
+          check_writable_target((fs::path(dir) / a.name / (std::string(set) + ".xml")).string());
     int differ = 0;
     for (const Assignment& a : assignments()) {
       if (!only.empty() && a.name != only) continue;

@@ -379,20 +379,22 @@ ExportedFiles export_reflection(const Catalogue& catalogue, const Scenario& scen
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw std::runtime_error("cannot create the folder " + dir);
-  const GradeReport report = grade(catalogue, scenario, reflection);
   ExportedFiles files;
-  std::string figure_name;
+  std::string figure_name = scenario.safety ? scenario.id + "-arm.png" : "";
+  files.markdown = (fs::path(dir) / (scenario.id + ".md")).string();
+  files.pdf = (fs::path(dir) / (scenario.id + ".pdf")).string();
+  if (scenario.safety) files.figure = (fs::path(dir) / figure_name).string();
+  // All three are checked before the first is written: a refusal leaves no partial export.
+  for (const std::string& path : {files.markdown, files.pdf, files.figure})
+    if (!path.empty()) check_writable_target(path);
+  const GradeReport report = grade(catalogue, scenario, reflection);
   if (scenario.safety) {
-    figure_name = scenario.id + "-arm.png";
-    files.figure = (fs::path(dir) / figure_name).string();
     const auto png =
         arm_figure_png(catalogue, *scenario.safety, force_label(stated(reflection, "force_along")));
     write_file_atomically(files.figure, std::string(png.begin(), png.end()));
   }
-  files.markdown = (fs::path(dir) / (scenario.id + ".md")).string();
   write_file_atomically(files.markdown,
                         export_markdown(catalogue, scenario, reflection, report, figure_name));
-  files.pdf = (fs::path(dir) / (scenario.id + ".pdf")).string();
   write_file_atomically(files.pdf, export_pdf(catalogue, scenario, reflection, report));
   return files;
 }

@@ -6,6 +6,7 @@
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/figures/figures.hpp"
+#include "dynlab/util/files.hpp"
 #include "dynlab/util/number_format.hpp"
 
 int main(int argc, char** argv) {
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
     } else {
       for (const auto& spec : figures::registry()) names.push_back(spec.name);
     }
+    // Every file this run writes is checked before the first is drawn: a link, a FIFO or a
+    // read-only file among them refuses the run, rather than half of it being written.
+    for (const std::string& name : names)
+      check_writable_target((std::filesystem::path(out) / (name + "." + figures::extension(fmt))).string());
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     figures::Context ctx;
     const auto start = std::chrono::steady_clock::now();

@@ -9,7 +9,10 @@
 #include "dynlab/cli/input_policy.hpp"
 #include "dynlab/util/number_format.hpp"
 #ifdef DYNLAB_HAVE_FIGURES
+#include <filesystem>
+
 #include "dynlab/figures/figures.hpp"
+#include "dynlab/util/files.hpp"
 #endif
 
 namespace dynlab::lesson {
@@ -91,6 +94,10 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
 #ifdef DYNLAB_HAVE_FIGURES
   try {
     figures::prepare_output_folder(dir);
+    // Every file is checked before the first is drawn: a refusal leaves nothing half-written.
+    for (const std::string& name : names)
+      for (const char* format : {"png", "svg"})
+        check_writable_target((std::filesystem::path(dir) / (name + "." + format)).string());
     figures::Context context;
     if (state.rotating_body) context.state().rotating_body = *state.rotating_body;
     if (state.box) context.state().box = *state.box;
@@ -108,6 +115,8 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";
   } catch (const figures::FigureError& e) {
+    throw cli::UsageError(std::string("--figures: ") + e.what());
+  } catch (const WriteRefused& e) {
     throw cli::UsageError(std::string("--figures: ") + e.what());
   }
 #else

@@ -49,7 +49,14 @@ class Temporary {
   explicit Temporary(const std::string& target) : path_(dir_of(target) + "/." + name_of(target) + ".tmp-XXXXXX") {
     install_handlers();
     fd_ = ::mkstemp(path_.data());
-    if (fd_ < 0) throw WriteError("cannot write " + target + ": cannot create a temporary file beside it: " + std::strerror(errno));
+    if (fd_ < 0) {
+      const int error = errno;
+      const std::string message = "cannot write " + target + ": cannot create a temporary file beside it: " + std::strerror(error);
+      // A folder that is not ours to write in is the user's wrong place, not a failing disk.
+      if (error == EACCES || error == EPERM || error == ENOENT || error == ENOTDIR || error == EROFS)
+        throw WriteRefused(message);
+      throw WriteError(message);
+    }
     const std::lock_guard<std::mutex> lock(slot_mutex);
     for (int k = 0; k < slots && slot_ < 0; ++k)
       if (!in_use[k].load() && path_.size() < sizeof pending[k]) {
@@ -100,6 +107,9 @@ class Temporary {
 };
 
 WriteError fail(const std::string& path, const std::string& why) { return WriteError("cannot write " + path + ": " + why); }
+WriteRefused refuse(const std::string& path, const std::string& why) {
+  return WriteRefused("cannot write " + path + ": " + why);
+}
 
 /// The mode the written file gets: the existing file's, else what a new file would get.
 mode_t target_mode(const std::string& path) {
@@ -127,18 +137,18 @@ void commit(Temporary& tmp, const std::string& path) {
 }  // namespace
 
 void check_writable_target(const std::string& path) {
-  if (path.empty() || path.back() == '/') throw fail(path, "it names no file");
+  if (path.empty() || path.back() == '/') throw refuse(path, "it names no file");
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) {
     if (errno == ENOENT) return;  // a new file
-    throw fail(path, std::strerror(errno));
+    throw refuse(path, std::strerror(errno));  // a part of the path is a file, or not ours to search
   }
-  if (S_ISLNK(st.st_mode)) throw fail(path, "it is a symbolic link (write to its target itself)");
-  if (S_ISDIR(st.st_mode)) throw fail(path, "it is a folder");
-  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) throw fail(path, "it is a device, not a file");
-  if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) throw fail(path, "it is a FIFO or socket, not a file");
-  if (!S_ISREG(st.st_mode)) throw fail(path, "it is not a regular file");
-  if ((st.st_mode & 0222) == 0) throw fail(path, "it is read-only");
+  if (S_ISLNK(st.st_mode)) throw refuse(path, "it is a symbolic link (write to its target itself)");
+  if (S_ISDIR(st.st_mode)) throw refuse(path, "it is a folder");
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) throw refuse(path, "it is a device, not a file");
+  if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) throw refuse(path, "it is a FIFO or socket, not a file");
+  if (!S_ISREG(st.st_mode)) throw refuse(path, "it is not a regular file");
+  if ((st.st_mode & 0222) == 0) throw refuse(path, "it is read-only");
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents) {

@@ -223,6 +223,9 @@ int guarded(const std::string& program, const std::function<int()>& body) {
   } catch (const std::invalid_argument& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 2;
+  } catch (const WriteRefused& e) {  // a link, a FIFO, a read-only file ... named as the output
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 1;

@@ -18,6 +18,13 @@ struct WriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A target that is not ours to replace (a device, FIFO, folder, symbolic link, read-only file, a
+/// path naming no file): the user named the wrong place, so every executable treats it as bad
+/// input (one line, exit code 2), unlike a write that fails (a full disk: exit 1).
+struct WriteRefused : WriteError {
+  using WriteError::WriteError;
+};
+
 /// Writes contents to path atomically: a temporary file in the same folder, flushed, then renamed
 /// over the target. Throws WriteError("cannot write <path>: <reason>").
 void write_file_atomically(const std::string& path, std::string_view contents);
@@ -27,7 +34,7 @@ void write_file_atomically(const std::string& path, std::string_view contents);
 /// path. produce may throw; the temporary file is removed.
 void write_file_atomically_with(const std::string& path, const std::function<void(const std::string& temp_path)>& produce);
 
-/// Throws WriteError when path exists and is not a regular file we may replace (what
+/// Throws WriteRefused when path exists and is not a regular file we may replace (what
 /// write_file_atomically refuses), so that long work can refuse before it starts.
 void check_writable_target(const std::string& path);
 

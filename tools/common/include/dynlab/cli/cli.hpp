@@ -46,8 +46,9 @@ VecX fixed_vector(const std::string& text, int size, const std::string& what);
 /// line, '#' comments) or a JSON file whose "result" (or "q") is an array of rows.
 MatX joint_matrix_file(const Model& model, const std::string& path, const std::string& what);
 
-/// Runs body() with the executable's error policy: UsageError, ModelError and
-/// std::invalid_argument print "<program>: error: <message>" and give 2; other exceptions 1.
+/// Runs body() with the executable's error policy: UsageError, ModelError, std::invalid_argument
+/// and WriteRefused (an output that is not ours to replace) print "<program>: error: <message>"
+/// and give 2; other exceptions 1.
 int guarded(const std::string& program, const std::function<int()>& body);
 
 /// Parses argv with CLI11: --help prints help and gives 0; a parse error prints one line plus a
