@@ -69,4 +69,10 @@ endif()
 # XML reader, the number formatter, the Eigen-JSON codec): a second one anywhere fails this test.
 if(DYNLAB_TESTS)
   add_test(NAME "one definition each" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-one-definition)
+  # Issue 16, over every executable: the input policy's seeded fuzz test, and every writer against
+  # a link, a read-only file and a FIFO.
+  if(TARGET grade AND TARGET workbook AND TARGET figures AND TARGET lessons AND TARGET ethics-reflection)
+    add_test(NAME "fuzz inputs" COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz-inputs ${CMAKE_BINARY_DIR})
+    add_test(NAME "writers refuse what is not theirs" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-writers ${CMAKE_BINARY_DIR})
+  endif()
 endif()
