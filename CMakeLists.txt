@@ -57,7 +57,7 @@ include(DynlabInstall)
 # that it can depend on whichever of them this tree builds.
 if(TARGET grade AND TARGET lessons)
   set(bundle_deps grade dynlab lessons exercises ${DYNLAB_HARNESS_TARGETS} dynlab_dynamics dynlab_kinematics
-      dynlab_model dynlab_support)
+      dynlab_model dynlab_support dynlab_location_build_tree)
   if(TARGET workbook)
     list(APPEND bundle_deps workbook)
   endif()

@@ -72,7 +72,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/grader_config.hpp CON
 #define DYNLAB_GRADER_HARNESS_INCLUDE \"${CMAKE_CURRENT_SOURCE_DIR}/harness\"
 #define DYNLAB_GRADER_EIGEN_INCLUDE \"${eigen_include}\"
 #define DYNLAB_GRADER_JSON_INCLUDE \"${json_include}\"
-#define DYNLAB_GRADER_LINK_LIBRARIES \"$<TARGET_FILE:dynlab_dynamics>;$<TARGET_FILE:dynlab_kinematics>;$<TARGET_FILE:dynlab_model>;$<TARGET_FILE:dynlab_support>;$<TARGET_FILE:pugixml::shared>;$<TARGET_FILE:fmt::fmt>;-lseccomp\"
+#define DYNLAB_GRADER_LINK_LIBRARIES \"$<TARGET_FILE:dynlab_dynamics>;$<TARGET_FILE:dynlab_kinematics>;$<TARGET_FILE:dynlab_model>;$<TARGET_FILE:dynlab_support>;$<TARGET_FILE:dynlab_location_build_tree>;$<TARGET_FILE:pugixml::shared>;$<TARGET_FILE:fmt::fmt>;-lseccomp\"
 ")
 
 file(GLOB grader_sources CONFIGURE_DEPENDS grader/src/*.cpp)

@@ -54,7 +54,8 @@ std::optional<Toolchain> bundled_toolchain() {
   c.harness_main_library = c.library_dir + "/libdynlab_harness_main.a";
   c.dynamics_library = c.library_dir + "/libdynlab_dynamics.a";
   c.link_libraries = {c.library_dir + "/libdynlab_dynamics.a", c.library_dir + "/libdynlab_kinematics.a",
-                      c.library_dir + "/libdynlab_model.a", c.library_dir + "/libdynlab_support.a", "-lpugixml",
+                      c.library_dir + "/libdynlab_model.a", c.library_dir + "/libdynlab_support.a",
+                      c.library_dir + "/libdynlab_location_build_tree.a", "-lpugixml",
                       "-lfmt", "-lseccomp"};
   return c;
 }
