@@ -24,7 +24,6 @@
 #include "dynlab/grader/report.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/render3d/render3d.hpp"
-#include "dynlab/version.hpp"
 
 namespace {
 
@@ -150,12 +149,4 @@ BENCHMARK(render_puma)->Name("render/puma-1024x768")->Unit(benchmark::kMilliseco
 
 }  // namespace
 
-// BENCHMARK_MAIN's body, after --version (which Google Benchmark does not know).
-int main(int argc, char** argv) {
-  if (dynlab::answered_version(argc, argv)) return 0;
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+// main: bench_main.cpp (Google Benchmark after --version).

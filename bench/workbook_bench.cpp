@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <string>
 
-#include "dynlab/version.hpp"
 #include "dynlab/workbook/workbook.hpp"
 
 namespace {
@@ -48,12 +47,4 @@ BENCHMARK(both_editions)
 
 }  // namespace
 
-// BENCHMARK_MAIN's body, after --version (which Google Benchmark does not know).
-int main(int argc, char** argv) {
-  if (dynlab::answered_version(argc, argv)) return 0;
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+// main: bench_main.cpp (Google Benchmark after --version).
