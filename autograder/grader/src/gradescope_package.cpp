@@ -96,7 +96,7 @@ std::vector<std::string> package_rooms(const std::string& assignment) {
 }
 
 std::vector<std::string> package_sources(const std::string& source_dir, const std::string& assignment) {
-  std::vector<std::string> files = {"CMakeLists.txt"};
+  std::vector<std::string> files = {"CMakeLists.txt", "LICENSE"};  // the licence travels with the sources
   const fs::path root(source_dir);
   collect(root, "cmake", assignment, files);
   for (const std::string& room : package_rooms(assignment)) collect(root, room, assignment, files);
