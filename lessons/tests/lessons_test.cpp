@@ -160,3 +160,11 @@ TEST_CASE("every lesson refuses a finite but huge input with one line and exit c
     }
   }
 }
+
+TEST_CASE("the lessons print the Puma's data warning only with --verbose", "[lessons][input]") {
+  for (const char* lesson : {"lesson-newton-euler", "lesson-equations-of-motion"}) {
+    INFO(lesson);
+    CHECK(run(lesson, "").err.empty());
+    CHECK_THAT(run(lesson, "--verbose").err, Catch::Contains("warning: puma560"));
+  }
+}

@@ -127,11 +127,7 @@ TEST_CASE("the Puma's data warning is printed only by show and --verbose, and --
   CHECK(run("dynlab", "show --robot twolink").err.empty());  // twolink's data has no warning
   check_refused("rne --robot puma560 --q 1,2", "--q has 2 values");  // one line: the refusal alone
   CHECK_THAT(run("dynlab", "rne --help").out, Catch::Contains("--verbose") && Catch::Contains("Puma 560"));
-  for (const char* lesson : {"lesson-newton-euler", "lesson-equations-of-motion"}) {
-    INFO(lesson);
-    CHECK(run(lesson, "").err.empty());
-    CHECK_THAT(run(lesson, "--verbose").err, Catch::Contains("warning: puma560"));
-  }
+  // The lessons say the same (lessons_tests: a lib;tools build has no lessons to run).
 }
 
 TEST_CASE("cinertia near a singularity warns in one line with J's condition number, and answers", "[input]") {
