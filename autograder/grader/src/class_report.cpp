@@ -64,13 +64,14 @@ std::string diagnosis(const json& test) {
   if (out.find("crashed") != std::string::npos) return "crash";
   if (out.find("not done yet") != std::string::npos) return "not done yet";
   if (out.find("threw an exception") != std::string::npos) return "exception";
+  const std::string name = test.value("name", "");
+  const std::string in_function = " in " + name.substr(0, name.find(':'));
   if (const std::string w = after(out, "The first wrong value is ", ",("); !w.empty())
-    return "first wrong value: " + w + " in " + test.value("name", "").substr(0, test.value("name", "").find(':'));
+    return "first wrong value: " + w + in_function;
   const std::size_t line = out.find('\n');
   if (line != std::string::npos)
     if (const std::string w = out.substr(line + 1, out.find(':', line) - line - 1); !w.empty())
-      return "first wrong value: " + w.substr(0, w.find(',')) + " in " +
-             test.value("name", "").substr(0, test.value("name", "").find(':'));
+      return "first wrong value: " + w.substr(0, w.find(',')) + in_function;
   return "wrong values";
 }
 

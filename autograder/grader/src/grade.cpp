@@ -25,6 +25,8 @@ namespace fs = std::filesystem;
 
 namespace dynlab::grader {
 
+const char* const sign_remark = " (every value has the opposite sign)";
+
 namespace {
 
 /// All numbers of a value, row by row. The harness writes a non-finite output as the text "NaN",
@@ -92,12 +94,6 @@ bool every_sign_flipped(const std::vector<double>& e, const std::vector<double>&
   }
   return some_nonzero;
 }
-
-}  // namespace
-
-const char* const sign_remark = " (every value has the opposite sign)";
-
-namespace {
 
 /// One output: empty when within tolerance, else the first wrong element, by its lecture name.
 std::string compare_one(const OutputSpec& spec, const json& expected, const json& actual, std::size_t link = 0) {
