@@ -7,6 +7,8 @@ if(NOT TARGET dynlab_plot2d)
 endif()
 
 add_library(dynlab_document STATIC src/document.cpp src/blocks.cpp src/figure.cpp src/markup.cpp
+                                   src/accents.cpp src/font_size.cpp src/math.cpp src/matrix.cpp
+                                   src/plain_math.cpp
                                    src/pdf_output.cpp)
 target_include_directories(dynlab_document PUBLIC include)
 # Cairo and Pango appear in the public header (cairo_t*, PangoLayout*).
@@ -14,7 +16,7 @@ target_link_libraries(dynlab_document PUBLIC dynlab_plot2d PkgConfig::CAIRO PkgC
                       PRIVATE dynlab_support dynlab_warnings)
 
 if(DYNLAB_TESTS)
-  dynlab_add_tests(document_tests SOURCES tests/document_test.cpp LIBS dynlab_document)
+  dynlab_add_tests(document_tests SOURCES tests/document_test.cpp tests/math_test.cpp LIBS dynlab_document)
   # the one-definition test reads the sources
   target_compile_definitions(document_tests PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -62,6 +62,7 @@ Result lay_out(cairo_surface_t* surface, bool dry, const Options& options, Figur
   Result r;
   r.chapters = render(w);
   r.pages = d.page();
+  r.smallest_text_pt = d.smallest_text();
   return r;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "dynlab/document/plain_math.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/expected.hpp"
@@ -70,7 +71,7 @@ void Writer::section(const std::string& title) {
 }
 
 void Writer::figure(const std::string& label, const std::string& name, double width_fraction) {
-  d.figure(figs.art(name), "<b>" + label + "</b>  " + escape_markup(figs.caption(name)),
+  d.figure(figs.art(name), "<b>" + label + "</b>  " + document::plain_math_markup(figs.caption(name)),
            width_fraction);
 }
 
@@ -116,7 +117,8 @@ void Writer::exercises(const std::string& assignment) {
   for (const auto& f : a->functions) {
     std::string outs;
     for (const auto& o : f.outputs)
-      outs += (outs.empty() ? "" : "; ") + escape_markup(o.name) + ": " + escape_markup(o.equation);
+      outs += (outs.empty() ? "" : "; ") + ("<tt>" + escape_markup(o.name) + "</tt>: ") +
+              document::plain_math_markup(o.equation);
     rows.push_back({"<tt>" + escape_markup(f.name) + "</tt>", num(f.points, 0), outs});
   }
   d.table({"Function", "Points", "Outputs and the lecture equation"}, rows, {0.28, 0.1, 0.62});

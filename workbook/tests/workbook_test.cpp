@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -494,4 +495,67 @@ TEST_CASE("no number is typed into the workbook's prose", "[workbook][prose]") {
   std::smatch m;
   REQUIRE(std::regex_search(old, m, literal));
   CHECK(std::regex_search(std::regex_replace(m[1].str(), markup, ""), decimal));
+}
+
+namespace {
+
+/// The words of `text` that look like maths markup that leaked: '^' or '<' anywhere, or an
+/// underscore that is not part of a code name (an ASCII identifier such as A_vdot_Q or the
+/// grader's input A_R_B, a file name, a path): a leaked subscript has maths next to it
+/// (V̇_BORG, ᴬ_BR, τ_NE).
+std::vector<std::string> markup_leaks(const std::string& text) {
+  const std::regex code(R"(^[A-Za-z0-9_.]+$)");
+  std::vector<std::string> leaks;
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word) {
+    if (word.find_first_of("^<") != std::string::npos) {
+      leaks.push_back(word);
+      continue;
+    }
+    if (word.find('_') == std::string::npos || word.find('/') != std::string::npos) continue;
+    std::string bare = word;
+    while (!bare.empty() && std::string(",;:.()[]\"'").find(bare.back()) != std::string::npos)
+      bare.pop_back();
+    while (!bare.empty() && std::string("([\"'").find(bare.front()) != std::string::npos)
+      bare.erase(0, 1);
+    if (std::regex_match(bare, code)) continue;
+    leaks.push_back(word);
+  }
+  return leaks;
+}
+
+}  // namespace
+
+TEST_CASE("no maths markup leaks onto the pages: no ^, _ or < where maths was meant",
+          "[workbook][math]") {
+  const Built& b = built();
+  CHECK(markup_leaks(b.student_text) == std::vector<std::string>{});
+  CHECK(markup_leaks(b.instructor_text) == std::vector<std::string>{});
+  // the test sees what the issue saw in the function tables
+  CHECK(markup_leaks("A_vdot_Q: ᴬV̇_Q = ᴬV̇_BORG + ᴬ_BR ᴮQ") ==
+        std::vector<std::string>{"ᴬV̇_Q", "ᴬV̇_BORG", "ᴬ_BR"});
+  CHECK(markup_leaks("^A_BR <sub>") == std::vector<std::string>{"^A_BR", "<sub>"});
+  // the function table still names what the student implements
+  CHECK(b.student_text.find("A_vdot_Q") != std::string::npos);
+}
+
+TEST_CASE("d/dt is set as a fraction, not inline", "[workbook][math]") {
+  const Built& b = built();
+  CHECK(b.student_text.find("d/dt") == std::string::npos);
+  CHECK(b.instructor_text.find("d/dt") == std::string::npos);
+  // the derivative is there (the text layer has its parts)
+  CHECK(squeeze(page_text(b.student(), 3)).find("lim") != std::string::npos);
+}
+
+TEST_CASE("no text on the pages is smaller than 7 pt", "[workbook][math]") {
+  const Built& b = built();
+  REQUIRE(b.summary["workbooks"].size() == 2);
+  for (const auto& w : b.summary["workbooks"]) {
+    INFO(w["path"].get<std::string>());
+    REQUIRE(w.contains("smallest_text_pt"));
+    const double smallest = w["smallest_text_pt"].get<double>();
+    CHECK(smallest > 0);
+    CHECK(smallest >= 7.0 - 1e-9);
+  }
 }

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "dynlab/document/document.hpp"
+#include "dynlab/document/math.hpp"
 #include "dynlab/util/escape.hpp"
 
 namespace dynlab::document {
@@ -19,107 +20,66 @@ void Document::bullets(const std::vector<std::string>& items, const std::string&
 }
 
 void Document::equations(const std::vector<std::string>& lines, const std::string& number) {
-  std::vector<LayoutPtr> lhs, rhs;
+  std::vector<MathBox> lhs, rhs;
   double wl = 0, wr = 0, total = 0;
-  std::vector<double> heights;
+  std::vector<double> ascents, heights;
   for (const auto& line : lines) {
     const auto tab = line.find('\t');
-    lhs.emplace_back(layout(tab == std::string::npos ? "" : line.substr(0, tab), math_font, 0));
-    rhs.emplace_back(layout(tab == std::string::npos ? line : line.substr(tab + 1), math_font, 0));
-    wl = std::max(wl, width_of(lhs.back().get()));
-    wr = std::max(wr, width_of(rhs.back().get()));
-    const double h = std::max(height_of(lhs.back().get()), height_of(rhs.back().get())) + 5;
-    heights.push_back(h);
-    total += h;
+    lhs.push_back(typeset_math(*this, tab == std::string::npos ? "" : line.substr(0, tab)));
+    rhs.push_back(typeset_math(*this, tab == std::string::npos ? line : line.substr(tab + 1)));
+    wl = std::max(wl, lhs.back().w);
+    wr = std::max(wr, rhs.back().w);
+    const double asc = std::max(lhs.back().asc, rhs.back().asc);
+    ascents.push_back(asc);
+    heights.push_back(asc + std::max(lhs.back().desc, rhs.back().desc) + 4);
+    total += heights.back();
   }
   ensure(total + 10);
   y_ += 4;
   const double avail = width() - 40;
   const double x0 = left() + std::max(0.0, (avail - wl - wr) / 2);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    show(lhs[i].get(), x0 + wl - width_of(lhs[i].get()), y_);
-    show(rhs[i].get(), x0 + wl, y_);
+    const double base = y_ + ascents[i];
+    lhs[i].draw(x0 + wl - lhs[i].w, base);
+    rhs[i].draw(x0 + wl, base);
     if (i == 0 && !number.empty()) {
-      LayoutPtr n(layout("(" + number + ")", sans_font, 0));
-      show(n.get(), right() - width_of(n.get()), y_ + 1);
+      LayoutPtr n(layout("(" + number + ")", body_font, 0));
+      show(n.get(), right() - width_of(n.get()),
+           base - static_cast<double>(pango_layout_get_baseline(n.get())) / PANGO_SCALE);
     }
     y_ += heights[i];
   }
   y_ += 6;
 }
 
-void Document::draw_matrix(const std::vector<std::vector<std::string>>& rows, double x, double ymid,
-                           double* w_out, double* h_out, bool draw) {
-  const std::size_t nr = rows.size();
-  std::size_t nc = 0;
-  for (const auto& r : rows) nc = std::max(nc, r.size());
-  std::vector<std::vector<LayoutPtr>> cells(nr);
-  std::vector<double> cw(nc, 0.0);
-  double rh = 0;
-  for (std::size_t i = 0; i < nr; ++i)
-    for (std::size_t j = 0; j < nc; ++j) {
-      cells[i].emplace_back(layout(j < rows[i].size() ? rows[i][j] : "", math_font, 0));
-      cw[j] = std::max(cw[j], width_of(cells[i][j].get()));
-      rh = std::max(rh, height_of(cells[i][j].get()));
-    }
-  rh += 2;
-  const double gap = 12, pad = 6;
-  double w = 2 * pad;
-  for (double c : cw) w += c;
-  w += gap * static_cast<double>(nc > 0 ? nc - 1 : 0);
-  const double h = rh * static_cast<double>(nr) + 4;
-  *w_out = w;
-  *h_out = h;
-  if (!draw) return;
-  const double top = ymid - h / 2;
-  double cx = x + pad;
-  for (std::size_t j = 0; j < nc; ++j) {
-    for (std::size_t i = 0; i < nr; ++i) {
-      const double cwid = width_of(cells[i][j].get());
-      show(cells[i][j].get(), cx + (cw[j] - cwid) / 2, top + 2 + rh * static_cast<double>(i));
-    }
-    cx += cw[j] + gap;
-  }
-  cairo_save(cr_);
-  cairo_set_line_width(cr_, 0.9);
-  const double serif = 4;
-  cairo_move_to(cr_, x + serif, top);
-  cairo_line_to(cr_, x, top);
-  cairo_line_to(cr_, x, top + h);
-  cairo_line_to(cr_, x + serif, top + h);
-  cairo_move_to(cr_, x + w - serif, top);
-  cairo_line_to(cr_, x + w, top);
-  cairo_line_to(cr_, x + w, top + h);
-  cairo_line_to(cr_, x + w - serif, top + h);
-  cairo_stroke(cr_);
-  cairo_restore(cr_);
-}
-
 void Document::math_row(const std::vector<MathItem>& items, const std::string& number) {
-  std::vector<double> ws, hs;
-  double total_w = 0, max_h = 0;
-  for (const auto& item : items) {
+  const double axis = 0.25 * MathFonts::size;  // the maths axis: matrices centre on it
+  std::vector<MathBox> texts(items.size());
+  std::vector<double> ws;
+  double total_w = 0, up = 0, down = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
     double w = 0, h = 0;
-    if (item.rows.empty()) {
-      LayoutPtr l(layout(item.text, math_font, 0));
-      w = width_of(l.get());
-      h = height_of(l.get());
+    if (items[i].rows.empty()) {
+      texts[i] = typeset_math(*this, items[i].text);
+      w = texts[i].w;
+      up = std::max(up, texts[i].asc - axis);
+      down = std::max(down, texts[i].desc + axis);
     } else {
-      draw_matrix(item.rows, 0, 0, &w, &h, false);
+      draw_matrix(items[i].rows, 0, 0, &w, &h, false);
+      up = std::max(up, h / 2);
+      down = std::max(down, h / 2);
     }
     ws.push_back(w + 4);
-    hs.push_back(h);
     total_w += w + 4;
-    max_h = std::max(max_h, h);
   }
+  const double max_h = up + down;
   ensure(max_h + 14);
   y_ += 5;
-  const double ymid = y_ + max_h / 2;
+  const double ymid = y_ + up;
   double x = left() + std::max(0.0, (width() - 40 - total_w) / 2);
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (items[i].rows.empty()) {
-      LayoutPtr l(layout(items[i].text, math_font, 0));
-      show(l.get(), x, ymid - hs[i] / 2);
+      texts[i].draw(x, ymid + axis);
     } else {
       double w = 0, h = 0;
       draw_matrix(items[i].rows, x, ymid, &w, &h, true);
@@ -127,7 +87,7 @@ void Document::math_row(const std::vector<MathItem>& items, const std::string& n
     x += ws[i];
   }
   if (!number.empty()) {
-    LayoutPtr n(layout("(" + number + ")", sans_font, 0));
+    LayoutPtr n(layout("(" + number + ")", body_font, 0));
     show(n.get(), right() - width_of(n.get()), ymid - height_of(n.get()) / 2);
   }
   y_ += max_h + 9;

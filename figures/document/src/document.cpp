@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "dynlab/document/accents.hpp"
+#include "dynlab/document/font_size.hpp"
 #include "dynlab/document/markup.hpp"
 #include "dynlab/util/escape.hpp"
 
@@ -27,16 +29,20 @@ LayoutPtr Document::layout(const std::string& markup, const std::string& font, d
   LayoutPtr l(pango_layout_new(pango_.get()));
   PangoFontDescription* fd = pango_font_description_from_string(font.c_str());
   pango_layout_set_font_description(l.get(), fd);
+  const double size = static_cast<double>(pango_font_description_get_size(fd)) / PANGO_SCALE;
   pango_font_description_free(fd);
   if (width > 0) {
     pango_layout_set_width(l.get(), static_cast<int>(width * PANGO_SCALE));
     pango_layout_set_wrap(l.get(), PANGO_WRAP_WORD_CHAR);
   }
   pango_layout_set_alignment(l.get(), align);
-  if (valid_markup(markup))
-    pango_layout_set_markup(l.get(), markup.c_str(), -1);
-  else
+  if (!valid_markup(markup))
     pango_layout_set_text(l.get(), markup.c_str(), -1);
+  else if (markup.find("<su") == std::string::npos)
+    pango_layout_set_markup(l.get(), markup.c_str(), -1);
+  else  // scripts of an explicit size, never below 7 pt
+    pango_layout_set_markup(l.get(), sized_scripts(markup, size).c_str(), -1);
+  hide_combining_accents(l.get());
   return l;
 }
 
@@ -55,6 +61,13 @@ double Document::width_of(PangoLayout* l) {
 void Document::show(PangoLayout* l, double x, double y) {
   cairo_move_to(cr_, x, y);
   pango_cairo_show_layout(cr_, l);
+  draw_accents(cr_, l, x, y);
+  note_sizes(l);
+}
+
+void Document::note_sizes(PangoLayout* l) {
+  const double size = smallest_font_size(l);
+  if (size > 0 && (smallest_text_ == 0 || size < smallest_text_)) smallest_text_ = size;
 }
 
 LayoutPtr Document::text_layout(const std::string& markup, const TextStyle& style) {
@@ -272,6 +285,8 @@ double Document::draw_paragraph(const std::string& markup, const TextStyle& styl
   cairo_save(cr_);
   cairo_set_source_rgb(cr_, style.colour.r, style.colour.g, style.colour.b);
   double first_top = -1;
+  note_sizes(l.get());
+  const std::vector<AccentMark> marks = accent_marks(l.get());
   PangoLayoutIter* it = pango_layout_get_iter(l.get());
   do {
     PangoRectangle logical;
@@ -285,6 +300,9 @@ double Document::draw_paragraph(const std::string& markup, const TextStyle& styl
     cairo_move_to(cr_, left() + style.indent + static_cast<double>(logical.x) / PANGO_SCALE,
                   y_ + (base - top_of_line));
     pango_cairo_show_layout_line(cr_, pango_layout_iter_get_line_readonly(it));
+    if (!marks.empty())
+      draw_accent_marks(cr_, marks, left() + style.indent, y_ - top_of_line, top_of_line,
+                        top_of_line + h);
     y_ += h;
   } while (pango_layout_iter_next_line(it));
   pango_layout_iter_free(it);

@@ -2,6 +2,9 @@
 
 #include <pango/pango.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "dynlab/util/escape.hpp"
 
 namespace dynlab::document {
@@ -12,6 +15,39 @@ bool valid_markup(const std::string& markup) {
                                          nullptr, nullptr, nullptr, &error);
   if (error) g_error_free(error);
   return ok != 0;
+}
+
+std::string sized_scripts(const std::string& markup, double size, double min_size) {
+  struct Level {
+    double size, rise;
+  };
+  std::vector<Level> open{{size, 0}};
+  std::string out;
+  std::size_t i = 0;
+  auto span = [&](const Level& l) {
+    return "<span size=\"" + std::to_string(static_cast<long>(l.size * 1024)) + "\" rise=\"" +
+           std::to_string(static_cast<long>(l.rise * 1024)) + "\">";
+  };
+  while (i < markup.size()) {
+    const bool sup = markup.compare(i, 5, "<sup>") == 0, sub = markup.compare(i, 5, "<sub>") == 0;
+    if (sup || sub) {
+      const Level& outer = open.back();
+      const double s = std::max(min_size, outer.size * 0.7);
+      open.push_back({s, outer.rise + (sup ? 0.38 : -0.2) * outer.size});
+      out += span(open.back());
+      i += 5;
+      continue;
+    }
+    if ((markup.compare(i, 6, "</sup>") == 0 || markup.compare(i, 6, "</sub>") == 0) &&
+        open.size() > 1) {
+      open.pop_back();
+      out += "</span>";
+      i += 6;
+      continue;
+    }
+    out += markup[i++];
+  }
+  return out;
 }
 
 namespace {

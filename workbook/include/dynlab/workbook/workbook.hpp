@@ -64,6 +64,7 @@ struct Options {
 struct Result {
   int pages = 0;
   int chapters = 0;  ///< numbered chapters (the appendix not counted)
+  double smallest_text_pt = 0;  ///< the smallest font size of any text on its pages
 };
 
 /// Lays out and writes the workbook atomically (temporary file beside `out`, then rename).

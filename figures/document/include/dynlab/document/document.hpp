@@ -126,6 +126,8 @@ class Document {
                    PangoAlignment align = PANGO_ALIGN_LEFT);
   static double height_of(PangoLayout* l);
   static double width_of(PangoLayout* l);
+  /// The smallest font size (points) of any text drawn so far by show(); 0 before any.
+  double smallest_text() const { return smallest_text_; }
   /// Draws a layout with its top-left corner at (x, y) in the current source colour.
   void show(PangoLayout* l, double x, double y);
   /// Draws `markup` in `style` with its top-left corner at (x, y), `width` wide; the cursor and
@@ -185,6 +187,8 @@ class Document {
 
  private:
   void decorate();
+  /// Keeps smallest_text() up to date with the text of `l`.
+  void note_sizes(PangoLayout* l);
   void running_header();
   void footer();
   struct Float {
@@ -219,6 +223,7 @@ class Document {
   std::string header_;
   int page_ = 0;
   double y_ = 0;
+  double smallest_text_ = 0;
   std::vector<Lead> leads_;
   std::deque<Float> floats_;
 };

@@ -1,0 +1,213 @@
+// The maths path of the document engine: accents are ink over their base glyph (in displayed
+// maths and in body text), pre-scripts stack, d/dt is a stacked fraction, matrices align on the
+// decimal point with U+2212, no text is set below 7 pt, and the plain notation loses its "_".
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dynlab/document/document.hpp"
+#include "dynlab/document/math.hpp"
+#include "dynlab/document/pdf_output.hpp"
+#include "dynlab/document/plain_math.hpp"
+
+using dynlab::document::Document;
+using dynlab::document::MathBox;
+using dynlab::document::MathItem;
+using dynlab::document::PageStyle;
+using dynlab::document::TextStyle;
+using dynlab::document::typeset_math;
+
+namespace {
+
+constexpr double scale = 8;  // pixels per point of the test images
+
+/// A white image of a small page region, drawn at `scale` pixels per point.
+struct Canvas {
+  cairo_surface_t* s;
+  Canvas() {
+    s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(200 * scale),
+                                   static_cast<int>(120 * scale));
+    cairo_surface_set_device_scale(s, scale, scale);
+    cairo_t* cr = cairo_create(s);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_destroy(cr);
+  }
+  ~Canvas() { cairo_surface_destroy(s); }
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+  bool ink(int px, int py) const {
+    cairo_surface_flush(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* d = cairo_image_surface_get_data(s);
+    const unsigned char* p = d + py * stride + px * 4;
+    return p[0] < 128 && p[1] < 128 && p[2] < 128;
+  }
+  /// The ink's bounding box in pixels; empty (x0 > x1) when there is none.
+  struct Box {
+    int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  };
+  Box ink_box(int y_from = 0, int y_to = 1 << 30) const {
+    Box b;
+    const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    for (int y = std::max(0, y_from); y < std::min(h, y_to); ++y)
+      for (int x = 0; x < w; ++x)
+        if (ink(x, y)) {
+          b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x);
+          b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y);
+        }
+    return b;
+  }
+};
+
+/// Draws `markup` as displayed maths at (20, 60) (its baseline) on a fresh canvas.
+void draw_math(Canvas& c, const std::string& markup) {
+  Document d(c.s, PageStyle{}, true);
+  cairo_set_source_rgb(d.cr(), 0, 0, 0);
+  const MathBox b = typeset_math(d, markup);
+  b.draw(20, 60);
+}
+
+/// Draws `markup` as body text with its top-left corner at (20, 40) on a fresh canvas.
+void draw_text(Canvas& c, const std::string& markup) {
+  Document d(c.s, PageStyle{}, true);
+  d.place(markup, TextStyle{}, 20, 40, 150);
+}
+
+const std::vector<std::pair<std::string, std::string>> accented = {
+    {"θ̇", "θ"}, {"Ω̇", "Ω"}, {"V̇", "V"}, {"ω̇", "ω"}, {"v̇", "v"}, {"θ̈", "θ"}, {"q̇", "q"}, {"Θ̇", "Θ"}};
+
+/// The accent of `with` is ink above the base glyph (drawn alone as `without`), over it.
+void check_accent(void (*draw)(Canvas&, const std::string&), const std::string& with,
+                  const std::string& without) {
+  Canvas a, b;
+  draw(a, with);
+  draw(b, without);
+  const Canvas::Box base = b.ink_box();
+  REQUIRE(base.x1 > base.x0);
+  const Canvas::Box above = a.ink_box(0, base.y0 - 1);  // strictly above the base's ink
+  INFO(with << ": base ink x " << base.x0 << ".." << base.x1 << " y from " << base.y0);
+  REQUIRE(above.x1 >= above.x0);                        // there is ink above
+  const int w = base.x1 - base.x0;
+  CHECK(above.y1 < base.y0);
+  CHECK(above.x0 >= base.x0 - w / 4);  // and it is over the base, not beside it
+  CHECK(above.x1 <= base.x1 + w / 2);
+  CHECK(base.y0 - above.y1 < 3 * scale);  // close to it (within 3 pt)
+}
+
+}  // namespace
+
+TEST_CASE("each accented symbol of displayed maths shows its accent as ink over its base",
+          "[document][math]") {
+  for (const auto& [with, without] : accented) check_accent(draw_math, with, without);
+  // with scripts around it, as the chapters write it
+  check_accent(draw_math, "<sup>A</sup>Ω̇<sub>B</sub>", "<sup>A</sup>Ω<sub>B</sub>");
+}
+
+TEST_CASE("each accented symbol of body text shows its accent as ink over its base",
+          "[document][math]") {
+  for (const auto& [with, without] : accented) check_accent(draw_text, with, without);
+}
+
+TEST_CASE("pre-scripts stack before their base; d/dt is a stacked fraction", "[document][math]") {
+  auto out = dynlab::document::PdfOutput::discard();
+  Document d(out.surface(), PageStyle{}, true);
+  const double s = dynlab::document::script_size(dynlab::document::MathFonts::size);
+  const MathBox a = typeset_math(d, "A", s), b = typeset_math(d, "B", s), r = typeset_math(d, "R");
+  const MathBox pre = typeset_math(d, "<sup>A</sup><sub>B</sub>R");
+  CHECK(pre.w < a.w + b.w + r.w - 0.5 * std::min(a.w, b.w));  // A over B, not beside it
+  CHECK(pre.w >= std::max(a.w, b.w) + r.w);
+  const MathBox frac = typeset_math(d, "d/dt"), inline_d = typeset_math(d, "d / dt");
+  CHECK(frac.w < inline_d.w);
+  CHECK(frac.asc + frac.desc > 1.6 * (inline_d.asc + inline_d.desc));
+  // a slash with spaces around it stays inline
+  CHECK(inline_d.asc + inline_d.desc < 1.3 * (r.asc + r.desc));
+}
+
+TEST_CASE("no text is set below 7 pt, nested scripts included", "[document][math]") {
+  auto out = dynlab::document::PdfOutput::discard();
+  Document d(out.surface(), PageStyle{});
+  d.new_page();
+  d.equations({"<sup>i+1</sup>v̇<sub>C<sub>i+1</sub></sub>\t = m<sub>i+1</sub>"}, "1.1");
+  d.math_row({MathItem::t("M = "), MathItem::m({{"-1.5", "2"}, {"3", "0.25"}})});
+  // Pango's own nested scripts in a table's 8.5 pt text came out at 4.2 pt
+  d.table({"Symbol", "Meaning"}, {{"<sup>i</sup>P<sub>C<sub>i</sub></sub>", "centre of mass"}},
+          {0.3, 0.7});
+  d.paragraph("x<sub>a<sub>b<sub>c</sub></sub></sub>", "DejaVu Sans 9.5");
+  REQUIRE(d.smallest_text() > 0);
+  CHECK(d.smallest_text() >= dynlab::document::MathFonts::min_size - 1e-9);
+}
+
+namespace {
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+/// pdftotext -bbox's words: text and right edge.
+std::vector<std::pair<std::string, double>> words(const std::string& pdf) {
+  std::vector<std::pair<std::string, double>> out;
+  std::istringstream in(run("pdftotext -bbox " + pdf + " -"));
+  std::string l;
+  while (std::getline(in, l)) {
+    const auto xmax = l.find("xMax=\"");
+    const auto open = l.find('>'), close = l.find("</word>");
+    if (l.find("<word") == std::string::npos || xmax == std::string::npos) continue;
+    out.emplace_back(l.substr(open + 1, close - open - 1), std::stod(l.substr(xmax + 6)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a matrix column aligns on the decimal point and prints U+2212", "[document][math]") {
+  const std::string pdf = "/tmp/document-math-test-" + std::to_string(::getpid()) + ".pdf";
+  {
+    auto out = dynlab::document::PdfOutput::file(pdf, {"t", "t", "t", "t"});
+    {
+      Document d(out.surface(), PageStyle{});
+      d.new_page();
+      d.math_row({MathItem::t("M = "), MathItem::m({{"-12.50"}, {"3.25"}, {"100.75"}})});
+    }
+    out.finish();
+  }
+  const auto ws = words(pdf);
+  std::remove(pdf.c_str());
+  std::vector<double> right;
+  bool minus = false, hyphen = false;
+  for (const auto& [text, x] : ws) {
+    if (text.find(".") != std::string::npos) right.push_back(x);
+    minus = minus || text.find("−12.50") != std::string::npos;
+    hyphen = hyphen || text.find('-') != std::string::npos;
+  }
+  REQUIRE(right.size() == 3);
+  CHECK(minus);
+  CHECK_FALSE(hyphen);
+  // the fractions have two digits each: decimal-aligned, their right edges line up
+  CHECK(right[1] == Approx(right[0]).margin(0.3));
+  CHECK(right[2] == Approx(right[0]).margin(0.3));
+}
+
+TEST_CASE("the plain notation's underscores become subscripts", "[document][math]") {
+  using dynlab::document::plain_math_markup;
+  CHECK(plain_math_markup("ᴬV̇_BORG + ᴬ_BR ᴮQ") ==
+        "ᴬV̇<sub>BORG</sub> + ᴬ<sub>B</sub>R ᴮQ");
+  CHECK(plain_math_markup("τ = J_pᵀ F, F_tip") == "τ = J<sub>p</sub>ᵀ F, F<sub>tip</sub>");
+  CHECK(plain_math_markup("a < b & c") == "a &lt; b &amp; c");
+  CHECK(plain_math_markup("ⁱ⁺¹_iR") == "ⁱ⁺¹<sub>i</sub>R");
+}
