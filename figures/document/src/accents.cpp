@@ -7,11 +7,12 @@ namespace dynlab::document {
 
 namespace {
 
-/// 1 for U+0307, 2 for U+0308 at byte i of s (both two bytes in UTF-8: CC 87, CC 88), else 0.
+/// 1 for U+0307, 2 for U+0308, 3 for U+0302 at byte i of s (two bytes each in UTF-8: CC 87,
+/// CC 88, CC 82), else 0.
 int accent_at(const char* s, std::size_t n, std::size_t i) {
   if (i + 1 >= n || static_cast<unsigned char>(s[i]) != 0xCC) return 0;
   const auto b = static_cast<unsigned char>(s[i + 1]);
-  return b == 0x87 ? 1 : b == 0x88 ? 2 : 0;
+  return b == 0x87 ? 1 : b == 0x88 ? 2 : b == 0x82 ? 3 : 0;
 }
 
 bool continuation(unsigned char c) { return (c & 0xC0) == 0x80; }
@@ -120,6 +121,7 @@ std::vector<AccentMark> accent_marks(PangoLayout* layout) {
     m.x = p.x + p.w / 2 + slant;
     m.base_top = p.top - 0.28 * p.size * dots_above;
     m.size = p.size;
+    m.italic = p.italic;
     m.dots = kind;
     out.push_back(m);
     ++dots_above;
@@ -129,7 +131,10 @@ std::vector<AccentMark> accent_marks(PangoLayout* layout) {
 }
 
 std::vector<Dot> accent_dots(const AccentMark& m) {
-  const double r = 0.062 * m.size, y = m.base_top - 0.2 * m.size - r;
+  if (m.dots == 3) return {};  // a hat: accent_hat
+  // the gap below the dot, as it looks: STIX Italic's ink box reaches above its outlines
+  const double gap = (m.italic ? 0.2 : 0.1) * m.size;
+  const double r = 0.062 * m.size, y = m.base_top - gap - r;
   if (m.dots == 1) return {{m.x, y, r}};
   const double half = 0.14 * m.size;
   return {{m.x - half, y, r}, {m.x + half, y, r}};
@@ -141,6 +146,18 @@ void draw_accent_marks(cairo_t* cr, const std::vector<AccentMark>& marks, double
   cairo_new_path(cr);
   for (const AccentMark& m : marks) {
     if (m.base_top < from || m.base_top >= to) continue;
+    if (m.dots == 3) {  // a hat: a chevron, its stroke as wide as the dots
+      const double half = 0.2 * m.size, rise = 0.14 * m.size, y = dy + m.base_top - 0.1 * m.size;
+      cairo_save(cr);
+      cairo_set_line_width(cr, 0.055 * m.size);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+      cairo_move_to(cr, dx + m.x - half, y);
+      cairo_line_to(cr, dx + m.x, y - rise);
+      cairo_line_to(cr, dx + m.x + half, y);
+      cairo_stroke(cr);
+      cairo_restore(cr);
+      continue;
+    }
     for (const Dot& d : accent_dots(m)) {
       cairo_new_sub_path(cr);
       cairo_arc(cr, dx + d.x, dy + d.y, d.r, 0, 6.283185307179586);

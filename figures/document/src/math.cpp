@@ -81,6 +81,8 @@ std::vector<Node> parse(const std::string& s, std::size_t& i, const std::string&
     const char32_t cp = next_code_point(s, i);
     if (cp == '-')
       add_text("−", false);  // the minus sign, not a hyphen
+    else if (cp == 0x1E90 || cp == 0x1E91)  // Ẑ ẑ: the maths font has no precomposed glyph
+      add_text(std::string(cp == 0x1E90 ? "Z" : "z") + "\xCC\x82", false);
     else
       add_text(s.substr(start, i - start), combining(cp));
   }
@@ -121,8 +123,35 @@ struct Cluster {
   bool italic = false;
 };
 
+/// True when the text is a suffix of units alone (" kg m²", " N·m", " rad/s²": a space, then
+/// units, as after a number or a matrix): set upright, as units are. "N" alone is a symbol.
+bool units_only(const std::string& s) {
+  if (s.empty() || s[0] != ' ') return false;
+  static const std::set<std::string> units = {"kg", "m", "s", "N", "rad", "J", "W"};
+  static const std::u32string separators = U" ·/²³¹⁻°";
+  std::string word;
+  bool any = false;
+  for (std::size_t i = 0; i <= s.size();) {
+    const std::size_t start = i;
+    const char32_t c = i < s.size() ? next_code_point(s, i) : (++i, U' ');
+    if (is_latin(c)) {
+      word += s.substr(start, i - start);
+      continue;
+    }
+    if (!word.empty()) {
+      if (!units.count(word)) return false;
+      any = true;
+      word.clear();
+    }
+    if (separators.find(c) == std::u32string::npos) return false;
+    any = any || c == U'°';
+  }
+  return any;
+}
+
 struct Typesetter {
   Document& d;
+  bool upright = false;  ///< every letter upright (units)
 
   MathBox text(const std::string& s, bool italic, double size) {
     const std::string font =
@@ -204,8 +233,12 @@ struct Typesetter {
   }
 
   /// The clusters of a sequence of character nodes, italic or upright.
-  static std::vector<Cluster> styled(const std::vector<const Node*>& nodes) {
+  std::vector<Cluster> styled(const std::vector<const Node*>& nodes) const {
     std::vector<Cluster> out;
+    if (upright) {
+      for (const Node* n : nodes) out.push_back({n->text, false});
+      return out;
+    }
     for (std::size_t k = 0; k < nodes.size();) {
       if (!is_latin(base_of(nodes[k]->text))) {
         out.push_back({nodes[k]->text, is_letter(base_of(nodes[k]->text))});
@@ -339,7 +372,7 @@ struct Typesetter {
 MathBox typeset_math(Document& d, const std::string& markup, double size) {
   std::size_t i = 0;
   const std::vector<Node> nodes = parse(markup, i, "");
-  Typesetter t{d};
+  Typesetter t{d, units_only(markup)};
   return t.row(nodes, size, true);
 }
 

@@ -83,7 +83,7 @@ void draw_text(Canvas& c, const std::string& markup) {
 }
 
 const std::vector<std::pair<std::string, std::string>> accented = {
-    {"θ̇", "θ"}, {"Ω̇", "Ω"}, {"V̇", "V"}, {"ω̇", "ω"}, {"v̇", "v"}, {"θ̈", "θ"}, {"q̇", "q"}, {"Θ̇", "Θ"}};
+    {"θ̇", "θ"}, {"Ω̇", "Ω"}, {"V̇", "V"}, {"ω̇", "ω"}, {"v̇", "v"}, {"θ̈", "θ"}, {"q̇", "q"}, {"Θ̇", "Θ"}, {"Ẑ", "Z"}};
 
 /// The accent of `with` is ink above the base glyph (drawn alone as `without`), over it.
 void check_accent(void (*draw)(Canvas&, const std::string&), const std::string& with,

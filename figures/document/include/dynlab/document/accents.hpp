@@ -1,4 +1,4 @@
-// Combining accents (U+0307 dot, U+0308 two dots) drawn as ink over their base glyph. Pango places
+// Combining accents (U+0307 dot, U+0308 two dots, U+0302 hat) drawn as ink over their base glyph. Pango places
 // them badly or not at all over Greek and italic letters (θ̇, Ω̇ come out as θ, Ω; the dots of V̇,
 // ω̇ land beside the letter), so the engine keeps the marks in the text (the PDF's text layer
 // still reads "θ̇"), makes them transparent, and draws each accent itself from the base glyph's
@@ -22,10 +22,11 @@ struct AccentMark {
   double x = 0;         ///< horizontal centre of the accent
   double base_top = 0;  ///< top of the base glyph's ink
   double size = 0;      ///< font size of the base glyph (points)
-  int dots = 1;         ///< 1: U+0307, 2: U+0308
+  bool italic = false;  ///< the base is italic (its reported ink top sits higher than its ink)
+  int dots = 1;         ///< 1: U+0307, 2: U+0308, 3: U+0302 (a hat)
 };
 
-/// Makes every U+0307/U+0308 of the layout's text transparent (they stay in the text).
+/// Makes every U+0307/U+0308/U+0302 of the layout's text transparent (they stay in the text).
 void hide_combining_accents(PangoLayout* layout);
 
 /// The accents of the layout's text that Pango did not compose into one glyph with their base.
