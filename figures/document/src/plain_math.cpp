@@ -1,5 +1,7 @@
 #include "dynlab/document/plain_math.hpp"
 
+#include <map>
+
 #include "dynlab/util/escape.hpp"
 
 namespace dynlab::document {
@@ -10,44 +12,74 @@ bool alnum(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
 }
 
-/// True when the UTF-8 text ends with a modifier letter or superscript used as a pre-index
-/// (ᴬ ᴮ ᶜ ⁱ ⁰-⁹ ⁺ ⁻ …): U+1D2C-U+1D6A, U+1D9C-U+1DBF, U+2070-U+207F, ¹ ² ³.
-bool ends_with_superscript(const std::string& s) {
-  std::size_t i = s.size();
-  while (i > 0 && (static_cast<unsigned char>(s[i - 1]) & 0xC0) == 0x80) --i;
-  if (i == 0) return false;
-  --i;
-  const std::string last = s.substr(i);
-  if (last == "¹" || last == "²" || last == "³") return true;
-  if (last.size() != 3) return false;
-  const auto b0 = static_cast<unsigned char>(last[0]), b1 = static_cast<unsigned char>(last[1]),
-             b2 = static_cast<unsigned char>(last[2]);
-  const unsigned cp = ((b0 & 0x0Fu) << 12) | ((b1 & 0x3Fu) << 6) | (b2 & 0x3Fu);
-  return (cp >= 0x1D2C && cp <= 0x1D6A) || (cp >= 0x1D9C && cp <= 0x1DBF) ||
-         (cp >= 0x2070 && cp <= 0x207F);
+/// The Unicode superscript and subscript characters of the notation and what they stand for.
+const std::map<std::string, std::string>& superscripts() {
+  static const std::map<std::string, std::string> m = {
+      {"⁰", "0"}, {"¹", "1"}, {"²", "2"}, {"³", "3"}, {"⁴", "4"}, {"⁵", "5"}, {"⁶", "6"},
+      {"⁷", "7"}, {"⁸", "8"}, {"⁹", "9"}, {"⁺", "+"}, {"⁻", "−"}, {"ⁱ", "i"}, {"ʲ", "j"},
+      {"ⁿ", "n"}, {"ᵀ", "T"}, {"ᴬ", "A"}, {"ᴮ", "B"}, {"ᶜ", "C"}, {"ᴰ", "D"}, {"ᵁ", "U"}};
+  return m;
+}
+const std::map<std::string, std::string>& subscripts() {
+  static const std::map<std::string, std::string> m = {
+      {"₀", "0"}, {"₁", "1"}, {"₂", "2"}, {"₃", "3"}, {"₄", "4"}, {"₅", "5"}, {"₆", "6"},
+      {"₇", "7"}, {"₈", "8"}, {"₉", "9"}, {"₊", "+"}, {"₋", "−"}, {"ᵢ", "i"}, {"ⱼ", "j"},
+      {"ₙ", "n"}, {"ₚ", "p"}};
+  return m;
+}
+
+std::size_t utf8_length(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return u < 0x80 ? 1 : u < 0xE0 ? 2 : u < 0xF0 ? 3 : 4;
 }
 
 }  // namespace
 
 std::string plain_math_markup(const std::string& plain) {
-  std::string out, pending;  // pending: text not yet escaped
-  for (std::size_t i = 0; i < plain.size(); ++i) {
-    if (plain[i] != '_' || i + 1 >= plain.size() || !alnum(plain[i + 1])) {
-      pending += plain[i];
+  std::string out;
+  enum { text, sup, sub } open = text;  // the script run being written
+  bool after_sup = false;               // the last thing written was a superscript run
+  auto set = [&](decltype(open) next) {
+    if (open == next) return;
+    if (open != text) out += open == sup ? "</sup>" : "</sub>";
+    if (next != text) out += next == sup ? "<sup>" : "<sub>";
+    open = next;
+  };
+  for (std::size_t i = 0; i < plain.size();) {
+    const std::string ch = plain.substr(i, utf8_length(plain[i]));
+    if (const auto s = superscripts().find(ch); s != superscripts().end()) {
+      set(sup);
+      out += s->second;
+      i += ch.size();
+      after_sup = true;
       continue;
     }
-    const bool one = ends_with_superscript(pending);
-    out += escape_markup(pending);
-    pending.clear();
-    std::size_t e = i + 1;
-    if (one)
-      e = i + 2;
-    else
-      while (e < plain.size() && alnum(plain[e])) ++e;
-    out += "<sub>" + escape_markup(plain.substr(i + 1, e - i - 1)) + "</sub>";
-    i = e - 1;
+    if (const auto s = subscripts().find(ch); s != subscripts().end()) {
+      set(sub);
+      out += s->second;
+      i += ch.size();
+      after_sup = false;
+      continue;
+    }
+    if (ch == "_" && i + 1 < plain.size() && alnum(plain[i + 1])) {
+      // after a pre-superscript (ᴬ_BR) one character; otherwise a run (V̇_BORG, F_tip)
+      std::size_t e = i + 2;
+      if (!after_sup)
+        while (e < plain.size() && alnum(plain[e])) ++e;
+      set(sub);
+      out += escape_markup(plain.substr(i + 1, e - i - 1));
+      set(text);
+      i = e;
+      after_sup = false;
+      continue;
+    }
+    set(text);
+    out += escape_markup(ch);
+    i += ch.size();
+    after_sup = false;
   }
-  return out + escape_markup(pending);
+  set(text);
+  return out;
 }
 
 }  // namespace dynlab::document

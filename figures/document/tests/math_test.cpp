@@ -206,8 +206,10 @@ TEST_CASE("a matrix column aligns on the decimal point and prints U+2212", "[doc
 TEST_CASE("the plain notation's underscores become subscripts", "[document][math]") {
   using dynlab::document::plain_math_markup;
   CHECK(plain_math_markup("ᴬV̇_BORG + ᴬ_BR ᴮQ") ==
-        "ᴬV̇<sub>BORG</sub> + ᴬ<sub>B</sub>R ᴮQ");
-  CHECK(plain_math_markup("τ = J_pᵀ F, F_tip") == "τ = J<sub>p</sub>ᵀ F, F<sub>tip</sub>");
+        "<sup>A</sup>V̇<sub>BORG</sub> + <sup>A</sup><sub>B</sub>R <sup>B</sup>Q");
+  CHECK(plain_math_markup("τ = J_pᵀ F, F_tip") ==
+        "τ = J<sub>p</sub><sup>T</sup> F, F<sub>tip</sub>");
   CHECK(plain_math_markup("a < b & c") == "a &lt; b &amp; c");
-  CHECK(plain_math_markup("ⁱ⁺¹_iR") == "ⁱ⁺¹<sub>i</sub>R");
+  CHECK(plain_math_markup("ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR") ==
+        "<sup>i+1</sup>ω<sub>i+1</sub> = <sup>i+1</sup><sub>i</sub>R");
 }

@@ -1,10 +1,12 @@
-// The plain maths notation of the grader's tables and of code comments ("ᴬV̇_BORG", "ᴬ_BR",
-// "F_tip") as document markup: "_x" becomes a subscript <sub>x</sub>, so no underscore reaches
-// the page. After a pre-superscript (ᴬ, ⁱ⁺¹) the subscript is one character (ᴬ_BR: A over B,
-// then R); otherwise it runs over letters and digits (V̇_BORG, F_tip). The rest is escaped text.
+// The plain maths notation of the grader's tables and of the figures' captions ("ᴬV̇_BORG",
+// "ᴬ_BR", "F_tip", "ⁱ⁺¹ωᵢ₊₁") as document markup: "_x" becomes a subscript <sub>x</sub>, so no
+// underscore reaches the page, and the Unicode super- and subscript letters (ᴬ ⁱ ⁺ ᵀ ᵢ ₊ ₁) become
+// <sup>/<sub> runs, which the engine sets at a readable size (those glyphs are drawn at about
+// half the text size). After a pre-superscript (ᴬ, ⁱ⁺¹) "_" takes one character (ᴬ_BR: A over
+// B, then R); otherwise it runs over letters and digits (V̇_BORG, F_tip). The rest is escaped.
 //
 // Example:
-//   plain_math_markup("ᴬV̇_Q = ᴬ_BR ᴮQ")  // "ᴬV̇<sub>Q</sub> = ᴬ<sub>B</sub>R ᴮQ"
+//   plain_math_markup("ᴬV̇_Q = ᴬ_BR")  // "<sup>A</sup>V̇<sub>Q</sub> = <sup>A</sup><sub>B</sub>R"
 #pragma once
 
 #include <string>
