@@ -128,7 +128,8 @@ class Document {
   static double width_of(PangoLayout* l);
   /// The smallest font size (points) of any text drawn so far by show(); 0 before any.
   double smallest_text() const { return smallest_text_; }
-  /// Draws a layout with its top-left corner at (x, y) in the current source colour.
+  /// Draws a layout with its top-left corner at (x, y) in the current source colour, and its
+  /// combining accents as ink (accents.hpp).
   void show(PangoLayout* l, double x, double y);
   /// Draws `markup` in `style` with its top-left corner at (x, y), `width` wide; the cursor and
   /// the pages do not move.
@@ -150,9 +151,11 @@ class Document {
                           double indent = 0);
   void bullets(const std::vector<std::string>& items, const std::string& font = body_font);
   /// Aligned multi-line display: each line "lhs\tright" is aligned on the tab (right side starts
-  /// at the same x); `number` printed at the right margin of the first line.
+  /// at the same x); `number` printed at the right margin of the first line. Both sides are set
+  /// by the maths path (math.hpp: italic STIX, stacked pre-scripts, fractions, drawn accents).
   void equations(const std::vector<std::string>& lines, const std::string& number = "");
-  /// A display row of text and matrices, vertically centred, horizontally centred on the page.
+  /// A display row of maths and matrices, centred on the maths axis, horizontally centred on the
+  /// page; a matrix column of numbers aligns on the decimal point.
   void math_row(const std::vector<MathItem>& items, const std::string& number = "");
   /// A table; widths are fractions of the text width. Rows never split; the header repeats.
   void table(const std::vector<std::string>& header,
@@ -181,7 +184,6 @@ class Document {
   double max_figure_height() const { return (bottom() - top()) * 0.58; }
 
   static inline const std::string body_font = "DejaVu Serif 10";
-  static inline const std::string math_font = "DejaVu Sans 10.5";
   static inline const std::string sans_font = "DejaVu Sans 9.5";
   static inline const std::string mono_font = "DejaVu Sans Mono 8.5";
 
