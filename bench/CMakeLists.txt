@@ -55,13 +55,13 @@ add_test(NAME "bench: dynlab agrees with KDL and MuJoCo" COMMAND dynlab-bench --
 
 # The presentation layer's long jobs: grading one submission end to end, rendering a 3D frame.
 if(TARGET dynlab_grader AND TARGET dynlab_render3d)
-  add_executable(dynlab-bench-presentation presentation_bench.cpp bench_main.cpp)
+  add_executable(dynlab-bench-presentation presentation_bench.cpp bench_main.cpp goals.cpp)
   target_link_libraries(dynlab-bench-presentation PRIVATE dynlab_grader dynlab_render3d benchmark::benchmark
                                                           dynlab_warnings)
 endif()
 
 # The workbook, both editions end to end (issue 8: under 20 s on this 2-core machine).
 if(TARGET dynlab_workbook)
-  add_executable(dynlab-bench-workbook workbook_bench.cpp bench_main.cpp)
+  add_executable(dynlab-bench-workbook workbook_bench.cpp bench_main.cpp goals.cpp)
   target_link_libraries(dynlab-bench-workbook PRIVATE dynlab_workbook benchmark::benchmark dynlab_warnings)
 endif()

@@ -3,18 +3,30 @@
 //   grade/newton-euler  — grading the model answer end to end: compile + link + 18 sandboxed cases
 //                         + report (issue goal: under 3 s on a 2-core machine)
 //   grade/looping-submission — the sample that loops in every function, default limits: the
-//                         sandbox's containment must grade it in under 30 s (issue 13)
+//                         sandbox's containment must grade it in under 30 s (issues 13, 20)
+//   grade/sleeping-submission — the sample that sleeps in every function (no CPU limit ends it,
+//                         only the wall clock): also under 30 s (issue 20)
+//   sandbox/case-process — one case's process under the sandbox (bubblewrap, own user, limits)
+//                         running /bin/true: what each case run costs before the harness works
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
 //   grade/class-of-30    — `grade --batch --jobs 2` on a class of 30 newton-euler submissions (the
 //                         model answer, the samples that build, crash or are refused, and every
 //                         known wrong variant, in turn; not the endless loop, whose CPU limit alone
 //                         would set the time); its peer, grade/one-of-the-class, grades the model
 //                         answer alone in the same process: the ratio is batch time per student
-//                         against one student graded alone (issue 9: submissions per minute)
+//                         against one student graded alone (issue 9: submissions per minute;
+//                         issue 20: 40 per minute). Its counters are where a student's time goes,
+//                         seconds per student summed over the class's results.json timings
+//                         (extra_data.timings): compile, checks (nm, readelf), link, cases (the
+//                         sandboxed case runs), mistakes (matching known variants), report (of
+//                         which render: the 3D picture); share_* are each stage's part of the sum.
+// After the run, bench_main.cpp prints each goal with met or MISSED and the load average.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/batch.hpp"
@@ -24,8 +36,40 @@
 #include "dynlab/grader/report.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/render3d/render3d.hpp"
+#include "dynlab/util/files.hpp"
+#include "goals.hpp"
 
 namespace {
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+/// The stages of extra_data.timings, in the order a grading runs them.
+constexpr const char* stages[] = {"compile", "checks", "link", "cases", "mistakes", "report", "render"};
+
+/// A grading's stage times as counters: seconds (`<stage>_s`) and, but for render (part of
+/// report), shares of their sum (`share_<stage>`); `per` divides the sums (students graded).
+void stage_counters(benchmark::State& state, const std::map<std::string, double>& sums, double per) {
+  double all = 0;
+  for (const char* s : stages)
+    if (std::string(s) != "render" && sums.count(s)) all += sums.at(s);
+  for (const char* s : stages) {
+    const double v = sums.count(s) ? sums.at(s) : 0;
+    state.counters[std::string(s) + "_s"] = v / per;
+    if (std::string(s) != "render" && all > 0) state.counters["share_" + std::string(s)] = v / all;
+  }
+  if (sums.count("case_runs")) state.counters["case_runs"] = sums.at("case_runs") / per;
+}
+
+/// Adds results.json's extra_data.timings to sums.
+void add_timings(const dynlab::grader::json& results, std::map<std::string, double>& sums) {
+  if (!results.contains("extra_data") || !results["extra_data"].contains("timings")) return;
+  for (const auto& [stage, seconds] : results["extra_data"]["timings"].items())
+    if (seconds.is_number()) sums[stage] += seconds.get<double>();
+}
 
 /// newton-euler's visible and hidden cases, as an instructor grades them.
 std::vector<dynlab::grader::CaseSet> all_newton_euler_cases() {
@@ -61,7 +105,7 @@ std::size_t make_class(const std::filesystem::path& dir) {
   std::vector<fs::path> pool = {fs::path(toolchain().solutions_dir) / a.name};
   fs::remove_all(dir);
   for (const auto& e : fs::directory_iterator(samples_dir(a))) {
-    if (e.path().stem() == "loops-forever") continue;
+    if (e.path().stem() == "loops-forever" || e.path().stem() == "sleeps") continue;  // the limits would set the time
     if (e.path().extension() == ".change") {  // a mistake stored as its change (autograder/samples)
       pool.push_back(dir / "samples" / e.path().stem());
       write_changed_solution(a, e.path().string(), pool.back().string());
@@ -88,7 +132,8 @@ void grade_class(benchmark::State& state) {
   const std::vector<CaseSet> sets = all_newton_euler_cases();
   const fs::path root = fs::temp_directory_path() / "dynlab-bench-class";
   const std::size_t students = make_class(root / "submissions");
-  double seconds = 0;
+  double seconds = 0, once = 0;
+  std::map<std::string, double> sums;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     BatchOptions o;
@@ -99,8 +144,20 @@ void grade_class(benchmark::State& state) {
     const BatchSummary s = grade_batch(a, sets, o);
     if (s.graded != students) state.SkipWithError("not every student was graded");
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    once += s.mistakes_seconds;
+    for (const auto& e : fs::directory_iterator(o.out_dir))
+      if (fs::exists(e.path() / "results.json"))
+        add_timings(json::parse(dynlab::read_file((e.path() / "results.json").string())), sums);
   }
-  state.counters["per_minute"] = static_cast<double>(students * state.iterations()) * 60.0 / seconds;
+  const double graded = static_cast<double>(students * state.iterations());
+  const double per_minute = graded * 60.0 / seconds;
+  state.counters["per_minute"] = per_minute;
+  // Before the students: the known wrong variants, built and run once for the class.
+  state.counters["variants_once_s"] = once / static_cast<double>(state.iterations());
+  stage_counters(state, sums, graded);
+  char measured[32];
+  std::snprintf(measured, sizeof measured, "%.1f /min", per_minute);
+  dynlab::bench::record_goal("grade/class-of-30 --jobs 2", measured, ">= 40 /min", per_minute >= 40);
   fs::remove_all(root);
 }
 BENCHMARK(grade_class)->Name("grade/class-of-30")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
@@ -109,31 +166,72 @@ void grade_one_of_the_class(benchmark::State& state) {
   using namespace dynlab::grader;
   const Assignment& a = find_assignment("newton-euler");
   const std::vector<CaseSet> sets = all_newton_euler_cases();
+  const std::string out = (std::filesystem::temp_directory_path() / "dynlab-bench-one-of-the-class").string();
+  std::map<std::string, double> sums;
   for (auto _ : state) {
     const GradeResult r = grade_submission(a, toolchain().solutions_dir + "/newton-euler", sets, {});
+    write_reports(r, out);
+    add_timings(dynlab::grader::json::parse(dynlab::read_file(out + "/results.json")), sums);
     if (r.score < r.max_score - 1e-6) state.SkipWithError("the model answer did not get full marks");
   }
+  stage_counters(state, sums, static_cast<double>(state.iterations()));
+  std::filesystem::remove_all(out);
 }
 BENCHMARK(grade_one_of_the_class)->Name("grade/one-of-the-class")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// A runaway sample (autograder/samples/newton-euler/<name>.change) graded on the visible and
+/// hidden cases with the default limits; records its goal, under 30 s.
+void grade_runaway(benchmark::State& state, const std::string& name) {
+  using namespace dynlab::grader;
+  namespace fs = std::filesystem;
+  const Assignment& a = find_assignment("newton-euler");
+  const std::vector<CaseSet> sets = all_newton_euler_cases();
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-bench-" + name);
+  write_changed_solution(a, (samples_dir(a) / (name + ".change")).string(), dir.string());
+  double seconds = 0;
+  int timed_out = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const GradeResult r = grade_submission(a, dir.string(), sets, {});
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!r.build.ok) state.SkipWithError(("the " + name + " sample did not build").c_str());
+    timed_out = 0;
+    for (const CaseResult& c : r.cases) timed_out += c.timed_out ? 1 : 0;
+  }
+  state.counters["goal_s"] = 30;
+  state.counters["timed_out_cases"] = timed_out;
+  dynlab::bench::record_goal("grade/" + name, seconds_text(seconds), "< 30 s", seconds < 30);
+  fs::remove_all(dir);
+}
 
 /// The sample that loops in every function, with the default limits (CPU 5 s, wall 10 s, budget
 /// 60 s) on the visible and hidden cases: the containment rules (2 s after a timeout, a function
 /// not run again after two) must grade it in under 30 s. Its peer: grade/one-of-the-class.
 void grade_looping(benchmark::State& state) {
-  using namespace dynlab::grader;
-  namespace fs = std::filesystem;
-  const Assignment& a = find_assignment("newton-euler");
-  const std::vector<CaseSet> sets = all_newton_euler_cases();
-  const fs::path loops = fs::temp_directory_path() / "dynlab-bench-loops-forever";
-  write_changed_solution(a, (samples_dir(a) / "loops-forever.change").string(), loops.string());
-  for (auto _ : state) {
-    const GradeResult r = grade_submission(a, loops.string(), sets, {});
-    if (!r.build.ok) state.SkipWithError("the looping sample did not build");
-  }
-  state.counters["goal_s"] = 30;
-  fs::remove_all(loops);
+  grade_runaway(state, "loops-forever");
 }
 BENCHMARK(grade_looping)->Name("grade/looping-submission")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+/// The sample that sleeps in every function: it uses no CPU, so only the wall-clock limit and the
+/// containment rules end its cases; under 30 s as the looping one. Its peer: grade/one-of-the-class.
+void grade_sleeping(benchmark::State& state) { grade_runaway(state, "sleeps"); }
+BENCHMARK(grade_sleeping)->Name("grade/sleeping-submission")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+/// One case's process under the sandbox as a case runs (bubblewrap where it works, a user of its
+/// own, the case's limits), running /bin/true: the cost of each case run before any harness code.
+void case_process(benchmark::State& state) {
+  using namespace dynlab::grader;
+  Limits limits;
+  limits.isolate = true;
+  limits.own_user = true;
+  for (auto _ : state) {
+    const ScratchDir scratch("dynlab-bench-case");
+    const RunResult r = run_sandboxed({"/bin/true"}, "", scratch.path, limits);
+    if (r.exit_code != 0) state.SkipWithError(("/bin/true " + r.describe()).c_str());
+  }
+  state.counters["bubblewrap"] = bubblewrap_usable(limits.drop_privileges) ? 1 : 0;
+}
+BENCHMARK(case_process)->Name("sandbox/case-process")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(30);
 
 void render_puma(benchmark::State& state) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);

@@ -14,6 +14,7 @@
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/grader/variant_change.hpp"
+#include "dynlab/util/files.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -241,6 +242,28 @@ TEST_CASE("results.json has Gradescope's fields and values", "[autograder]") {
     CHECK((t["visibility"] == "visible" || t["visibility"] == "after_due_date"));
     CHECK((t["status"] == "passed" || t["status"] == "failed"));
   }
+}
+
+TEST_CASE("results.json says where the grading's time went", "[autograder]") {
+  // Issue 20, in Gradescope's extra_data: every stage a non-negative number of seconds, the
+  // build's stages within the build, the build and the cases within the grading.
+  const std::string out = "/tmp/dynlab-grade-test-timings";
+  const auto run_result = run("grade", "--assignment statics --solution --out " + out);
+  REQUIRE(run_result.exit_code == 0);
+  const json r = json::parse(dynlab::read_file(out + "/results.json"));
+  fs::remove_all(out);
+  REQUIRE(r.contains("extra_data"));
+  const json& t = r["extra_data"]["timings"];
+  for (const char* stage : {"compile", "checks", "link", "build", "cases", "mistakes", "grading", "report", "render"}) {
+    INFO(stage);
+    REQUIRE(t.contains(stage));
+    CHECK(t[stage].get<double>() >= 0);
+  }
+  CHECK(t["compile"].get<double>() > 0);
+  CHECK(t["compile"].get<double>() + t["checks"].get<double>() + t["link"].get<double>() <= t["build"].get<double>());
+  CHECK(t["build"].get<double>() + t["cases"].get<double>() <= t["grading"].get<double>());
+  CHECK(t["render"].get<double>() <= t["report"].get<double>());
+  CHECK(t["case_runs"].get<int>() == static_cast<int>(r["tests"].size()));  // statics' model answer: every case run once
 }
 
 TEST_CASE("the grader's exit codes and listings", "[autograder][errors]") {

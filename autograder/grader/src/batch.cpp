@@ -166,7 +166,9 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
   BatchOptions run = o;
   if (todo.size() > 1 && !o.grade.fingerprints) {
     if (o.message) o.message("building the known mistakes to compare against, once for the class");
+    const double prepare_start = elapsed();
     shared_fingerprints.prepare(sets);
+    summary.mistakes_seconds = elapsed() - prepare_start;
     run.grade.fingerprints = &shared_fingerprints;
   }
   std::map<pid_t, const Student*> running;

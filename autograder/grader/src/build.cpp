@@ -377,6 +377,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
+  const auto since = [](std::chrono::steady_clock::time_point from) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+  };
   const std::vector<std::string> folders = toolchain_folders(t, a);
   const Limits compiling = compiler_limits(folders);
   share_with_compiler(work_dir, compiling);
@@ -412,7 +415,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     const std::string object = copy + ".o", assembly = copy + ".s";
     cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", via_assembly ? "-S" : "-c", copy, "-o",
                            via_assembly ? assembly : object});
+    auto stage_start = std::chrono::steady_clock::now();
     const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
+    b.compile_seconds += since(stage_start);
     std::error_code ec_deps;
     if (fs::exists(copy + ".d", ec_deps)) {
       const std::vector<std::string> foreign = foreign_includes(copy + ".d", work_dir, folders);
@@ -432,20 +437,27 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     if (via_assembly) {
       // Assembly of the student's own is refused before the assembler could read a file with it
       // (.incbin, .include); then the compiler's assembly is assembled.
-      if (const std::string asm_use = own_assembly(assembly); !asm_use.empty()) {
+      stage_start = std::chrono::steady_clock::now();
+      const std::string asm_use = own_assembly(assembly);
+      b.check_seconds += since(stage_start);
+      if (!asm_use.empty()) {
         b.stage = "symbols";
         b.message = file + " uses what an exercise may not:\n  - " + asm_use + "\n";
         return done(b);
       }
+      stage_start = std::chrono::steady_clock::now();
       const RunResult assembled = run_sandboxed({t.compiler, "-c", assembly, "-o", object}, "", work_dir, compiling);
+      b.compile_seconds += since(stage_start);
       if (assembled.exit_code != 0) {
         b.stage = "compile";
         b.message = trim_diagnostics(assembled.output, work_dir);
         return done(b);
       }
     }
+    stage_start = std::chrono::steady_clock::now();
     std::vector<std::string> bad = forbidden_symbols(object);
     const std::vector<std::string> sections = forbidden_sections(object);
+    b.check_seconds += since(stage_start);
     bad.insert(bad.end(), sections.begin(), sections.end());
     if (!bad.empty()) {
       b.stage = "symbols";
@@ -460,7 +472,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   cmd.push_back(t.harness_main_library);  // main first: it pulls in the adapters
   cmd.push_back(t.harness_library(a.stem));
   cmd.insert(cmd.end(), t.link_libraries.begin(), t.link_libraries.end());
+  const auto link_start = std::chrono::steady_clock::now();
   const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
+  b.link_seconds = since(link_start);
   if (r.exit_code != 0) {
     b.stage = "link";
     b.message = trim_diagnostics(r.output, work_dir);

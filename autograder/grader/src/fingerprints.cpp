@@ -122,6 +122,14 @@ void FingerprintCache::prepare(const std::vector<CaseSet>& sets) {
       for (const Case& c : set.cases) s.outputs_of(k, c);
 }
 
+const BuildResult* FingerprintCache::build_of(const std::string& variant_name) {
+  State& s = *state_;
+  s.build_all();
+  for (std::size_t k = 0; k < s.variants.size(); ++k)
+    if (s.variants[k].name == variant_name) return &s.builds[k];
+  return nullptr;
+}
+
 FingerprintCache::FingerprintCache(const Assignment& a, const Limits& limits)
     : state_(std::make_unique<State>(a, limits)) {}
 

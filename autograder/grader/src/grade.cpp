@@ -334,7 +334,7 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
   const bool sealed = secrets_closed(a, options.limits);
   g.protections = protections(options, sealed);
   const ScratchDir work("dynlab-build");
-  g.build = build_submission(a, submission_dir, work.path);
+  g.build = options.prebuilt ? *options.prebuilt : build_submission(a, submission_dir, work.path);
   std::map<std::string, int> timeouts;  // per function
   Limits limits = options.limits;
   for (const CaseSet& s : sets) {
@@ -356,7 +356,10 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
       } else if (std::string skip = skip_reason(timeouts, c.function, elapsed(), options.budget_seconds); !skip.empty()) {
         r.reason = skip;
       } else {
+        const double case_start = elapsed();
         run_one(g.build.binary, a, c, limits, r, g);
+        g.timings.cases += elapsed() - case_start;
+        ++g.timings.case_runs;
         if (r.timed_out) {
           ++timeouts[c.function];
           limits.wall_seconds = std::min(limits.wall_seconds, after_timeout_seconds);
@@ -368,7 +371,10 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
       g.cases.push_back(std::move(r));
     }
   }
+  const double mistakes_start = elapsed();
   add_likely_mistakes(a, sets, options.limits, g, options.fingerprints);  // builds the known wrong variants only if a case failed
+  g.timings.mistakes = elapsed() - mistakes_start;
+  g.timings.total = elapsed();
   return g;
 }
 

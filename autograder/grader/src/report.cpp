@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "dynlab/html/page.hpp"
 #include "dynlab/model/model.hpp"
@@ -79,6 +81,8 @@ std::string comparison_chart(const std::string& assignment, const CaseResult& c)
   return "";
 }
 
+thread_local double render_seconds = 0;  // the 3D renders' wall time on this thread (write_reports)
+
 /// The robot of a case at its configuration (one render per report at most).
 std::string robot_picture(const CaseResult& c) {
   if (!c.inputs.contains("robot") || !c.inputs.contains("q")) return "";
@@ -91,8 +95,11 @@ std::string robot_picture(const CaseResult& c) {
     render3d::RenderOptions options;
     options.width = 480;
     options.height = 360;
+    const auto start = std::chrono::steady_clock::now();
     static render3d::Renderer renderer;
-    return html::image(renderer.render(scene, options).png(), "the robot at this case's configuration");
+    const std::vector<unsigned char> png = renderer.render(scene, options).png();
+    render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return html::image(png, "the robot at this case's configuration");
   } catch (const std::exception&) {
     return "";
   }
@@ -143,7 +150,12 @@ json gradescope_results(const GradeResult& g) {
   }
   std::string output = g.title + ": " + points(g.score, g.max_score);
   if (!g.build.ok) output += "\nThe submission did not build (" + g.build.stage + "):\n" + g.build.message;
-  return {{"score", g.score}, {"output", output}, {"tests", tests}, {"visibility", "visible"}};
+  const json timings = {{"compile", g.build.compile_seconds}, {"checks", g.build.check_seconds},
+                        {"link", g.build.link_seconds},       {"build", g.build.seconds},
+                        {"cases", g.timings.cases},           {"case_runs", g.timings.case_runs},
+                        {"mistakes", g.timings.mistakes},     {"grading", g.timings.total}};
+  return {{"score", g.score}, {"output", output}, {"tests", tests}, {"visibility", "visible"},
+          {"extra_data", {{"timings", timings}}}};
 }
 
 std::string html_report(const GradeResult& g) {
@@ -245,10 +257,20 @@ std::string terminal_summary(const GradeResult& g, bool color) {
   return out;
 }
 
-void write_reports(const GradeResult& g, const std::string& out_dir) {
+ReportTimings write_reports(const GradeResult& g, const std::string& out_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  render_seconds = 0;
   fs::create_directories(out_dir);
-  write_file_atomically((fs::path(out_dir) / "results.json").string(), gradescope_results(g).dump(2) + "\n");
-  write_file_atomically((fs::path(out_dir) / "report.html").string(), html_report(g));
+  const std::string html = html_report(g);
+  ReportTimings t;
+  t.render_seconds = render_seconds;
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json results = gradescope_results(g);
+  results["extra_data"]["timings"]["report"] = t.seconds;
+  results["extra_data"]["timings"]["render"] = t.render_seconds;
+  write_file_atomically((fs::path(out_dir) / "results.json").string(), results.dump(2) + "\n");
+  write_file_atomically((fs::path(out_dir) / "report.html").string(), html);
+  return t;
 }
 
 }  // namespace dynlab::grader

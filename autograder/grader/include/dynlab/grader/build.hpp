@@ -37,6 +37,9 @@ struct BuildResult {
   std::string message;      ///< what went wrong, for the student, trimmed
   std::string binary;       ///< the harness executable when ok
   double seconds = 0;
+  /// Of seconds (wall, each tool a sandboxed process): the compiler and assembler, the checks of
+  /// the objects (nm, readelf, the assembly scan), the link.
+  double compile_seconds = 0, check_seconds = 0, link_seconds = 0;
 };
 
 /// Builds submission_dir's files for the assignment in work_dir (created by the caller).

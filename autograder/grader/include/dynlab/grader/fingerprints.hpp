@@ -51,6 +51,11 @@ class FingerprintCache {
   /// variants for its first failing case.
   void prepare(const std::vector<CaseSet>& sets);
 
+  /// The named variant's build (every variant is built first, if not yet); null for a name that
+  /// is no variant. A test grading the variants themselves passes it as GradeOptions::prebuilt
+  /// rather than building each variant a second time.
+  const BuildResult* build_of(const std::string& variant_name);
+
  private:
   struct State;
   std::unique_ptr<State> state_;

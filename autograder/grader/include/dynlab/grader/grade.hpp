@@ -26,6 +26,15 @@ struct CaseResult {
   bool grader_failed = false;  ///< the grader could not run it (overloaded): not the student's fault
 };
 
+/// Where one grading's wall time went (issue 20), in seconds; the build's stages are in
+/// GradeResult::build. Carried into results.json as extra_data.timings (report.cpp).
+struct GradeTimings {
+  double cases = 0;       ///< running the cases: each a sandboxed process (bubblewrap's start included)
+  int case_runs = 0;      ///< processes started for them
+  double mistakes = 0;    ///< matching the known wrong variants (and building them, when not shared)
+  double total = 0;       ///< grade_submission from start to end
+};
+
 struct GradeResult {
   std::string assignment, title, submission;
   BuildResult build;
@@ -33,6 +42,7 @@ struct GradeResult {
   double score = 0, max_score = 0;
   std::vector<std::string> protections;  ///< which sandbox protections were in force
   bool grader_failed = false;            ///< some case could not be run by the grader itself
+  GradeTimings timings;
 };
 
 /// Once a case timed out, later cases get at most this many seconds (wall and CPU): the model
@@ -48,6 +58,9 @@ struct GradeOptions {
   /// process grading many submissions); null: built per grading, only when a case failed.
   FingerprintCache* fingerprints = nullptr;
   double budget_seconds = 60;  ///< the whole submission's time, build included; the rest is not run
+  /// The submission's build, already made by build_submission from these very files (the
+  /// fingerprint tests grade each known variant with its cache's build); null: built here.
+  const BuildResult* prebuilt = nullptr;
 };
 
 /// The points of each case: each function's points shared by its cases in proportion to weight.

@@ -19,7 +19,13 @@ std::string html_report(const GradeResult& result);
 /// A few lines for the terminal: score, build problems, each failing case in one line.
 std::string terminal_summary(const GradeResult& result, bool color);
 
-/// Writes results.json and report.html into out_dir (created), atomically.
-void write_reports(const GradeResult& result, const std::string& out_dir);
+/// Where write_reports' wall time went (issue 20), seconds: all of it, and the 3D render's share.
+struct ReportTimings {
+  double seconds = 0, render_seconds = 0;
+};
+
+/// Writes results.json and report.html into out_dir (created), atomically. results.json carries
+/// the grading's stage times and these in extra_data.timings (Gradescope keeps extra_data).
+ReportTimings write_reports(const GradeResult& result, const std::string& out_dir);
 
 }  // namespace dynlab::grader
