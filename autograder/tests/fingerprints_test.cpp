@@ -1,7 +1,8 @@
 // Mistake fingerprints: for every assignment with stored wrong variants, each variant graded as a
 // submission is recognised by its own sentence, once, and by no other variant's; the model
 // answer's outputs never match a variant; a sample with several mistakes at once gets no wrong
-// single-mistake claim. Each assignment's variants are built once for the whole test binary.
+// single-mistake claim. Each assignment's variants are built once for the whole test binary, and
+// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time.
 // Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
 // term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
 #include <catch2/catch.hpp>
@@ -50,12 +51,16 @@ std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> with_variant
   return out;
 }
 
-/// Every case's details, one after another, of submission graded on the visible cases.
-std::string graded_details(const Assignment& a, const std::string& submission) {
+/// Every case's details, one after another, of submission graded on the visible cases. prebuilt:
+/// the submission's build when the cache already made it (a known variant), so it is built once.
+std::string graded_details(const Assignment& a, const std::string& submission,
+                           const BuildResult* prebuilt = nullptr) {
   GradeOptions options;
   options.limits = test_limits();
   options.fingerprints = &shared_cache(a);
+  options.prebuilt = prebuilt;
   const GradeResult g = grade_submission(a, submission, {case_set(a, "visible")}, options);
+  INFO(g.build.stage << ": " << g.build.message);
   REQUIRE(g.build.ok);
   std::string all;
   for (const CaseResult& r : g.cases) all += r.details;
@@ -106,10 +111,11 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     for (const auto& [a, variants] : with_variants()) {
       for (const Fingerprint& f : variants) {
         INFO(a->name << "/" << f.name);
-        const std::string dir = (fs::temp_directory_path() / ("dynlab-fingerprint-test-" + f.name)).string();
-        write_variant(*a, f, dir);
-        const std::string details = graded_details(*a, dir);
-        fs::remove_all(dir);
+        // The variant as the cache built it (write_variant, build_submission): built once per suite.
+        const BuildResult* built = shared_cache(*a).build_of(f.name);
+        REQUIRE(built);
+        REQUIRE(built->ok);
+        const std::string details = graded_details(*a, f.name, built);
         INFO(details);
         CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
         for (const Fingerprint& other : variants)
