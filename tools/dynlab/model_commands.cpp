@@ -24,6 +24,10 @@ std::string joint_letters(const Robot& r) {
 /// A parameter as the toolbox's displays print it: its shortest form (dynlab's number policy).
 std::string g(double v) { return format_number(v, NumberStyle::shortest()); }
 
+/// A parameter as p560.links(j).dyn prints it: 4 significant digits (the lecture's "G = -62.61"
+/// of the model's -62.6111, "Bm = 0.00148").
+std::string dyn_number(double v) { return format_number(v, NumberStyle::significant(4)); }
+
 std::string link_display(const Link& l, int j) {
   const bool revolute = l.type == JointType::revolute;
   std::string out;
@@ -38,20 +42,20 @@ std::string link_display(const Link& l, int j) {
                        g(l.dh.alpha), g(l.offset));
   }
   const LinkDynamics& d = l.dyn;
-  out += fmt::format("    m      = {}\n", g(d.m));
-  out += fmt::format("    r      = {:<10} {:<10} {}\n", g(d.r.x()), g(d.r.y()), g(d.r.z()));
+  out += fmt::format("    m      = {}\n", dyn_number(d.m));
+  out += fmt::format("    r      = {:<10} {:<10} {}\n", dyn_number(d.r.x()), dyn_number(d.r.y()), dyn_number(d.r.z()));
   for (int i = 0; i < 3; ++i)
-    out += fmt::format("    {} | {:<10} {:<10} {}\n", i == 0 ? "I      =" : "         ", g(d.I(i, 0)),
-                       g(d.I(i, 1)), g(d.I(i, 2)));
-  out += fmt::format("    Jm     = {}\n", g(d.Jm));
-  out += fmt::format("    Bm     = {}\n", g(d.B));
-  out += fmt::format("    Tc     = {:<10} (+) {:<10} (-)\n", g(d.Tc_pos), g(d.Tc_neg));
-  out += fmt::format("    G      = {}\n", g(d.G));
+    out += fmt::format("    {} |  {:<10} {:<10} {}\n", i == 0 ? "I      =" : "         ", dyn_number(d.I(i, 0)),
+                       dyn_number(d.I(i, 1)), dyn_number(d.I(i, 2)));
+  out += fmt::format("    Jm     = {}\n", dyn_number(d.Jm));
+  out += fmt::format("    Bm     = {}\n", dyn_number(d.B));
+  out += fmt::format("    Tc     = {:<10} (+) {:<10} (-)\n", dyn_number(d.Tc_pos), dyn_number(d.Tc_neg));
+  out += fmt::format("    G      = {}\n", dyn_number(d.G));
   if (l.qlim)
-    out += fmt::format("    qlim   = {} to {}\n", format_number(l.qlim->lower, NumberStyle::decimals(6)),
+    out += fmt::format("    qlim  = {} to {}\n", format_number(l.qlim->lower, NumberStyle::decimals(6)),
                        format_number(l.qlim->upper, NumberStyle::decimals(6)));
   else
-    out += "    qlim   = none\n";
+    out += "    qlim  = none\n";
   return out;
 }
 

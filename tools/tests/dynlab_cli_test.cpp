@@ -1,7 +1,11 @@
 // The dynlab calculator end to end: the lecture's toolbox session, the JSON contract, and every
 // kind of bad input giving one line and exit code 2.
 #include <catch2/catch.hpp>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_support.hpp"
 
@@ -89,11 +93,39 @@ TEST_CASE("dynlab show prints the link dyn display", "[dynlab]") {
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("Revolute(std)") && Catch::Contains("0.35") &&
                         Catch::Contains("0.00148") && Catch::Contains("0.395") &&
-                        Catch::Contains("-0.435") && Catch::Contains("-62.6111") &&
+                        Catch::Contains("-0.435") && Catch::Contains("-62.61\n") &&
                         Catch::Contains("-2.792527 to 2.792527"));
   const json j = result_of("show --robot puma560");
   CHECK(j["result"]["total_mass"].get<double>() == Approx(23.45));
   CHECK(j["result"]["links"].size() == 6);
+}
+
+/// The words and numbers of a display, its spacing ignored.
+std::vector<std::string> tokens(const std::string& text) {
+  std::istringstream in(text);
+  return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+}
+
+TEST_CASE("dynlab show --link 1 prints what the lecture's p560.links(1).dyn prints", "[dynlab]") {
+  // The lecture's printout (slide "Rigid-Body Equations of Motions - Friction"), quoted as printed:
+  // 4 significant digits (G = -62.61 of the model's -62.6111), qlim with 6 decimals.
+  const std::string lecture =
+      "Revolute(std): theta=q, d=0, a=0, alpha=1.5708, offset=0\n"
+      "    m      = 0\n"
+      "    r      = 0          0          0\n"
+      "    I      = |  0          0          0\n"
+      "              |  0          0.35       0\n"
+      "              |  0          0          0\n"
+      "    Jm     = 0.0002\n"
+      "    Bm     = 0.00148\n"
+      "    Tc     = 0.395      (+) -0.435     (-)\n"
+      "    G      = -62.61\n"
+      "    qlim  = -2.792527 to 2.792527\n";
+  const auto r = run("dynlab", "show --robot puma560 --link 1");
+  REQUIRE(r.exit_code == 0);
+  const std::string display = r.out.substr(r.out.find("Revolute"));
+  CHECK(tokens(display) == tokens(lecture));
+  CHECK(display.substr(0, lecture.size()) == lecture);  // the columns too
 }
 
 TEST_CASE("bad input: one line, exit code 2", "[dynlab][errors]") {
