@@ -117,10 +117,13 @@ int run(const Args& a) {
 
   page.section("friction: the link dyn display of joint 1, and F(q̇)");
   const LinkDynamics& dyn = m.robot().links[0].dyn;
-  const auto as_typed = [](double value) { return format_number(value, NumberStyle::shortest()); };
-  page.text(fmt::format("  Jm = {}   Bm = {}   Tc = {} (+) {} (-)   G = {}", as_typed(dyn.Jm), as_typed(dyn.B),
-                        as_typed(dyn.Tc_pos), as_typed(dyn.Tc_neg), as_typed(dyn.G)));
+  // As p560.links(1).dyn prints them: 4 significant digits (G = −62.61 of the model's −62.6111).
+  const auto as_displayed = [](double value) { return format_number(value, NumberStyle::significant(4)); };
+  page.text(fmt::format("  Jm = {}   Bm = {}   Tc = {} (+) {} (-)   G = {}", as_displayed(dyn.Jm),
+                        as_displayed(dyn.B), as_displayed(dyn.Tc_pos), as_displayed(dyn.Tc_neg),
+                        as_displayed(dyn.G)));
   page.equation("τ_f = −|G| (B |G| q̇ + Tc)      Tc = Tc⁺ for q̇ > 0, Tc⁻ for q̇ < 0");
+  page.equation("F(q̇) = −τ_f      (rne adds −τ_f: the torque that overcomes friction)");
   const VecX F1 = friction(m, e1);
   page.vector("τ_f(q̇ = e₁)", F1, "N·m", fmt::format("= −({} + {})", format_number(m.body(0).B_link),
                                                         format_number(m.body(0).Tc_pos_link)));
@@ -146,10 +149,11 @@ int run(const Args& a) {
 
   {
     // Suggest twice this run's payload, and qr only where gravity there really needs little torque.
-    std::string hint = fmt::format("--payload-effect {} doubles the payload: watch M₁₁ and the base moment grow",
+    std::string hint = fmt::format("--payload-effect {} doubles both the payload's mass and its offset: watch M₁₁\n"
+                                   "and the base moment grow",
                                    format_row(2 * p, NumberStyle::shortest(), ","));
     if (qr && gravload(m, *qr).norm() < 0.1 * G.norm())
-      hint += fmt::format(";\n--q qr shows the arm folded up, where gravity needs {} N·m at most",
+      hint += fmt::format(";\n--q qr points the arm straight up, where gravity needs {} N·m at most",
                           format_number(gravload(m, *qr).cwiseAbs().maxCoeff(), NumberStyle::decimals(1)));
     page.try_this(hint + ".");
   }

@@ -353,7 +353,7 @@ int run(const Args& a) {
   page.matrix("ᶜI₃", I_link3, "kg·m²");
   page.text("  " + verdict(check3) + ".");
   page.text("  No rigid body has this tensor: Iyy = ∭(x² + z²)ρdV can never exceed Ixx + Izz =\n"
-            "  ∭(x² + y² + 2z²)ρdV. The numbers are estimates; the equations of motion still run with them,\n"
+            "  ∭(x² + 2y² + z²)ρdV. The numbers are estimates; the equations of motion still run with them,\n"
             "  but a physics engine may refuse the link.");
   nlohmann::json messages3 = nlohmann::json::array();
   for (const InertiaViolation& v : check3.violations) messages3.push_back(v.message);

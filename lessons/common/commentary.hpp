@@ -20,8 +20,8 @@ std::string base_load(const Vec6& base_wrench, const Vec3& gravity_0, double tot
 /// start, and whether its torque falls or rises by the end; "no gravity torque..." when all zero.
 std::string heaviest_joint(const MatX& torques);
 
-/// Joint `joint` (0-based) turning alone at speed: its torque's friction share ("entirely",
-/// "mostly", "N %") and the joints the motion loads through the velocity terms.
+/// Joint `joint` (0-based) turning alone at speed: its torque's friction share ("entirely
+/// friction" when friction is all of it, else "N % friction") and the joints the motion loads through the velocity terms.
 std::string spin_breakdown(const VecX& tau, const VecX& friction_torque, int joint);
 
 /// The unit of a per-joint quantity: `revolute` ("N·m") when every joint is revolute, else e.g.
