@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "dynlab/cli/input_policy.hpp"
 #include "dynlab/dynamics/gravity.hpp"
+#include "dynlab/examples/statics_sign.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -18,7 +20,7 @@ using namespace dynlab;
 
 namespace {
 
-/// The worked example (dynlab/examples): the lecture's 10 kg, the courseware's arm.
+/// The worked example (dynlab/examples): the lecture's load and pose, the courseware's arm.
 const examples::StaticsArm& example() {
   return examples::statics_arm();
 }
@@ -34,6 +36,29 @@ struct Args {
 
 /// A parameter as a person types it: 10, 9.8, 0.5.
 std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
+
+/// text as lines of at most `width` columns, each starting with `indent`.
+std::string wrapped(const std::string& text, std::size_t width, const std::string& indent) {
+  std::string out, line = indent, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    const bool first = line.size() == indent.size();
+    if (!first && lesson::display_width(line + " " + word) > width) {
+      out += line + "\n";
+      line = indent + word;
+    } else {
+      line += (first ? "" : " ") + word;
+    }
+  }
+  return out + line;
+}
+
+/// "a rotation of 90° about x" of twolink's base, from the model itself.
+std::string base_rotation_note(const Robot& r) {
+  const Eigen::AngleAxisd turn(r.base.R);
+  return fmt::format("a turn of {}° about ({})", format_number(turn.angle() * 180 / M_PI, NumberStyle::shortest()),
+                     format_row(turn.axis(), NumberStyle::shortest(), ", "));
+}
 
 int run(const Args& a) {
   const VecX theta = cli::fixed_vector(a.angles, 2, "--angles");
@@ -76,13 +101,24 @@ int run(const Args& a) {
   page.text(fmt::format("  with l₁ = {} m, l₂ = {} m:  τ = [ {} ] N·m", typed(a.l1), typed(a.l2),
                         format_row(tau0, NumberStyle::toolbox(), ", ")));
   doc["tau_zero"] = {tau0(0), tau0(1)};
+  page.section("Sign convention");
+  page.text(wrapped(examples::statics_sign_convention("F_tip", "Jᵀ", "τ_hold"), 96, "  "));
+  examples::StaticsArm held = example();
+  held.l1 = a.l1;
+  held.l2 = a.l2;
+  held.load_mass = a.mass;
+  held.g = a.g;
+  held.theta = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d hold0 = examples::holding_torques(held);
+  page.text(fmt::format("  Here: τ_hold = −τ = [ {} ] N·m, the torques the motors supply at θ₁ = θ₂ = 0.",
+                        format_row(hold0, NumberStyle::toolbox(), ", ")));
+  doc["tau_hold_zero"] = {hold0(0), hold0(1)};
 
   page.section(fmt::format("At θ₁ = {}, θ₂ = {} rad (--angles)", typed(theta(0)), typed(theta(1))));
   const Eigen::Vector2d tau = planar_2r_statics(a.l1, a.l2, theta(0), theta(1), F);
   page.text(fmt::format("  τ = Jᵀ F = [ {} ] N·m", format_row(tau, NumberStyle::toolbox(), ", ")));
   page.text("  Only the horizontal lever arms count: raising the arm towards vertical unloads the joints.\n"
-            "  Sign: F_tip is the weight itself, so τ is the weight's moment about each joint; the motors\n"
-            "  hold the load with torques of the same size and the opposite sign.");
+            "  τ is the weight's moment; the motors supply τ_hold = −τ (see Sign convention).");
   doc["angles"] = {theta(0), theta(1)};
   doc["tau"] = {tau(0), tau(1)};
 
@@ -94,7 +130,21 @@ int run(const Args& a) {
   const Model arm(r);
   const Vec3 down(0, 0, -weight);  // twolink's plane is the world x-z plane
   const VecX tau_model = statics_force(arm, theta, down);
-  page.matrix("J (jacob0)", jacob0(arm, theta), "m, rad");
+  const MatX J_world = jacob0(arm, theta);
+  page.matrix("J (jacob0)", J_world, "m, rad");
+  Robot planar = r;
+  planar.base = Transform::identity();
+  const MatX J_planar = jacob0(Model(planar), theta);
+  page.matrix("J (jacob0, base removed)", J_planar, "m, rad");
+  doc["jacob0"] = cli::json_rows(J_world);
+  doc["jacob0_base_removed"] = cli::json_rows(J_planar);
+  page.text(wrapped(fmt::format("Why they differ: the lecture's slide writes J in the arm's own frame, where the arm "
+                                "moves in the x-y plane about two z axes, so its rows are vx, vy and ωz. "
+                                "twolink's base, trotx(π/2) ({}), puts that plane in the world's x-z plane: "
+                                "the slide's vy row becomes jacob0's vz row, and its ωz row becomes −ωy. "
+                                "With the base removed, jacob0 is the slide's J.",
+                                base_rotation_note(r)),
+                    96, "  "));
   page.vector("τ = J_pᵀ F", tau_model, "N·m", "equals the planar formula");
   doc["tau_model"] = cli::json_vector(tau_model);
 
@@ -102,14 +152,18 @@ int run(const Args& a) {
   const std::string pose = robot.robot().configuration("qn") ? "qn" : robot.robot().configuration("qz") ? "qz" : "q = 0";
   const VecX q_robot = cli::joint_vector(robot, "", "--robot");  // qn, else qz, else zeros
   const Vec3& g_world = robot.robot().gravity;  // the base's upward acceleration: "up" is along it
-  const Vec3 hold = g_world.norm() > 0 ? Vec3(a.payload * g_world) : Vec3::Zero();
-  page.section(fmt::format("The {} at {} holding {} kg: the tool pushes up, F = m g = [{}] N",
-                           robot.robot().name, pose, typed(a.payload), format_row(hold, NumberStyle::shortest())));
-  const VecX tau_puma = statics_force(robot, q_robot, hold);
+  const Vec3 weight_puma = g_world.norm() > 0 ? Vec3(-a.payload * g_world) : Vec3::Zero();
+  page.section(fmt::format("The {} at {} holding {} kg: F_tip is its weight, [{}] N, as above",
+                           robot.robot().name, pose, typed(a.payload),
+                           format_row(weight_puma, NumberStyle::shortest())));
+  const VecX moment_puma = statics_force(robot, q_robot, weight_puma);
+  const VecX tau_puma = -moment_puma;
   const std::string tau_unit = lesson::joint_units(robot, "N·m", "N");
-  page.vector("τ = J_pᵀ F", tau_puma, tau_unit, "what the motors add to hold the load");
+  page.vector("τ = J_pᵀ F", moment_puma, tau_unit, "the payload's moment about each joint");
+  page.vector("τ_hold = −τ", tau_puma, tau_unit, "what the motors add to hold the load");
   page.vector("G(" + pose + ")", gravload(robot, q_robot), tau_unit, "the arm's own weight, for scale");
-  doc["puma_payload_tau"] = cli::json_vector(tau_puma);
+  doc["puma_payload_tau"] = cli::json_vector(tau_puma);  // τ_hold
+  doc["puma_payload_moment"] = cli::json_vector(moment_puma);
   doc["robot"] = robot.robot().name;
   {
     const Eigen::Vector2d elbow_up(0, M_PI / 2);
@@ -139,8 +193,8 @@ int main(int argc, char** argv) {
   CLI::App app(
       fmt::format(
           "Lesson 6: static forces τ = JᵀF — the two-link arm holding {0} kg at its tip.\n"
-          "Default: the lecture's example, l1 = {1} m, l2 = {2} m, θ1 = {3}, θ2 = {4},\n"
-          "F_tip = [0 {5}] N (g = {6} m/s²).",
+          "Default: the lecture's {0} kg at θ₁ = {3}, θ₂ = {4}, F_tip = [0 {5}] N (g = {6} m/s²),\n"
+          "on the courseware's arm, l₁ = {1} m, l₂ = {2} m (the lecture leaves them symbolic).",
           typed(e.load_mass), typed(e.l1), typed(e.l2), typed(e.theta(0)), typed(e.theta(1)),
           typed(e.tip_force()(1)), typed(e.g)),
       "lesson-statics");
@@ -148,7 +202,7 @@ int main(int argc, char** argv) {
   app.add_option("--l1", a.l1, "length of link 1 (m)")->capture_default_str();
   app.add_option("--l2", a.l2, "length of link 2 (m)")->capture_default_str();
   app.add_option("--mass", a.mass, "mass held at the tip (kg)")->capture_default_str();
-  app.add_option("--angles", a.angles, "θ1,θ2 (rad) for the general case")->capture_default_str();
+  app.add_option("--angles", a.angles, "θ₁,θ₂ (rad) for the general case")->capture_default_str();
   app.add_option("--puma-payload", a.payload, "kg held by the general arm (--robot, default the Puma) at qn")
       ->capture_default_str();
   cli::add_robot_options(app, a.robot);

@@ -1,6 +1,9 @@
 // The lessons' teaching content as checked against the lecture line by line (issue 15): each
 // sentence here is held to the numbers or the algebra it states, so a wrong word fails.
+#include <Eigen/Dense>
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -91,4 +94,73 @@ TEST_CASE("lesson-equations-of-motion's try-this says what its options do", "[le
   double at_qn = 0;
   for (const json& t : j["gravload"]) at_qn = std::max(at_qn, std::abs(t.get<double>()));
   CHECK(largest < 0.1 * at_qn);
+}
+
+namespace {
+
+/// |a − e| ≤ abs + rel |e| for every element of a JSON matrix (rows) against m.
+void check_rows(const json& actual, const Eigen::MatrixXd& expected, double abs, double rel) {
+  REQUIRE(actual.size() == static_cast<std::size_t>(expected.rows()));
+  for (Eigen::Index i = 0; i < expected.rows(); ++i) {
+    const json& row = actual[static_cast<std::size_t>(i)];
+    REQUIRE(row.size() == static_cast<std::size_t>(expected.cols()));
+    for (Eigen::Index k = 0; k < expected.cols(); ++k) {
+      INFO("row " << i << " column " << k);
+      CHECK(std::abs(row[static_cast<std::size_t>(k)].get<double>() - expected(i, k)) <=
+            abs + rel * std::abs(expected(i, k)));
+    }
+  }
+}
+
+/// The lecture's slide: J of the planar arm in its own frame, rows vx vy vz ωx ωy ωz.
+Eigen::MatrixXd slide_jacobian(double l1, double l2, double t1, double t2) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, 2);
+  J << -l1 * std::sin(t1) - l2 * std::sin(t1 + t2), -l2 * std::sin(t1 + t2),
+      l1 * std::cos(t1) + l2 * std::cos(t1 + t2), l2 * std::cos(t1 + t2), 0, 0, 0, 0, 0, 0, 1, 1;
+  return J;
+}
+
+}  // namespace
+
+TEST_CASE("lesson-statics states its sign convention once and holds the load with −τ", "[lessons][content]") {
+  const json j = json_of("lesson-statics", "--l1 0.5 --l2 0.7 --mass 10");
+  const double weight = 10 * 9.8;  // the example's g (dynlab/examples)
+  // The motors' torques are +m g (l₁ + l₂) and +m g l₂: the opposite of the weight's moment.
+  CHECK(j["tau_hold_zero"][0].get<double>() == Approx(weight * 1.2).epsilon(1e-12));
+  CHECK(j["tau_hold_zero"][1].get<double>() == Approx(weight * 0.7).epsilon(1e-12));
+  CHECK(j["tau_zero"][0].get<double>() == Approx(-weight * 1.2).epsilon(1e-12));
+  // The Puma part uses the same convention: F_tip is the weight, the motors supply −Jᵀ F_tip.
+  REQUIRE(j["puma_payload_tau"].size() == j["puma_payload_moment"].size());
+  for (std::size_t k = 0; k < j["puma_payload_tau"].size(); ++k)
+    CHECK(j["puma_payload_tau"][k].get<double>() == -j["puma_payload_moment"][k].get<double>());
+  CHECK(j["puma_payload_tau"][1].get<double>() > 0);  // lifting the load takes positive τ₂ at qn
+  const std::string text = text_of("lesson-statics");
+  std::size_t explained = 0;
+  for (std::size_t at = text.find("\nSign convention\n"); at != std::string::npos;
+       at = text.find("\nSign convention\n", at + 1))
+    ++explained;
+  CHECK(explained == 1);
+  CHECK_THAT(text, Catch::Contains("(see Sign convention)") && Catch::Contains("F_tip is its weight"));
+}
+
+TEST_CASE("lesson-statics shows jacob0 with and without twolink's base, and says why", "[lessons][content]") {
+  for (const auto& [t1, t2] : {std::pair{0.0, 0.0}, {0.3, -0.8}}) {
+    const json j = json_of("lesson-statics", "--angles " + std::to_string(t1) + "," + std::to_string(t2));
+    const Eigen::MatrixXd slide = slide_jacobian(1, 1, t1, t2);
+    check_rows(j["jacob0_base_removed"], slide, 1e-12, 1e-12);
+    // trotx(π/2) maps (x, y, z) to (x, −z, y) for the linear and the angular rows alike.
+    Eigen::Matrix3d R;
+    R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    Eigen::MatrixXd world(6, 2);
+    world << R * slide.topRows(3), R * slide.bottomRows(3);
+    check_rows(j["jacob0"], world, 1e-12, 1e-12);
+  }
+  CHECK_THAT(text_of("lesson-statics"), Catch::Contains("Why they differ") && Catch::Contains("trotx(π/2)") &&
+                                            Catch::Contains("J (jacob0, base removed)"));
+}
+
+TEST_CASE("lesson-statics credits the arm to the courseware, the load to the lecture", "[lessons][content]") {
+  const std::string help = text_of("lesson-statics", "--help");
+  CHECK_THAT(help, Catch::Contains("the lecture's 10 kg") && Catch::Contains("on the courseware's arm") &&
+                       !Catch::Contains("the lecture's example, l1"));
 }
