@@ -1,5 +1,7 @@
 #include "numbers.hpp"
 
+#include "dynlab/examples/statics_sign.hpp"
+
 #include <cmath>
 
 #include "dynlab/dynamics/coriolis.hpp"
@@ -68,6 +70,7 @@ Numbers::Numbers() : puma(load("puma560")), two(load("twolink")) {
   tau_traj = rne_trajectory(puma, q_traj, MatX::Zero(q_traj.rows(), q_traj.cols()),
                             MatX::Zero(q_traj.rows(), q_traj.cols()));
   statics_tau = arm.torques();
+  statics_hold = examples::holding_torques(arm);
   const Eigen::Vector2d raised(M_PI / 2, 0);  // the arm pointing straight up
   raised_deg = Eigen::Vector2d(degrees(raised(0)), degrees(raised(1)));
   raised_tau = planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());

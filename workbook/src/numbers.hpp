@@ -26,7 +26,8 @@ struct Numbers {
   double loaded_mass = 0;
   double loaded_weight = 0;  ///< Σ m g of the loaded arm (N)
   double puma_g = 0;         ///< |g| of the Puma model (m/s²)
-  Eigen::Vector2d statics_tau;
+  Eigen::Vector2d statics_tau;   ///< τ = Jᵀ F_tip: the weight's moment (N·m)
+  Eigen::Vector2d statics_hold;  ///< τ_hold = −τ: what the motors supply (N·m)
   Eigen::Vector2d raised_deg;  ///< the statics arm pointing straight up (degrees)
   Eigen::Vector2d raised_tau;  ///< its torques holding the load there (N m)
   double body_turn_deg = 0;    ///< the rotating body's turn about z (degrees)

@@ -18,9 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/examples/statics_sign.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "dynlab/workbook/expected.hpp"
 
 namespace fs = std::filesystem;
@@ -494,4 +496,49 @@ TEST_CASE("no number is typed into the workbook's prose", "[workbook][prose]") {
   std::smatch m;
   REQUIRE(std::regex_search(old, m, literal));
   CHECK(std::regex_search(std::regex_replace(m[1].str(), markup, ""), decimal));
+}
+
+TEST_CASE("chapter 6 states the statics sign convention once; Q7.1 uses its holding torque",
+          "[workbook][content]") {
+  const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
+  const Eigen::Vector2d hold = dynlab::examples::holding_torques(arm);
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    const std::string t = squeeze(*text);
+    std::size_t stated = 0;
+    for (std::size_t at = t.find("Signconvention."); at != std::string::npos; at = t.find("Signconvention.", at + 1))
+      ++stated;
+    CHECK(stated == 1);
+    CHECK(t.find("τhold=(" + g_(hold(0)) + "," + g_(hold(1)) + ")N·m") != std::string::npos);
+  }
+  const std::string answers = squeeze(built().instructor_text);
+  CHECK(answers.find("mustsupplyτhold=" + g_(hold(0)) + "N·mjusttoholdthepart,Chapter6'ssignconvention") !=
+        std::string::npos);
+  CHECK(answers.find("mustexert") == std::string::npos);  // the old answer's sign
+  CHECK(hold(0) > 0);
+  CHECK(hold(0) == -arm.torques()(0));
+}
+
+TEST_CASE("Appendix A prints the Puma's parameters with the toolbox's digits", "[workbook][content]") {
+  // Each parameter of the model file, in its shortest form (6 significant digits), on the page:
+  // d₃ = 0.15005, not 0.1500; Jm₁ = 0.0002 and Jm₄ = 3.3e−05, not 0.00003; the friction too.
+  const dynlab::Robot puma = dynlab::load_robot("puma560").robot;
+  const std::string t = built().student_text;
+  const std::string appendix = t.substr(t.rfind("Model parameters and notation"));
+  for (std::size_t i = 0; i < puma.links.size(); ++i) {
+    const dynlab::Link& l = puma.links[i];
+    for (double x : {l.dh.d, l.dh.a, l.dyn.m, l.dyn.I(0, 0), l.dyn.I(1, 1), l.dyn.I(2, 2), l.dyn.Jm, l.dyn.B,
+                     l.dyn.Tc_pos, l.dyn.Tc_neg, l.dyn.G}) {
+      std::string printed = g_(x);
+      const std::size_t e = printed.find("e-");
+      if (e != std::string::npos) printed.replace(e, 2, "e−");
+      INFO("link " << i + 1 << ": " << printed);
+      CHECK(appendix.find(printed) != std::string::npos);
+    }
+  }
+  const std::string flat = squeeze(appendix);
+  for (const dynlab::NamedConfiguration& c : puma.configurations) {
+    INFO(c.name);
+    CHECK(flat.find(c.name + "=(") != std::string::npos);
+  }
+  CHECK(flat.find("qs=(") != std::string::npos);
 }

@@ -11,29 +11,48 @@ void write_appendix(Writer& w) {
   w.pages["appendix"] = d.page();
   w.outline_parent = d.outline(0, "Appendix: parameters and notation", "appendix");
   ++w.chapter;  // after the last chapter
+  // The toolbox's digits, as the model files hold them (par: the shortest form, 6 significant
+  // digits): d₃ = 0.15005, Jm = 0.0002, I₆ = 0.00015; nothing rounded away.
   auto params = [&](const Model& m, const std::string& title) {
     std::vector<std::vector<std::string>> rows;
     const Robot& r = m.robot();
     for (int i = 0; i < r.n(); ++i) {
       const Link& l = r.links[static_cast<std::size_t>(i)];
-      rows.push_back(
-          {std::to_string(i + 1), num(l.dh.d, 4), num(l.dh.a, 4), num(l.dh.alpha, 4),
-           num(l.dyn.m, 2),
-           num(l.dyn.r(0), 3) + " " + num(l.dyn.r(1), 3) + " " + num(l.dyn.r(2), 3),
-           num(l.dyn.I(0, 0), 3) + " " + num(l.dyn.I(1, 1), 3) + " " + num(l.dyn.I(2, 2), 3),
-           num(l.dyn.Jm, 5), num(l.dyn.G, 2)});
+      rows.push_back({std::to_string(i + 1), par(l.dh.d), par(l.dh.a), par(l.dh.alpha), par(l.dyn.m),
+                      par(l.dyn.r(0)) + "  " + par(l.dyn.r(1)) + "  " + par(l.dyn.r(2)),
+                      par(l.dyn.I(0, 0)) + "  " + par(l.dyn.I(1, 1)) + "  " + par(l.dyn.I(2, 2))});
     }
     d.table({"j", "d (m)", "a (m)", "α (rad)", "m (kg)", "r (m)",
-             "I<sub>xx</sub> I<sub>yy</sub> I<sub>zz</sub>", "J<sub>m</sub>", "G"},
-            rows, {0.05, 0.09, 0.09, 0.1, 0.09, 0.19, 0.19, 0.1, 0.1}, title);
+             "I<sub>xx</sub>  I<sub>yy</sub>  I<sub>zz</sub> (kg·m²)"},
+            rows, {0.05, 0.1, 0.1, 0.12, 0.09, 0.24, 0.3}, title);
+  };
+  // Motor and friction data, motor side (the toolbox's Jm, B, Tc⁺, Tc⁻ and G).
+  auto motors = [&](const Model& m, const std::string& title) {
+    std::vector<std::vector<std::string>> rows;
+    const Robot& r = m.robot();
+    for (int i = 0; i < r.n(); ++i) {
+      const LinkDynamics& dyn = r.links[static_cast<std::size_t>(i)].dyn;
+      rows.push_back({std::to_string(i + 1), par(dyn.Jm), par(dyn.B), par(dyn.Tc_pos), par(dyn.Tc_neg), par(dyn.G)});
+    }
+    d.table({"j", "J<sub>m</sub> (kg·m²)", "B (N·m·s/rad)", "T<sub>c</sub><sup>+</sup> (N·m)",
+             "T<sub>c</sub><sup>−</sup> (N·m)", "G"},
+            rows, {0.08, 0.18, 0.2, 0.18, 0.18, 0.18}, title);
+  };
+  auto configurations = [&](const Model& m) {
+    std::string s = "Named configurations (rad): ";
+    const auto& named = m.robot().configurations;
+    for (std::size_t k = 0; k < named.size(); ++k)
+      s += (k ? "; " : "") + named[k].name.substr(0, 1) + "<sub>" + named[k].name.substr(1) + "</sub> = (" +
+           row_text_commas(named[k].q) + ")";
+    d.paragraph(s + ".");
   };
   w.section("Puma 560");
   params(n.puma,
-         "Table A.1  Puma 560 (standard DH), total mass " + num(n.puma.total_mass(), 2) + " kg");
-  d.paragraph("Named configurations: q<sub>z</sub> = (" + row_text(n.qz) + "), q<sub>r</sub> = (" +
-              row_text(n.qr) + "), q<sub>n</sub> = (" + row_text(n.qn) + ").");
+         "Table A.1  Puma 560 (standard DH), total mass " + par(n.puma.total_mass()) + " kg");
+  motors(n.puma, "Table A.2  Puma 560 motors and friction, motor side (Lesson 4: the friction torque)");
+  configurations(n.puma);
   w.section("Two-link arm");
-  params(n.two, "Table A.2  twolink, total mass " + num(n.two.total_mass(), 2) + " kg");
+  params(n.two, "Table A.3  twolink, total mass " + par(n.two.total_mass()) + " kg");
   w.section("Notation");
   d.table({"Symbol", "Meaning"},
           {{"{A}, {B}", "coordinate frames"},
@@ -52,7 +71,7 @@ void write_appendix(Writer& w) {
            {"W, F<sub>tip</sub>", "end-effector wrench and tip force"},
            {"s<sub>12</sub>, c<sub>12</sub>",
             "sin(θ<sub>1</sub>+θ<sub>2</sub>), cos(θ<sub>1</sub>+θ<sub>2</sub>)"}},
-          {0.3, 0.7}, "Table A.3  Notation");
+          {0.3, 0.7}, "Table A.4  Notation");
 }
 
 }  // namespace dynlab::workbook

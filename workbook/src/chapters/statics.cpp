@@ -1,6 +1,8 @@
 // The workbook's chapter on static forces (Lecture 14).
 #include "chapters.hpp"
 
+#include "dynlab/examples/statics_sign.hpp"
+
 namespace dynlab::workbook {
 
 namespace {
@@ -37,13 +39,15 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
        MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
       w.next_eq());
   const std::string f = w.next_fig();
-  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l1+l2) and τ<sub>2</sub> = −" + F +
-              " l2. With l<sub>1</sub> = " + par(arm.l1) + " m, l<sub>2</sub> = " + par(arm.l2) +
-              " m (" + escape_markup(origin(arm.arm)) +
+  d.paragraph("<b>Sign convention.</b> " +
+              examples::statics_sign_convention("F<sub>tip</sub>", "J<sup>T</sup>", "τ<sub>hold</sub>"));
+  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l<sub>1</sub> + l<sub>2</sub>) and τ<sub>2</sub> = −" + F +
+              " l<sub>2</sub>, the weight's moment; the motors supply τ<sub>hold</sub> = (" + F +
+              "(l<sub>1</sub> + l<sub>2</sub>), " + F + " l<sub>2</sub>). With l<sub>1</sub> = " + par(arm.l1) +
+              " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + escape_markup(origin(arm.arm)) +
               ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
-              num(n.statics_tau(1), 0) + ") N m, i.e. −" + F +
-              "(l1+l2) = " + num(n.statics_tau(0), 0) + " (" + f +
-              "; the lesson and the figure use the same arm).");
+              num(n.statics_tau(1), 0) + ") N·m and τ<sub>hold</sub> = (" + num(n.statics_hold(0), 0) + ", " +
+              num(n.statics_hold(1), 0) + ") N·m (" + f + "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
 }
 
@@ -54,7 +58,7 @@ void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
   w.paper_question("Compute τ for the " + par(n.arm.load_mass) +
                        " kg example at θ<sub>1</sub> = " + par(n.raised_deg(0)) +
                        "°, θ<sub>2</sub> = " + par(n.raised_deg(1)) + "°. Explain.",
-                   "J<sup>T</sup> first row = (−(l1+l2), 0): τ = (" + num(n.raised_tau(0), 0) +
+                   "J<sup>T</sup> first row = (−(l<sub>1</sub> + l<sub>2</sub>), 0): τ = (" + num(n.raised_tau(0), 0) +
                        ", " + num(n.raised_tau(1), 0) +
                        ") — the weight acts along the vertical arm, no moment about the joints.",
                    5);
@@ -71,9 +75,9 @@ Chapter statics_chapter(const Numbers& n) {
           "Theory",
           {theory, worked_example, paper_questions},
           "statics",
-          {"□ I can write Jᵀ for the two-link arm.", "□ I get " + num(n.statics_tau(0), 0) +
-                                                         " N m for l1 = " + par(n.arm.l1) +
-                                                         " m, l2 = " + par(n.arm.l2) + " m."}};
+          {"□ I can write Jᵀ for the two-link arm.",
+           "□ I get τ₁ = " + num(n.statics_tau(0), 0) + " N·m (the motors supply " + num(n.statics_hold(0), 0) +
+               " N·m) for l₁ = " + par(n.arm.l1) + " m, l₂ = " + par(n.arm.l2) + " m."}};
 }
 
 }  // namespace dynlab::workbook
