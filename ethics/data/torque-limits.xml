@@ -3,7 +3,7 @@
      shipped model (lib/models), joints in chain order. Every set says where it comes from. -->
 <torque-limits format="dynlab-torque-limits" version="1" unit="N·m">
   <robot model="twolink" basis="design assumption">
-    <source>Not a real robot's data. The lecture's two-link arm (l1 = l2 = 1 m, 1 kg links) with motors sized for the statics example: holding the 10 kg part at full reach needs 98·(l1 + l2) + 9.81·(0.5 + 1.5) ≈ 216 N·m at joint 1 and 98·l2 + 9.81·0.5 ≈ 103 N·m at joint 2; with a margin of about 1.5 these are 320 and 150 N·m.</source>
+    <source>Not a real robot's data. The courseware's two-link arm for the lecture's statics example (l₁ = l₂ = 1 m and 1 kg links are the courseware's choice; the lecture leaves the lengths symbolic), with motors sized for the example: holding the lecture's 10 kg part at full reach needs 98·(l₁ + l₂) + 9.81·(0.5 + 1.5) ≈ 216 N·m at joint 1 and 98·l₂ + 9.81·0.5 ≈ 103 N·m at joint 2; with a margin of about 1.5 these are 320 and 150 N·m.</source>
     <joint index="1" max="320"/>
     <joint index="2" max="150"/>
   </robot>
