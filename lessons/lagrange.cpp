@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
           "Default: twolink ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}].",
           typed(p.m1), typed(p.l1), format_row(qn), a.qd, a.qdd),
       "lesson-lagrange");
-  app.add_option("--q", a.q, "θ1,θ2 (rad) or a named configuration (default qn)");
+  app.add_option("--q", a.q, "θ₁,θ₂ (rad) or a named configuration (default qn)");
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();
   app.add_option("--qdd", a.qdd, "θ̈1,θ̈2 (rad/s²)")->capture_default_str();
   app.add_option("--duration", a.duration, "length of the fdyn run (s)")->capture_default_str();

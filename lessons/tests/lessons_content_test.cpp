@@ -164,3 +164,19 @@ TEST_CASE("lesson-statics credits the arm to the courseware, the load to the lec
   CHECK_THAT(help, Catch::Contains("the lecture's 10 kg") && Catch::Contains("on the courseware's arm") &&
                        !Catch::Contains("the lecture's example, l1"));
 }
+
+TEST_CASE("every lesson writes one unit style: N·m, rad/s², l₁ and θ₁ in prose", "[lessons][content][units]") {
+  // The old forms as a student would see them in a lesson's text or help ("--l1" is an option's
+  // name and stays).
+  const std::regex old_forms("\\bN m\\b|\\bNm\\b|rad/s\\^2|rad/s2\\b|(^|[^-\\w])(l|θ)[12]\\b");
+  for (const char* lesson : {"lesson-rigid-body-acceleration", "lesson-inertia-tensors", "lesson-newton-euler",
+                             "lesson-equations-of-motion", "lesson-lagrange", "lesson-statics"}) {
+    for (const char* args : {"", "--help"}) {
+      const std::string text = text_of(lesson, args);
+      std::smatch m;
+      const bool found = std::regex_search(text, m, old_forms);
+      INFO(lesson << " " << args << ": \"" << (found ? m[0].str() : "") << "\"");
+      CHECK_FALSE(found);
+    }
+  }
+}

@@ -29,7 +29,7 @@ struct Numbers {
   Eigen::Vector2d statics_tau;   ///< τ = Jᵀ F_tip: the weight's moment (N·m)
   Eigen::Vector2d statics_hold;  ///< τ_hold = −τ: what the motors supply (N·m)
   Eigen::Vector2d raised_deg;  ///< the statics arm pointing straight up (degrees)
-  Eigen::Vector2d raised_tau;  ///< its torques holding the load there (N m)
+  Eigen::Vector2d raised_tau;  ///< its torques holding the load there (N·m)
   double body_turn_deg = 0;    ///< the rotating body's turn about z (degrees)
   const examples::StaticsArm& arm = examples::statics_arm();
   const examples::RotatingBody& body = examples::rotating_body();

@@ -1,5 +1,6 @@
 // The workbook's appendix: the models' parameters and the notation.
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -23,7 +24,7 @@ void write_appendix(Writer& w) {
                       par(l.dyn.I(0, 0)) + "  " + par(l.dyn.I(1, 1)) + "  " + par(l.dyn.I(2, 2))});
     }
     d.table({"j", "d (m)", "a (m)", "α (rad)", "m (kg)", "r (m)",
-             "I<sub>xx</sub>  I<sub>yy</sub>  I<sub>zz</sub> (kg·m²)"},
+             "I<sub>xx</sub>  I<sub>yy</sub>  I<sub>zz</sub> (" + units::inertia + ")"},
             rows, {0.05, 0.1, 0.1, 0.12, 0.09, 0.24, 0.3}, title);
   };
   // Motor and friction data, motor side (the toolbox's Jm, B, Tc⁺, Tc⁻ and G).
@@ -34,8 +35,8 @@ void write_appendix(Writer& w) {
       const LinkDynamics& dyn = r.links[static_cast<std::size_t>(i)].dyn;
       rows.push_back({std::to_string(i + 1), par(dyn.Jm), par(dyn.B), par(dyn.Tc_pos), par(dyn.Tc_neg), par(dyn.G)});
     }
-    d.table({"j", "J<sub>m</sub> (kg·m²)", "B (N·m·s/rad)", "T<sub>c</sub><sup>+</sup> (N·m)",
-             "T<sub>c</sub><sup>−</sup> (N·m)", "G"},
+    d.table({"j", "J<sub>m</sub> (" + units::inertia + ")", "B (" + units::torque + "·s/rad)", "T<sub>c</sub><sup>+</sup> (" + units::torque + ")",
+             "T<sub>c</sub><sup>−</sup> (" + units::torque + ")", "G"},
             rows, {0.08, 0.18, 0.2, 0.18, 0.18, 0.18}, title);
   };
   auto configurations = [&](const Model& m) {

@@ -1,5 +1,6 @@
 // The workbook's chapter on the equations of motion (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -40,7 +41,7 @@ void toolbox_session(Writer& w, Document& d, const Numbers& n) {
     rows.push_back({std::to_string(i + 1), num(n.q_traj(i, 1)), num(n.q_traj(i, 2)),
                     num(n.tau_traj(i, 1)), num(n.tau_traj(i, 2))});
   d.table(
-      {"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (N m)", "τ<sub>3</sub> (N m)"},
+      {"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (" + units::torque + ")", "τ<sub>3</sub> (" + units::torque + ")"},
       rows, {0.12, 0.22, 0.22, 0.22, 0.22},
       "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_call(n.session));
   d.paragraph("Coriolis matrix for q̇ = (" + row_text_commas(n.qd_coriolis) +

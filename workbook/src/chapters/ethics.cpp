@@ -1,5 +1,6 @@
 // The workbook's chapter on ethics in robotics (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 #ifdef DYNLAB_WORKBOOK_HAVE_ETHICS
 #include "dynlab/ethics/catalogue.hpp"
 #endif
@@ -77,8 +78,8 @@ void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
       "A collaborative arm holds a " + par(n.arm.load_mass) +
           " kg part near a worker. Which impact "
           "areas and principles apply, and which number from Chapter 6 matters?",
-      "Safety first (joint 1's motor must supply τ<sub>hold</sub> = " + num(n.statics_hold(0), 0) +
-          " N·m just to hold the part, Chapter 6's sign convention; a fault "
+      "Safety first (joint 1's motor must supply τ<sub>hold</sub> = " + units::with_unit(num(n.statics_hold(0), 0), units::torque) +
+          " just to hold the part, Chapter 6's sign convention; a fault "
           "could release or swing it), then accountability and transparency: the worker must know "
           "the arm's limits. Look for force limits and a protective stop.",
       6);

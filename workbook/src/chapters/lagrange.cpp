@@ -1,5 +1,6 @@
 // The workbook's chapter on the Lagrangian formulation (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -49,8 +50,8 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
            {"ℒ = k − u (J)", num(n.lag.L)},
            {"M<sub>11</sub>, M<sub>12</sub>, M<sub>22</sub>",
             num(n.lag.M(0, 0)) + ", " + num(n.lag.M(0, 1)) + ", " + num(n.lag.M(1, 1))},
-           {"G (N m)", num(n.lag.G(0)) + ", " + num(n.lag.G(1))},
-           {"τ (N m)", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},
+           {"G (" + units::torque + ")", num(n.lag.G(0)) + ", " + num(n.lag.G(1))},
+           {"τ (" + units::torque + ")", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},
           {0.4, 0.6});
   const std::string f = w.next_fig();
   d.paragraph(f + " compares the Lagrangian torques with Newton-Euler along a motion.");

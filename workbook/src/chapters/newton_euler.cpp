@@ -1,5 +1,6 @@
 // The workbook's chapter on the iterative Newton-Euler formulation (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -56,9 +57,9 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
       "At rest (q̇ = q̈ = 0) only gravity loads the joints. lib's <tt>rne</tt> gives, as the "
       "toolbox's <tt>p560.rne(qn, qz, qz)</tt>:");
   d.math_row(
-      {MathItem::t("τ(q<sub>n</sub>) = "), MathItem::m({cells(n.tau_qn)}), MathItem::t(" N m")});
-  d.paragraph("so joint 2 needs " + num(n.tau_qn(1)) + " N m and joint 3 " + num(n.tau_qn(2)) +
-              " N m. Without gravity, <tt>rne(qn, qz, qz, 'gravity', [0 0 0])</tt> = " +
+      {MathItem::t("τ(q<sub>n</sub>) = "), MathItem::m({cells(n.tau_qn)}), MathItem::t(" " + units::torque)});
+  d.paragraph("so joint 2 needs " + units::with_unit(num(n.tau_qn(1)), units::torque) + " and joint 3 " +
+              units::with_unit(num(n.tau_qn(2)), units::torque) + ". Without gravity, <tt>rne(qn, qz, qz, 'gravity', [0 0 0])</tt> = " +
               row_text(n.tau_qn_nograv) + ". Spinning joint 1 at " + par(n.qd1(0)) +
               " rad/s without gravity: " + row_text(n.tau_qd1) + ".");
   const std::string f2 = w.next_fig();
@@ -89,7 +90,7 @@ Chapter newton_euler_chapter(const Numbers& n) {
           {theory, worked_example, paper_questions},
           "newton-euler",
           {"□ I can say which quantities flow outward and which inward.",
-           "□ I can reproduce τ(q<sub>n</sub>)<sub>2</sub> = " + num(n.tau_qn(1)) + " N m."}};
+           "□ I can reproduce τ(q<sub>n</sub>)<sub>2</sub> = " + units::with_unit(num(n.tau_qn(1)), units::torque) + "."}};
 }
 
 }  // namespace dynlab::workbook

@@ -1,5 +1,6 @@
 // The workbook's chapter on static forces (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 
 #include "dynlab/examples/statics_sign.hpp"
 
@@ -46,8 +47,8 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
               "(l<sub>1</sub> + l<sub>2</sub>), " + F + " l<sub>2</sub>). With l<sub>1</sub> = " + par(arm.l1) +
               " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + escape_markup(origin(arm.arm)) +
               ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
-              num(n.statics_tau(1), 0) + ") N·m and τ<sub>hold</sub> = (" + num(n.statics_hold(0), 0) + ", " +
-              num(n.statics_hold(1), 0) + ") N·m (" + f + "; the lesson and the figure use the same arm).");
+              num(n.statics_tau(1), 0) + ") " + units::torque + " and τ<sub>hold</sub> = (" + num(n.statics_hold(0), 0) + ", " +
+              num(n.statics_hold(1), 0) + ") " + units::torque + " (" + f + "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
 }
 
@@ -76,8 +77,8 @@ Chapter statics_chapter(const Numbers& n) {
           {theory, worked_example, paper_questions},
           "statics",
           {"□ I can write Jᵀ for the two-link arm.",
-           "□ I get τ₁ = " + num(n.statics_tau(0), 0) + " N·m (the motors supply " + num(n.statics_hold(0), 0) +
-               " N·m) for l₁ = " + par(n.arm.l1) + " m, l₂ = " + par(n.arm.l2) + " m."}};
+           "□ I get τ₁ = " + units::with_unit(num(n.statics_tau(0), 0), units::torque) + " (the motors supply " +
+               units::with_unit(num(n.statics_hold(0), 0), units::torque) + ") for l₁ = " + par(n.arm.l1) + " m, l₂ = " + par(n.arm.l2) + " m."}};
 }
 
 }  // namespace dynlab::workbook
