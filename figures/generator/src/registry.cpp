@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "common.hpp"
+#include "fig_torque_terms.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -100,6 +101,9 @@ const std::vector<FigureSpec>& registry() {
                      K::plot, {360, 240}, fig_two_link_statics));
     s.push_back(spec("ne-vs-lagrange", "|τ_NE − τ_Lagrange| along a random trajectory", K::plot,
                      {420, 230}, fig_ne_vs_lagrange));
+    s.push_back(spec("torque-terms", "Torques along the timed " + jtraj_call.substr(0, jtraj_call.rfind(',')) +
+                         "): G, F, Mq̈ and Cq̇ stacked per joint, the peak marked",
+                     K::plot, {560, 420}, fig_torque_terms));
     return s;
   }();
   return specs;
