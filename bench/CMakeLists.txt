@@ -65,3 +65,8 @@ if(TARGET dynlab_workbook)
   add_executable(dynlab-bench-workbook workbook_bench.cpp bench_main.cpp)
   target_link_libraries(dynlab-bench-workbook PRIVATE dynlab_workbook benchmark::benchmark dynlab_warnings)
 endif()
+
+# Newton-Euler against Lagrange on generated chains of n = 2..12 (issue 18): time per τ(q, q̇, q̈).
+add_executable(dynlab-bench-cost ne_vs_lagrange_bench.cpp bench_main.cpp)
+target_link_libraries(dynlab-bench-cost PRIVATE dynlab::dynlab benchmark::benchmark dynlab_warnings)
+target_compile_options(dynlab-bench-cost PRIVATE -O3)
