@@ -67,6 +67,11 @@ if(TARGET dynlab_workbook)
 endif()
 
 # Newton-Euler against Lagrange on generated chains of n = 2..12 (issue 18): time per τ(q, q̇, q̈).
-add_executable(dynlab-bench-cost ne_vs_lagrange_bench.cpp bench_main.cpp)
+# Its own main: --plot FILE draws the measured times with plot2d (when the figures room is built).
+add_executable(dynlab-bench-cost ne_vs_lagrange_bench.cpp)
 target_link_libraries(dynlab-bench-cost PRIVATE dynlab::dynlab benchmark::benchmark dynlab_warnings)
 target_compile_options(dynlab-bench-cost PRIVATE -O3)
+if(TARGET dynlab_plot2d)
+  target_link_libraries(dynlab-bench-cost PRIVATE dynlab_plot2d fmt::fmt)
+  target_compile_definitions(dynlab-bench-cost PRIVATE DYNLAB_BENCH_HAVE_PLOT2D)
+endif()
