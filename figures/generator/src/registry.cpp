@@ -9,6 +9,7 @@
 
 #include "common.hpp"
 #include "fig_torque_terms.hpp"
+#include "fig_force_ellipse.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -104,6 +105,8 @@ const std::vector<FigureSpec>& registry() {
     s.push_back(spec("torque-terms", "Torques along the timed " + jtraj_call.substr(0, jtraj_call.rfind(',')) +
                          "): G, F, Mq̈ and Cq̇ stacked per joint, the peak marked",
                      K::plot, {560, 420}, fig_torque_terms));
+    s.push_back(spec("force-ellipse", "The two-link arm's force ellipse at a bent pose", K::plot, {460, 320},
+                     fig_force_ellipse));
     return s;
   }();
   return specs;
