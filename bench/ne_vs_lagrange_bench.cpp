@@ -17,11 +17,10 @@
 
 #include "dynlab/plot2d/plot2d.hpp"
 #endif
-#include "dynlab/version.hpp"
-
 #include "dynlab/dynamics/generated_chain.hpp"
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/version.hpp"
 
 namespace {
 
@@ -100,8 +99,10 @@ int plot(const Collector& c, const std::string& path) {
                                     n.front(), n.back(), la_y.back() / ne_y.back(), n.back());
   p.x.label = "n (links of a generated chain)";
   p.y = AxisOptions{"CPU time per τ(q, q̇, q̈) [µs]", {}, {}, Scale::log};
-  p.add("Newton–Euler, rne: O(n)", n, ne_y, SeriesStyle{series_color(0), Dash::solid, Marker::circle});
-  p.add("Lagrange, autodiff: O(n⁴)", n, la_y, SeriesStyle{series_color(1), Dash::dashed, Marker::square});
+  p.add("Newton–Euler, rne: O(n)", n, ne_y,
+        SeriesStyle{series_color(0), Dash::solid, Marker::circle});
+  p.add("Lagrange, autodiff: O(n⁴)", n, la_y,
+        SeriesStyle{series_color(1), Dash::dashed, Marker::square});
   p.legend = LegendPlace::top_left;
   save_figure(p, path, {440, 270});
   std::cerr << "dynlab-bench-cost: wrote " << path << "\n";

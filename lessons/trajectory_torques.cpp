@@ -5,14 +5,13 @@
 
 #include <algorithm>
 
+#include "commentary.hpp"
 #include "dynlab/cli/input_policy.hpp"
-
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/torque_terms.hpp"
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/util/number_format.hpp"
-#include "commentary.hpp"
 #include "lesson.hpp"
 
 using namespace dynlab;
@@ -20,7 +19,9 @@ using namespace dynlab;
 namespace {
 
 /// The worked example (dynlab/examples): the lecture's path, the courseware's clock.
-const examples::TimedTrajectory& example() { return examples::timed_trajectory(); }
+const examples::TimedTrajectory& example() {
+  return examples::timed_trajectory();
+}
 
 struct Args {
   cli::RobotOptions robot;
@@ -31,7 +32,9 @@ struct Args {
   bool json = false;
 };
 
-std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
+std::string typed(double value) {
+  return format_number(value, NumberStyle::shortest());
+}
 
 /// Every `every`-th row of m, and always the last one.
 MatX every_row(const MatX& m, int every) {
@@ -39,17 +42,19 @@ MatX every_row(const MatX& m, int every) {
   for (Eigen::Index k = 0; k < m.rows(); k += every) rows.push_back(k);
   if (rows.back() != m.rows() - 1) rows.push_back(m.rows() - 1);
   MatX out(static_cast<Eigen::Index>(rows.size()), m.cols());
-  for (std::size_t r = 0; r < rows.size(); ++r) out.row(static_cast<Eigen::Index>(r)) = m.row(rows[r]);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    out.row(static_cast<Eigen::Index>(r)) = m.row(rows[r]);
   return out;
 }
 
 std::vector<double> sweep_durations(const std::string& text) {
   if (text.empty()) return example().durations;
   std::vector<double> out;
-  const VecX v = cli::fixed_vector(text, static_cast<int>(std::count(text.begin(), text.end(), ',')) + 1,
-                                   "--durations");
+  const VecX v = cli::fixed_vector(
+      text, static_cast<int>(std::count(text.begin(), text.end(), ',')) + 1, "--durations");
   for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!(v(i) > 0)) throw cli::UsageError("--durations: every duration must be positive (seconds)");
+    if (!(v(i) > 0))
+      throw cli::UsageError("--durations: every duration must be positive (seconds)");
     out.push_back(v(i));
   }
   return out;
@@ -65,7 +70,10 @@ std::string peak_sentence(const Model& m, const PeakTorque& p) {
 }
 
 nlohmann::json peak_json(const PeakTorque& p) {
-  return {{"joint", p.joint + 1}, {"t", p.t}, {"tau", p.tau}, {"term", torque_term_name(p.term)},
+  return {{"joint", p.joint + 1},
+          {"t", p.t},
+          {"tau", p.tau},
+          {"term", torque_term_name(p.term)},
           {"term_value", p.term_value}};
 }
 
@@ -83,22 +91,28 @@ int run(const Args& a) {
 
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
-  doc = {{"lesson", "trajectory-torques"}, {"robot", m.robot().name}, {"duration", a.duration},
-         {"samples", a.samples}, {"t", cli::json_vector(t)}};
+  doc = {{"lesson", "trajectory-torques"},
+         {"robot", m.robot().name},
+         {"duration", a.duration},
+         {"samples", a.samples},
+         {"t", cli::json_vector(t)}};
   page.title("Lesson 7 — Torques along a real trajectory: the control signals");
   page.equation("τ(t) = M(q) q̈ + C(q, q̇) q̇ + G(q) + F(q̇)");
-  page.text(fmt::format("{} from {} to {} in {} s: jtraj(q0, q1, t), t = {} samples from 0 to {} s, so\n"
-                        "q̇ and q̈ are per second.\n  The path: {}.\n  The clock: {}.",
-                        m.robot().name, a.from, a.to, typed(a.duration), a.samples, typed(a.duration),
-                        example().path.note, example().timing.note));
+  page.text(
+      fmt::format("{} from {} to {} in {} s: jtraj(q0, q1, t), t = {} samples from 0 to {} s, so\n"
+                  "q̇ and q̈ are per second.\n  The path: {}.\n  The clock: {}.",
+                  m.robot().name, a.from, a.to, typed(a.duration), a.samples, typed(a.duration),
+                  example().path.note, example().timing.note));
 
   page.section(fmt::format("The motion, one sample in {} (and the last)", a.every));
-  page.text("  rows at t = " + format_row(every_row(t, a.every).transpose(), NumberStyle::shortest(), ", ") + " s");
+  page.text("  rows at t = " +
+            format_row(every_row(t, a.every).transpose(), NumberStyle::shortest(), ", ") + " s");
   page.matrix("q", every_row(tr.q, a.every), lesson::joint_units(m, "rad", "m"));
   page.matrix("q̇", every_row(tr.qd, a.every), lesson::joint_units(m, "rad/s", "m/s"));
   page.matrix("q̈", every_row(tr.qdd, a.every), lesson::joint_units(m, "rad/s²", "m/s²"));
 
-  page.section("The four terms at each sample (M by CRBA, C by Christoffel symbols, gravload, friction)");
+  page.section(
+      "The four terms at each sample (M by CRBA, C by Christoffel symbols, gravload, friction)");
   for (const TorqueTerm which : torque_term_order) {
     page.matrix(torque_term_symbol(which), every_row(terms.term(which), a.every), units);
     doc["terms"][torque_term_name(which)] = cli::json_rows(terms.term(which));
@@ -106,8 +120,9 @@ int run(const Args& a) {
   page.matrix("τ", every_row(terms.total, a.every), units);
   const MatX by_rne = rne_trajectory(m, tr.q, tr.qd, tr.qdd);
   const double gap = (terms.total - by_rne).cwiseAbs().maxCoeff();
-  page.text(fmt::format("  Their sum against one Newton-Euler pass, rne(q, q̇, q̈): largest difference {} {}.",
-                        format_number(gap, NumberStyle::significant(2)), units));
+  page.text(fmt::format(
+      "  Their sum against one Newton-Euler pass, rne(q, q̇, q̈): largest difference {} {}.",
+      format_number(gap, NumberStyle::significant(2)), units));
   doc["tau"] = cli::json_rows(terms.total);
   doc["rne_difference"] = gap;
 
@@ -116,8 +131,8 @@ int run(const Args& a) {
   doc["peak"] = peak_json(peak);
 
   page.section("The same path, faster and slower: M q̈ and C q̇ scale as 1/T², G does not");
-  page.text(fmt::format("  {:>8}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}   {}", "T [s]", "max|Mq̈|", "max|Cq̇|",
-                        "max|G|", "max|F|", "peak |τ|", "where, and its largest term"));
+  page.text(fmt::format("  {:>8}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}   {}", "T [s]", "max|Mq̈|",
+                        "max|Cq̇|", "max|G|", "max|F|", "peak |τ|", "where, and its largest term"));
   for (const double T : durations) {
     const TorqueTerms sweep = torque_terms(m, jtraj(q0, q1, VecX::LinSpaced(a.samples, 0.0, T)));
     const PeakTorque p = peak_torque(sweep);
@@ -133,30 +148,41 @@ int run(const Args& a) {
     page.text(row);
     doc["sweep"].push_back(entry);
   }
-  page.try_this(fmt::format("--duration {} makes the same path four times as fast: which term takes over?\n"
-                            "--from qz --to qn moves the wrist too; --durations 0.1,0.2,0.4 zooms in.",
-                            typed(a.duration / 4)));
+  page.try_this(
+      fmt::format("--duration {} makes the same path four times as fast: which term takes over?\n"
+                  "--from qz --to qn moves the wrist too; --durations 0.1,0.2,0.4 zooms in.",
+                  typed(a.duration / 4)));
   return page.finish();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app(fmt::format("Lesson 7: the joint torques along a timed trajectory, split into Mq̈, Cq̇, G and F, "
-                           "with the peak named.\nDefault: the lecture's jtraj({}, {}) of the {} over {} s.",
-                           example().from, example().to, example().robot, typed(example().duration)),
-               "lesson-trajectory-torques");
+  CLI::App app(
+      fmt::format(
+          "Lesson 7: the joint torques along a timed trajectory, split into Mq̈, Cq̇, G and F, "
+          "with the peak named.\nDefault: the lecture's jtraj({}, {}) of the {} over {} s.",
+          example().from, example().to, example().robot, typed(example().duration)),
+      "lesson-trajectory-torques");
   Args a;
   cli::add_robot_options(app, a.robot);
-  app.add_option("--from", a.from, "start pose: a named configuration or n numbers")->capture_default_str();
-  app.add_option("--to", a.to, "end pose: a named configuration or n numbers")->capture_default_str();
-  app.add_option("--duration", a.duration, "the motion's duration T in seconds")->capture_default_str();
-  app.add_option("--samples", a.samples, "samples from 0 to T")->capture_default_str()->check(CLI::Range(2, 10000));
-  app.add_option("--every", a.every, "print every N-th sample")->capture_default_str()->check(CLI::Range(1, 10000));
+  app.add_option("--from", a.from, "start pose: a named configuration or n numbers")
+      ->capture_default_str();
+  app.add_option("--to", a.to, "end pose: a named configuration or n numbers")
+      ->capture_default_str();
+  app.add_option("--duration", a.duration, "the motion's duration T in seconds")
+      ->capture_default_str();
+  app.add_option("--samples", a.samples, "samples from 0 to T")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 10000));
+  app.add_option("--every", a.every, "print every N-th sample")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
   app.add_option("--durations", a.durations,
                  fmt::format("the durations of the sweep, seconds (default {})", [] {
                    std::string s;
-                   for (const double d : example().durations) s += (s.empty() ? "" : ",") + typed(d);
+                   for (const double d : example().durations)
+                     s += (s.empty() ? "" : ",") + typed(d);
                    return s;
                  }()));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");

@@ -46,7 +46,8 @@ TEST_CASE("lesson-trajectory-torques: the terms and the peak are lib's", "[lesso
                        Catch::Contains("Try this"));
 }
 
-TEST_CASE("lesson-trajectory-torques: a shorter motion moves the peak to the inertial term", "[lessons][trajectory]") {
+TEST_CASE("lesson-trajectory-torques: a shorter motion moves the peak to the inertial term",
+          "[lessons][trajectory]") {
   const json j = json_of("lesson-trajectory-torques", "--durations 0.25,4");
   REQUIRE(j["sweep"].size() == 2);
   const json& fast = j["sweep"][0];
@@ -56,18 +57,21 @@ TEST_CASE("lesson-trajectory-torques: a shorter motion moves the peak to the ine
   // 16 times the duration, 1/256 of M q̈; the same G.
   CHECK(slow["max_abs"]["inertial"].get<double>() ==
         Approx(fast["max_abs"]["inertial"].get<double>() / 256).epsilon(1e-9));
-  CHECK(slow["max_abs"]["gravity"].get<double>() == Approx(fast["max_abs"]["gravity"].get<double>()).epsilon(1e-9));
+  CHECK(slow["max_abs"]["gravity"].get<double>() ==
+        Approx(fast["max_abs"]["gravity"].get<double>()).epsilon(1e-9));
   const json quick = json_of("lesson-trajectory-torques", "--duration 0.25");
-  CHECK(quick["peak"]["tau"].get<double>() == Approx(peak_torque(lib_terms(0.25)).tau).margin(1e-9));
+  CHECK(quick["peak"]["tau"].get<double>() ==
+        Approx(peak_torque(lib_terms(0.25)).tau).margin(1e-9));
 }
 
-TEST_CASE("lesson-trajectory-torques: --help, and bad input gives exit code 2", "[lessons][trajectory][errors]") {
+TEST_CASE("lesson-trajectory-torques: --help, and bad input gives exit code 2",
+          "[lessons][trajectory][errors]") {
   const auto help = run("lesson-trajectory-torques", "--help");
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("--duration") && Catch::Contains("--durations"));
   CHECK(run("lesson-trajectory-torques", "--version").exit_code == 0);
-  for (const char* bad : {"--duration 0", "--duration nan", "--durations 1,-2", "--from qx", "--to 1,2",
-                          "--samples 1", "--robot nosuch"}) {
+  for (const char* bad : {"--duration 0", "--duration nan", "--durations 1,-2", "--from qx",
+                          "--to 1,2", "--samples 1", "--robot nosuch"}) {
     INFO(bad);
     const auto r = run("lesson-trajectory-torques", bad);
     CHECK(r.exit_code == 2);
@@ -85,7 +89,9 @@ TEST_CASE("lesson-trajectory-torques fits a 100-column terminal", "[lessons][tra
     for (std::size_t i = 0; i < line.size(); ++i) {
       const auto c = static_cast<unsigned char>(line[i]);
       if ((c & 0xC0) == 0x80) continue;
-      if (c == 0xCC || (c == 0xCD && i + 1 < line.size() && static_cast<unsigned char>(line[i + 1]) < 0xB0)) continue;
+      if (c == 0xCC ||
+          (c == 0xCD && i + 1 < line.size() && static_cast<unsigned char>(line[i + 1]) < 0xB0))
+        continue;
       ++width;
     }
     INFO(line);

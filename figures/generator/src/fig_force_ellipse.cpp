@@ -21,9 +21,10 @@ FigurePtr fig_force_ellipse(Context&) {
   // Drawn at the tip in metres: the largest semi-axis as long as half the arm's reach.
   const double scale = 0.5 * (arm.l1 + arm.l2) / 2 / e.semi_axes(0);
   Diagram d;
-  d.title = fmt::format("Force ellipse at θ<sub>1</sub> = {}°, θ<sub>2</sub> = {}°: the tip forces that "
-                        "‖τ‖ ≤ 1 N·m balances",
-                        num(arm.theta(0) * 180 / M_PI, "%g"), num(arm.theta(1) * 180 / M_PI, "%g"));
+  d.title = fmt::format(
+      "Force ellipse at θ<sub>1</sub> = {}°, θ<sub>2</sub> = {}°: the tip forces that "
+      "‖τ‖ ≤ 1 N·m balances",
+      num(arm.theta(0) * 180 / M_PI, "%g"), num(arm.theta(1) * 180 / M_PI, "%g"));
   d.pivot(p.base).link(p.base, p.elbow).link(p.elbow, p.tip).joint(p.elbow);
   const Stroke outline{okabe_ito::blue, 1.6};
   const int segments = 96;

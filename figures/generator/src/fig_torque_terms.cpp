@@ -24,10 +24,14 @@ constexpr std::array<TorqueTerm, 4> stack_order{TorqueTerm::gravity, TorqueTerm:
 
 std::string term_markup(TorqueTerm term) {
   switch (term) {
-    case TorqueTerm::inertial: return "M(q)q̈";
-    case TorqueTerm::coriolis: return "C(q,q̇)q̇";
-    case TorqueTerm::gravity: return "G(q)";
-    case TorqueTerm::friction: return "F(q̇)";
+    case TorqueTerm::inertial:
+      return "M(q)q̈";
+    case TorqueTerm::coriolis:
+      return "C(q,q̇)q̇";
+    case TorqueTerm::gravity:
+      return "G(q)";
+    case TorqueTerm::friction:
+      return "F(q̇)";
   }
   return "";
 }
@@ -62,8 +66,10 @@ LinePlot joint_panel(const TorqueTerms& terms, int joint, const PeakTorque& peak
                                last ? Dash::solid : Dash::dashed, Marker::none, last ? 1.6 : 1.4});
   }
   if (peak.joint == joint) {  // a drop line from the axis to the peak, and the peak itself
-    plot.add("", {peak.t, peak.t}, {0.0, peak.tau}, SeriesStyle{okabe_ito::vermillion, Dash::dotted});
-    plot.add("peak", {peak.t}, {peak.tau}, SeriesStyle{okabe_ito::vermillion, Dash::solid, Marker::diamond, 0, false});
+    plot.add("", {peak.t, peak.t}, {0.0, peak.tau},
+             SeriesStyle{okabe_ito::vermillion, Dash::dotted});
+    plot.add("peak", {peak.t}, {peak.tau},
+             SeriesStyle{okabe_ito::vermillion, Dash::solid, Marker::diamond, 0, false});
   }
   // Every panel has the same legend beside it, so that their time axes line up.
   plot.legend = legend ? LegendPlace::outside_right : LegendPlace::none;
@@ -75,7 +81,8 @@ LinePlot joint_panel(const TorqueTerms& terms, int joint, const PeakTorque& peak
 FigurePtr fig_torque_terms(Context& ctx) {
   const examples::TimedTrajectory& e = examples::timed_trajectory();
   const Model& robot = session_robot(ctx);
-  const Trajectory tr = jtraj(session_config(ctx, e.from), session_config(ctx, e.to), e.times(e.duration));
+  const Trajectory tr =
+      jtraj(session_config(ctx, e.from), session_config(ctx, e.to), e.times(e.duration));
   const TorqueTerms terms = torque_terms(robot, tr);
   const PeakTorque peak = peak_torque(terms);
   const std::vector<int> joints = drawn_joints(terms);
@@ -85,7 +92,8 @@ FigurePtr fig_torque_terms(Context& ctx) {
   };
   panels.title = fmt::format("τ(t) along jtraj({}, {}) over {} s, {}: stacked G + F + Mq̈ + Cq̇",
                              name(e.from), name(e.to), num(e.duration, "%g"), robot_title(ctx));
-  for (std::size_t k = 0; k < joints.size(); ++k) panels.add(joint_panel(terms, joints[k], peak, true));
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    panels.add(joint_panel(terms, joints[k], peak, true));
   return std::make_shared<Panels>(std::move(panels));
 }
 

@@ -41,7 +41,8 @@ ForceEllipsoid force_ellipsoid(const Model& model, const VecX& q) {
 }
 
 ForceEllipse2 planar_2r_force_ellipse(double l1, double l2, const Eigen::Vector2d& theta) {
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(planar_2r_jacobian(l1, l2, theta), Eigen::ComputeFullU);
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(planar_2r_jacobian(l1, l2, theta),
+                                              Eigen::ComputeFullU);
   const Eigen::Vector2d s = reciprocal(Eigen::Vector2d(svd.singularValues()));
   ForceEllipse2 out;
   out.axes.col(0) = svd.matrixU().col(1);

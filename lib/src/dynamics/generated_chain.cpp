@@ -14,7 +14,9 @@ Robot generated_chain(int n, unsigned seed) {
   if (n < 1 || n > max_joints)
     throw std::invalid_argument("generated_chain: n must be 1.." + std::to_string(max_joints));
   std::mt19937 rng(seed);
-  auto uniform = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   const double twists[3] = {0.0, M_PI / 2, -M_PI / 2};
   const double width = 0.06;  // m, the boxes' cross-section
   Robot robot;

@@ -9,7 +9,8 @@
 
 namespace dynlab {
 
-VecX statics_on_link(const Model& model, const VecX& q, int k, const Vec3& point, const Vec6& wrench) {
+VecX statics_on_link(const Model& model, const VecX& q, int k, const Vec3& point,
+                     const Vec6& wrench) {
   if (k < 0 || k >= model.n())
     throw std::invalid_argument("statics_on_link: link " + std::to_string(k) + " is not 0.." +
                                 std::to_string(model.n() - 1));

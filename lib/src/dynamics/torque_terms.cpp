@@ -13,30 +13,42 @@ namespace dynlab {
 
 std::string torque_term_symbol(TorqueTerm term) {
   switch (term) {
-    case TorqueTerm::inertial: return "M(q)q̈";
-    case TorqueTerm::coriolis: return "C(q,q̇)q̇";
-    case TorqueTerm::gravity: return "G(q)";
-    case TorqueTerm::friction: return "F(q̇)";
+    case TorqueTerm::inertial:
+      return "M(q)q̈";
+    case TorqueTerm::coriolis:
+      return "C(q,q̇)q̇";
+    case TorqueTerm::gravity:
+      return "G(q)";
+    case TorqueTerm::friction:
+      return "F(q̇)";
   }
   return "";
 }
 
 std::string torque_term_name(TorqueTerm term) {
   switch (term) {
-    case TorqueTerm::inertial: return "inertial";
-    case TorqueTerm::coriolis: return "Coriolis and centripetal";
-    case TorqueTerm::gravity: return "gravity";
-    case TorqueTerm::friction: return "friction";
+    case TorqueTerm::inertial:
+      return "inertial";
+    case TorqueTerm::coriolis:
+      return "Coriolis and centripetal";
+    case TorqueTerm::gravity:
+      return "gravity";
+    case TorqueTerm::friction:
+      return "friction";
   }
   return "";
 }
 
 const MatX& TorqueTerms::term(TorqueTerm which) const {
   switch (which) {
-    case TorqueTerm::inertial: return inertial;
-    case TorqueTerm::coriolis: return coriolis;
-    case TorqueTerm::gravity: return gravity;
-    case TorqueTerm::friction: break;
+    case TorqueTerm::inertial:
+      return inertial;
+    case TorqueTerm::coriolis:
+      return coriolis;
+    case TorqueTerm::gravity:
+      return gravity;
+    case TorqueTerm::friction:
+      break;
   }
   return friction;
 }

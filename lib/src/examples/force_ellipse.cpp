@@ -11,7 +11,8 @@ const ForceEllipseArm& force_ellipse_arm() {
     e.l1 = statics_arm().l1;
     e.l2 = statics_arm().l2;
     e.theta = Eigen::Vector2d(M_PI / 6, M_PI / 2);
-    e.pose = {Source::ours, "the lecture's pose is singular; 30° and 90° are the courseware's choice"};
+    e.pose = {Source::ours,
+              "the lecture's pose is singular; 30° and 90° are the courseware's choice"};
     return e;
   }();
   return example;

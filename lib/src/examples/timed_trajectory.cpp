@@ -3,7 +3,9 @@
 
 namespace dynlab::examples {
 
-VecX TimedTrajectory::times(double seconds) const { return VecX::LinSpaced(samples, 0.0, seconds); }
+VecX TimedTrajectory::times(double seconds) const {
+  return VecX::LinSpaced(samples, 0.0, seconds);
+}
 
 const TimedTrajectory& timed_trajectory() {
   static const TimedTrajectory example = [] {
@@ -16,8 +18,9 @@ const TimedTrajectory& timed_trajectory() {
     e.samples = 51;
     e.durations = {0.25, 0.5, 1.0, 2.0, 4.0};
     e.path = session.provenance;
-    e.timing = {Source::ours,
-                "the lecture's jtraj(qz, qr, 10) has none; the durations are the courseware's choice"};
+    e.timing = {
+        Source::ours,
+        "the lecture's jtraj(qz, qr, 10) has none; the durations are the courseware's choice"};
     return e;
   }();
   return example;

@@ -1,6 +1,7 @@
+#include "dynlab/dynamics/generated_chain.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "dynlab/dynamics/generated_chain.hpp"
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/model/diagnostics.hpp"
@@ -22,11 +23,14 @@ TEST_CASE("generated chains are valid robots, the same for the same seed", "[gen
   CHECK_THROWS_AS(generated_chain(max_joints + 1, 1), std::invalid_argument);
 }
 
-TEST_CASE("on every generated chain Newton-Euler and Lagrange give the same torques", "[generated_chain]") {
+TEST_CASE("on every generated chain Newton-Euler and Lagrange give the same torques",
+          "[generated_chain]") {
   for (int n = 2; n <= 12; ++n) {
     INFO("n = " << n);
     const Model chain(generated_chain(n, 3));
-    const VecX q = test::random_q(chain, 1), qd = test::random_vector(n, 1, 2), qdd = test::random_vector(n, 1, 3);
-    CHECK_CLOSE(rne(chain, q, qd, qdd), lagrange_inverse_dynamics(chain, q, qd, qdd), (test::Tolerance{1e-9, 1e-9}));
+    const VecX q = test::random_q(chain, 1), qd = test::random_vector(n, 1, 2),
+               qdd = test::random_vector(n, 1, 3);
+    CHECK_CLOSE(rne(chain, q, qd, qdd), lagrange_inverse_dynamics(chain, q, qd, qdd),
+                (test::Tolerance{1e-9, 1e-9}));
   }
 }

@@ -1,7 +1,8 @@
+#include "dynlab/dynamics/max_payload.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "dynlab/dynamics/gravity.hpp"
-#include "dynlab/dynamics/max_payload.hpp"
 #include "dynlab/model/robot.hpp"
 #include "test_support.hpp"
 
@@ -20,7 +21,8 @@ Model holding(const Model& m, double mass) {
 
 }  // namespace
 
-TEST_CASE("the largest payload puts its joint at the bound, as gravload of the loaded arm says", "[max_payload]") {
+TEST_CASE("the largest payload puts its joint at the bound, as gravload of the loaded arm says",
+          "[max_payload]") {
   const Model& puma = test::model("puma560");
   const VecX q = *puma.robot().configuration("qn");
   // Bounds above the arm's own gravity load (3 times |G| plus a margin) so a payload is feasible.
@@ -43,5 +45,6 @@ TEST_CASE("the largest payload puts its joint at the bound, as gravload of the l
 TEST_CASE("max_payload refuses bounds the arm's own weight already breaks", "[max_payload]") {
   const Model& puma = test::model("puma560");
   const VecX q = *puma.robot().configuration("qn");
-  CHECK_THROWS_AS(max_payload(puma, q, TorqueBounds::symmetric(VecX::Constant(6, 1.0))), std::invalid_argument);
+  CHECK_THROWS_AS(max_payload(puma, q, TorqueBounds::symmetric(VecX::Constant(6, 1.0))),
+                  std::invalid_argument);
 }

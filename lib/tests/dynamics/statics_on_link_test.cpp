@@ -1,8 +1,9 @@
+#include "dynlab/dynamics/statics_on_link.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/statics.hpp"
-#include "dynlab/dynamics/statics_on_link.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -14,7 +15,8 @@ TEST_CASE("a wrench at the tool point of the last link is statics()'s", "[static
     INFO(name);
     const VecX q = test::random_q(m, 4);
     const Vec6 W = test::random_vector(6, 20, 5);
-    CHECK_CLOSE(statics_on_link(m, q, m.n() - 1, r.tool.p, W), statics(m, q, W), (test::Tolerance{1e-10, 1e-10}));
+    CHECK_CLOSE(statics_on_link(m, q, m.n() - 1, r.tool.p, W), statics(m, q, W),
+                (test::Tolerance{1e-10, 1e-10}));
   }
 }
 
@@ -48,5 +50,6 @@ TEST_CASE("statics_on_link refuses a link out of range", "[statics_on_link]") {
   const VecX q = VecX::Zero(6);
   CHECK_THROWS_AS(statics_on_link(puma, q, 6, Vec3::Zero(), Vec6::Zero()), std::invalid_argument);
   CHECK_THROWS_AS(statics_on_link(puma, q, -1, Vec3::Zero(), Vec6::Zero()), std::invalid_argument);
-  CHECK_THROWS_AS(statics_on_link(puma, VecX::Zero(5), 0, Vec3::Zero(), Vec6::Zero()), std::invalid_argument);
+  CHECK_THROWS_AS(statics_on_link(puma, VecX::Zero(5), 0, Vec3::Zero(), Vec6::Zero()),
+                  std::invalid_argument);
 }

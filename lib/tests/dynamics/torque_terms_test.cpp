@@ -1,8 +1,9 @@
+#include "dynlab/dynamics/torque_terms.hpp"
+
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "dynlab/dynamics/newton_euler.hpp"
-#include "dynlab/dynamics/torque_terms.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -19,7 +20,8 @@ Trajectory lecture_motion(double duration, int samples) {
 /// A motion of every joint, with boundary velocities, so that every term is non-zero.
 Trajectory random_motion(const Model& m, unsigned seed) {
   return jtraj(test::random_q(m, seed), test::random_q(m, seed + 1), VecX::LinSpaced(25, 0.0, 1.5),
-               test::random_vector(m.n(), 0.5, seed + 2), test::random_vector(m.n(), 0.5, seed + 3));
+               test::random_vector(m.n(), 0.5, seed + 2),
+               test::random_vector(m.n(), 0.5, seed + 3));
 }
 
 }  // namespace
@@ -32,7 +34,8 @@ TEST_CASE("the four terms sum to rne along the trajectory", "[torque_terms]") {
       const TorqueTerms terms = torque_terms(m, tr);
       INFO(name << " seed " << seed);
       // CRBA, the Coriolis matrix, gravload and friction against one Newton-Euler pass.
-      CHECK_CLOSE(terms.total, rne_trajectory(m, tr.q, tr.qd, tr.qdd), (test::Tolerance{1e-9, 1e-9}));
+      CHECK_CLOSE(terms.total, rne_trajectory(m, tr.q, tr.qd, tr.qdd),
+                  (test::Tolerance{1e-9, 1e-9}));
       CHECK(terms.inertial.cwiseAbs().maxCoeff() > 1e-3);
       CHECK(terms.coriolis.cwiseAbs().maxCoeff() > 1e-3);
       if (std::string(name) == "puma560")  // twolink has no friction
@@ -54,7 +57,9 @@ TEST_CASE("each term is its own part of rne", "[torque_terms]") {
   CHECK_CLOSE(terms.gravity, rne_trajectory(m, tr.q, Z, Z, no_friction), tol);
   CHECK_CLOSE(terms.inertial, rne_trajectory(m, tr.q, Z, tr.qdd, moving_only), tol);
   CHECK_CLOSE(terms.coriolis, rne_trajectory(m, tr.q, tr.qd, Z, moving_only), tol);
-  CHECK_CLOSE(terms.friction, rne_trajectory(m, tr.q, tr.qd, Z) - rne_trajectory(m, tr.q, tr.qd, Z, no_friction), tol);
+  CHECK_CLOSE(terms.friction,
+              rne_trajectory(m, tr.q, tr.qd, Z) - rne_trajectory(m, tr.q, tr.qd, Z, no_friction),
+              tol);
 }
 
 TEST_CASE("a row of the terms depends on its sample alone", "[torque_terms]") {
@@ -80,7 +85,8 @@ TEST_CASE("a row of the terms depends on its sample alone", "[torque_terms]") {
   }
 }
 
-TEST_CASE("twice the duration: the same poses, a quarter of M q̈ and C q̇, the same G", "[torque_terms]") {
+TEST_CASE("twice the duration: the same poses, a quarter of M q̈ and C q̇, the same G",
+          "[torque_terms]") {
   const Model& m = test::model("puma560");
   const TorqueTerms fast = torque_terms(m, lecture_motion(1.0, 21));
   const TorqueTerms slow = torque_terms(m, lecture_motion(2.0, 21));

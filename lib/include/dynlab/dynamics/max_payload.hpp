@@ -15,7 +15,7 @@ namespace dynlab {
 struct PayloadLimit {
   double mass = 0;          ///< kg; +inf if no joint bounds it (e.g. the weight along a joint axis)
   int limiting_joint = -1;  ///< 0-based, −1 when unbounded
-  VecX tau;                 ///< the torques at the limit, G(q) + holding the payload (empty if unbounded)
+  VecX tau;  ///< the torques at the limit, G(q) + holding the payload (empty if unbounded)
 };
 
 /// A point mass at the tool point, at rest. Throws std::invalid_argument as max_static_force does

@@ -14,6 +14,7 @@ namespace dynlab {
 /// τ (n values) for the wrench W = [F; M] (world frame, M about the point) at `point` given in
 /// link k's own frame (the toolbox's DH frame k, where the link's COM r is given; k is 0-based).
 /// Throws std::invalid_argument for k out of range or a wrong size of q.
-VecX statics_on_link(const Model& model, const VecX& q, int k, const Vec3& point, const Vec6& wrench);
+VecX statics_on_link(const Model& model, const VecX& q, int k, const Vec3& point,
+                     const Vec6& wrench);
 
 }  // namespace dynlab

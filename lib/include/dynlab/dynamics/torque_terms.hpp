@@ -31,12 +31,12 @@ std::string torque_term_name(TorqueTerm term);
 
 /// Every term at every sample: M x n each (one row per sample, as Trajectory).
 struct TorqueTerms {
-  VecX t;                  ///< the trajectory's times
-  MatX inertial;           ///< M(q) q̈, motor inertia included
-  MatX coriolis;           ///< C(q, q̇) q̇
-  MatX gravity;            ///< G(q)
-  MatX friction;           ///< F(q̇) = −τ_f (the torque the motor spends against friction)
-  MatX total;              ///< the sum of the four, τ(t)
+  VecX t;         ///< the trajectory's times
+  MatX inertial;  ///< M(q) q̈, motor inertia included
+  MatX coriolis;  ///< C(q, q̇) q̇
+  MatX gravity;   ///< G(q)
+  MatX friction;  ///< F(q̇) = −τ_f (the torque the motor spends against friction)
+  MatX total;     ///< the sum of the four, τ(t)
   const MatX& term(TorqueTerm which) const;
 };
 
@@ -47,10 +47,10 @@ TorqueTerms torque_terms(const Model& model, const Trajectory& tr);
 /// The largest |τ| over every sample and joint, and the term that contributes most to it (the
 /// largest term in the direction of τ).
 struct PeakTorque {
-  Eigen::Index sample = 0;  ///< row of the trajectory
-  int joint = 0;            ///< 0-based
-  double t = 0;             ///< its time
-  double tau = 0;           ///< τ there (signed)
+  Eigen::Index sample = 0;                ///< row of the trajectory
+  int joint = 0;                          ///< 0-based
+  double t = 0;                           ///< its time
+  double tau = 0;                         ///< τ there (signed)
   TorqueTerm term = TorqueTerm::gravity;  ///< the dominant term
   double term_value = 0;                  ///< that term's value there (signed)
 };

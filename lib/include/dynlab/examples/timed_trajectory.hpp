@@ -17,11 +17,11 @@
 namespace dynlab::examples {
 
 struct TimedTrajectory {
-  std::string robot, from, to;     ///< the toolbox session's robot and its jtraj's poses
-  double duration = 0;             ///< s, the lesson's and the figure's motion
-  int samples = 0;                 ///< points from 0 to duration
-  std::vector<double> durations;   ///< s, the sweep that shows how the peak moves with duration
-  Provenance path, timing;         ///< where the poses and where the durations come from
+  std::string robot, from, to;    ///< the toolbox session's robot and its jtraj's poses
+  double duration = 0;            ///< s, the lesson's and the figure's motion
+  int samples = 0;                ///< points from 0 to duration
+  std::vector<double> durations;  ///< s, the sweep that shows how the peak moves with duration
+  Provenance path, timing;        ///< where the poses and where the durations come from
   /// `samples` times from 0 to `seconds`.
   VecX times(double seconds) const;
 };
