@@ -79,7 +79,13 @@ file(GLOB grader_sources CONFIGURE_DEPENDS grader/src/*.cpp)
 add_library(dynlab_grader STATIC ${grader_sources})
 target_include_directories(dynlab_grader PUBLIC grader/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dynlab_grader PUBLIC dynlab::dynlab nlohmann_json::nlohmann_json
-                      PRIVATE dynlab_examples dynlab_plot2d dynlab_render3d dynlab_html pugixml::pugixml fmt::fmt PkgConfig::LIBARCHIVE dynlab_warnings)
+                      PRIVATE dynlab_examples dynlab_plot2d dynlab_html pugixml::pugixml fmt::fmt PkgConfig::LIBARCHIVE dynlab_warnings)
+if(TARGET dynlab_render3d)  # DYNLAB_RENDER3D=OFF (no OSMesa): report pictures are 2D side views
+  target_link_libraries(dynlab_grader PRIVATE dynlab_render3d)
+  target_compile_definitions(dynlab_grader PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=1)
+else()
+  target_compile_definitions(dynlab_grader PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=0)
+endif()
 add_dependencies(dynlab_grader ${harness_targets} grader_pch)
 if(TARGET dynlab_ethics)  # the ethics assignment (the ethics room comes before this one)
   target_link_libraries(dynlab_grader PRIVATE dynlab_ethics)
@@ -104,7 +110,7 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/samples/.written
                    DEPENDS make-samples ${sample_sources} ${sample_solutions}
                    COMMENT "Writing the sample submissions (build/samples)" VERBATIM)
 add_custom_target(samples ALL DEPENDS ${CMAKE_BINARY_DIR}/samples/.written)
-foreach(name ${DYNLAB_ASSIGNMENTS})
+foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
   add_dependencies(make-cases harness-${name}-solution)
   add_dependencies(grade harness-${name}-solution)
 endforeach()

@@ -49,6 +49,10 @@ if(dynlab_need_2d)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo cairo-pdf cairo-svg cairo-png)
   pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET GLOBAL pangocairo)
 endif()
-if(dynlab_need_3d)
+# OFF: no render3d (Mesa 25.1 and later no longer ship OSMesa). Only the grader's image builds
+# without it (the figures generator, the workbook and the lessons need it); the grader's reports
+# draw the robot as a 2D side view instead.
+option(DYNLAB_RENDER3D "Build figures/render3d on OSMesa; OFF for a grader image without OSMesa" ON)
+if(dynlab_need_3d AND DYNLAB_RENDER3D)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 endif()

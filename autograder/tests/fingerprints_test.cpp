@@ -4,6 +4,8 @@
 // single-mistake claim. Each assignment's variants are built once for the whole test binary.
 // Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
 // term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <map>
@@ -16,6 +18,7 @@
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
+#include "dynlab/util/files.hpp"
 
 using namespace dynlab::grader;
 namespace fs = std::filesystem;
@@ -142,4 +145,43 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     for (const Fingerprint& f : fingerprints(a))
       if (f.name != "gravity-sign" && f.name != "missing-centripetal") CHECK(details.find(f.message) == std::string::npos);
   }
+}
+
+TEST_CASE("the known mistakes' outputs, saved once, diagnose without building a variant", "[fingerprints]") {
+  const Assignment& a = find_assignment("statics");
+  const std::vector<Fingerprint> variants = fingerprints(a);
+  REQUIRE(variants.size() >= 2);
+  const CaseSet visible = case_set(a, "visible");
+  const Case& c = visible.cases.front();
+  // A file as save() writes it, but with made-up outputs for the first variant: a match can come
+  // only from the file, since the variant itself, if built and run, would give its own outputs.
+  json made_up = c.expected;
+  for (auto& [key, value] : made_up.items())
+    if (value.is_array())
+      for (json& x : value) x = x.get<double>() + 1000;
+  json names = json::array();
+  for (const Fingerprint& f : variants) names.push_back(f.name);
+  const json file = {{"assignment", a.name},
+                     {"variants", names},
+                     {"outputs", {{{"variant", variants[0].name}, {"function", c.function}, {"case", c.id}, {"outputs", made_up}}}}};
+  const fs::path path = fs::temp_directory_path() / ("dynlab-known-mistakes-" + std::to_string(::getpid()) + ".json");
+  dynlab::write_file_atomically(path.string(), file.dump());
+  FingerprintCache cache(a, test_limits());
+  cache.load(path.string());
+  const auto found = cache.matches(c, made_up);
+  REQUIRE(found.size() == 1);
+  CHECK(found[0]->name == variants[0].name);
+  CHECK(cache.matches(c, c.expected).empty());  // the right answer is no mistake
+  SECTION("a file for other variants, or another assignment, is refused naming the file") {
+    json other = file;
+    other["variants"] = json::array({"no-such-variant"});
+    dynlab::write_file_atomically(path.string(), other.dump());
+    FingerprintCache fresh(a, test_limits());
+    CHECK_THROWS_WITH(fresh.load(path.string()), Catch::Contains(path.string()) && Catch::Contains("other variants"));
+    other = file;
+    other["assignment"] = "newton-euler";
+    dynlab::write_file_atomically(path.string(), other.dump());
+    CHECK_THROWS_WITH(fresh.load(path.string()), Catch::Contains("not the variants' outputs for statics"));
+  }
+  fs::remove(path);
 }

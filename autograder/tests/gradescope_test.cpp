@@ -1,7 +1,11 @@
 // grade package --gradescope: the zip is unpacked into a temporary root that stands for
 // Gradescope's /autograder (DYNLAB_AUTOGRADER_ROOT), setup.sh builds the grader there from the
 // zip's sources alone, and run_autograder grades a submission into results/results.json, which
-// must hold only what Gradescope's specification documents, with its visibility values.
+// must hold only what Gradescope's specification documents, with its visibility values, the
+// terminal's feedback as markdown and the diagnosis ids as tags. The package carries only its own
+// model answer, and setup.sh computes the known mistakes' outputs once. Apart from the one image:
+// setup.sh on Ubuntu 22.04's CMake refuses with a sentence, and a report graded without OSMesa
+// draws the robot in 2D.
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +18,8 @@
 #include <set>
 #include <sstream>
 
+#include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/fingerprints.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -143,7 +149,11 @@ TEST_CASE("gradescope: the package unpacks, sets up and grades end to end", "[gr
       CHECK(name.rfind("build", 0) != 0);
       CHECK(name.find("cases/newton-euler") == std::string::npos);
       CHECK(name.rfind("workbook/", 0) != 0);
+      // the model answer of this assignment only (the others' would be readable to its students' graders)
+      if (name.rfind("solutions/", 0) == 0 && name.find('/', 10) != std::string::npos)
+        CHECK(name.rfind("solutions/statics/", 0) == 0);
     }
+    CHECK(listed("solutions/statics/statics.cpp"));
     for (const char* script : {"setup.sh", "run_autograder"}) {
       const auto perms = fs::status(image().root / "source" / script).permissions();
       CHECK((perms & fs::perms::owner_exec) != fs::perms::none);
@@ -160,6 +170,9 @@ TEST_CASE("gradescope: the package unpacks, sets up and grades end to end", "[gr
     REQUIRE(::stat((image().root / "source" / "autograder" / "cases").c_str(), &cases) == 0);
     REQUIRE(::stat((image().root / "source" / "lib" / "include").c_str(), &headers) == 0);
     CHECK((cases.st_mode & 077) == 0);        // nobody cannot even list them
+    struct stat known {};  // the known mistakes' outputs on the hidden cases too
+    REQUIRE(::stat((image().root / "source" / "build" / "known-mistakes.json").c_str(), &known) == 0);
+    CHECK((known.st_mode & 077) == 0);
     CHECK((headers.st_mode & 005) == 005);    // the compiler, as nobody, reads the toolchain
   }
   {  // run_autograder grades the model answer, with and without bubblewrap
@@ -171,6 +184,34 @@ TEST_CASE("gradescope: the package unpacks, sets up and grades end to end", "[gr
       CHECK(r["score"].get<double>() == Approx(total_max(r)).margin(1e-9));
       CHECK(r["score"].get<double>() > 0);
     }
+  }
+  {  // a known mistake: the terminal's feedback as markdown, and its diagnosis as tags
+    const dynlab::grader::Assignment& statics = dynlab::grader::find_assignment("statics");
+    const auto variants = dynlab::grader::fingerprints(statics);
+    const auto variant = std::find_if(variants.begin(), variants.end(),
+                                      [](const auto& f) { return f.name == "j-not-transpose"; });
+    REQUIRE(variant != variants.end());
+    const fs::path submission = image().dir / "j-not-transpose";
+    dynlab::grader::write_variant(statics, *variant, submission.string());
+    const json r = image().grade(submission);
+    for (const std::string& p : gradescope_problems(r)) UNSCOPED_INFO(p);
+    CHECK(gradescope_problems(r).empty());
+    CHECK(r["output_format"] == "md");
+    CHECK_THAT(r["output"].get<std::string>(), Catch::Contains("Likely mistake: " + variant->message) &&
+                                                   Catch::Contains("```text") && !Catch::Contains("see the report"));
+    int diagnosed = 0;
+    for (const json& t : r["tests"]) {
+      INFO(t.dump());
+      if (t["status"] == "passed") {
+        CHECK_FALSE(t.contains("tags"));
+        continue;
+      }
+      REQUIRE(t.contains("tags"));
+      const auto tags = t["tags"].get<std::vector<std::string>>();
+      CHECK(std::find(tags.begin(), tags.end(), "first-wrong:tau") != tags.end());
+      diagnosed += std::find(tags.begin(), tags.end(), "mistake:j-not-transpose") != tags.end();
+    }
+    CHECK(diagnosed > 0);
   }
   {  // the unfinished stub gets zero, the hidden cases shown after the due date
     const json r = image().grade(fs::path(DYNLAB_SOURCE_DIR) / "exercises" / "statics");
@@ -184,6 +225,59 @@ TEST_CASE("gradescope: the package unpacks, sets up and grades end to end", "[gr
     }
     CHECK(hidden > 0);
   }
+}
+
+TEST_CASE("gradescope: setup.sh refuses Ubuntu 22.04's CMake 3.22 with a sentence, before building", "[gradescope]") {
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-gradescope-2204-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path root = dir / "autograder", fake = dir / "ubuntu-22.04-bin", zip = dir / "autograder.zip";
+  fs::create_directories(root / "source");
+  fs::create_directories(fake);
+  {  // the cmake of Ubuntu 22.04 (3.22.1): it answers --version, and anything else is a failure
+    std::ofstream script(fake / "cmake");
+    script << "#!/bin/sh\n[ \"$1\" = --version ] && { echo 'cmake version 3.22.1'; exit 0; }\n"
+              "echo \"fake cmake 3.22 was asked to $*\"; exit 99\n";
+  }
+  fs::permissions(fake / "cmake", fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
+  REQUIRE(run("grade", "package --gradescope statics --out " + zip.string()).exit_code == 0);
+  REQUIRE(shell("unzip -q " + zip.string() + " -d " + (root / "source").string(), root) == 0);
+  std::ifstream lists(fs::path(DYNLAB_SOURCE_DIR) / "CMakeLists.txt");
+  std::string first_line;
+  std::getline(lists, first_line);  // cmake_minimum_required(VERSION x.y): the version asked for
+  const std::string needed = first_line.substr(first_line.find("VERSION ") + 8, first_line.find(')') - first_line.find("VERSION ") - 8);
+  std::string log;
+  const int status = shell("PATH=" + fake.string() + ":$PATH bash " + (root / "source" / "setup.sh").string(), root, &log);
+  INFO(log);
+  CHECK(status != 0);
+  CHECK_THAT(log, Catch::Contains("CMake 3.22.1") && Catch::Contains("needs CMake " + needed + " or newer") &&
+                      Catch::Contains("Ubuntu 24.04") && !Catch::Contains("fake cmake 3.22 was asked"));
+  CHECK_FALSE(fs::exists(root / "source" / "build"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("gradescope: without OSMesa the report draws the robot in 2D and says so", "[gradescope]") {
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-no-osmesa-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const dynlab::grader::Assignment& ne = dynlab::grader::find_assignment("newton-euler");
+  const auto variants = dynlab::grader::fingerprints(ne);
+  const auto variant = std::find_if(variants.begin(), variants.end(), [](const auto& f) { return f.name == "gravity-sign"; });
+  REQUIRE(variant != variants.end());
+  dynlab::grader::write_variant(ne, *variant, (dir / "submission").string());
+  std::string log;
+  const int status = shell("DYNLAB_RENDER3D=off " + std::string(DYNLAB_BINARY_DIR) +
+                               "/bin/grade --assignment newton-euler --cases visible --quiet --submission " +
+                               (dir / "submission").string() + " --out " + (dir / "out").string(),
+                           dir / "root", &log);
+  INFO(log);
+  REQUIRE(status == 0);
+  std::ifstream in(dir / "out" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t note = html.find("the 3D renderer (OSMesa) is not available");
+  REQUIRE(note != std::string::npos);
+  const std::size_t picture = html.rfind("<img", note);
+  REQUIRE(picture != std::string::npos);
+  CHECK_THAT(html.substr(picture, 200), Catch::Contains("the robot at this case"));
+  fs::remove_all(dir);
 }
 
 TEST_CASE("gradescope: an unknown assignment is refused with exit code 2", "[gradescope]") {

@@ -16,6 +16,7 @@
 #include "dynlab/grader/batch.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/ethics_assignment.hpp"
+#include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/gradescope_package.hpp"
 #include "dynlab/grader/report.hpp"
@@ -35,6 +36,7 @@ struct Args {
   int jobs = 1;
   bool force = false;
   std::string gradescope;  ///< with the package subcommand: the assignment to package
+  std::string write_variant_outputs, variant_outputs;  ///< the known mistakes' outputs: written once, then read
 };
 
 /// --out of a grading run, before any work: a new path or a folder, whose results.json and
@@ -215,6 +217,18 @@ int run(const Args& args) {
   options.limits.cpu_seconds = args.cpu;
   options.limits.wall_seconds = args.wall;
   options.budget_seconds = args.budget;
+  FingerprintCache variants(*a, options.limits);
+  if (!args.write_variant_outputs.empty()) {  // an image's setup: build and run the known mistakes once
+    variants.save(sets, args.write_variant_outputs);
+    if (!args.quiet)
+      std::cout << fmt::format("{}: the outputs of {} known mistakes on the cases ({}) are in {}\n", a->name,
+                               fingerprints(*a).size(), which, args.write_variant_outputs);
+    return 0;
+  }
+  if (!args.variant_outputs.empty()) {
+    variants.load(args.variant_outputs);
+    options.fingerprints = &variants;
+  }
   const std::string out = args.out.empty() ? "grade-out/" + a->name : args.out;
   check_out_folder(out);  // before the build and the cases, not after them
   const GradeResult result = grade_submission(*a, fs::absolute(submission).string(), sets, options);
@@ -283,6 +297,12 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", a.jobs, "with --batch: students graded in parallel")->capture_default_str();
   app.add_flag("--force", a.force, "with --batch: regrade students already graded");
   app.add_flag("--quiet", a.quiet, "print nothing; only write the files");
+  app.add_option("--write-variant-outputs", a.write_variant_outputs,
+                 "build the known mistakes, run them on the cases and write their outputs to FILE (no grading)");
+  app.add_option("--variant-outputs", a.variant_outputs,
+                 "the known mistakes' outputs from --write-variant-outputs: a failing submission is diagnosed "
+                 "without building them")
+      ->check(CLI::ExistingFile);
   CLI::App* package = app.add_subcommand(
       "package", "write the zip Gradescope's autograder takes: setup.sh, run_autograder and the grader's sources");
   package->add_option("--gradescope", a.gradescope, "the assignment to package (e.g. newton-euler)")->required();

@@ -60,6 +60,7 @@ struct FingerprintCache::State {
   Limits limits;
   std::vector<Fingerprint> variants;
   bool built = false;
+  bool loaded = false;  // the outputs came from a file (load): nothing is built or run
   std::vector<BuildResult> builds;  // parallel to variants
   std::vector<std::string> work_dirs;
   // (variant, function, case id) -> outputs or null: an assignment's functions share case ids
@@ -69,7 +70,7 @@ struct FingerprintCache::State {
   State(const Assignment& a, const Limits& l) : assignment(a), limits(l), variants(fingerprints(a)) {}
 
   void build_all() {
-    if (built) return;
+    if (built || loaded) return;
     built = true;
     builds.resize(variants.size());
     for (std::size_t k = 0; k < variants.size(); ++k) work_dirs.push_back(make_scratch_dir("dynlab-fingerprint", false));
@@ -100,7 +101,7 @@ struct FingerprintCache::State {
     const auto it = outputs.find(key);
     if (it != outputs.end()) return it->second;
     json out;  // null when the variant cannot run this case
-    if (builds[k].ok) {
+    if (!loaded && builds[k].ok) {
       try {
         out = run_case(builds[k].binary, c, limits);
       } catch (const std::runtime_error&) {
@@ -120,6 +121,47 @@ void FingerprintCache::prepare(const std::vector<CaseSet>& sets) {
   for (std::size_t k = 0; k < s.variants.size(); ++k)
     for (const CaseSet& set : sets)
       for (const Case& c : set.cases) s.outputs_of(k, c);
+}
+
+void FingerprintCache::save(const std::vector<CaseSet>& sets, const std::string& path) {
+  prepare(sets);
+  State& s = *state_;
+  json outputs = json::array();
+  for (const auto& [key, value] : s.outputs) {
+    const auto& [k, function, id] = key;
+    if (!value.is_null())
+      outputs.push_back({{"variant", s.variants[k].name}, {"function", function}, {"case", id}, {"outputs", value}});
+  }
+  json names = json::array();
+  for (const Fingerprint& f : s.variants) names.push_back(f.name);
+  const json file = {{"assignment", s.assignment.name}, {"variants", names}, {"outputs", outputs}};
+  write_file_atomically(path, file.dump() + "\n");
+}
+
+void FingerprintCache::load(const std::string& path) {
+  State& s = *state_;
+  json file;
+  try {
+    file = json::parse(read_file(path));
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not the variants' outputs (" + e.what() + ")");
+  }
+  if (!file.is_object() || file.value("assignment", std::string()) != s.assignment.name)
+    throw std::runtime_error(path + ": not the variants' outputs for " + s.assignment.name);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t k = 0; k < s.variants.size(); ++k) index[s.variants[k].name] = k;
+  std::size_t listed = 0;
+  for (const json& name : file.value("variants", json::array())) listed += index.count(name.get<std::string>());
+  if (listed != s.variants.size())
+    throw std::runtime_error(path + ": written for other variants than autograder/fingerprints/" + s.assignment.name +
+                             " holds; write it again (grade --write-variant-outputs)");
+  for (const json& o : file.value("outputs", json::array())) {
+    const auto it = index.find(o.value("variant", std::string()));
+    if (it != index.end())
+      s.outputs[std::make_tuple(it->second, o.value("function", std::string()), o.value("case", std::string()))] =
+          o.at("outputs");
+  }
+  s.loaded = true;
 }
 
 FingerprintCache::FingerprintCache(const Assignment& a, const Limits& limits)
@@ -168,6 +210,7 @@ void add_likely_mistakes(const Assignment& a, const std::vector<CaseSet>& sets, 
       // The diagnosis speaks for this case: a remark from the values alone could contradict it.
       for (std::size_t at; (at = r.details.find(sign_remark)) != std::string::npos;)
         r.details.erase(at, std::string(sign_remark).size());
+      for (const Fingerprint* f : found) r.tags.insert(r.tags.begin(), "mistake:" + f->name);
       for (const Fingerprint* f : found)
         if (said.insert(f->name).second) r.details += "Likely mistake: " + f->message + "\n";
     }

@@ -127,7 +127,8 @@ const char* const outward_order[] = {"omega", "omega_dot", "v_dot", "v_dot_c", "
 
 /// Newton-Euler feedback: walk the trace in the algorithm's order and name the first wrong
 /// (link, quantity), with the lecture equation for it.
-std::string first_wrong_in_trace(const json& expected, const json& actual) {
+/// *tag gets the diagnosis id of the first wrong value ("first-wrong:trace.v_dot:link-2").
+std::string first_wrong_in_trace(const json& expected, const json& actual, std::string* tag) {
   const Assignment& ne = find_assignment("newton-euler");
   const auto spec_of = [&](const std::string& q) -> OutputSpec {
     for (const char* fn : {"outward_pass", "inward_pass"})
@@ -145,6 +146,7 @@ std::string first_wrong_in_trace(const json& expected, const json& actual) {
     const OutputSpec spec = spec_of(q);
     const std::string wrong = compare_one(spec, expected[key][link], actual[key][link], link + 1);
     if (wrong.empty()) return "";
+    *tag = fmt::format("first-wrong:{}:link-{}", key, link + 1);
     return fmt::format("The first wrong value is {}.\n    Check: {}", wrong, spec.equation);
   };
   for (std::size_t link = 0; link < n; ++link)
@@ -161,20 +163,24 @@ std::string first_wrong_in_trace(const json& expected, const json& actual) {
 void compare_outputs(const FunctionSpec& function, const json& expected, const json& actual, CaseResult& r) {
   int wrong = 0, total = 0;
   std::string details;
+  r.tags.clear();
   for (const OutputSpec& spec : function.outputs) {
     ++total;
     const json a = actual.contains(spec.name) ? actual[spec.name] : json();
     const std::string w = compare_one(spec, expected.at(spec.name), a);
     if (!w.empty()) {
-      ++wrong;
+      if (wrong++ == 0) r.tags = {"first-wrong:" + spec.name};
       details += w + "\n    lecture: " + spec.equation + "\n";
     }
   }
   r.passed = wrong == 0;
   r.score = r.max_score * (total == 0 ? 0 : double(total - wrong) / total);
   r.reason = r.passed ? "correct" : fmt::format("{} of {} outputs wrong", wrong, total);
-  if (!r.passed && function.name == "rne" && expected.contains("trace.omega"))
-    details += first_wrong_in_trace(expected, actual) + "\n";
+  if (!r.passed && function.name == "rne" && expected.contains("trace.omega")) {
+    std::string tag;
+    details += first_wrong_in_trace(expected, actual, &tag) + "\n";
+    if (!tag.empty()) r.tags.push_back(tag);
+  }
   r.details = details;
 }
 

@@ -26,12 +26,15 @@ bool left_out(const std::string& name) {
          name == "gradescope";
 }
 
-/// Under autograder/cases and autograder/fingerprints only the packaged assignment's folder.
+/// Under autograder/cases and autograder/fingerprints only the packaged assignment's folder, and
+/// under solutions/ only its model answer: a package never carries another assignment's answer.
 bool other_assignment(const fs::path& relative, const std::string& assignment) {
   const auto first = relative.begin();
-  if (first == relative.end() || *first != "autograder") return false;
+  if (first == relative.end()) return false;
   auto second = std::next(first);
-  if (second == relative.end() || (*second != "cases" && *second != "fingerprints")) return false;
+  if (second == relative.end()) return false;
+  if (*first == "solutions") return std::next(second) != relative.end() && *second != assignment;
+  if (*first != "autograder" || (*second != "cases" && *second != "fingerprints")) return false;
   auto third = std::next(second);
   return third != relative.end() && *third != assignment;
 }

@@ -1,4 +1,5 @@
 #include "dynlab/grader/report.hpp"
+#include "dynlab/grader/robot_picture.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +14,6 @@
 #include "dynlab/model/model.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/plot2d.hpp"
-#include "dynlab/render3d/render3d.hpp"
 #include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/escape.hpp"
 #include "dynlab/util/files.hpp"
@@ -79,25 +79,6 @@ std::string comparison_chart(const std::string& assignment, const CaseResult& c)
   return "";
 }
 
-/// The robot of a case at its configuration (one render per report at most).
-std::string robot_picture(const CaseResult& c) {
-  if (!c.inputs.contains("robot") || !c.inputs.contains("q")) return "";
-  try {
-    const Model model(load_robot(c.inputs["robot"].get<std::string>()).robot);
-    const VecX q = vector_from_json<VecX>(c.inputs["q"], "q");
-    if (q.size() != model.n()) return "";
-    render3d::Scene scene;
-    scene.add_robot(model, q, {});
-    render3d::RenderOptions options;
-    options.width = 480;
-    options.height = 360;
-    static render3d::Renderer renderer;
-    return html::image(renderer.render(scene, options).png(), "the robot at this case's configuration");
-  } catch (const std::exception&) {
-    return "";
-  }
-}
-
 std::string summary_chart(const GradeResult& g) {
   std::map<std::string, std::pair<double, double>> per_function;
   std::vector<std::string> order;
@@ -127,6 +108,18 @@ std::string summary_chart(const GradeResult& g) {
 
 }  // namespace
 
+std::string markdown_summary(const GradeResult& g) {
+  std::string text = terminal_summary(g, false);
+  text.erase(0, text.find('\n') + 1);  // its first line (title and score) is the heading above
+  for (std::size_t at; (at = text.find("(see the report)")) != std::string::npos;)
+    text.replace(at, 16, "(see the tests below)");  // Gradescope shows no report.html
+  std::string fence = "```";  // longer than any run of backticks in the text (a compiler message's)
+  while (text.find(fence) != std::string::npos) fence += '`';
+  return "**" + g.title + ": " + points(g.score, g.max_score) + "**\n\n" + fence + "text\n" + text + fence +
+         "\n\nEach test below has its expected and actual values; the first wrong one is named with the "
+         "lecture's equation.\n";
+}
+
 json gradescope_results(const GradeResult& g) {
   json tests = json::array();
   int number = 1;
@@ -139,11 +132,11 @@ json gradescope_results(const GradeResult& g) {
               {"visibility", c.set == "hidden" ? "after_due_date" : "visible"}};
     // A criterion graded by hand has no status: Gradescope shows it as information, 0 of 0 points.
     if (!c.manual) t["status"] = c.passed ? "passed" : "failed";
+    if (!c.passed && !c.tags.empty()) t["tags"] = c.tags;  // the diagnosis ids, for Gradescope's statistics
     tests.push_back(std::move(t));
   }
-  std::string output = g.title + ": " + points(g.score, g.max_score);
-  if (!g.build.ok) output += "\nThe submission did not build (" + g.build.stage + "):\n" + g.build.message;
-  return {{"score", g.score}, {"output", output}, {"tests", tests}, {"visibility", "visible"}};
+  return {{"score", g.score}, {"output", markdown_summary(g)}, {"output_format", "md"}, {"tests", tests},
+          {"visibility", "visible"}};
 }
 
 std::string html_report(const GradeResult& g) {

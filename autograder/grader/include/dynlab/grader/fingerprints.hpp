@@ -51,6 +51,14 @@ class FingerprintCache {
   /// variants for its first failing case.
   void prepare(const std::vector<CaseSet>& sets);
 
+  /// Writes every variant's outputs on the cases (prepare() first) to path, atomically: a
+  /// Gradescope or PrairieLearn image computes them once at setup, and every grading loads them.
+  void save(const std::vector<CaseSet>& sets, const std::string& path);
+
+  /// Takes the variants' outputs from a file save() wrote: nothing is built or run afterwards.
+  /// Throws std::runtime_error naming the file when it is not for this assignment's variants.
+  void load(const std::string& path);
+
  private:
   struct State;
   std::unique_ptr<State> state_;

@@ -22,6 +22,9 @@ struct CaseResult {
   std::string details;   ///< the element, expected and actual values; the first wrong quantity
   json expected, actual; ///< flattened outputs, for diagrams
   json inputs;
+  /// The diagnosis as ids (results.json's tags): "mistake:<variant>" for each known mistake the
+  /// outputs match, "first-wrong:<output>" and, for rne, "first-wrong:trace.<quantity>:link-<i>".
+  std::vector<std::string> tags;
   bool timed_out = false;      ///< ended at the wall-clock or CPU limit
   bool grader_failed = false;  ///< the grader could not run it (overloaded): not the student's fault
 };

@@ -12,6 +12,10 @@ namespace dynlab::grader {
 /// max_score, status, output, visibility (visible cases "visible", hidden ones "after_due_date").
 json gradescope_results(const GradeResult& result);
 
+/// results.json's top-level output (output_format "md"): the score and the terminal summary,
+/// so a student on Gradescope reads the feedback a local grading prints.
+std::string markdown_summary(const GradeResult& result);
+
 /// The HTML report: summary chart, the build's messages, each case with its feedback; failing
 /// cases with an expected-vs-actual chart and, where a robot is involved, the robot at that pose.
 std::string html_report(const GradeResult& result);
