@@ -38,6 +38,17 @@ const std::map<std::string, Adapter>& adapters() {
          return json{{"k", exercise::two_link_kinetic_energy(params(in), in["theta"][0], in["theta"][1],
                                                              in["theta_dot"][0], in["theta_dot"][1])}};
        }},
+      {"two_link_coriolis",
+       [](const json& in) {
+         return json{{"C", to_json(MatX(exercise::two_link_coriolis(params(in), in["theta"][0], in["theta"][1],
+                                                                    in["theta_dot"][0], in["theta_dot"][1])))}};
+       }},
+      {"two_link_torque",
+       [](const json& in) {
+         const auto v2 = [&in](const char* name) { return vector_from_json<Eigen::Vector2d>(in[name], name); };
+         return json{{"tau", to_json(VecX(exercise::two_link_torque(params(in), v2("theta"), v2("theta_dot"),
+                                                                     v2("theta_ddot"))))}};
+       }},
   };
   return table;
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
@@ -87,6 +88,22 @@ TEST_CASE("the exercise stubs compile, run and fail every case as not done yet",
     CHECK(t["status"] == "failed");
     CHECK_THAT(t["output"].get<std::string>(), Catch::Contains("not done yet"));
     CHECK(t["visibility"] == "visible");
+  }
+}
+
+TEST_CASE("the stubs of Lagrange in full and of the toolbox session fail every case as not done yet", "[autograder]") {
+  for (const char* assignment : {"lagrange", "toolbox-dynamics"}) {
+    INFO(assignment);
+    const json r = grade_json(std::string("--assignment ") + assignment);
+    CHECK(r["score"].get<double>() == 0);
+    REQUIRE(r["tests"].size() > 0);
+    std::set<std::string> functions;
+    for (const json& t : r["tests"]) {
+      CHECK(t["status"] == "failed");
+      CHECK_THAT(t["output"].get<std::string>(), Catch::Contains("not done yet"));
+      functions.insert(t["name"].get<std::string>().substr(0, t["name"].get<std::string>().find(':')));
+    }
+    CHECK(functions.size() == dynlab::grader::find_assignment(assignment).functions.size());  // each function's stub ran
   }
 }
 

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/friction.hpp"
+#include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
@@ -13,6 +15,7 @@
 #include "dynlab/dynamics/statics.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
+#include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/model/robot_file.hpp"
 
 using namespace dynlab;
@@ -117,6 +120,51 @@ void check_case(const grader::Case& c) {
       const Eigen::Vector2d thetad = v(in["theta_dot"]);
       close(MatX::Constant(1, 1, planar_2r_dynamics(P, theta, thetad, Eigen::Vector2d::Zero()).k), e["k"], what);
     }
+  } else if (f == "two_link_coriolis" || f == "two_link_torque") {
+    const VecX p = v(in["parameters"]);
+    const Planar2rParameters P{p(0), p(1), p(2), p(3), p(4), p(5), p(6), p(7)};
+    const Eigen::Vector2d theta = v(in["theta"]), thetad = v(in["theta_dot"]);
+    if (f == "two_link_coriolis") close(planar_2r_coriolis(P, theta, thetad), e["C"], what);
+    if (f == "two_link_torque") close(planar_2r_dynamics(P, theta, thetad, v(in["theta_ddot"])).tau, e["tau"], what);
+  } else if (f == "friction_torque") {
+    close(friction(model_of(in), v(in["qd"])), e["tau_f"], what);
+  } else if (f == "payload") {
+    const Robot loaded = with_payload(model_of(in).robot(), in["m"], v(in["p"]));
+    VecX mass(static_cast<Eigen::Index>(loaded.links.size()));
+    MatX r(mass.size(), 3);
+    for (std::size_t i = 0; i < loaded.links.size(); ++i) {
+      mass(static_cast<Eigen::Index>(i)) = loaded.links[i].dyn.m;
+      r.row(static_cast<Eigen::Index>(i)) = loaded.links[i].dyn.r.transpose();
+    }
+    close(mass, e["m"], what);
+    close(r, e["r"], what);
+  } else if (f == "base_wrench_at_rest") {
+    const Model& shipped = model_of(in);
+    const Model at = in.contains("payload_m") ? Model(with_payload(shipped.robot(), in["payload_m"], v(in["payload_p"])))
+                                            : shipped;
+    NewtonEulerData d;
+    const VecX zero = VecX::Zero(at.n());
+    rne(at, v(in["q"]), zero, zero, RneOptions{}, d);
+    close(d.base_wrench.head<3>(), e["f"], what);
+    close(d.base_wrench.tail<3>(), e["n"], what);
+  } else if (f == "external_wrench_torque") {
+    const Model& model = model_of(in);
+    RneOptions o = rigid(model, Vec3::Zero());
+    o.fext = v(in["W"]);
+    const VecX zero = VecX::Zero(model.n());
+    close(rne(model, v(in["q"]), zero, zero, o), e["tau"], what);
+  } else if (f == "motor_inertia") {
+    const Model& model = model_of(in);
+    VecX armature(model.n());
+    for (int i = 0; i < model.n(); ++i) armature(i) = model.body(i).armature;
+    close(armature, e["Jm_link"], what);
+  } else if (f == "inertial_torque") {
+    const Model& model = model_of(in);
+    const VecX qdd = v(in["qdd"]);
+    // M is lib's at some q; the itorque it stands for is M q̈ plus the motors' G²Jm q̈.
+    VecX motors(model.n());
+    for (int i = 0; i < model.n(); ++i) motors(i) = model.body(i).armature * qdd(i);
+    close(m(in["M"]) * qdd + motors, e["tau"], what);
   } else if (f == "joint_torques") {
     close(m(in["J"]).transpose() * v(in["F"]), e["tau"], what);
   } else if (f == "joint_torques_from_force") {

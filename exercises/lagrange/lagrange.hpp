@@ -24,4 +24,15 @@ Eigen::Vector2d two_link_gravity(const TwoLinkParameters& p, double theta1, doub
 double two_link_kinetic_energy(const TwoLinkParameters& p, double theta1, double theta2,
                                double theta1_dot, double theta2_dot);
 
+/// The Coriolis and centripetal matrix C(θ, θ̇) (2 × 2, kg m²/s) from the Christoffel symbols of
+/// your M: C_kj = Σ_i ½ (∂M_kj/∂θ_i + ∂M_ki/∂θ_j − ∂M_ij/∂θ_k) θ̇_i, so that C θ̇ holds the
+/// Coriolis and centripetal torques and Ṁ − 2C is skew-symmetric.
+Eigen::Matrix2d two_link_coriolis(const TwoLinkParameters& p, double theta1, double theta2,
+                                  double theta1_dot, double theta2_dot);
+
+/// The joint torques τ (N·m) from the Euler-Lagrange equation d/dt ∂L/∂θ̇ − ∂L/∂θ = τ, collected
+/// as τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + G(θ). theta, theta_dot, theta_ddot are (θ1, θ2), (θ̇1, θ̇2), (θ̈1, θ̈2).
+Eigen::Vector2d two_link_torque(const TwoLinkParameters& p, const Eigen::Vector2d& theta,
+                                const Eigen::Vector2d& theta_dot, const Eigen::Vector2d& theta_ddot);
+
 }  // namespace dynlab::exercise

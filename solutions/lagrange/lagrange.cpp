@@ -27,4 +27,24 @@ double two_link_kinetic_energy(const TwoLinkParameters& p, double theta1, double
   return 0.5 * thetad.dot(two_link_inertia(p, theta1, theta2) * thetad);
 }
 
+// Only M12 and M11 depend on θ2 (through c2), so the only nonzero partials are ∂M11/∂θ2 = 2h and
+// ∂M12/∂θ2 = ∂M21/∂θ2 = h with h = −m2 l1 lc2 s2. The Christoffel sums then give
+// C11 = h θ̇2, C12 = h (θ̇1 + θ̇2), C21 = −h θ̇1, C22 = 0.
+Eigen::Matrix2d two_link_coriolis(const TwoLinkParameters& p, double theta1, double theta2,
+                                  double theta1_dot, double theta2_dot) {
+  (void)theta1;  // M does not depend on θ1, so neither does C
+  const double h = -p.m2 * p.l1 * p.lc2 * std::sin(theta2);
+  Eigen::Matrix2d C;
+  C << h * theta2_dot, h * (theta1_dot + theta2_dot), -h * theta1_dot, 0;
+  return C;
+}
+
+// d/dt ∂L/∂θ̇ = M θ̈ + Ṁ θ̇ and ∂L/∂θ = ∂k/∂θ − ∂u/∂θ; Ṁ θ̇ − ∂k/∂θ is C θ̇, and ∂u/∂θ is G.
+Eigen::Vector2d two_link_torque(const TwoLinkParameters& p, const Eigen::Vector2d& theta,
+                                const Eigen::Vector2d& theta_dot, const Eigen::Vector2d& theta_ddot) {
+  const Eigen::Matrix2d M = two_link_inertia(p, theta(0), theta(1));
+  const Eigen::Matrix2d C = two_link_coriolis(p, theta(0), theta(1), theta_dot(0), theta_dot(1));
+  return M * theta_ddot + C * theta_dot + two_link_gravity(p, theta(0), theta(1));
+}
+
 }  // namespace dynlab::exercise

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/friction.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/inertia_tensor.hpp"
+#include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
@@ -18,6 +20,7 @@
 #include "newton_euler.hpp"
 #include "rigid_body_acceleration.hpp"
 #include "statics.hpp"
+#include "toolbox_dynamics.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -114,6 +117,23 @@ TEST_CASE("solution: the two-link Lagrangian equals lib's closed form and genera
   }
 }
 
+TEST_CASE("solution: the two-link C and τ equal lib's closed form, its Christoffel code and rne", "[solutions]") {
+  const Model& two = test::model("twolink");
+  const Planar2rParameters p = planar_2r_parameters(two);
+  const ex::TwoLinkParameters e{p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2, p.g};
+  const RneOptions o = rigid(two, two.gravity_base());
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Eigen::Vector2d th = test::random_vector(2, 3, seed), thd = test::random_vector(2, 2, seed + 1),
+                          thdd = test::random_vector(2, 2, seed + 2);
+    const Eigen::Matrix2d C = ex::two_link_coriolis(e, th(0), th(1), thd(0), thd(1));
+    CHECK_CLOSE(C, planar_2r_coriolis(p, th, thd), tight);
+    CHECK_CLOSE(C, lagrange_coriolis(two, th, thd), tight);  // the general autodiff Christoffel code
+    const Eigen::Vector2d tau = ex::two_link_torque(e, th, thd, thdd);
+    CHECK_CLOSE(tau, planar_2r_dynamics(p, th, thd, thdd).tau, tight);
+    CHECK_CLOSE(tau, rne(two, th, thd, thdd, o), tight);  // Newton-Euler, an independent code
+  }
+}
+
 TEST_CASE("solution: statics equals lib's", "[solutions]") {
   const Eigen::Vector2d tau = ex::two_link_tip_torques(1, 1, 0, 0, Eigen::Vector2d(0, -98));
   CHECK_CLOSE(tau, Eigen::Vector2d(-196, -98), tight);
@@ -124,4 +144,37 @@ TEST_CASE("solution: statics equals lib's", "[solutions]") {
   CHECK_CLOSE(ex::joint_torques_from_force(jacob0(puma, q), W.head<3>()), statics_force(puma, q, W.head<3>()), tight);
   CHECK_CLOSE(ex::two_link_tip_torques(0.7, 0.4, 0.3, -1.1, Eigen::Vector2d(10, -5)),
               planar_2r_statics(0.7, 0.4, 0.3, -1.1, Eigen::Vector2d(10, -5)), tight);
+}
+
+TEST_CASE("solution: the toolbox session's friction, payload, Wb, JᵀW and motors equal lib's", "[solutions]") {
+  for (const char* name : robots) {
+    INFO(name);
+    const Model& m = test::model(name);
+    const Robot& robot = m.robot();
+    const VecX q = test::random_q(m, 7), qd = test::random_vector(m.n(), 2, 8), qdd = test::random_vector(m.n(), 2, 9);
+    CHECK_CLOSE(ex::friction_torque(robot, qd), friction(m, qd), tight);
+    CHECK_CLOSE(ex::friction_torque(robot, VecX::Zero(m.n())), VecX::Zero(m.n()), tight);  // no Coulomb at rest
+    const Vec3 p(0.01, -0.02, 0.1);
+    const Robot loaded = ex::payload(robot, 2.5, p), lib_loaded = with_payload(robot, 2.5, p);
+    for (std::size_t i = 0; i < robot.links.size(); ++i) {
+      CHECK(loaded.links[i].dyn.m == lib_loaded.links[i].dyn.m);
+      CHECK_CLOSE(loaded.links[i].dyn.r, lib_loaded.links[i].dyn.r, tight);
+      CHECK_CLOSE(loaded.links[i].dyn.I, robot.links[i].dyn.I, tight);  // the tensor stays
+    }
+    const VecX zero = VecX::Zero(m.n());
+    for (const Model& at : {m, Model(lib_loaded)}) {  // Wb before and after the payload
+      NewtonEulerData d;
+      rne(at, q, zero, zero, RneOptions{}, d);
+      CHECK_CLOSE(ex::base_wrench_at_rest(at, q), d.base_wrench, tight);
+    }
+    const Vec6 W = test::random_vector(6, 20, 10);
+    RneOptions with_W = rigid(m, Vec3::Zero());
+    with_W.fext = W;
+    if (robot.tool.matrix().isIdentity())  // fext is in frame n, jacobe in the tool frame: one frame without a tool
+      CHECK_CLOSE(ex::external_wrench_torque(m, q, W), rne(m, q, zero, zero, with_W), tight);  // rne with fext
+    VecX armature(m.n());
+    for (int i = 0; i < m.n(); ++i) armature(i) = m.body(i).armature;
+    CHECK_CLOSE(ex::motor_inertia(robot), armature, tight);
+    CHECK_CLOSE(ex::inertial_torque(inertia(m, q, InertiaOptions{false}), robot, qdd), itorque(m, q, qdd), tight);
+  }
 }

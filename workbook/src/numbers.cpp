@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/friction.hpp"
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
@@ -59,6 +60,11 @@ Numbers::Numbers() : puma(load("puma560")), two(load("twolink")) {
   NewtonEulerData data;
   rne(loaded, qn, zero, zero, {}, data);
   base_wrench = data.base_wrench;
+  rne(puma, qn, zero, zero, {}, data);
+  base_wrench_unloaded = data.base_wrench;
+  tau_f_qd1 = friction(puma, qd1);
+  armature = VecX(puma.n());
+  for (int i = 0; i < puma.n(); ++i) armature(i) = puma.body(i).armature;
   loaded_mass = loaded.total_mass();
   puma_g = loaded.robot().gravity.norm();
   loaded_weight = loaded_mass * puma_g;

@@ -22,7 +22,10 @@ struct Numbers {
   VecX tau_qn, tau_qn_nograv, G_qn, tau_qd1, qd1;
   Eigen::Vector2d lag_theta, lag_thetad, lag_thetadd;  ///< the twolink example's state
   MatX M_qn, M_rigid_qn, M_loaded, C_qn, q_traj, tau_traj;
-  Vec6 base_wrench;
+  Vec6 base_wrench;           ///< Wb of the loaded arm at qn (the lecture's, after the payload)
+  Vec6 base_wrench_unloaded;  ///< Wb at qn before the payload
+  VecX tau_f_qd1;             ///< friction τ_f at q̇ = qd1 (the toolbox-dynamics chapter)
+  VecX armature;              ///< G²Jm of every joint
   double loaded_mass = 0;
   double loaded_weight = 0;  ///< Σ m g of the loaded arm (N)
   double puma_g = 0;         ///< |g| of the Puma model (m/s²)

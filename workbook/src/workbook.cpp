@@ -28,6 +28,7 @@ std::vector<Chapter> chapters(const Numbers& n) {
   return {rigid_body_chapter(n),   inertia_tensors_chapter(n),
           newton_euler_chapter(n), equations_of_motion_chapter(n),
           lagrange_chapter(n),     statics_chapter(n),
+          toolbox_dynamics_chapter(n),
           ethics_chapter(n)};
 }
 

@@ -44,7 +44,8 @@ std::string run(const std::string& command, int* status = nullptr) {
 /// The numbered chapters, in order.
 const std::vector<std::string> chapter_titles = {
     "Rigid-body acceleration", "Inertia tensors", "Newton-Euler", "The equations of motion",
-    "The Lagrangian formulation", "Static forces", "Ethics in robotics"};
+    "The Lagrangian formulation", "Static forces", "Friction, payload, wrenches and motors",
+    "Ethics in robotics"};
 
 struct Built {
   fs::path dir;
@@ -258,7 +259,7 @@ TEST_CASE("bad input gives exit 2 with one line", "[workbook]") {
 TEST_CASE("the contents' page numbers are the pages the chapters start on", "[workbook]") {
   for (const auto& pdf : {built().student(), built().instructor()}) {
     const std::vector<TocEntry> entries = toc(pdf);
-    REQUIRE(entries.size() == 8);  // seven chapters and the appendix
+    REQUIRE(entries.size() == chapter_titles.size() + 1);  // the chapters and the appendix
     const int pages = page_count(pdf);
     // Each page's running header (its left part, before the edition's label on the right).
     std::vector<std::string> headers{""};
@@ -287,7 +288,7 @@ TEST_CASE("the contents' page numbers are the pages the chapters start on", "[wo
 TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]") {
   const fs::path pdf = built().student();
   const std::vector<TocEntry> entries = toc(pdf);
-  REQUIRE(entries.size() == 8);
+  REQUIRE(entries.size() == chapter_titles.size() + 1);
   // pdftohtml resolves every link annotation on the page to the page it goes to.
   const std::string xml = run("pdftohtml -xml -i -stdout -q -f 2 -l 2 " + pdf.string());
   const std::regex link(R"re(<a href="[^"#]*#([0-9]+)">([^<]*)</a>)re");
@@ -302,7 +303,9 @@ TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]"
   }
   // The named destinations exist on those pages too (pdfinfo -dests: "page [ XYZ ...] name").
   const std::string dests = run("pdfinfo -dests " + pdf.string());
-  const std::vector<std::string> names{"ch1", "ch2", "ch3", "ch4", "ch5", "ch6", "ch7", "appendix"};
+  std::vector<std::string> names;
+  for (std::size_t i = 1; i <= chapter_titles.size(); ++i) names.push_back("ch" + std::to_string(i));
+  names.push_back("appendix");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::regex dest("(^|\\n)\\s*" + std::to_string(entries[i].page) + " \\[[^\\]]*\\] \"" +
                           names[i] + "\"");

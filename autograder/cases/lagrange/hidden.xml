@@ -32,4 +32,30 @@
     <input name="theta_dot" vector="1.357325268046345 -0.7022670795234744" />
     <expected name="k" number="5.260991101671186" />
   </case>
+  <case id="random-2" function="two_link_coriolis" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="2.8690519094543436 0.8076649916566282 1.2028217200579987 0.31362659644805546 0.3881628655092272 0.08398068672209683 0.011230189315334238 9.81" />
+    <input name="theta" vector="-3.0032581702046475 -1.7211436064507977" />
+    <input name="theta_dot" vector="0.6800248481703338 -0.24752485611964206" />
+    <expected name="C" rows="2" cols="2" matrix="-0.09228651707936807 0.1612521608089338  -0.25353867788830187 0" />
+  </case>
+  <case id="random-2" function="two_link_torque" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="2.8690519094543436 0.8076649916566282 1.2028217200579987 0.31362659644805546 0.3881628655092272 0.08398068672209683 0.011230189315334238 9.81" />
+    <input name="theta" vector="-3.0032581702046475 -1.7211436064507977" />
+    <input name="theta_ddot" vector="1.940013498749794 2.8361282422728955" />
+    <input name="theta_dot" vector="0.6800248481703338 -0.24752485611964206" />
+    <expected name="tau" vector="-15.014843779675518 0.3898087233198417" />
+  </case>
+  <case id="random-3" function="two_link_coriolis" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="3.6098886656000317 3.0453065526468843 0.8647066554262715 0.3495946457221474 0.4440620597072814 0.24172502626344677 0.032714533236455276 9.81" />
+    <input name="theta" vector="0.9398694888840247 0.8519326066830424" />
+    <input name="theta_dot" vector="1.1341017018682373 -0.6102500620461925" />
+    <expected name="C" rows="2" cols="2" matrix="0.5370185290125844 -0.46098813344613887  0.9980066624587233 0" />
+  </case>
+  <case id="random-3" function="two_link_torque" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="3.6098886656000317 3.0453065526468843 0.8647066554262715 0.3495946457221474 0.4440620597072814 0.24172502626344677 0.032714533236455276 9.81" />
+    <input name="theta" vector="0.9398694888840247 0.8519326066830424" />
+    <input name="theta_ddot" vector="1.1104183249336055 2.6450357984488173" />
+    <input name="theta_dot" vector="1.1341017018682373 -0.6102500620461925" />
+    <expected name="tau" vector="29.935551693076786 1.4568763602308339" />
+  </case>
 </cases>

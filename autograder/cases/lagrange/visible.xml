@@ -48,4 +48,36 @@
     <input name="theta_dot" vector="-1.5075644522477916 -0.8523545807050437" />
     <expected name="k" number="4.773026846653116" />
   </case>
+  <case id="twolink-qn" function="two_link_coriolis" weight="1" note="mdl_twolink">
+    <input name="parameters" vector="1 1 1 0.5 0.5 0 0 9.81" />
+    <input name="theta" vector="0.5235987755982988 -0.5235987755982988" />
+    <input name="theta_dot" vector="1 -0.5" />
+    <expected name="C" rows="2" cols="2" matrix="-0.12499999999999999 0.12499999999999999  -0.24999999999999997 0" />
+  </case>
+  <case id="twolink-elbow-up" function="two_link_coriolis" weight="1" note="θ₂ = π/2, θ̇ = (0, 1): joint 2 alone, h = −m₂l₁lc₂ and C θ̇ = (h θ̇₂², 0)">
+    <input name="parameters" vector="1 1 1 0.5 0.5 0 0 9.81" />
+    <input name="theta" vector="0 1.5707963267948966" />
+    <input name="theta_dot" vector="0 1" />
+    <expected name="C" rows="2" cols="2" matrix="-0.5 -0.5  0 0" />
+  </case>
+  <case id="twolink-qn" function="two_link_torque" weight="1" note="mdl_twolink">
+    <input name="parameters" vector="1 1 1 0.5 0.5 0 0 9.81" />
+    <input name="theta" vector="0.5235987755982988 -0.5235987755982988" />
+    <input name="theta_ddot" vector="0.5 1" />
+    <input name="theta_dot" vector="1 -0.5" />
+    <expected name="tau" vector="19.327089220472452 5.24650635094611" />
+  </case>
+  <case id="random-1" function="two_link_coriolis" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="1.2163069615720488 4.5227256346456395 1.3952281964148958 0.22074251020957547 0.15263397668470124 0.09770509521988541 0.28205217524640536 9.81" />
+    <input name="theta" vector="-0.6681403711834175 0.5193270851587839" />
+    <input name="theta_dot" vector="1.4105746020579353 -0.24440541725112278" />
+    <expected name="C" rows="2" cols="2" matrix="0.11682838118915169 -0.5574412367204873  0.6742696179096389 0" />
+  </case>
+  <case id="random-1" function="two_link_torque" weight="1" note="unequal links with inertia">
+    <input name="parameters" vector="1.2163069615720488 4.5227256346456395 1.3952281964148958 0.22074251020957547 0.15263397668470124 0.09770509521988541 0.28205217524640536 9.81" />
+    <input name="theta" vector="-0.6681403711834175 0.5193270851587839" />
+    <input name="theta_ddot" vector="2.749992620316001 2.2536916393126587" />
+    <input name="theta_dot" vector="1.4105746020579353 -0.24440541725112278" />
+    <expected name="tau" vector="90.72350901334639 11.886290467068614" />
+  </case>
 </cases>

@@ -39,11 +39,26 @@ std::vector<Assignment> make() {
       {"lagrange", "lagrange", "The Lagrangian formulation of the two-link arm", false,
        {{"two_link_inertia", 10, {out("M", "M", Layout::matrix, "k = ½ θ̇ᵀ M(θ) θ̇")}},
         {"two_link_gravity", 10, {out("G", "G", Layout::per_joint, "G = ∂u/∂θ")}},
-        {"two_link_kinetic_energy", 10, {out("k", "k", Layout::scalar, "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}}}},
+        {"two_link_kinetic_energy", 10, {out("k", "k", Layout::scalar, "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}},
+        {"two_link_coriolis", 10,
+         {out("C", "C", Layout::matrix, "C_kj = Σᵢ ½ (∂M_kj/∂θᵢ + ∂M_ki/∂θⱼ − ∂M_ij/∂θ_k) θ̇ᵢ, h = −m₂l₁lc₂s₂")}},
+        {"two_link_torque", 10, {out("tau", "τ", Layout::per_joint, "d/dt ∂ℒ/∂θ̇ − ∂ℒ/∂θ = τ = M θ̈ + C θ̇ + G")}}}},
       {"statics", "statics", "Static forces", false,
        {{"joint_torques", 10, {out("tau", "τ", Layout::per_joint, "τ = J(q)ᵀ F")}},
         {"joint_torques_from_force", 10, {out("tau", "τ", Layout::per_joint, "τ = J_pᵀ F (the upper half of J)")}},
         {"two_link_tip_torques", 10, {out("tau", "τ", Layout::per_joint, "τ = Jᵀ F_tip, Jᵀ = [−l₁s₁ − l₂s₁₂, l₁c₁ + l₂c₁₂; −l₂s₁₂, l₂c₁₂]")}}}},
+      // The toolbox session's second half (issue 18): F(q̇), the payload, Wb, JᵀW and the motors.
+      {"toolbox-dynamics", "toolbox_dynamics", "The toolbox session: friction, payload, base wrench, JᵀW, motor inertia", false,
+       {{"friction_torque", 10, {out("tau_f", "τ_f", Layout::per_joint, "τ_f = −|G| (B |G| q̇ + Tc), Tc = Tc+ (q̇ > 0), Tc− (q̇ < 0); F(q̇) = −τ_f")}},
+        {"payload", 10,
+         {out("m", "m", Layout::per_joint, "payload(m, p): the last link's mass becomes m (replaced, not added)"),
+          out("r", "r", Layout::per_link, "payload(m, p): the last link's centre of mass becomes p, in its own frame")}},
+        {"base_wrench_at_rest", 10,
+         {out("f", "Wb force", Layout::components, "f = Σ mᵢ g (the base carries the whole weight at rest)"),
+          out("n", "Wb moment", Layout::components, "n = Σ p_Cᵢ × mᵢ g, p_Cᵢ in frame {0}")}},
+        {"external_wrench_torque", 10, {out("tau", "τ", Layout::per_joint, "τ = J_e(q)ᵀ W, W = fext in the end-effector frame")}},
+        {"motor_inertia", 5, {out("Jm_link", "G²Jm", Layout::per_joint, "the link-side motor inertia G² Jm")}},
+        {"inertial_torque", 5, {out("tau", "τ", Layout::per_joint, "itorque(q, q̈) = (M(q) + diag(G²Jm)) q̈")}}}},
   };
 }
 

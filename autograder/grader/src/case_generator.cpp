@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
@@ -234,6 +235,31 @@ json planar_2r_parameters(const Model& m) {
           m.gravity_base().norm()};
 }
 
+/// C(θ, θ̇) and τ of the two-link arm, drawn after the M, G and k cases so that theirs stay as
+/// they were. No case sits at s₂ = 0 or at rest: there C = 0, whatever a sign or an index.
+void lagrange_in_full(Builder& b, Random& r, const json& twolink) {
+  const json qn = {M_PI / 6, -M_PI / 6};
+  b.add(false, "twolink-qn", "two_link_coriolis", {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}},
+        "mdl_twolink");
+  b.add(false, "twolink-elbow-up", "two_link_coriolis",
+        {{"parameters", twolink}, {"theta", {0.0, M_PI / 2}}, {"theta_dot", {0.0, 1.0}}},
+        "θ₂ = π/2, θ̇ = (0, 1): joint 2 alone, h = −m₂l₁lc₂ and C θ̇ = (h θ̇₂², 0)");
+  b.add(false, "twolink-qn", "two_link_torque",
+        {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}, {"theta_ddot", {0.5, 1.0}}}, "mdl_twolink");
+  for (int k = 0; k < 3; ++k) {
+    const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.3, 1.5), r.uniform(0.1, 0.5), r.uniform(0.1, 0.5),
+                    r.uniform(0, 0.3), r.uniform(0, 0.3), 9.81};
+    const json theta = {r.uniform(-M_PI, M_PI), r.uniform(0.3, 2.8) * (k % 2 ? -1 : 1)};  // |s₂| well away from 0
+    const json theta_dot = {r.uniform(0.5, 2), -r.uniform(0.5, 2) / 3};  // θ̇₁ + θ̇₂ ≠ 0
+    const std::string id = fmt::format("random-{}", k + 1);
+    b.add(k >= 1, id, "two_link_coriolis", {{"parameters", p}, {"theta", theta}, {"theta_dot", theta_dot}},
+          "unequal links with inertia");
+    b.add(k >= 1, id, "two_link_torque",
+          {{"parameters", p}, {"theta", theta}, {"theta_dot", theta_dot}, {"theta_ddot", {r.uniform(-3, 3), r.uniform(-3, 3)}}},
+          "unequal links with inertia");
+  }
+}
+
 void lagrange(Builder& b, Random& r) {
   const json twolink = planar_2r_parameters(model("twolink"));  // mdl_twolink, as the statics arm
   for (const auto& [id, t1, t2] : {std::tuple{"twolink-qz", 0.0, 0.0}, std::tuple{"twolink-qn", M_PI / 6, -M_PI / 6}}) {
@@ -252,6 +278,7 @@ void lagrange(Builder& b, Random& r) {
     b.add(k >= 1, id, "two_link_kinetic_energy",
           {{"parameters", p}, {"theta", theta}, {"theta_dot", {r.uniform(-2, 2), r.uniform(-2, 2)}}});
   }
+  lagrange_in_full(b, r, twolink);
 }
 
 void statics(Builder& b, Random& r) {
@@ -278,6 +305,65 @@ void statics(Builder& b, Random& r) {
         "a prismatic joint: its column is a direction, not a lever");
 }
 
+/// The toolbox session's second half on the lecture's Puma 560 (dynlab/examples), then random
+/// states, and robots with other parameters (modified DH, a prismatic joint) among the hidden.
+void toolbox_dynamics(Builder& b, Random& r) {
+  const examples::ToolboxSession& tb = examples::toolbox_session();
+  const Model& puma = model(tb.robot);
+  const int n = puma.n();
+  const json q_tb = j(config(tb.robot, tb.configuration));
+  const std::string pose = tb.robot + "-" + tb.configuration;
+  const std::string payload_call = "payload(" + format_number(tb.payload_mass, NumberStyle::shortest()) + ", [" +
+                                   format_row(tb.payload_offset, NumberStyle::shortest(), " ") + "])";
+  // Friction: joint 1 alone, then both signs and a joint at rest (no Coulomb friction there).
+  VecX e1 = VecX::Zero(n);
+  e1(0) = 1;
+  b.add(false, tb.robot + "-joint1", "friction_torque", {{"robot", tb.robot}, {"qd", j(e1)}},
+        "q̇ = e1: viscous and Tc+ of joint 1 through its gear ratio G = " +
+            format_number(puma.robot().links[0].dyn.G, NumberStyle::shortest()));
+  VecX mixed = r.vector(n, 2);
+  mixed(2) = 0;
+  mixed(1) = -std::abs(mixed(1));
+  mixed(0) = std::abs(mixed(0));
+  b.add(false, tb.robot + "-mixed", "friction_torque", {{"robot", tb.robot}, {"qd", j(mixed)}},
+        "both signs, and joint 3 at rest");
+  for (const char* robot : {"puma560", "puma560akb", "stanford"})
+    b.add(true, std::string(robot) + "-random", "friction_torque",
+          {{"robot", robot}, {"qd", j(r.vector(model(robot).n(), 3))}});
+  // The payload: the lecture's, then others.
+  b.add(false, tb.robot + "-lecture", "payload",
+        {{"robot", tb.robot}, {"m", tb.payload_mass}, {"p", j(VecX(tb.payload_offset))}}, "the lecture's p560." + payload_call);
+  for (const char* robot : {"puma560", "stanford"})
+    b.add(true, std::string(robot) + "-random", "payload",
+          {{"robot", robot}, {"m", r.uniform(0.5, 10)}, {"p", j(r.vector(3, 0.2))}});
+  // Wb before and after the payload.
+  b.add(false, pose, "base_wrench_at_rest", {{"robot", tb.robot}, {"q", q_tb}}, "Wb before the payload");
+  b.add(false, pose + "-payload", "base_wrench_at_rest", {{"robot", tb.robot}, {"q", q_tb}, {"payload_m", tb.payload_mass}, {"payload_p", j(VecX(tb.payload_offset))}},
+        "the lecture's [Q, Wb] = p560.rne(" + tb.configuration + ", qz, qz), after p560." + payload_call);
+  b.add(true, "puma560-random", "base_wrench_at_rest", {{"robot", "puma560"}, {"q", j(random_q(r, puma))}});
+  b.add(true, "puma560-random-payload", "base_wrench_at_rest",
+        {{"robot", "puma560"}, {"q", j(random_q(r, puma))}, {"payload_m", r.uniform(0.5, 10)}, {"payload_p", j(r.vector(3, 0.2))}});
+  b.add(true, "stanford-random", "base_wrench_at_rest", {{"robot", "stanford"}, {"q", j(random_q(r, model("stanford")))}});
+  // The JᵀW term: a wrench at the tool, in the tool's frame (the toolbox's fext).
+  b.add(false, pose, "external_wrench_torque", {{"robot", tb.robot}, {"q", q_tb}, {"W", j(r.vector(6, 20))}},
+        "what rne(" + tb.configuration + ", qz, qz, 'fext', W) adds to τ: J_eᵀ W");
+  for (const char* robot : {"puma560", "puma560akb"})  // no tool transform: fext's frame n is jacobe's
+    b.add(std::string(robot) != "puma560", std::string(robot) + "-random", "external_wrench_torque",
+          {{"robot", robot}, {"q", j(random_q(r, model(robot)))}, {"W", j(r.vector(6, 20))}});
+  // The motors: G²Jm, and itorque with it.
+  for (const char* robot : {"puma560", "puma560akb", "stanford"})
+    b.add(std::string(robot) != "puma560", robot, "motor_inertia", {{"robot", robot}}, "G² Jm of every joint");
+  const auto itorque_case = [&](bool hidden, const std::string& id, const char* robot, const VecX& q, const std::string& note) {
+    const Model& m = model(robot);
+    b.add(hidden, id, "inertial_torque",
+          {{"robot", robot}, {"M", j(inertia(m, q, InertiaOptions{false}))}, {"qdd", j(r.vector(m.n(), 2))}}, note);
+  };
+  itorque_case(false, pose, tb.robot.c_str(), config(tb.robot, tb.configuration),
+               "M = p560.inertia(" + tb.configuration + ") without the motors; itorque(" + tb.configuration + ", qdd)");
+  itorque_case(true, "puma560-random", "puma560", random_q(r, puma), "");
+  itorque_case(true, "stanford-random", "stanford", random_q(r, model("stanford")), "a prismatic joint");
+}
+
 }  // namespace
 
 std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigned seed) {
@@ -289,6 +375,7 @@ std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigne
   else if (assignment == "equations-of-motion") equations_of_motion(b, r);
   else if (assignment == "lagrange") lagrange(b, r);
   else if (assignment == "statics") statics(b, r);
+  else if (assignment == "toolbox-dynamics") toolbox_dynamics(b, r);
   else throw std::invalid_argument("no case generator for '" + assignment + "'");
   for (int k = 0; k < 2; ++k) {
     b.sets[static_cast<std::size_t>(k)].assignment = assignment;

@@ -57,6 +57,31 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
   w.figure(f, "ne-vs-lagrange", 0.75);
 }
 
+/// C from the Christoffel symbols and τ from the Euler-Lagrange equation: the exercise's two_link_coriolis
+/// and two_link_torque, with lib's numbers at the worked example's state.
+void coriolis_and_torque(Writer& w, Document& d, const Numbers& n) {
+  w.section("C from the Christoffel symbols, and τ");
+  d.paragraph(
+      "Only c<sub>2</sub> in M depends on θ, so the only nonzero partials are ∂M<sub>11</sub>/∂θ<sub>2</sub> = 2h "
+      "and ∂M<sub>12</sub>/∂θ<sub>2</sub> = ∂M<sub>21</sub>/∂θ<sub>2</sub> = h. The Christoffel sums give C, "
+      "and the Euler-Lagrange equation collects into τ:");
+  d.equations({"C<sub>kj</sub>\t = Σ<sub>i</sub> ½ (∂M<sub>kj</sub>/∂θ<sub>i</sub> + ∂M<sub>ki</sub>/∂θ<sub>j</sub> "
+               "− ∂M<sub>ij</sub>/∂θ<sub>k</sub>) θ̇<sub>i</sub>",
+               "h\t = −m<sub>2</sub> l<sub>1</sub> l<sub>c2</sub> s<sub>2</sub>,   C = [h θ̇<sub>2</sub>, "
+               "h (θ̇<sub>1</sub> + θ̇<sub>2</sub>); −h θ̇<sub>1</sub>, 0]",
+               "τ\t = d/dt ∂ℒ/∂θ̇ − ∂ℒ/∂θ = M(θ) θ̈ + C(θ, θ̇) θ̇ + G(θ)"},
+              w.next_eq());
+  d.table({"Quantity", "Value"},
+          {{"h (kg m²)", num(n.lag.h)},
+           {"C<sub>11</sub>, C<sub>12</sub>", num(n.lag.C(0, 0)) + ", " + num(n.lag.C(0, 1))},
+           {"C<sub>21</sub>, C<sub>22</sub>", num(n.lag.C(1, 0)) + ", " + num(n.lag.C(1, 1))},
+           {"τ (N m)", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},
+          {0.4, 0.6});
+  d.paragraph(
+      "The exercise asks for both (<tt>two_link_coriolis</tt>, <tt>two_link_torque</tt>). Check yours: "
+      "Ṁ − 2C is skew-symmetric, and at rest τ = G.");
+}
+
 /// The chapter's paper questions (written with its "Check yourself" box).
 void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
   w.paper_question("Show that ∂ℒ/∂θ̇ = M(θ) θ̇ for the two-link arm.",
@@ -77,7 +102,7 @@ Chapter lagrange_chapter(const Numbers& /*n*/) {
            "• Apply the Euler-Lagrange equation and collect M, C and G.",
            "• Compare with the Newton-Euler result."},
           "Theory",
-          {theory, worked_example, paper_questions},
+          {theory, worked_example, coriolis_and_torque, paper_questions},
           "lagrange",
           {"□ I can write k and u for a two-link arm.",
            "□ I know that both formulations give the same τ."}};
