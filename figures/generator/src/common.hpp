@@ -61,6 +61,25 @@ void paint_image(plot2d::Canvas& canvas, const render3d::Image& image, double x,
 void page_label(plot2d::Canvas& canvas, const std::string& markup, plot2d::Point at,
                 plot2d::Anchor anchor, double size);
 
+/// The width (pt) a 3D figure is designed to be printed at: its text is set on the figures' one
+/// type scale (plot2d::Theme) at that width, so a caption is base_size (9 pt) when printed so.
+inline constexpr double render_print_width_pt = 432;
+/// The pixel size of text that prints at `points` when a page `page_width` px wide is printed at
+/// render_print_width_pt.
+double render_text_px(double page_width, double points);
+/// The height of a caption strip below a 3D view: `lines` lines of captions of `page_width`.
+int caption_strip_px(double page_width, int lines);
+/// The caption of a 3D view, in the strip of height `strip` at the bottom of a `view` rectangle's
+/// page area below it: left-aligned, at the type scale's base size.
+void strip_caption(plot2d::Canvas& canvas, const std::string& markup, const plot2d::Rect& strip,
+                   double page_width);
+/// Logs the points as plotted data of a 3D view drawn at (x, y) (the view's pixel rectangle is the
+/// clip): what the layout test checks labels against and the framing test measures.
+void log_view_data(plot2d::Canvas& canvas, const render3d::Image& image,
+                   const std::vector<Vec3>& points, double x, double y);
+/// "#RRGGBB" of a render3d colour, for Pango markup (the caption's swatch of a drawn marker).
+std::string markup_colour(const render3d::Colour& colour);
+
 /// Render size of a 3D figure (scaled by the context).
 int scaled(const Context& ctx, double pixels);
 

@@ -10,6 +10,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/render3d/framing.hpp"
 
 namespace dynlab::figures {
 
@@ -26,30 +27,58 @@ std::string pose_markup(const std::string& configuration) {
   return configuration;
 }
 
+// Each view is framed to what it draws (the pose, not the robot's reach), so the arm fills it.
 r3::RenderOptions options(int width, int height) {
   r3::RenderOptions o;
   o.width = width;
   o.height = height;
+  o.fit = r3::FitTo::scene;
+  o.margin = 0.05;
   return o;
+}
+
+int lines_of(const std::string& text) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+/// A page of one 3D view of `scene` above its caption strip. The scene's drawn geometry,
+/// projected, is logged as the view's data (the layout test's and the framing test's subject).
+FigurePtr view_page(Context& ctx, int w, int h, const std::string& caption, const r3::Scene& scene,
+                    r3::ViewPreset view = r3::ViewPreset::isometric) {
+  const int strip = caption_strip_px(w, lines_of(caption));
+  r3::RenderOptions o = options(w, h - strip);
+  o.view = view;
+  r3::Image image = ctx.renderer().render(scene, o);
+  const std::vector<Vec3> drawn = r3::framing_points(scene, o.fit);
+  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
+    paint_image(c, image, 0, 0);
+    log_view_data(c, image, drawn, 0, 0);
+    strip_caption(c, caption, {0, double(h - strip), double(w), double(strip)}, w);
+  });
+}
+
+std::string tool_swatch() {
+  return "<span foreground='" + markup_colour(r3::palette::marker) + "'>●</span>";
 }
 
 }  // namespace
 
 namespace {
 
-r3::Image render_pose(Context& ctx, const Model& robot, const VecX& q, int width, int height) {
+r3::Scene pose_scene(const Model& robot, const VecX& q) {
   r3::Scene scene;
   r3::RobotStyle style;
   style.frames = r3::frames_tool | r3::frames_base;
   scene.add_robot(robot, q, style);
   scene.add_marker(fkine(robot, q).p, 0.025, r3::palette::marker, true);
-  return ctx.renderer().render(scene, options(width, height));
+  return scene;
 }
 
 }  // namespace
 
 r3::Image render_puma_pose(Context& ctx, const std::string& configuration, int width, int height) {
-  return render_pose(ctx, ctx.puma(), puma_config(ctx, configuration), width, height);
+  return ctx.renderer().render(pose_scene(ctx.puma(), puma_config(ctx, configuration)),
+                               options(width, height));
 }
 
 namespace detail {
@@ -62,30 +91,34 @@ FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const bool as_named = session_robot(ctx).robot().name == ctx.puma().robot().name &&
                         session_q(ctx) == puma_config(ctx, configuration);
   const bool session = configuration == state.session.configuration && !as_named;
-  r3::Image image = session ? render_pose(ctx, session_robot(ctx), session_q(ctx), w, h)
-                            : render_puma_pose(ctx, configuration, w, h);
+  const Model& robot = session ? session_robot(ctx) : ctx.puma();
+  const VecX q = session ? session_q(ctx) : puma_config(ctx, configuration);
   const std::string label =
       session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
               : "Puma 560 at " + pose_markup(configuration);
-  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
-    paint_image(c, image, 0, 0);
-    page_label(c, label + ";  tool point ●", {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left,
-               h * 0.03);
-  });
+  return view_page(ctx, w, h, label + ";  tool point " + tool_swatch(), pose_scene(robot, q));
 }
 
 FigurePtr fig_puma_poses(Context& ctx) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   const int cw = w / 2, ch = h / 2;
+  // Each cell: a view above a one-line caption set at the sheet's type size.
+  const int strip = caption_strip_px(w, 1);
   std::vector<r3::Image> images;
+  std::vector<std::vector<Vec3>> outlines;
   const std::vector<std::string> names{"qz", "qr", "qn", "qs"};
-  for (const auto& n : names) images.push_back(render_puma_pose(ctx, n, cw, ch));
+  for (const auto& n : names) {
+    const r3::Scene scene = pose_scene(ctx.puma(), puma_config(ctx, n));
+    images.push_back(ctx.renderer().render(scene, options(cw, ch - strip)));
+    outlines.push_back(r3::framing_points(scene, r3::FitTo::scene));
+  }
   return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
     for (std::size_t i = 0; i < images.size(); ++i) {
       const double x = (i % 2) * cw, y = (i / 2) * ch;
       paint_image(c, images[i], x, y);
-      page_label(c, pose_markup(names[i]), {x + cw * 0.03, y + ch * 0.96},
-                 plot2d::Anchor::bottom_left, h * 0.022);
+      log_view_data(c, images[i], outlines[i], x, y);
+      strip_caption(c, pose_markup(names[i]) + (i == 0 ? ";  tool point " + tool_swatch() : ""),
+                    {x, y + ch - strip, double(cw), double(strip)}, w);
     }
     c.line({double(cw), 0}, {double(cw), double(h)}, plot2d::Stroke{plot2d::Color::hex(0x999999), 1});
     c.line({0, double(ch)}, {double(w), double(ch)}, plot2d::Stroke{plot2d::Color::hex(0x999999), 1});
@@ -100,14 +133,9 @@ FigurePtr fig_gravity_path(Context& ctx) {
   style.ghosts = 5;
   scene.add_trajectory(puma, traj.q, style);
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  r3::RenderOptions o = options(w, h);
-  o.view = r3::ViewPreset::front;
-  r3::Image image = ctx.renderer().render(scene, o);
-  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
-    paint_image(c, image, 0, 0);
-    page_label(c, "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): ghosts along the path, q<sub>r</sub> solid",
-               {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.03);
-  });
+  return view_page(
+      ctx, w, h, "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): ghosts along the path, q<sub>r</sub> solid",
+      scene, r3::ViewPreset::front);
 }
 
 FigurePtr fig_base_wrench(Context& ctx) {
@@ -126,23 +154,23 @@ FigurePtr fig_base_wrench(Context& ctx) {
   const Vec3 m = base.R * data.base_wrench.tail<3>();
   r3::Scene scene;
   scene.add_robot(loaded, qn);
+  // The moment as the vector itself, a double-headed arrow along its axis (a curl seen edge-on
+  // reads as either sense); the caption names the convention.
   r3::WrenchStyle ws;
+  ws.moment_style = r3::MomentStyle::double_head;
   scene.add_wrench(base.p, f, m, ws);
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  r3::Image image = ctx.renderer().render(scene, options(w, h));
   const double mass = loaded.total_mass();
   const double g = loaded.robot().gravity.norm();
-  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
-    paint_image(c, image, 0, 0);
-    const std::string text = fmt::format(
+  const std::string text = fmt::format(
         "Base wrench at {}, {}:\n"
-        "<span foreground='#CC1A1F'>f</span> = [{} {} {}] N,  "
-        "<span foreground='#8033AD'>n</span> = [{} {} {}] N·m\n"
+        "<span foreground='{}'>f</span> (single arrow) = [{} {} {}] N\n"
+        "<span foreground='{}'>n</span> (double arrow: the moment vector, right-hand rule) = [{} {} {}] N·m\n"
         "Σm<sub>i</sub> = {} kg,  Σm<sub>i</sub>·g = {} N",
-        pose, payload, num(f.x()), num(f.y()), num(f.z()), num(m.x()), num(m.y()), num(m.z()),
+        pose, payload, markup_colour(ws.force_colour), num(f.x()), num(f.y()), num(f.z()),
+        markup_colour(ws.moment_colour), num(m.x()), num(m.y()), num(m.z()),
         num(mass), num(mass * g));
-    page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
-  });
+  return view_page(ctx, w, h, text, scene);
 }
 
 FigurePtr fig_box_inertia(Context& ctx) {
@@ -170,13 +198,8 @@ FigurePtr fig_box_inertia(Context& ctx) {
   scene.add_inertia_ellipsoid(centre, I_world, mass);
   scene.add_frame(Transform{R, centre}, 0.4 * largest);
   const int w = scaled(ctx, 800), h = scaled(ctx, 600);
-  r3::RenderOptions o = options(w, h);
-  o.fit = r3::FitTo::scene;
-  r3::Image image = ctx.renderer().render(scene, o);
   const r3::EquivalentEllipsoid e = r3::equivalent_ellipsoid(box.I_com, mass);
-  return std::make_shared<Page>(plot2d::Size{double(w), double(h)}, [=](plot2d::Canvas& c) {
-    paint_image(c, image, 0, 0);
-    const std::string text = fmt::format(
+  const std::string text = fmt::format(
         "Solid box {} kg, {} × {} × {} m:  I<sub>xx</sub> = {}, I<sub>yy</sub> = {}, "
         "I<sub>zz</sub> = {} kg·m²\n"
         "equivalent ellipsoid, semi-axes {} m, {} m, {} m along the principal axes "
@@ -185,8 +208,7 @@ FigurePtr fig_box_inertia(Context& ctx) {
         num(mass, "%g"), num(a, "%g"), num(b, "%g"), num(cz, "%g"), num(box.I_com(0, 0), "%.4f"),
         num(box.I_com(1, 1), "%.4f"), num(box.I_com(2, 2), "%.4f"), num(e.semi_axes.x(), "%.3f"),
         num(e.semi_axes.y(), "%.3f"), num(e.semi_axes.z(), "%.3f"));
-    page_label(c, text, {w * 0.03, h * 0.97}, plot2d::Anchor::bottom_left, h * 0.026);
-  });
+  return view_page(ctx, w, h, text, scene);
 }
 
 }  // namespace detail

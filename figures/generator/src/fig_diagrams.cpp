@@ -63,9 +63,7 @@ FigurePtr fig_rigid_body(Context& ctx) {
   const V2 o(0, 0);
   d.pivot(o);
   d.line(o, pq, Stroke{Color::hex(0x777777), 0.8, Dash::dashed});
-  d.text((o + pq) / 2 + V2(-0.02, 0.05) * length, "r<sub>Q</sub>", Anchor::bottom_right);
   d.center_of_mass(pq, 3.5);
-  d.text(pq + V2(-0.03, 0.03) * length, "Q", Anchor::bottom_right);
   ArcStyle arc;
   arc.radius = 16;
   d.angle_arc(o, 1.7, 3.3, "ω, ω̇", arc);
@@ -77,30 +75,57 @@ FigurePtr fig_rigid_body(Context& ctx) {
     largest = std::max(largest, xy(*t).norm());
   const double sa = largest > 0 ? 0.5 * length / largest : 0;
   const double sv = xy(v.total).norm() > 0 ? 0.6 * length / xy(v.total).norm() : 0;
-  d.arrow(pq, pq + sv * xy(v.total), fmt::format("v<sub>Q</sub> = {} m/s", num(v.total.norm())),
-          arrow_style(okabe_ito::bluish_green));
+  // The arrows all start at Q, so their heads crowd; they carry no labels of their own but a
+  // colour key beside the body names each (a label at each head would overlap the others).
+  struct Term {
+    V2 vector;
+    std::string label;
+    Color color;
+    double width;
+  };
+  std::vector<Term> terms{{sv * xy(v.total), fmt::format("v<sub>Q</sub> = {} m/s", num(v.total.norm())),
+                           okabe_ito::bluish_green, 1.6}};
   if (!a.origin.isZero(0))
-    d.arrow(pq, pq + sa * xy(a.origin),
-            fmt::format("V̇<sub>BORG</sub> = {} m/s²", num(a.origin.norm())),
-            arrow_style(okabe_ito::sky_blue));
-  d.arrow(pq, pq + sa * xy(a.tangential), fmt::format("ω̇ × r = {} m/s²", num(a.tangential.norm())),
-          arrow_style(okabe_ito::orange));
-  ArrowStyle centripetal = arrow_style(okabe_ito::vermillion);
-  centripetal.label_place = LabelPlace::middle;
-  d.arrow(pq, pq + sa * xy(a.centripetal),
-          fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())), centripetal);
+    terms.push_back({sa * xy(a.origin), fmt::format("V̇<sub>BORG</sub> = {} m/s²", num(a.origin.norm())),
+                     okabe_ito::sky_blue, 1.6});
+  terms.push_back({sa * xy(a.tangential), fmt::format("ω̇ × r = {} m/s²", num(a.tangential.norm())),
+                   okabe_ito::orange, 1.6});
+  terms.push_back({sa * xy(a.centripetal),
+                   fmt::format("ω × (ω × r) = {} m/s²", num(a.centripetal.norm())),
+                   okabe_ito::vermillion, 1.6});
   if (!a.coriolis.isZero(0))
-    d.arrow(pq, pq + sa * xy(a.coriolis), fmt::format("2 ω × V = {} m/s²", num(a.coriolis.norm())),
-            arrow_style(okabe_ito::reddish_purple));
+    terms.push_back({sa * xy(a.coriolis), fmt::format("2 ω × V = {} m/s²", num(a.coriolis.norm())),
+                     okabe_ito::reddish_purple, 1.6});
   if (!a.relative.isZero(0))
-    d.arrow(pq, pq + sa * xy(a.relative),
-            fmt::format("R V̇<sub>Q</sub> = {} m/s²", num(a.relative.norm())),
-            arrow_style(okabe_ito::black));
-  ArrowStyle total = arrow_style(okabe_ito::blue, 2.2);
-  d.arrow(pq, pq + sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())),
-          total);
+    terms.push_back({sa * xy(a.relative), fmt::format("R V̇<sub>Q</sub> = {} m/s²", num(a.relative.norm())),
+                     okabe_ito::black, 1.6});
+  terms.push_back({sa * xy(a.total), fmt::format("v̇<sub>Q</sub> = {} m/s²", num(a.total.norm())),
+                   okabe_ito::blue, 2.2});
+  for (const Term& t : terms) d.arrow(pq, pq + t.vector, "", arrow_style(t.color, t.width));
   d.line(pq + sa * xy(a.tangential), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
   d.line(pq + sa * xy(a.centripetal), pq + sa * xy(a.total), Stroke{Color::hex(0x999999), 0.6, Dash::dotted});
+  // "Q" where no arrow leaves Q: opposite the mean direction of the arrows.
+  V2 mean = V2::Zero();
+  for (const Term& t : terms)
+    if (t.vector.norm() > 0) mean += t.vector.normalized();
+  const V2 away = mean.norm() > 1e-9 ? V2(-mean.normalized()) : V2(-u);
+  d.text(pq + 0.07 * length * away, "Q", anchor_facing({away.x(), -away.y()}));
+  // r_Q a quarter of the way out from O, clear of the arrows at Q's end of the line.
+  d.text(0.3 * pq + 0.05 * length * n, "r<sub>Q</sub>", anchor_facing({n.x(), -n.y()}));
+  // The key: right of everything drawn, one coloured line per arrow.
+  double right = 0, top = -1e300;
+  for (const V2& p : outline) {
+    right = std::max(right, p.x());
+    top = std::max(top, p.y());
+  }
+  for (const Term& t : terms) right = std::max(right, (pq + t.vector).x());
+  std::string key;
+  for (const Term& t : terms) {
+    auto byte = [](double c) { return static_cast<int>(std::lround(c * 255)); };
+    key += fmt::format("{}<span foreground='#{:02X}{:02X}{:02X}'>━━</span>  {}", key.empty() ? "" : "\n",
+                       byte(t.color.r), byte(t.color.g), byte(t.color.b), t.label);
+  }
+  d.text(V2(right + 0.12 * length, top), key, Anchor::top_left);
   return std::make_shared<Diagram>(std::move(d));
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "common.hpp"
@@ -74,8 +75,13 @@ FigurePtr fig_jtraj(Context& ctx) {
   for (int j = 0; j < n; ++j)
     if (traj.q.col(j).cwiseAbs().maxCoeff() < 1e-12)
       still += (still.empty() ? "" : ", ") + std::to_string(j + 1);
+  // One left margin for the three panels, the widest any of them needs, so their axes line up.
+  const double plot_left = 6 * Theme{}.base_size;
   for (int k = 0; k < 3; ++k) {
     LinePlot plot;
+    plot.min_plot_left = plot_left;
+    plot.min_plot_right = 6 * Theme{}.base_size;  // and one legend column beside all three
+    plot.legend = LegendPlace::outside_right;
     plot.x.label = k == 2 ? "t / T (normalised time)" : "";
     plot.y.label = fmt::format("{} {}", symbols[k], units[k]);
     int series = 0;
@@ -148,10 +154,11 @@ FigurePtr fig_inertia_grid(Context& ctx) {
   VecX q = puma_config(ctx, "qn");
   const int steps = 13;  // −180° ... 180° in 30° steps
   MatX m11(steps, steps), m22(steps, steps);
+  // Every other angle is labelled (60° apart): thirteen labels do not fit above the columns.
   std::vector<std::string> labels;
   for (int i = 0; i < steps; ++i) {
     const int deg = -180 + 30 * i;
-    labels.push_back(deg < 0 ? "−" + std::to_string(-deg) : std::to_string(deg));
+    labels.push_back(i % 2 ? std::string() : deg < 0 ? "−" + std::to_string(-deg) : std::to_string(deg));
   }
   for (int r = 0; r < steps; ++r)
     for (int c = 0; c < steps; ++c) {
@@ -165,7 +172,8 @@ FigurePtr fig_inertia_grid(Context& ctx) {
   panels.title = "M<sub>11</sub> and M<sub>22</sub> [kg·m²] over q<sub>2</sub> (rows) and "
                  "q<sub>3</sub> (columns) in degrees; q<sub>1</sub>, q<sub>4</sub>–q<sub>6</sub> "
                  "as q<sub>n</sub>";
-  const double limit = std::max(m11.maxCoeff(), m22.maxCoeff());
+  // M11 and M22 are positive (diagonal of a positive-definite M): a sequential map each, over its
+  // own range, with its own colour bar, so the variation of each shows.
   for (int k = 0; k < 2; ++k) {
     HeatMap map;
     map.values = k == 0 ? m11 : m22;
@@ -173,10 +181,7 @@ FigurePtr fig_inertia_grid(Context& ctx) {
     map.row_labels = labels;
     map.column_labels = labels;
     map.cell_format = "%.1f";
-    map.limit = limit;
-    map.colorbar = k == 1;
     map.colorbar_label = "kg·m²";
-    map.theme = Theme::print().scaled(0.8);
     panels.add(std::move(map));
   }
   return std::make_shared<Panels>(std::move(panels));
@@ -215,9 +220,9 @@ FigurePtr fig_friction(Context& ctx) {
   plot.y.label = "τ<sub>f</sub> [N·m]";
   plot.add("total", x, total, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
   plot.add("viscous", x, vis, SeriesStyle{series_color(1), Dash::dashed});
-  plot.add(fmt::format("Coulomb ({} / {} N·m)", num(coulomb.Tc_pos_link), num(coulomb.Tc_neg_link)),
+  plot.add(fmt::format("Coulomb\n({} / {} N·m)", num(coulomb.Tc_pos_link), num(coulomb.Tc_neg_link)),
            x, cou, SeriesStyle{series_color(2), Dash::dotted});
-  plot.legend = LegendPlace::top_right;
+  plot.legend = LegendPlace::best;  // a corner the curves leave free, or beside the plot
   return std::make_shared<LinePlot>(std::move(plot));
 }
 
@@ -260,22 +265,38 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
   // The shoulder and elbow of a six-joint arm; every joint of a smaller one.
   const int first = n >= 3 ? 1 : 0;
   std::vector<double> err_max, err_2, err_3, times;
+  double tau_max = 0;
   for (int k = 0; k < steps; ++k) {
     const VecX q = traj.q.row(k).transpose(), qd = traj.qd.row(k).transpose(),
                qdd = traj.qdd.row(k).transpose();
-    const VecX diff = (rne(puma, q, qd, qdd, rne_options) -
-                       lagrange_inverse_dynamics(puma, q, qd, qdd, lagrange_options))
-                          .cwiseAbs();
+    const VecX tau = rne(puma, q, qd, qdd, rne_options);
+    tau_max = std::max(tau_max, tau.cwiseAbs().maxCoeff());
+    const VecX diff = (tau - lagrange_inverse_dynamics(puma, q, qd, qdd, lagrange_options)).cwiseAbs();
     times.push_back(t(k));
     err_max.push_back(diff.maxCoeff());
     err_2.push_back(diff(first));
     if (first + 1 < n) err_3.push_back(diff(first + 1));
   }
+  // A log axis cannot show an exact 0: differences below the floor (the power of ten under
+  // machine epsilon times the largest torque, where rounding lives) are drawn at it, and said so.
+  const int floor_exponent = static_cast<int>(
+      std::floor(std::log10(std::numeric_limits<double>::epsilon() * std::max(tau_max, 1.0))));
+  const double floor_value = std::pow(10.0, floor_exponent);
+  int clipped = 0;
+  for (std::vector<double>* e : {&err_max, &err_2, &err_3})
+    for (double& v : *e)
+      if (v < floor_value) {
+        v = floor_value;
+        ++clipped;
+      }
   LinePlot plot;
   plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " +
                (given ? robot_title(ctx) : "Puma 560");
-  plot.x.label = "t [s]";
+  plot.x.label = fmt::format("t [s]   (differences below {} N·m, {} of them, drawn at it)",
+                             format_power_of_ten(floor_exponent), clipped);
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};
+  plot.add("", {times.front(), times.back()}, {floor_value, floor_value},
+           SeriesStyle{Color::hex(0x999999), Dash::dotted});
   plot.add("max over joints", times, err_max, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
   plot.add(fmt::format("joint {}", first + 1), times, err_2,
            SeriesStyle{series_color(1), Dash::dashed, Marker::circle});

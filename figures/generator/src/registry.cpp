@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -311,6 +312,40 @@ void page_label(plot2d::Canvas& canvas, const std::string& markup, plot2d::Point
   canvas.rectangle({placed.x - pad, placed.y - pad, placed.width + 2 * pad, placed.height + 2 * pad},
                    plot2d::white.with_alpha(0.8), std::nullopt);
   canvas.draw_text(markup, {placed.x, placed.y}, plot2d::Anchor::top_left, style);
+}
+
+double render_text_px(double page_width, double points) {
+  return points * page_width / render_print_width_pt;
+}
+
+int caption_strip_px(double page_width, int lines) {
+  const double size = render_text_px(page_width, plot2d::Theme{}.base_size);
+  return static_cast<int>(std::ceil(size * (1.35 * lines + 1.0)));
+}
+
+void strip_caption(plot2d::Canvas& canvas, const std::string& markup, const plot2d::Rect& strip,
+                   double page_width) {
+  const double size = render_text_px(page_width, plot2d::Theme{}.base_size);
+  canvas.rectangle(strip, plot2d::white, std::nullopt);
+  plot2d::TextStyle style{size};
+  canvas.draw_text(markup, {strip.x + size, strip.center().y}, plot2d::Anchor::left, style);
+}
+
+void log_view_data(plot2d::Canvas& canvas, const render3d::Image& image,
+                   const std::vector<Vec3>& points, double x, double y) {
+  std::vector<plot2d::Point> drawn;
+  for (const Vec3& p : points) {
+    const render3d::PixelPoint at = image.project(p);
+    if (at.in_front) drawn.push_back({x + at.x, y + at.y});
+  }
+  canvas.log_data(drawn, {x, y, double(image.width()), double(image.height())});
+}
+
+std::string markup_colour(const render3d::Colour& colour) {
+  auto byte = [](float c) { return static_cast<int>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255)); };
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02X%02X%02X", byte(colour.r), byte(colour.g), byte(colour.b));
+  return buffer;
 }
 
 }  // namespace detail

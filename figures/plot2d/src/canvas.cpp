@@ -22,6 +22,7 @@
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <utility>
 
 namespace dynlab::plot2d {
 
@@ -284,6 +285,34 @@ struct Canvas::Impl {
   bool finished = false;
   int pixel_width = 0;
   int pixel_height = 0;
+  LayoutLog* log = nullptr;
+  BoxRole role = BoxRole::label;
+  cairo_matrix_t log_base{};  // user space of the log: device = log_base · log point
+
+  /// A user-space rectangle as the axis-aligned box of its corners in the log's points.
+  Rect to_log(const Rect& r) const {
+    double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
+    for (Point c : {Point{r.x, r.y}, Point{r.right(), r.y}, Point{r.x, r.bottom()},
+                    Point{r.right(), r.bottom()}}) {
+      const Point p = to_log(c);
+      min_x = std::min(min_x, p.x);
+      max_x = std::max(max_x, p.x);
+      min_y = std::min(min_y, p.y);
+      max_y = std::max(max_y, p.y);
+    }
+    return {min_x, min_y, max_x - min_x, max_y - min_y};
+  }
+  Point to_log(Point p) const {
+    double x = p.x, y = p.y;
+    cairo_user_to_device(cr, &x, &y);
+    cairo_matrix_t inverse = log_base;
+    if (cairo_matrix_invert(&inverse) == CAIRO_STATUS_SUCCESS) cairo_matrix_transform_point(&inverse, &x, &y);
+    return {x, y};
+  }
+  double scale_to_log(double d) const {
+    const Point a = to_log(Point{0, 0}), b = to_log(Point{d, 0});
+    return std::hypot(b.x - a.x, b.y - a.y);
+  }
 
   Impl() = default;
   Impl(const Impl& other) = delete;
@@ -466,7 +495,30 @@ Rect Canvas::draw_text(std::string_view markup, Point at, Anchor anchor, const T
     min_y = std::min(min_y, y);
     max_y = std::max(max_y, y);
   }
-  return {min_x, min_y, max_x - min_x, max_y - min_y};
+  const Rect box{min_x, min_y, max_x - min_x, max_y - min_y};
+  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), impl_->role, std::string(markup)});
+  return box;
+}
+
+void Canvas::set_layout_log(LayoutLog* log) {
+  impl_->log = log;
+  cairo_get_matrix(impl_->cr, &impl_->log_base);
+}
+LayoutLog* Canvas::layout_log() const { return impl_->log; }
+BoxRole Canvas::set_text_role(BoxRole role) { return std::exchange(impl_->role, role); }
+
+void Canvas::log_data(const std::vector<Point>& points, const Rect& clip, double radius) {
+  if (!impl_->log) return;
+  LoggedData d;
+  for (const Point& p : points)
+    d.points.push_back(std::isfinite(p.x) && std::isfinite(p.y) ? impl_->to_log(p) : p);
+  d.clip = impl_->to_log(clip);
+  d.radius = impl_->scale_to_log(radius);
+  impl_->log->data.push_back(std::move(d));
+}
+
+void Canvas::log_box(const Rect& box, BoxRole role, std::string_view text) {
+  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), role, std::string(text)});
 }
 
 Rect Canvas::draw_text_outward(std::string_view markup, Point at, Point direction, double gap,

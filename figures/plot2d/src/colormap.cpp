@@ -76,4 +76,22 @@ Color DivergingColormap::at(double value, double limit) const {
   return (*this)(value / limit);
 }
 
+SequentialColormap::SequentialColormap()
+    : SequentialColormap(Color::hex(0xFFFFD9), Color::hex(0x41B6C4), Color::hex(0x081D58)) {}
+
+SequentialColormap::SequentialColormap(const Color& low, const Color& middle, const Color& high)
+    : low_(low), middle_(middle), high_(high) {}
+
+Color SequentialColormap::operator()(double t) const {
+  if (std::isnan(t)) return Color::hex(0x999999);
+  t = std::clamp(t, 0.0, 1.0);
+  return t < 0.5 ? lab_mix(low_, middle_, 2 * t) : lab_mix(middle_, high_, 2 * t - 1);
+}
+
+Color SequentialColormap::at(double value, double lo, double hi) const {
+  if (std::isnan(value)) return (*this)(value);
+  if (!(hi > lo)) return (*this)(0.5);
+  return (*this)((value - lo) / (hi - lo));
+}
+
 }  // namespace dynlab::plot2d

@@ -30,6 +30,9 @@ TextStyle sized(const TextStyle& base, double size) {
   return s;
 }
 
+// The whole canvas: diagram data is not clipped.
+const Rect unclipped{-1e6, -1e6, 2e6, 2e6};
+
 // A filled arrow head with its tip at `tip`, pointing along unit `u`.
 void head(Canvas& canvas, Point tip, Point u, double length, double width, const Color& color) {
   Point n{-u.y, u.x};
@@ -51,6 +54,7 @@ void canvas_arrow(Canvas& canvas, Point from, Point to, const Color& color, doub
     canvas.line(from, shaft_end, Stroke{color, width});
   }
   head(canvas, to, u, hl, hw, color);
+  canvas.log_data({from, to}, unclipped, width / 2);
 }
 
 }  // namespace
@@ -106,6 +110,7 @@ void draw_link(Canvas& canvas, const WorldTransform& transform, const Eigen::Vec
   cairo_set_line_width(cr, style.width);
   cairo_stroke(cr);
   cairo_restore(cr);
+  canvas.log_data({A, B}, unclipped, style.width / 2 + style.outline_width);
 }
 
 void draw_joint(Canvas& canvas, const WorldTransform& transform, const Eigen::Vector2d& at,
@@ -394,6 +399,7 @@ Diagram& Diagram::line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
               },
               [=](Canvas& c, const WorldTransform& t, const Theme&) {
                 c.line(t.to_canvas(a), t.to_canvas(b), stroke);
+                c.log_data({t.to_canvas(a), t.to_canvas(b)}, unclipped, stroke.width / 2);
               }});
 }
 

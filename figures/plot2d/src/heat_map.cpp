@@ -22,8 +22,61 @@ double HeatMap::color_limit() const {
   return m > 0 ? m : 1;
 }
 
+namespace {
+
+/// The finite values' minimum and maximum (0, 0 for none).
+std::pair<double, double> finite_range(const Eigen::MatrixXd& values) {
+  double lo = 1e300, hi = -1e300;
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    const double v = values.data()[i];
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return lo > hi ? std::pair{0.0, 0.0} : std::pair{lo, hi};
+}
+
+/// Ticks over [lo, hi], at least three: more are asked for until a nice step gives three.
+Ticks three_or_more(double lo, double hi, bool extend) {
+  Ticks t;
+  for (int target = 4; target <= 12; ++target) {
+    t = linear_ticks(lo, hi, target, extend);
+    if (t.major.size() >= 3) return t;
+  }
+  t.lo = lo;
+  t.hi = hi;
+  t.step = (hi - lo) / 2;
+  t.major = {lo, (lo + hi) / 2, hi};
+  return t;
+}
+
+}  // namespace
+
+bool HeatMap::diverging() const {
+  if (scale != ColorScale::automatic) return scale == ColorScale::diverging;
+  const auto [lo, hi] = finite_range(values);
+  return lo < 0 && hi > 0;
+}
+
+std::pair<double, double> HeatMap::color_range() const {
+  if (diverging()) return {-color_limit(), color_limit()};
+  auto [lo, hi] = finite_range(values);
+  if (range_lo) lo = *range_lo;
+  if (range_hi) hi = *range_hi;
+  if (range_lo && range_hi) return {lo, hi};
+  const Ticks t = three_or_more(lo, hi, true);
+  return {range_lo ? lo : t.lo, range_hi ? hi : t.hi};
+}
+
+std::vector<double> HeatMap::colorbar_ticks() const {
+  const auto [lo, hi] = color_range();
+  return three_or_more(lo, hi, false).major;
+}
+
 Color HeatMap::cell_color(Eigen::Index row, Eigen::Index col) const {
-  return colormap.at(values(row, col), color_limit());
+  if (diverging()) return colormap.at(values(row, col), color_limit());
+  const auto [lo, hi] = color_range();
+  return sequential.at(values(row, col), lo, hi);
 }
 
 void HeatMap::draw(Canvas& canvas, const Rect& area) const {
@@ -40,7 +93,8 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
   TextStyle ls = detail::label_text(theme), ts = detail::tick_text(theme),
             tt = detail::title_text(theme);
   double pad = theme.padding;
-  double L = color_limit();
+  const auto [c_lo, c_hi] = color_range();
+  const bool two_signed = diverging();
 
   double top = area.y + pad;
   if (!title.empty()) top += canvas.measure_text(title, tt).height + 0.5 * theme.base_size;
@@ -55,12 +109,12 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
   double bar_w = std::max(8.0, theme.base_size * 1.1), bar_gap = theme.base_size * 1.2;
   double tick_h = canvas.measure_text("0", ts).height;
   double cb_total = 0;
-  Ticks cb_ticks;
+  std::vector<double> cb_ticks;
   std::vector<std::string> cb_labels;
   double cb_label_w = 0, cb_title_h = 0;
   if (colorbar) {
-    cb_ticks = linear_ticks(-L, L, 4, false);
-    cb_labels = format_ticks(cb_ticks.major, cb_ticks.step);
+    cb_ticks = colorbar_ticks();
+    cb_labels = format_ticks(cb_ticks, cb_ticks.size() > 1 ? cb_ticks[1] - cb_ticks[0] : 1);
     for (const std::string& l : cb_labels) {
       cb_label_w = std::max(cb_label_w, canvas.measure_text(l, ts).width);
     }
@@ -108,8 +162,11 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
     for (Eigen::Index j = 0; j < cols; ++j) {
       Rect cell{gx + static_cast<double>(j) * cw, gy + static_cast<double>(i) * ch, cw, ch};
       double v = values(i, j);
-      Color fill = colormap.at(v, L);
+      Color fill = cell_color(i, j);
       canvas.rectangle(cell, fill, separator);
+      canvas.log_data({{cell.x, cell.y}, {cell.right(), cell.y}, {cell.right(), cell.bottom()},
+                       {cell.x, cell.bottom()}, {cell.x, cell.y}},
+                      cell.inset(-1));
       if (std::isnan(v)) {  // hatched: no value
         cairo_save(cr);
         detail::clip_to(cr, cell, 0);
@@ -122,8 +179,10 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
       if (!texts.empty()) {
         TextStyle s = cs;
         s.color = fill.luminance() < 0.3 ? white : theme.text;
+        const BoxRole was = canvas.set_text_role(BoxRole::cell_value);
         canvas.draw_text(texts[static_cast<std::size_t>(i * cols + j)], cell.center(),
                          Anchor::center, s);
+        canvas.set_text_role(was);
       }
     }
   }
@@ -148,7 +207,7 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
     constexpr int stops = 32;
     for (int k = 0; k <= stops; ++k) {
       double t = double(k) / stops;
-      Color c = colormap(2 * t - 1);
+      Color c = two_signed ? colormap(2 * t - 1) : sequential(t);
       cairo_pattern_add_color_stop_rgba(gradient, t, c.r, c.g, c.b, c.a);
     }
     cairo_save(cr);
@@ -160,8 +219,9 @@ void HeatMap::draw(Canvas& canvas, const Rect& area) const {
     cairo_pattern_destroy(gradient);
     Stroke edge{theme.axis, theme.axis_width * 0.7};
     canvas.rectangle(bar, {}, edge);
-    for (std::size_t k = 0; k < cb_ticks.major.size(); ++k) {
-      double y = bar.bottom() - (cb_ticks.major[k] + L) / (2 * L) * bar.height;
+    if (canvas.layout_log()) canvas.layout_log()->colorbar_ticks.push_back(cb_ticks);
+    for (std::size_t k = 0; k < cb_ticks.size(); ++k) {
+      double y = bar.bottom() - (cb_ticks[k] - c_lo) / (c_hi - c_lo) * bar.height;
       canvas.line({bar.right(), y}, {bar.right() + theme.tick_length, y}, edge);
       canvas.draw_text(cb_labels[k], {bar.right() + theme.tick_length + 2, y}, Anchor::left, ts);
     }

@@ -81,6 +81,7 @@ void LinePlot::draw(Canvas& canvas, const Rect& area) const {
   yr.scale = y.scale;
   req.x = xr;
   req.y = yr;
+  req.min_left = min_plot_left;
 
   std::vector<detail::LegendEntry> entries;
   std::vector<Color> colors;
@@ -98,6 +99,7 @@ void LinePlot::draw(Canvas& canvas, const Rect& area) const {
   if (with_legend && place == LegendPlace::outside_right) {
     req.right_reserve = lsize.width + theme.base_size;
   }
+  req.right_reserve = std::max(req.right_reserve, min_plot_right);
   detail::Frame frame = detail::layout_frame(canvas, theme, area, req);
 
   if (with_legend && place == LegendPlace::best) {
@@ -123,7 +125,7 @@ void LinePlot::draw(Canvas& canvas, const Rect& area) const {
     place = corner;
     if (covered > 0) {  // every corner hides data: move the legend out
       place = LegendPlace::outside_right;
-      req.right_reserve = lsize.width + theme.base_size;
+      req.right_reserve = std::max(lsize.width + theme.base_size, min_plot_right);
       frame = detail::layout_frame(canvas, theme, area, req);
     }
   }
@@ -136,6 +138,12 @@ void LinePlot::draw(Canvas& canvas, const Rect& area) const {
     const Series& s = series_[i];
     double w = s.style.width > 0 ? s.style.width : theme.line_width;
     auto parts = runs(s, frame, x.scale, y.scale);
+    const double reach = s.style.marker != Marker::none ? theme.marker_size / 2 : 0;
+    for (const auto& run : parts) {
+      if (s.style.line) canvas.log_data(run, frame.plot, std::max(w / 2, reach));
+      if (!s.style.line || reach > 0)
+        for (Point p : run) canvas.log_data({p}, frame.plot, reach);
+    }
     if (s.style.line) {
       for (const auto& run : parts) canvas.polyline(run, Stroke{colors[i], w, s.style.dash});
     }

@@ -134,6 +134,7 @@ Frame layout_frame(const Canvas& canvas, const Theme& theme, const Rect& area,
     left += canvas.measure_text(request.y_label, ls).height + 0.3 * theme.base_size;
   }
   left += ytick_w + 2.5 + theme.tick_length;
+  left = std::max(left, area.x + request.min_left);
   f.plot = Rect{left, top, std::max(right - left, 10.0), plot_h};
 
   if (f.categorical) {
@@ -316,6 +317,8 @@ void draw_legend(Canvas& canvas, const Theme& theme, const Rect& box,
   LegendMetrics m = legend_metrics(theme);
   TextStyle ls = label_text(theme);
   canvas.rectangle(box, theme.background.with_alpha(0.92), Stroke{legend_border, 0.5});
+  canvas.log_box(box, BoxRole::legend, "legend");
+  const BoxRole was = canvas.set_text_role(BoxRole::legend_entry);
   double y = box.y + m.pad * 0.8;
   cairo_t* cr = canvas.cairo();
   for (const LegendEntry& e : entries) {
@@ -334,6 +337,7 @@ void draw_legend(Canvas& canvas, const Theme& theme, const Rect& box,
     canvas.draw_text(e.label, {x0 + m.sample + m.gap, cy}, Anchor::left, ls);
     y += t.height + m.row_gap;
   }
+  canvas.set_text_role(was);
 }
 
 void draw_marker(cairo_t* cr, Marker marker, Point at, double size, const Color& color) {

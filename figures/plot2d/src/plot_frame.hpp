@@ -50,6 +50,7 @@ struct FrameRequest {
   std::optional<AxisRequest> x{};         ///< numeric x axis, or
   std::vector<std::string> categories{};  ///< categorical x axis
   double right_reserve = 0;               ///< pt kept free right of the plot (outside legend)
+  double min_left = 0;                    ///< pt from the area's left edge to the plot, at least
 };
 
 struct Frame {

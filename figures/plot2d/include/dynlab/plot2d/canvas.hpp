@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dynlab/plot2d/geometry.hpp"
+#include "dynlab/plot2d/layout_log.hpp"
 #include "dynlab/plot2d/style.hpp"
 
 namespace dynlab::plot2d {
@@ -177,6 +178,22 @@ class Canvas {
   /// A filled and/or stroked closed polygon. Example: `canvas.polygon({a, b, c}, red, {});`
   void polygon(const std::vector<Point>& points, const std::optional<Color>& fill,
                const std::optional<Stroke>& stroke);
+
+  /// Attaches a layout log (not owned; null detaches): from now on every text box drawn is
+  /// recorded in it with the current text role, and log_data records data. Boxes and data are
+  /// in the canvas's points at the time of attaching, whatever transform is current when drawn.
+  /// Example: `LayoutLog log; canvas.set_layout_log(&log);`
+  void set_layout_log(LayoutLog* log);
+  /// The attached log, or null: `if (canvas.layout_log()) ...`
+  LayoutLog* layout_log() const;
+  /// The role the next text boxes are logged with; returns the previous one (restore it after).
+  /// Example: `BoxRole was = canvas.set_text_role(BoxRole::cell_value); ...; canvas.set_text_role(was);`
+  BoxRole set_text_role(BoxRole role);
+  /// Records plotted data (a polyline in current user space, clipped to `clip`) if a log is
+  /// attached. Example: `canvas.log_data(points, plot_area, 0.75);`
+  void log_data(const std::vector<Point>& points, const Rect& clip, double radius = 0);
+  /// Records a box drawn by other means than draw_text (a legend's frame), if a log is attached.
+  void log_box(const Rect& box, BoxRole role, std::string_view text = {});
 
   /// The encoded file of an owned surface (PNG, SVG or PDF bytes). SVG and PDF surfaces are
   /// finished by the first call (their document is complete; drawing afterwards is ignored by

@@ -34,4 +34,20 @@ class DivergingColormap {
   Color positive_{};
 };
 
+/// A sequential map for one-signed data: `low` at 0, `high` at 1, interpolated in CIELAB through
+/// a middle colour, so lightness falls evenly from the smallest value to the largest.
+class SequentialColormap {
+ public:
+  /// The default: pale yellow (#FFFFD9), teal (#41B6C4), dark blue (#081D58) — readable in grey.
+  SequentialColormap();
+  SequentialColormap(const Color& low, const Color& middle, const Color& high);
+  /// The colour of `t` in [0, 1] (clamped; NaN gives mid-grey).
+  Color operator()(double t) const;
+  /// The colour of `value` on the scale [lo, hi] (lo == hi gives the middle colour).
+  Color at(double value, double lo, double hi) const;
+
+ private:
+  Color low_{}, middle_{}, high_{};
+};
+
 }  // namespace dynlab::plot2d

@@ -48,6 +48,13 @@ class LinePlot : public Figure {
   AxisOptions x{};                         ///< horizontal axis
   AxisOptions y{};                         ///< vertical axis; Scale::log for tiny errors (≈1e-12)
   LegendPlace legend = LegendPlace::best;  ///< shown when some series has a label
+  /// The plot area starts at least this many points from the left edge of the figure's area:
+  /// stacked panels given the same value have their axes line up. 0: as the tick labels need.
+  double min_plot_left = 0;
+  /// The same on the right: at least this many points kept right of the plot area (where an
+  /// outside legend goes). Stacked panels given equal values and outside legends no wider than
+  /// it share their x-axis.
+  double min_plot_right = 0;
   Theme theme{};
 
   /// Adds a series; x and y must have the same length (std::invalid_argument naming the series
