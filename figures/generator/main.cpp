@@ -1,5 +1,5 @@
-// figures: writes the lecture's figures. `figures --out DIR [--only NAME] [--format png|svg|pdf]`,
-// `figures --list [--json]`.
+// figures: writes the lecture's figures. `figures --out DIR [--only NAME] [--format png|svg|pdf]
+// [--dpi N] [--width W[px|mm]]`, `figures --list [--json]`.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -37,6 +37,12 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "draw only this figure (see --list)");
   app.add_option("--format", format, "png, svg or pdf (3D figures: image inside an SVG/PDF page)")
       ->capture_default_str();
+  std::string dpi_text, width_text;
+  app.add_option("--dpi", dpi_text,
+                 "raster resolution: PNG dots per inch (2D default 144); 3D figures are rendered "
+                 "so that their print width (6 in) has it, also inside SVG/PDF pages");
+  app.add_option("--width", width_text,
+                 "raster width: W or Wpx (pixels) or Wmm (millimetres at --dpi, default 144)");
   bool json = false;
   CLI::Option* list_flag = app.add_flag("--list", list, "print each figure's name and caption");
   app.add_flag("--json", json, "with --list: print one JSON object, {\"figures\": [{name, caption, kind}]}")
@@ -48,7 +54,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     plot2d::Format fmt;
+    figures::ExportOptions export_options;
     try {
+      if (!dpi_text.empty()) export_options.dpi = figures::parse_dpi(dpi_text);
+      if (!width_text.empty())
+        export_options.width_px = figures::parse_width(width_text, export_options.dpi.value_or(144));
       fmt = figures::parse_format(format);
       figures::prepare_output_folder(out);
     } catch (const figures::FigureError& e) {
@@ -75,7 +85,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       std::filesystem::path path;
       try {
-        path = figures::generate(ctx, names[i], out, fmt);
+        path = figures::generate(ctx, names[i], out, fmt, export_options);
       } catch (const figures::FigureError& e) {
         throw cli::UsageError(e.what());
       }

@@ -61,9 +61,6 @@ void paint_image(plot2d::Canvas& canvas, const render3d::Image& image, double x,
 void page_label(plot2d::Canvas& canvas, const std::string& markup, plot2d::Point at,
                 plot2d::Anchor anchor, double size);
 
-/// The width (pt) a 3D figure is designed to be printed at: its text is set on the figures' one
-/// type scale (plot2d::Theme) at that width, so a caption is base_size (9 pt) when printed so.
-inline constexpr double render_print_width_pt = 432;
 /// The pixel size of text that prints at `points` when a page `page_width` px wide is printed at
 /// render_print_width_pt.
 double render_text_px(double page_width, double points);

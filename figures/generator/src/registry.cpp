@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -23,6 +24,11 @@ Context::Context(double scale_3d) : scale_3d_(scale_3d) {
 }
 Context::~Context() = default;
 
+void Context::set_scale_3d(double scale) {
+  if (!(scale > 0) || !std::isfinite(scale)) throw FigureError("3D scale must be positive");
+  scale_3d_ = scale;
+}
+
 render3d::Renderer& Context::renderer() {
   if (!renderer_) renderer_ = std::make_unique<render3d::Renderer>();
   return *renderer_;
@@ -36,10 +42,16 @@ FigureSpec spec(std::string name, std::string caption, Kind kind, plot2d::Size s
   FigureSpec s{std::move(name), std::move(caption), kind, size, std::move(build), {}};
   s.draw = [build = s.build, kind, size](Context& ctx, const fs::path& path) {
     const FigurePtr figure = build(ctx);
-    if (kind == Kind::plot)
+    if (kind == Kind::plot) {
       save_plot(*figure, path, size);
-    else
-      save_page(path, {double(scaled(ctx, size.width)), double(scaled(ctx, size.height))}, *figure);
+      return;
+    }
+    // PNG: the render's own pixels; SVG/PDF: a page of the print size with the render inside.
+    const plot2d::Size pixels{double(scaled(ctx, size.width)), double(scaled(ctx, size.height))};
+    const double page = plot2d::format_from_path(path) == plot2d::Format::png
+                            ? 1
+                            : render_print_width_pt / pixels.width;
+    save_page(path, {pixels.width * page, pixels.height * page}, *figure);
   };
   return s;
 }
@@ -173,6 +185,73 @@ fs::path generate(Context& ctx, const std::string& name, const fs::path& out_dir
     spec.draw(ctx, path);
   } catch (const std::runtime_error& e) {
     // Writing failures (the folder vanished, a full disk) are the user's to fix.
+    if (dynamic_cast<const render3d::RenderError*>(&e)) throw;
+    throw FigureError(spec.name + ": " + e.what());
+  }
+  return path;
+}
+
+namespace {
+
+/// A positive number from the whole of `text` (no trailing characters), or nothing.
+std::optional<double> whole_number(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+double parse_dpi(const std::string& text) {
+  const std::optional<double> dpi = whole_number(text);
+  if (!dpi || *dpi < 18 || *dpi > 2400)
+    throw FigureError("--dpi '" + text + "' is not a resolution from 18 to 2400 (dots per inch)");
+  return *dpi;
+}
+
+double parse_width(const std::string& text, double dpi) {
+  auto ends_with = [&](const char* unit) {
+    const std::string u = unit;
+    return text.size() > u.size() && text.compare(text.size() - u.size(), u.size(), u) == 0;
+  };
+  const bool mm = ends_with("mm"), px = ends_with("px");
+  const std::optional<double> w = whole_number(mm || px ? text.substr(0, text.size() - 2) : text);
+  const double pixels = w ? (mm ? *w / 25.4 * dpi : *w) : 0;
+  if (!w || !(*w > 0) || pixels < 16 || pixels > 20000)
+    throw FigureError("--width '" + text +
+                      "' is not a width: give pixels (800, 800px) or millimetres (120mm), "
+                      "16 to 20000 px");
+  return pixels;
+}
+
+fs::path generate(Context& ctx, const std::string& name, const fs::path& out_dir,
+                  plot2d::Format format, const ExportOptions& options) {
+  const FigureSpec& spec = find(name);
+  if (!options.dpi && !options.width_px) return generate(ctx, name, out_dir, format);
+  prepare_output_folder(out_dir);
+  const fs::path path = out_dir / (spec.name + "." + extension(format));
+  const double was = ctx.scale_3d();
+  try {
+    if (spec.kind == Kind::plot) {
+      plot2d::CanvasOptions canvas;
+      if (options.dpi) canvas.dpi = *options.dpi;
+      if (options.width_px) canvas.dpi = *options.width_px * 72 / spec.size.width;
+      plot2d::save_figure(*spec.build(ctx), path, spec.size, canvas);
+    } else {
+      const double pixels = options.width_px ? *options.width_px
+                                             : *options.dpi * render_print_width_pt / 72;
+      ctx.set_scale_3d(pixels / spec.size.width);
+      spec.draw(ctx, path);
+      ctx.set_scale_3d(was);
+    }
+  } catch (const std::runtime_error& e) {
+    ctx.set_scale_3d(was);
     if (dynamic_cast<const render3d::RenderError*>(&e)) throw;
     throw FigureError(spec.name + ": " + e.what());
   }

@@ -3,6 +3,7 @@
 #include "dynlab/plot2d/canvas.hpp"
 
 #include "dynlab/plot2d/pango_context.hpp"
+#include "svg_text.hpp"
 #include "dynlab/util/files.hpp"
 
 #include <cairo-pdf.h>
@@ -286,6 +287,7 @@ struct Canvas::Impl {
   int pixel_width = 0;
   int pixel_height = 0;
   LayoutLog* log = nullptr;
+  std::vector<detail::SvgTextLine> svg_lines;  // an SVG's text, written as <text> when finished
   BoxRole role = BoxRole::label;
   cairo_matrix_t log_base{};  // user space of the log: device = log_base · log point
 
@@ -327,6 +329,42 @@ struct Canvas::Impl {
   }
 
   void make_pango() { pango = make_pango_context(cr); }  // the presentation layer's one setup
+
+  /// The lines of `layout`, drawn with its origin at the current user origin, as SVG text.
+  void record_svg_text(std::string_view markup, const TextStyle& style, PangoLayout* layout) {
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    std::vector<std::string_view> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t nl = markup.find('\n', start);
+      parts.push_back(markup.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start));
+      if (nl == std::string_view::npos) break;
+      start = nl + 1;
+    }
+    PangoLayoutIter* it = pango_layout_get_iter(layout);
+    std::size_t k = 0;
+    do {
+      PangoRectangle line;
+      pango_layout_iter_get_line_extents(it, nullptr, &line);
+      detail::SvgTextLine l;
+      l.markup = std::string(parts[k]);
+      l.family = style.family.empty() ? "DejaVu Sans" : style.family;
+      l.size = style.size;
+      l.bold = style.weight == Weight::bold;
+      l.italic = style.slant == Slant::italic;
+      l.r = style.color.r;
+      l.g = style.color.g;
+      l.b = style.color.b;
+      l.a = style.color.a;
+      const double mm[6] = {m.xx, m.yx, m.xy, m.yy, m.x0, m.y0};
+      std::copy(mm, mm + 6, l.matrix);
+      l.x = line.x / double(PANGO_SCALE);
+      l.baseline = pango_layout_iter_get_baseline(it) / double(PANGO_SCALE);
+      svg_lines.push_back(std::move(l));
+      ++k;
+    } while (k < parts.size() && pango_layout_iter_next_line(it));
+    pango_layout_iter_free(it);
+  }
 
   LayoutPtr layout(std::string_view markup, const TextStyle& style) const {
     GError* error = nullptr;
@@ -480,8 +518,12 @@ Rect Canvas::draw_text(std::string_view markup, Point at, Anchor anchor, const T
   cairo_translate(cr, -a.x - lx, -a.y - ly);
   set_color(cr, style.color);
   pango_cairo_update_layout(cr, layout.get());
-  cairo_move_to(cr, 0, 0);
-  pango_cairo_show_layout(cr, layout.get());
+  if (impl_->format == Format::svg)
+    impl_->record_svg_text(markup, style, layout.get());
+  else {
+    cairo_move_to(cr, 0, 0);
+    pango_cairo_show_layout(cr, layout.get());
+  }
   cairo_restore(cr);
 
   // Bounding box of the rotated logical box in the caller's coordinates.
@@ -630,7 +672,13 @@ const std::vector<unsigned char>& Canvas::bytes() {
     cairo_surface_finish(m.surface);
     m.finished = true;
     check_surface(m.surface, fmt::format("cannot finish the {}", format_name(*m.format)).c_str());
-    m.encoded = std::move(m.stream);
+    if (*m.format == Format::svg && !m.svg_lines.empty()) {
+      const std::string svg = detail::with_svg_text(
+          std::string_view(reinterpret_cast<const char*>(m.stream.data()), m.stream.size()), m.svg_lines);
+      m.encoded.assign(svg.begin(), svg.end());
+    } else {
+      m.encoded = std::move(m.stream);
+    }
   }
   return m.encoded;
 }

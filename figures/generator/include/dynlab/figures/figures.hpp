@@ -67,6 +67,9 @@ class Context {
   render3d::Renderer& renderer();
   const Model& puma() const;
   double scale_3d() const { return scale_3d_; }
+  /// Changes the size factor of the 3D renders built from now on (throws FigureError unless
+  /// positive and finite): generate() with ExportOptions sets it per figure.
+  void set_scale_3d(double scale);
   /// What the worked examples' figures draw (the examples themselves unless a lesson sets it).
   FigureState& state() { return state_; }
   const FigureState& state() const { return state_; }
@@ -120,6 +123,26 @@ plot2d::Size natural_size(const FigureSpec& spec, const Context& ctx);
 /// Example: `auto f = figures::build(ctx, "friction-joint1"); plot2d::draw_into(cr, r, *f);`
 std::shared_ptr<const plot2d::Figure> build(Context& ctx, const std::string& name);
 
+/// The width (pt) a 3D figure is designed to be printed at: its text is set on the figures' one
+/// type scale (plot2d::Theme) at that width, and its SVG/PDF page is that wide.
+inline constexpr double render_print_width_pt = 432;
+
+/// Publication exports: the resolution or pixel width of raster output. 2D figures: the PNG's
+/// dpi (default 144), or the dpi that gives `width_px`. 3D figures: the render's pixel width is
+/// `width_px`, or `dpi` × the print width (render_print_width_pt) in inches; in SVG/PDF the page is
+/// the print size and the render is embedded at that resolution. Unset: the context's scale.
+struct ExportOptions {
+  std::optional<double> dpi;
+  std::optional<double> width_px;
+};
+
+/// `--dpi` text: a number from 18 to 2400; throws FigureError naming the text otherwise.
+double parse_dpi(const std::string& text);
+/// `--width` text: "W", "Wpx" or "Wmm" (W > 0) → pixels; millimetres at `dpi` (the --dpi given,
+/// or 144). Throws FigureError naming the text for anything else or a width beyond 20000 px.
+/// Example: `parse_width("120mm", 300)` → 1417.3 px.
+double parse_width(const std::string& text, double dpi);
+
 /// Creates `out_dir` if needed and checks it is writable (FigureError otherwise).
 void prepare_output_folder(const std::filesystem::path& out_dir);
 
@@ -127,6 +150,10 @@ void prepare_output_folder(const std::filesystem::path& out_dir);
 /// unknown name or an unwritable folder.
 std::filesystem::path generate(Context& ctx, const std::string& name,
                                const std::filesystem::path& out_dir, plot2d::Format format);
+/// The same with publication options (resolution, pixel width; see ExportOptions).
+std::filesystem::path generate(Context& ctx, const std::string& name,
+                               const std::filesystem::path& out_dir, plot2d::Format format,
+                               const ExportOptions& options);
 
 // The 3D scenes, exposed for tests that check the projection against fkine.
 /// The Puma at a named configuration (qz, qr, qn, qs), a magenta marker on the tool point.
