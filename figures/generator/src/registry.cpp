@@ -95,7 +95,7 @@ const std::vector<FigureSpec>& registry() {
     s.push_back(spec(
         "payload-effect",
         "M(" + tb.configuration + ") before and after " + payload_call + ", and the difference",
-        K::plot, {760, 280}, fig_payload_effect));
+        K::plot, {800, 300}, fig_payload_effect));
     s.push_back(spec("inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
                      fig_inertia_grid));
     s.push_back(

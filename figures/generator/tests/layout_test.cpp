@@ -66,6 +66,23 @@ TEST_CASE("every figure: no overlapping labels, no label over data, nothing off 
   }
 }
 
+TEST_CASE("one type scale: no text under 7 pt, 3D captions at least 8 pt when printed",
+          "[figures][layout]") {
+  for (const figures::FigureSpec& spec : figures::registry()) {
+    plot2d::Rect page;
+    const plot2d::LayoutLog log = logged(spec, page);
+    INFO(spec.name);
+    // A plot is printed at its natural size; a render at the print width of 3D figures.
+    const double to_print =
+        spec.kind == figures::Kind::plot ? 1 : figures::render_print_width_pt / page.width;
+    for (const plot2d::LoggedBox& b : log.boxes) {
+      if (b.size == 0) continue;
+      INFO("'" << b.text << "' at " << b.size * to_print << " pt");
+      CHECK(b.size * to_print >= (spec.kind == figures::Kind::plot ? 7.0 : 8.0) - 1e-9);
+    }
+  }
+}
+
 TEST_CASE("every heat map has a colour bar with at least 3 ticks", "[figures][layout]") {
   // How many heat maps each figure draws.
   const std::map<std::string, std::size_t> maps{

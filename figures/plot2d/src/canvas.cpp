@@ -538,7 +538,9 @@ Rect Canvas::draw_text(std::string_view markup, Point at, Anchor anchor, const T
     max_y = std::max(max_y, y);
   }
   const Rect box{min_x, min_y, max_x - min_x, max_y - min_y};
-  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), impl_->role, std::string(markup)});
+  if (impl_->log)
+    impl_->log->boxes.push_back(
+        {impl_->to_log(box), impl_->role, std::string(markup), impl_->scale_to_log(style.size)});
   return box;
 }
 
@@ -560,7 +562,7 @@ void Canvas::log_data(const std::vector<Point>& points, const Rect& clip, double
 }
 
 void Canvas::log_box(const Rect& box, BoxRole role, std::string_view text) {
-  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), role, std::string(text)});
+  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), role, std::string(text), 0});
 }
 
 Rect Canvas::draw_text_outward(std::string_view markup, Point at, Point direction, double gap,

@@ -27,6 +27,7 @@ struct LoggedBox {
   Rect box;
   BoxRole role = BoxRole::label;
   std::string text;  ///< the markup (empty for a legend frame)
+  double size = 0;   ///< the text's size in the log's points (0 for a legend frame)
 };
 
 /// Plotted data: a polyline (one point: a marker) drawn inside `clip` (the plot area).
