@@ -3,6 +3,7 @@
 #include "dynlab/plot2d/canvas.hpp"
 
 #include "dynlab/plot2d/pango_context.hpp"
+#include "svg_text.hpp"
 #include "dynlab/util/files.hpp"
 
 #include <cairo-pdf.h>
@@ -22,6 +23,7 @@
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <utility>
 
 namespace dynlab::plot2d {
 
@@ -284,6 +286,35 @@ struct Canvas::Impl {
   bool finished = false;
   int pixel_width = 0;
   int pixel_height = 0;
+  LayoutLog* log = nullptr;
+  std::vector<detail::SvgTextLine> svg_lines;  // an SVG's text, written as <text> when finished
+  BoxRole role = BoxRole::label;
+  cairo_matrix_t log_base{};  // user space of the log: device = log_base · log point
+
+  /// A user-space rectangle as the axis-aligned box of its corners in the log's points.
+  Rect to_log(const Rect& r) const {
+    double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
+    for (Point c : {Point{r.x, r.y}, Point{r.right(), r.y}, Point{r.x, r.bottom()},
+                    Point{r.right(), r.bottom()}}) {
+      const Point p = to_log(c);
+      min_x = std::min(min_x, p.x);
+      max_x = std::max(max_x, p.x);
+      min_y = std::min(min_y, p.y);
+      max_y = std::max(max_y, p.y);
+    }
+    return {min_x, min_y, max_x - min_x, max_y - min_y};
+  }
+  Point to_log(Point p) const {
+    double x = p.x, y = p.y;
+    cairo_user_to_device(cr, &x, &y);
+    cairo_matrix_t inverse = log_base;
+    if (cairo_matrix_invert(&inverse) == CAIRO_STATUS_SUCCESS) cairo_matrix_transform_point(&inverse, &x, &y);
+    return {x, y};
+  }
+  double scale_to_log(double d) const {
+    const Point a = to_log(Point{0, 0}), b = to_log(Point{d, 0});
+    return std::hypot(b.x - a.x, b.y - a.y);
+  }
 
   Impl() = default;
   Impl(const Impl& other) = delete;
@@ -298,6 +329,42 @@ struct Canvas::Impl {
   }
 
   void make_pango() { pango = make_pango_context(cr); }  // the presentation layer's one setup
+
+  /// The lines of `layout`, drawn with its origin at the current user origin, as SVG text.
+  void record_svg_text(std::string_view markup, const TextStyle& style, PangoLayout* layout) {
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    std::vector<std::string_view> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t nl = markup.find('\n', start);
+      parts.push_back(markup.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start));
+      if (nl == std::string_view::npos) break;
+      start = nl + 1;
+    }
+    PangoLayoutIter* it = pango_layout_get_iter(layout);
+    std::size_t k = 0;
+    do {
+      PangoRectangle line;
+      pango_layout_iter_get_line_extents(it, nullptr, &line);
+      detail::SvgTextLine l;
+      l.markup = std::string(parts[k]);
+      l.family = style.family.empty() ? "DejaVu Sans" : style.family;
+      l.size = style.size;
+      l.bold = style.weight == Weight::bold;
+      l.italic = style.slant == Slant::italic;
+      l.r = style.color.r;
+      l.g = style.color.g;
+      l.b = style.color.b;
+      l.a = style.color.a;
+      const double mm[6] = {m.xx, m.yx, m.xy, m.yy, m.x0, m.y0};
+      std::copy(mm, mm + 6, l.matrix);
+      l.x = line.x / double(PANGO_SCALE);
+      l.baseline = pango_layout_iter_get_baseline(it) / double(PANGO_SCALE);
+      svg_lines.push_back(std::move(l));
+      ++k;
+    } while (k < parts.size() && pango_layout_iter_next_line(it));
+    pango_layout_iter_free(it);
+  }
 
   LayoutPtr layout(std::string_view markup, const TextStyle& style) const {
     GError* error = nullptr;
@@ -451,8 +518,12 @@ Rect Canvas::draw_text(std::string_view markup, Point at, Anchor anchor, const T
   cairo_translate(cr, -a.x - lx, -a.y - ly);
   set_color(cr, style.color);
   pango_cairo_update_layout(cr, layout.get());
-  cairo_move_to(cr, 0, 0);
-  pango_cairo_show_layout(cr, layout.get());
+  if (impl_->format == Format::svg)
+    impl_->record_svg_text(markup, style, layout.get());
+  else {
+    cairo_move_to(cr, 0, 0);
+    pango_cairo_show_layout(cr, layout.get());
+  }
   cairo_restore(cr);
 
   // Bounding box of the rotated logical box in the caller's coordinates.
@@ -466,7 +537,32 @@ Rect Canvas::draw_text(std::string_view markup, Point at, Anchor anchor, const T
     min_y = std::min(min_y, y);
     max_y = std::max(max_y, y);
   }
-  return {min_x, min_y, max_x - min_x, max_y - min_y};
+  const Rect box{min_x, min_y, max_x - min_x, max_y - min_y};
+  if (impl_->log)
+    impl_->log->boxes.push_back(
+        {impl_->to_log(box), impl_->role, std::string(markup), impl_->scale_to_log(style.size)});
+  return box;
+}
+
+void Canvas::set_layout_log(LayoutLog* log) {
+  impl_->log = log;
+  cairo_get_matrix(impl_->cr, &impl_->log_base);
+}
+LayoutLog* Canvas::layout_log() const { return impl_->log; }
+BoxRole Canvas::set_text_role(BoxRole role) { return std::exchange(impl_->role, role); }
+
+void Canvas::log_data(const std::vector<Point>& points, const Rect& clip, double radius) {
+  if (!impl_->log) return;
+  LoggedData d;
+  for (const Point& p : points)
+    d.points.push_back(std::isfinite(p.x) && std::isfinite(p.y) ? impl_->to_log(p) : p);
+  d.clip = impl_->to_log(clip);
+  d.radius = impl_->scale_to_log(radius);
+  impl_->log->data.push_back(std::move(d));
+}
+
+void Canvas::log_box(const Rect& box, BoxRole role, std::string_view text) {
+  if (impl_->log) impl_->log->boxes.push_back({impl_->to_log(box), role, std::string(text), 0});
 }
 
 Rect Canvas::draw_text_outward(std::string_view markup, Point at, Point direction, double gap,
@@ -578,7 +674,13 @@ const std::vector<unsigned char>& Canvas::bytes() {
     cairo_surface_finish(m.surface);
     m.finished = true;
     check_surface(m.surface, fmt::format("cannot finish the {}", format_name(*m.format)).c_str());
-    m.encoded = std::move(m.stream);
+    if (*m.format == Format::svg && !m.svg_lines.empty()) {
+      const std::string svg = detail::with_svg_text(
+          std::string_view(reinterpret_cast<const char*>(m.stream.data()), m.stream.size()), m.svg_lines);
+      m.encoded.assign(svg.begin(), svg.end());
+    } else {
+      m.encoded = std::move(m.stream);
+    }
   }
   return m.encoded;
 }
