@@ -35,11 +35,22 @@ FigurePtr fig_force_ellipse(Context&) {
     };
     d.line(at(k), at(k + 1), outline);
   }
+  // Each semi-axis is named just outside the ellipse, past its arrow's head: on the head the
+  // label would sit on the outline it names.
   const char* names[2] = {"strongest", "weakest"};
-  for (int i = 0; i < 2; ++i)
-    d.arrow(p.tip, p.tip + scale * e.semi_axes(i) * e.axes.col(i),
-            fmt::format("{}: {} N", names[i], num(e.semi_axes(i), "%.2f")),
-            ArrowStyle{i ? okabe_ito::vermillion : okabe_ito::bluish_green});
+  for (int i = 0; i < 2; ++i) {
+    const V2 head = p.tip + scale * e.semi_axes(i) * e.axes.col(i);
+    d.arrow(p.tip, head, "", ArrowStyle{i ? okabe_ito::vermillion : okabe_ito::bluish_green});
+    const V2 u = e.axes.col(i);
+    // The label's corner nearest the head, so it leans away from the arm as the axis does.
+    const bool left = u.x() < 0;
+    const Anchor anchor = std::abs(u.y()) > std::abs(u.x())
+                              ? (u.y() < 0 ? (left ? Anchor::top_right : Anchor::top_left)
+                                           : (left ? Anchor::bottom_right : Anchor::bottom_left))
+                              : (left ? Anchor::right : Anchor::left);
+    d.text(head + 0.04 * (arm.l1 + arm.l2) * u, fmt::format("{}: {} N", names[i], num(e.semi_axes(i), "%.2f")),
+           anchor);
+  }
   d.frame(V2(-0.45, 0.25) * (arm.l1 + arm.l2) / 2, 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
   return std::make_shared<Diagram>(std::move(d));
 }

@@ -72,7 +72,7 @@ bool have(const char* tool) {
 
 }  // namespace
 
-TEST_CASE("--dpi and --width set the PNG size of 2D and 3D figures", "[figures][exports]") {
+TEST_CASE("figures --dpi and --width set the PNG size of 2D and 3D figures", "[figures][exports]") {
   figures::Context& ctx = export_context();
   const figures::FigureSpec& plot = figures::find("jtraj");
   figures::ExportOptions at300;
