@@ -25,11 +25,13 @@
     <dilemma id="autonomous-weapons" title="Autonomous weapons">Delegating life-and-death decisions to machines, and the regulation needed to prevent misuse.</dilemma>
   </dilemmas>
 
-  <!-- The lecture's "Moving forward". -->
+  <!-- The lecture's "Moving forward". forms: the words by which a question asks about the theme
+       (whole words, case-insensitive; ethics/tests/lecture_coverage_test.cpp checks that every
+       theme is asked about). -->
   <themes>
-    <theme id="collaboration" title="Collaborative approach">Engineers, users, affected communities and regulators decide together.</theme>
-    <theme id="education" title="Education and awareness">People who build, buy and work beside robots understand their capabilities and limits.</theme>
-    <theme id="continuous-evaluation" title="Continuous evaluation">A system is re-assessed after deployment, as its use, data and context change.</theme>
+    <theme id="collaboration" title="Collaborative approach" forms="collaboration collaborate collaborative together consult consulted involve involved">Engineers, users, affected communities and regulators decide together.</theme>
+    <theme id="education" title="Education and awareness" forms="education educate educated aware awareness taught teach teaching trained training">People who build, buy and work beside robots understand their capabilities and limits.</theme>
+    <theme id="continuous-evaluation" title="Continuous evaluation" forms="evaluation evaluate evaluated evaluating re-assess re-assessed reassess audit audited">A system is re-assessed after deployment, as its use, data and context change.</theme>
   </themes>
 
   <!-- Words that make a run of words read as a clause (the principles check's rule 4, "it reads

@@ -14,9 +14,11 @@ using detail::XmlFile;
 
 namespace {
 
-/// Reads the <entries> list of <entry id title>description</entry> elements; ids unique.
+/// Reads the <entries> list of <entry id title>description</entry> elements; ids unique. With
+/// `with_forms`, each has forms="..." (the words that name it); `forms_name_id` requires the id
+/// among them (a principle is named by its own word; a theme such as continuous-evaluation is not).
 std::vector<Entry> read_entries(const XmlFile& f, const pugi::xml_node& root, const char* list,
-                                const char* item, bool with_forms) {
+                                const char* item, bool with_forms, bool forms_name_id = true) {
   const pugi::xml_node parent = f.child(root, list);
   f.only(parent, {item},
          with_forms || std::string(list) != "company-principles"
@@ -35,7 +37,7 @@ std::vector<Entry> read_entries(const XmlFile& f, const pugi::xml_node& root, co
     if (with_forms) {
       for (const std::string& w : split_list(f.attribute(n, "forms"), ' '))
         e.forms.push_back(lower(w));
-      if (std::find(e.forms.begin(), e.forms.end(), e.id) == e.forms.end())
+      if (forms_name_id && std::find(e.forms.begin(), e.forms.end(), e.id) == e.forms.end())
         f.fail(n, fmt::format("forms=\"...\" of '{}' must include the name itself", e.id));
     }
     if (!seen.insert(e.id).second) f.fail(n, fmt::format("a second <{}> with id '{}'", item, e.id));
@@ -69,7 +71,7 @@ Vocabulary read_vocabulary(const XmlFile& f) {
   v.areas = read_entries(f, root, "impact-areas", "area", false);
   v.principles = read_entries(f, root, "principles", "principle", true);
   v.dilemmas = read_entries(f, root, "dilemmas", "dilemma", false);
-  v.themes = read_entries(f, root, "themes", "theme", false);
+  v.themes = read_entries(f, root, "themes", "theme", true, false);
   v.company_principles = read_entries(f, root, "company-principles", "company-principle", false);
   v.company_source = f.attribute_or(root.child("company-principles"), "source", "");
   const pugi::xml_node clause = root.child("clause-words");
