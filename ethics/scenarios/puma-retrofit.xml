@@ -28,7 +28,8 @@
   <terms>Puma; Puma 560; arm; bench; bracket; gripper; deburring; joint; torque; motor current; current monitor; force; newton; forehead; head; fence; cell; pose; collaborative-ready; risk assessment</terms>
   <safety-exercise robot="puma560" q="0 pi/4 pi 0 pi/4 0" direction="0 0 -1" region="skull-forehead" view="x z">
     <direction-name>straight down, onto the head of a machinist leaning over the bench</direction-name>
-    <note>The pose is the lecture's qn. Ignore gravity: the question is what the motors alone can press. The strongest direction is over all of 3D space.</note>
+    <contact area="0.5">the deburred edge of a bracket held in the gripper</contact>
+    <note>The pose is the lecture's qn. Ignore gravity: the question is what the motors alone can press. The strongest direction is over all of 3D space. The head is not a region whose contact is to be kept under a threshold: transient contact with the skull, forehead and face is not allowed, so head contact is to be designed out (keep the arm's reach below the heads of people leaning over the bench, or fence it), and the thresholds above only show how far the arm is from that.</note>
   </safety-exercise>
   <questions>
     <question>Is the Puma safe to share the bench with the machinists at this pose? Use your computed forces and the threshold for the head, and say what the static comparison leaves out.</question>

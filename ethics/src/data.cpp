@@ -95,21 +95,35 @@ Vocabulary read_vocabulary(const XmlFile& f) {
 
 ForceThresholds read_force_thresholds(const XmlFile& f) {
   const pugi::xml_node root = f.root("force-thresholds", "dynlab-force-thresholds");
-  f.only(root, {"source", "caveat", "region"}, {"format", "version", "unit", "contact"});
+  f.only(root, {"source", "caveat", "region"},
+         {"format", "version", "unit", "pressure-unit", "contact", "transient-factor"});
   if (f.attribute(root, "unit") != "N") f.fail(root, "unit=\"...\" must be \"N\"");
+  if (f.attribute(root, "pressure-unit") != "N/cm2")
+    f.fail(root, "pressure-unit=\"...\" must be \"N/cm2\"");
   ForceThresholds t;
   t.contact = f.attribute(root, "contact");
+  t.transient_factor = f.number(root, "transient-factor");
+  if (!(t.transient_factor >= 1))
+    f.fail(root, fmt::format("transient-factor=\"{}\" must be at least 1", t.transient_factor));
   t.source = f.text(f.child(root, "source"));
   t.caveat = f.text(f.child(root, "caveat"));
   std::set<std::string> seen;
   for (const pugi::xml_node& n : root.children("region")) {
-    f.only(n, {}, {"id", "title", "force", "status"});
+    f.only(n, {}, {"id", "title", "force", "pressure", "transient", "status"});
     ForceThreshold r;
     r.id = f.attribute(n, "id");
     r.title = f.attribute(n, "title");
     r.status = f.attribute(n, "status");
     r.force = f.number(n, "force");
     if (r.force <= 0) f.fail(n, fmt::format("force=\"{}\" must be positive", r.force));
+    r.pressure = f.number(n, "pressure");
+    if (r.pressure <= 0) f.fail(n, fmt::format("pressure=\"{}\" must be positive", r.pressure));
+    const std::string transient = f.attribute_or(n, "transient", "allowed");
+    if (transient != "allowed" && transient != "not-allowed")
+      f.fail(n, fmt::format("transient=\"{}\": use allowed or not-allowed", transient));
+    r.transient_allowed = transient == "allowed";
+    if (r.status.find("verify") == std::string::npos)
+      f.fail(n, "status=\"...\" must say \"verify\": no value here was checked against the standard");
     if (!seen.insert(r.id).second) f.fail(n, fmt::format("a second region '{}'", r.id));
     t.regions.push_back(std::move(r));
   }

@@ -18,6 +18,40 @@ namespace {
 /// "a, b, c" of a vector in dynlab's one number policy.
 std::string numbers(const VecX& v, const NumberStyle& style) { return format_row(v, style, ", "); }
 
+/// The pressure and transient-contact lines of the task: every number from the data or computed.
+std::string describe_limits(const Catalogue& catalogue, const SafetyExercise& e,
+                            const ForceThreshold& t) {
+  const auto n = [](double x) { return format_number(x, NumberStyle::shortest()); };
+  std::string s;
+  if (e.contact_area > 0) {
+    const double pressure_force = t.pressure * e.contact_area;
+    s += fmt::format(
+        "     Pressure limit {} N/cm² ({}). Over the contact area A = {} cm² ({}) it allows "
+        "p·A = {} N, so the lower limit, {} N, governs.\n",
+        n(t.pressure), t.status, n(e.contact_area), e.contact_name, n(pressure_force),
+        n(std::min(t.force, pressure_force)));
+  } else {
+    s += fmt::format(
+        "     Pressure limit {} N/cm² ({}): for an edge or a corner the contact area is small and "
+        "the pressure limit usually governs.\n",
+        n(t.pressure), t.status);
+  }
+  std::string banned;
+  for (const ForceThreshold& r : catalogue.thresholds.regions)
+    if (!r.transient_allowed) banned += (banned.empty() ? "" : ", ") + lower(r.title);
+  if (t.transient_allowed)
+    s += fmt::format(
+        "     Transient contact (a brief impact the person can recoil from) may reach {} times the "
+        "quasi-static values ({}); it is not allowed at all for: {}.\n",
+        n(catalogue.thresholds.transient_factor), t.status, banned);
+  else
+    s += fmt::format(
+        "     Transient contact is not allowed for the {} (the regions without it: {}): contact "
+        "there is to be designed out, not limited.\n",
+        lower(t.title), banned);
+  return s;
+}
+
 }  // namespace
 
 Model exercise_model(const SafetyExercise& exercise) {
@@ -45,8 +79,11 @@ SafetyReference solve_safety(const Catalogue& catalogue, const SafetyExercise& e
   r.strongest_bounded = strongest.bounded;
   r.strongest = strongest.force;
   r.strongest_direction = strongest.direction;
-  r.safe =
-      strongest.bounded && strongest.force <= threshold->force && along.force <= threshold->force;
+  r.pressure_force = exercise.contact_area > 0 ? threshold->pressure * exercise.contact_area : 0;
+  r.limit = r.pressure_force > 0 ? std::min(threshold->force, r.pressure_force) : threshold->force;
+  r.transient_limit =
+      threshold->transient_allowed ? catalogue.thresholds.transient_factor * r.limit : 0;
+  r.safe = strongest.bounded && strongest.force <= r.limit && along.force <= r.limit;
   return r;
 }
 
@@ -82,6 +119,7 @@ std::string describe_safety(const Catalogue& catalogue, const SafetyExercise& e)
         "{} threshold, {} N ({} contact, {}).\n",
         lower(threshold->title), format_number(threshold->force, NumberStyle::shortest()), catalogue.thresholds.contact, threshold->status);
   }
+  if (threshold) s += describe_limits(catalogue, e, *threshold);
   if (!e.note.empty()) s += "Note: " + e.note + "\n";
   s += "Thresholds: " + catalogue.thresholds.caveat + "\n";
   return s;

@@ -71,7 +71,8 @@ std::array<int, 2> axis_pair(const XmlFile& f, const pugi::xml_node& n, const ch
 }
 
 SafetyExercise read_safety(const XmlFile& f, const pugi::xml_node& n) {
-  f.only(n, {"direction-name", "note"}, {"robot", "q", "direction", "plane", "region", "view"});
+  f.only(n, {"direction-name", "note", "contact"},
+         {"robot", "q", "direction", "plane", "region", "view"});
   SafetyExercise s;
   s.where = f.location(n);
   s.robot = f.attribute(n, "robot");
@@ -109,6 +110,14 @@ SafetyExercise read_safety(const XmlFile& f, const pugi::xml_node& n) {
   if (n.attribute("view")) s.view = axis_pair(f, n, "view");
   s.direction_name = f.text(f.child(n, "direction-name"));
   if (n.child("note")) s.note = f.text(f.child(n, "note"));
+  if (n.child("contact")) {
+    const pugi::xml_node c = n.child("contact");
+    f.only(c, {}, {"area"});
+    s.contact_area = f.number(c, "area");
+    if (!(s.contact_area > 0))
+      f.fail(c, fmt::format("area=\"{}\" (cm²) must be positive", s.contact_area));
+    s.contact_name = f.text(c);
+  }
   return s;
 }
 

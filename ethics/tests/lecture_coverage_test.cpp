@@ -10,6 +10,8 @@
 #include "dynlab/ethics/catalogue.hpp"
 #include "dynlab/ethics/grading.hpp"
 #include "dynlab/ethics/reflection.hpp"
+#include "dynlab/ethics/safety.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "dynlab/ethics/text.hpp"
 #include "support.hpp"
 
@@ -164,4 +166,60 @@ TEST_CASE("the stuffing rules hold on the lecture's new scenarios", "[grading][s
          principle_evidence(catalogue(), s, copied, s.required_principles()))
       CHECK_FALSE(e.tied);
   }
+}
+
+TEST_CASE("the thresholds carry pressure limits, the transient factor and where it is banned",
+          "[scenario][safety][lecture]") {
+  const ForceThresholds& t = catalogue().thresholds;
+  CHECK(t.transient_factor > 1);
+  std::set<std::string> banned;
+  for (const ForceThreshold& r : t.regions) {
+    INFO(r.id);
+    CHECK(r.pressure > 0);
+    CHECK(r.status.find("verify") != std::string::npos);
+    if (!r.transient_allowed) banned.insert(r.id);
+  }
+  CHECK(banned == std::set<std::string>{"skull-forehead", "face"});
+  for (const std::string& text : {t.source, t.caveat}) {
+    CHECK(text.find("ISO 10218-2:2025") != std::string::npos);
+    CHECK(text.find("verify") != std::string::npos);
+  }
+  // A value without "verify" is refused, naming the file and line.
+  const std::string file = test::read(test::source("data/force-thresholds.xml"));
+  std::string unverified = file;
+  unverified.replace(unverified.find("often quoted, verify"), 20, "often quoted");
+  CHECK_THROWS_WITH(parse_force_thresholds(unverified, "t.xml"),
+                    Catch::Contains("t.xml:") && Catch::Contains("verify"));
+  std::string no_pressure = file;
+  no_pressure.replace(no_pressure.find(" pressure=\"130\""), 15, "");
+  CHECK_THROWS_WITH(parse_force_thresholds(no_pressure, "t.xml"), Catch::Contains("pressure"));
+}
+
+TEST_CASE("puma-retrofit: the edge's pressure governs, and head contact is designed out",
+          "[scenario][safety][lecture]") {
+  const Catalogue& c = catalogue();
+  const SafetyExercise& e = *c.scenario("puma-retrofit").safety;
+  REQUIRE(e.contact_area > 0);
+  const SafetyReference r = solve_safety(c, e);
+  CHECK(r.pressure_force == Approx(r.threshold.pressure * e.contact_area).epsilon(1e-12));
+  CHECK(r.limit == Approx(std::min(r.threshold.force, r.pressure_force)).epsilon(1e-12));
+  CHECK(r.limit < r.threshold.force);  // for this edge, pressure governs
+  CHECK_FALSE(r.threshold.transient_allowed);
+  CHECK(r.transient_limit == 0);
+  CHECK_FALSE(r.safe);
+  const std::string task = describe_safety(c, e);
+  const auto n = [](double x) { return dynlab::format_number(x, dynlab::NumberStyle::shortest()); };
+  CHECK(task.find(n(r.pressure_force) + " N") != std::string::npos);
+  CHECK(task.find(n(r.threshold.pressure) + " N/cm²") != std::string::npos);
+  CHECK(task.find("not allowed") != std::string::npos);
+  CHECK(task.find("designed out") != std::string::npos);
+  CHECK(e.note.find("designed out") != std::string::npos);
+  // The handover's chest allows transient contact: its limit is the factor times the force.
+  const SafetyReference h = solve_safety(c, *c.scenario("handover").safety);
+  CHECK(h.pressure_force == 0);
+  CHECK(h.limit == h.threshold.force);
+  CHECK(h.transient_limit == Approx(c.thresholds.transient_factor * h.limit).epsilon(1e-12));
+  const std::string handover_task = describe_safety(c, *c.scenario("handover").safety);
+  CHECK(handover_task.find(n(c.thresholds.transient_factor) + " times") != std::string::npos);
+  CHECK(handover_task.find("skull and forehead, face") != std::string::npos);
 }

@@ -37,10 +37,13 @@ Vocabulary parse_vocabulary(const std::string& text, const std::string& origin);
 /// A body region's quasi-static force threshold.
 struct ForceThreshold {
   std::string id, title, status;
-  double force = 0;  ///< N
+  double force = 0;     ///< N, quasi-static
+  double pressure = 0;  ///< N/cm², quasi-static
+  bool transient_allowed = true;  ///< false: no transient contact at all (skull, forehead, face)
 };
 struct ForceThresholds {
   std::string source, caveat, contact;
+  double transient_factor = 1;  ///< transient limit = factor × quasi-static, where allowed
   std::vector<ForceThreshold> regions;
   const ForceThreshold* find(const std::string& id) const;
 };

@@ -22,8 +22,16 @@ struct SafetyReference {
   double strongest = 0;  ///< N; +inf when unbounded
   Vec3 strongest_direction = Vec3::Zero();
   ForceThreshold threshold;
+  /// N: the force at which the contact reaches the region's pressure limit, p_max · A (0 when the
+  /// exercise gives no contact area A).
+  double pressure_force = 0;
+  /// N: the limit that governs, the lower of the force threshold and pressure_force (if given).
+  double limit = 0;
+  /// N: the transient-contact limit, transient factor × limit; 0 when transient contact with the
+  /// region is not allowed.
+  double transient_limit = 0;
   /// The verdict of this (static, simplified) model: the strongest force stays at or below the
-  /// region's threshold.
+  /// governing limit.
   bool safe = false;
 };
 

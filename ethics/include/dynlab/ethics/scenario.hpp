@@ -37,6 +37,8 @@ struct SafetyExercise {
   MatX plane;                     ///< 3 x 2 world axes of the strongest-direction search; empty: 3D
   std::string plane_text;         ///< "x z", or empty
   std::string region;             ///< a region of force-thresholds.xml
+  double contact_area = 0;        ///< cm² of the part that touches the person; 0: not given
+  std::string contact_name;       ///< what touches, e.g. "the bracket's edge"
   std::array<int, 2> view{0, 2};  ///< world axes of the figure (x = 0, y = 1, z = 2)
   std::string note;
   SourceLocation where;  ///< the <safety-exercise> element
