@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, while it builds the autograder's image (written by
-# `grade package --gradescope @ASSIGNMENT@`). It installs the packages the grader needs (only
+# `grade package --gradescope @ASSIGNMENT@`; the PrairieLearn package's Dockerfile runs it too). It installs the packages the grader needs (only
 # those missing), builds the grader from the sources beside it, and closes what a submission must
 # never read (hidden cases, model answers, known wrong variants) to everyone but root: submissions
 # run as nobody, inside bubblewrap where the kernel allows it.

@@ -5,6 +5,7 @@
 //   grade --assignment newton-euler --solution            # the model answer
 //   grade --batch SUBMISSIONS --assignment newton-euler --out DIR [--jobs N] [--force]
 //   grade package --gradescope newton-euler --out autograder.zip  # for Gradescope's fleet
+//   grade package --prairielearn newton-euler --out grader.zip    # PrairieLearn's external grader
 #include <unistd.h>
 
 #include <cmath>
@@ -35,7 +36,8 @@ struct Args {
   double cpu = 5, wall = 10, budget = 60;
   int jobs = 1;
   bool force = false;
-  std::string gradescope;  ///< with the package subcommand: the assignment to package
+  std::string gradescope, prairielearn;  ///< with the package subcommand: the assignment to package, for which system
+  std::string results_format = "gradescope";  ///< results.json for Gradescope or PrairieLearn
   std::string write_variant_outputs, variant_outputs;  ///< the known mistakes' outputs: written once, then read
 };
 
@@ -77,21 +79,31 @@ void check_out_zip(const std::string& out) {
     throw cli::UsageError(fmt::format("--out {}: it exists and is not a zip; the package replaces only a zip", out));
 }
 
-/// grade package --gradescope NAME --out FILE
+/// grade package --gradescope NAME --out FILE, or --prairielearn NAME
 int run_package(const Args& args) {
-  if (args.gradescope.empty()) throw cli::UsageError("package needs --gradescope NAME (grade --list shows them)");
-  const std::string out = args.out.empty() ? "autograder.zip" : args.out;
+  if (args.gradescope.empty() == args.prairielearn.empty())
+    throw cli::UsageError("package needs --gradescope NAME or --prairielearn NAME (grade --list shows them)");
+  const bool gradescope = !args.gradescope.empty();
+  const std::string& assignment = gradescope ? args.gradescope : args.prairielearn;
+  const std::string out = !args.out.empty() ? args.out : gradescope ? "autograder.zip" : "prairielearn-grader.zip";
   check_out_zip(out);
   std::size_t files = 0;
   try {
-    files = write_gradescope_package(args.gradescope, out, source_tree());
+    files = gradescope ? write_gradescope_package(assignment, out, source_tree())
+                       : write_prairielearn_package(assignment, out, source_tree());
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
-  if (!args.quiet)
+  if (args.quiet) return 0;
+  if (gradescope)
     std::cout << fmt::format("{}: {} files for Gradescope's {} autograder (base image Ubuntu 24.04 or newer).\n"
                              "  Upload it as the assignment's autograder; setup.sh builds the grader there.\n",
-                             out, files, args.gradescope);
+                             out, files, assignment);
+  else
+    std::cout << fmt::format("{}: {} files for PrairieLearn's external grader of {} (a Debian 12 image).\n"
+                             "  Unzip it, `docker build` the folder, push the image and name it in the question's\n"
+                             "  info.json (the zip's info.json has the externalGradingOptions).\n",
+                             out, files, assignment);
   return 0;
 }
 
@@ -161,6 +173,10 @@ int run_batch(const Args& args, const Assignment& a) {
   return s.errors ? 1 : 0;
 }
 
+ResultsFormat results_format(const Args& args) {
+  return args.results_format == "prairielearn" ? ResultsFormat::prairielearn : ResultsFormat::gradescope;
+}
+
 /// The ethics assignment: a reflection graded by the ethics module (automatic checks + rubric).
 int run_ethics(const Args& args) {
   if (args.submission.empty()) throw cli::UsageError("--assignment ethics needs --submission DIR (the folder of the reflection)");
@@ -168,9 +184,9 @@ int run_ethics(const Args& args) {
   const std::string out = args.out.empty() ? "grade-out/ethics" : args.out;
   check_out_folder(out);
   const GradeResult result = grade_ethics(args.submission);
-  write_reports(result, out);
+  write_reports(result, out, results_format(args));
   if (args.json_out)
-    std::cout << gradescope_results(result).dump(2) << "\n";
+    std::cout << (results_format(args) == ResultsFormat::prairielearn ? prairielearn_results(result) : gradescope_results(result)).dump(2) << "\n";
   else if (!args.quiet)
     std::cout << terminal_summary(result, cli::use_color()) << "  report: " << (fs::path(out) / "report.html").string() << "\n";
   return 0;
@@ -232,9 +248,9 @@ int run(const Args& args) {
   const std::string out = args.out.empty() ? "grade-out/" + a->name : args.out;
   check_out_folder(out);  // before the build and the cases, not after them
   const GradeResult result = grade_submission(*a, fs::absolute(submission).string(), sets, options);
-  write_reports(result, out);
+  write_reports(result, out, results_format(args));
   if (args.json_out) {
-    std::cout << gradescope_results(result).dump(2) << "\n";
+    std::cout << (results_format(args) == ResultsFormat::prairielearn ? prairielearn_results(result) : gradescope_results(result)).dump(2) << "\n";
   } else if (!args.quiet) {
     std::cout << terminal_summary(result, cli::use_color());
     std::cout << "  report: " << (fs::path(out) / "report.html").string() << "   results: "
@@ -292,6 +308,11 @@ int main(int argc, char** argv) {
   app.add_option("--budget", a.budget, "seconds for a whole submission (build included); cases after it are not run")
       ->capture_default_str()
       ->check(seconds_up_to(3600));
+  app.add_option("--results-format", a.results_format,
+                 "results.json for gradescope or prairielearn (PrairieLearn's external grader: score in 0-1, "
+                 "tests with points and max_points)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gradescope", "prairielearn"}));
   app.add_flag("--json", a.json_out, "print results.json instead of the summary");
   app.add_option("--batch", a.batch, "grade a class: a folder with one folder or .zip per student (needs --out)");
   app.add_option("--jobs", a.jobs, "with --batch: students graded in parallel")->capture_default_str();
@@ -304,9 +325,12 @@ int main(int argc, char** argv) {
                  "without building them")
       ->check(CLI::ExistingFile);
   CLI::App* package = app.add_subcommand(
-      "package", "write the zip Gradescope's autograder takes: setup.sh, run_autograder and the grader's sources");
-  package->add_option("--gradescope", a.gradescope, "the assignment to package (e.g. newton-euler)")->required();
-  package->add_option("--out", a.out, "the zip to write (default autograder.zip)");
+      "package", "write a course system's grader: for Gradescope the zip its autograder takes (setup.sh, "
+                 "run_autograder), for PrairieLearn an external grader (Dockerfile, run.sh, info.json), each with "
+                 "the grader's sources");
+  package->add_option("--gradescope", a.gradescope, "the assignment to package for Gradescope (e.g. newton-euler)");
+  package->add_option("--prairielearn", a.prairielearn, "the assignment to package for PrairieLearn");
+  package->add_option("--out", a.out, "the zip to write (default autograder.zip, or prairielearn-grader.zip)");
   package->add_flag("--quiet", a.quiet, "print nothing");
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   install_stop_handlers();

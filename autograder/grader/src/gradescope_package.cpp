@@ -23,7 +23,7 @@ namespace {
 /// Folders no package holds, wherever they are: tests, sample submissions, builds, version control.
 bool left_out(const std::string& name) {
   return name == "tests" || name == "samples" || name == ".git" || name.rfind("build", 0) == 0 ||
-         name == "gradescope";
+         name == "gradescope" || name == "prairielearn";
 }
 
 /// Under autograder/cases and autograder/fingerprints only the packaged assignment's folder, and
@@ -107,15 +107,29 @@ std::vector<std::string> package_sources(const std::string& source_dir, const st
   return files;
 }
 
-std::size_t write_gradescope_package(const std::string& assignment, const std::string& out_zip,
-                                     const std::string& source_dir) {
+namespace {
+
+/// A course system's package: the sources at the zip's root, beside its scripts, templates under
+/// autograder/ with the assignment and the rooms filled in (both systems share gradescope/setup.sh).
+struct PackageKind {
+  const char* system;     ///< for messages: "Gradescope"
+  const char* templates;  ///< the folder under autograder/
+  struct Script {
+    std::string folder, file;  ///< the template: autograder/<folder>/<file>
+    mode_t mode;
+  };
+  std::vector<Script> scripts;
+};
+
+std::size_t write_package(const PackageKind& kind, const std::string& assignment, const std::string& out_zip,
+                          const std::string& source_dir) {
   if (assignment != "ethics" || !ethics_available()) find_assignment(assignment);  // throws when unknown
   if (source_dir.empty())
-    throw std::runtime_error("a Gradescope package is built from the dynlab sources: run the grade of a build of the "
-                             "repository, not the student bundle's");
+    throw std::runtime_error(std::string("a ") + kind.system + " package is built from the dynlab sources: run the "
+                             "grade of a build of the repository, not the student bundle's");
   std::string rooms;
   for (const std::string& room : package_rooms(assignment)) rooms += (rooms.empty() ? "" : ";") + room;
-  const std::string staging = make_scratch_dir("dynlab-gradescope", false);
+  const std::string staging = make_scratch_dir(std::string("dynlab-") + kind.templates, false);
   try {
     const std::vector<std::string> sources = package_sources(source_dir, assignment);
     for (const std::string& f : sources) {
@@ -123,19 +137,40 @@ std::size_t write_gradescope_package(const std::string& assignment, const std::s
       const bool executable = (fs::status(from).permissions() & fs::perms::owner_exec) != fs::perms::none;
       copy_into(staging, f, read_file(from.string()), executable ? 0755 : 0644);
     }
-    // Gradescope unpacks the zip into /autograder/source: the sources sit at the zip's root, beside
-    // the two scripts.
-    for (const char* script : {"setup.sh", "run_autograder"}) {
-      const std::string text = read_file((fs::path(source_dir) / "autograder" / "gradescope" / script).string());
-      copy_into(staging, script, filled(text, assignment, rooms), 0755);
+    for (const PackageKind::Script& script : kind.scripts) {
+      const std::string text = read_file((fs::path(source_dir) / "autograder" / script.folder / script.file).string());
+      copy_into(staging, script.file, filled(text, assignment, rooms), script.mode);
     }
     zip_folder(staging, out_zip);
     remove_tree(staging);
-    return sources.size() + 2;
+    return sources.size() + kind.scripts.size();
   } catch (...) {
     remove_tree(staging);
     throw;
   }
+}
+
+}  // namespace
+
+std::size_t write_gradescope_package(const std::string& assignment, const std::string& out_zip,
+                                     const std::string& source_dir) {
+  // Gradescope unpacks the zip into /autograder/source: the sources sit at the zip's root, beside
+  // the two scripts.
+  const PackageKind gradescope{"Gradescope", "gradescope", {{"gradescope", "setup.sh", 0755}, {"gradescope", "run_autograder", 0755}}};
+  return write_package(gradescope, assignment, out_zip, source_dir);
+}
+
+std::size_t write_prairielearn_package(const std::string& assignment, const std::string& out_zip,
+                                       const std::string& source_dir) {
+  // The Dockerfile copies the zip's contents to /autograder/source and runs the same setup.sh
+  // there; run.sh is the external grader's entry point.
+  const PackageKind prairielearn{"PrairieLearn",
+                                 "prairielearn",
+                                 {{"gradescope", "setup.sh", 0755},
+                                  {"prairielearn", "Dockerfile", 0644},
+                                  {"prairielearn", "run.sh", 0755},
+                                  {"prairielearn", "info.json", 0644}}};
+  return write_package(prairielearn, assignment, out_zip, source_dir);
 }
 
 }  // namespace dynlab::grader

@@ -147,6 +147,45 @@ json gradescope_results(const GradeResult& g) {
           {"tests", tests},      {"visibility", "visible"},       {"extra_data", {{"timings", timings}}}};
 }
 
+namespace {
+
+/// The terminal summary as PrairieLearn shows a grading's output: plain text in a box, without
+/// the pointer to report.html, which PrairieLearn never shows.
+std::string plain_summary(const GradeResult& g) {
+  std::string text = terminal_summary(g, false);
+  for (std::size_t at; (at = text.find("(see the report)")) != std::string::npos;)
+    text.replace(at, 16, "(see the tests below)");
+  return text;
+}
+
+}  // namespace
+
+json prairielearn_results(const GradeResult& g) {
+  json tests = json::array();
+  for (const CaseResult& c : g.cases) {
+    const bool hidden = c.set == "hidden";
+    // PrairieLearn shows every test as soon as it is graded: a hidden case keeps its values to itself.
+    const std::string output = !hidden ? case_output(c)
+                               : c.passed || c.manual ? "a hidden case"
+                                                      : "a hidden case: its values are not shown";
+    tests.push_back({{"name", case_name(c) + (c.manual ? " (manual grading, not scored here)" : "")},
+                     {"points", c.score},
+                     {"max_points", c.max_score},
+                     {"message", c.passed && !c.manual ? "correct" : c.reason},
+                     {"output", output}});
+  }
+  const double fraction = g.max_score > 0 ? std::clamp(g.score / g.max_score, 0.0, 1.0) : 0.0;
+  json results = {{"gradable", !g.grader_failed},
+                  {"score", fraction},
+                  {"message", g.title + ": " + points(g.score, g.max_score)},
+                  {"output", plain_summary(g)},
+                  {"tests", tests}};
+  if (g.grader_failed)
+    results["message"] = "The grader could not run some cases; this submission was not graded and does not count. "
+                         "Please submit again.";
+  return results;
+}
+
 std::string html_report(const GradeResult& g) {
   html::Page page(g.title + " — dynlab report");
   page.heading_markup(1, escape_markup(g.title) + " <span class=\"meta\">(" + escape_markup(g.assignment) + ")</span>");
@@ -248,7 +287,7 @@ std::string terminal_summary(const GradeResult& g, bool color) {
   return out;
 }
 
-ReportTimings write_reports(const GradeResult& g, const std::string& out_dir) {
+ReportTimings write_reports(const GradeResult& g, const std::string& out_dir, ResultsFormat format) {
   const auto start = std::chrono::steady_clock::now();
   render_seconds = 0;
   fs::create_directories(out_dir);
@@ -256,9 +295,11 @@ ReportTimings write_reports(const GradeResult& g, const std::string& out_dir) {
   ReportTimings t;
   t.render_seconds = render_seconds;
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  json results = gradescope_results(g);
-  results["extra_data"]["timings"]["report"] = t.seconds;
-  results["extra_data"]["timings"]["render"] = t.render_seconds;
+  json results = format == ResultsFormat::prairielearn ? prairielearn_results(g) : gradescope_results(g);
+  if (format == ResultsFormat::gradescope) {
+    results["extra_data"]["timings"]["report"] = t.seconds;
+    results["extra_data"]["timings"]["render"] = t.render_seconds;
+  }
   write_file_atomically((fs::path(out_dir) / "results.json").string(), results.dump(2) + "\n");
   write_file_atomically((fs::path(out_dir) / "report.html").string(), html);
   return t;

@@ -3,7 +3,8 @@
 // everyone but root) and run_autograder (grades /autograder/submission into
 // /autograder/results/results.json), both from autograder/gradescope/ with the assignment filled
 // in; beside them the sources the grader is built from, with only this assignment's cases and
-// known wrong variants, and no tests, samples or build folders.
+// known wrong variants, and no tests, samples or build folders. The PrairieLearn package
+// (below) holds the same sources and setup.sh.
 //   write_gradescope_package("newton-euler", "autograder.zip", source_tree());
 #pragma once
 
@@ -26,5 +27,12 @@ std::vector<std::string> package_sources(const std::string& source_dir, const st
 /// Throws std::invalid_argument for an unknown assignment, std::runtime_error when writing fails.
 std::size_t write_gradescope_package(const std::string& assignment, const std::string& out_zip,
                                      const std::string& source_dir);
+
+/// `grade package --prairielearn NAME --out grader.zip`: PrairieLearn's external grader. At the
+/// zip's root a Dockerfile (Debian 12, which runs the same setup.sh at image build), run.sh (the
+/// entry point: grades /grade/student into /grade/results/results.json in PrairieLearn's format)
+/// and info.json (the question's externalGradingOptions), beside the same sources. Same errors.
+std::size_t write_prairielearn_package(const std::string& assignment, const std::string& out_zip,
+                                       const std::string& source_dir);
 
 }  // namespace dynlab::grader

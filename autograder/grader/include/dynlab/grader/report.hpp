@@ -12,6 +12,11 @@ namespace dynlab::grader {
 /// max_score, status, output, visibility (visible cases "visible", hidden ones "after_due_date").
 json gradescope_results(const GradeResult& result);
 
+/// PrairieLearn's external-grader results.json: gradable, score in [0, 1], message, output (the
+/// terminal summary) and tests[] with name, points, max_points, message, output. A hidden case
+/// shows its reason but not its values (PrairieLearn has no "after the due date").
+json prairielearn_results(const GradeResult& result);
+
 /// results.json's top-level output (output_format "md"): the score and the terminal summary,
 /// so a student on Gradescope reads the feedback a local grading prints.
 std::string markdown_summary(const GradeResult& result);
@@ -28,8 +33,13 @@ struct ReportTimings {
   double seconds = 0, render_seconds = 0;
 };
 
-/// Writes results.json and report.html into out_dir (created), atomically. results.json carries
-/// the grading's stage times and these in extra_data.timings (Gradescope keeps extra_data).
-ReportTimings write_reports(const GradeResult& result, const std::string& out_dir);
+/// Which course system reads results.json.
+enum class ResultsFormat { gradescope, prairielearn };
+
+/// Writes results.json and report.html into out_dir (created), atomically. In Gradescope's format
+/// results.json carries the grading's stage times and these in extra_data.timings (Gradescope
+/// keeps extra_data; PrairieLearn's format has no such field).
+ReportTimings write_reports(const GradeResult& result, const std::string& out_dir,
+                            ResultsFormat format = ResultsFormat::gradescope);
 
 }  // namespace dynlab::grader
