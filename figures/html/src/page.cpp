@@ -40,6 +40,10 @@ const std::string& stylesheet() {
       ".case{border:1px solid #ddd;border-radius:6px;padding:.6em 1em;margin:.8em 0}"
       ".passed{border-left:6px solid #009E73}.failed{border-left:6px solid #D55E00}.manual{border-left:6px solid #56B4E9}\n"
       ".score{font-size:1.3em;font-weight:bold}.meta{color:#666;font-size:.9em}.warn{color:#b25400}\n"
+      // The key of a labelled picture (report.html's robot): Okabe–Ito blue and reddish purple.
+      ".key{list-style:none;padding-left:0;margin:.3em 0}.swatch{display:inline-block;width:1.4em;"
+      "height:.55em;margin-right:.45em;border-radius:2px;vertical-align:.1em}"
+      ".swatch.expected{background:#0072B2}.swatch.yours{background:#CC79A7}\n"
       "@media (max-width:480px){body{margin:1em auto;padding:0 .6em}th,td{padding:.25em .4em}"
       ".case{padding:.5em .6em}}\n";
   return css;
