@@ -65,11 +65,10 @@ std::string alt_text(const std::optional<WrongVector>& w) {
 std::string key(const WrongVector& w, bool side_view) {
   const std::string name = wrong_vector_name(w);
   std::string h = "<div class=\"meta\">" +
-                  escape_markup(fmt::format("Marked: link {} and its frame {{{}}} (x red, y green, z blue), where the "
-                                            "first wrong value is {}. Both arrows start at the origin of {{{}}} and "
-                                            "are drawn to one scale{}.",
-                                            w.link, w.link, name, w.link,
-                                            side_view ? ", projected on the x–z plane" : "")) +
+                  escape_markup(fmt::format("Marked: link {} and its frame {{{}}} ({}), where the first wrong value is {}. "
+                                            "Both arrows start at the origin of {{{}}} and are drawn to one scale{}.",
+                                            w.link, w.link, side_view ? "its x̂ and ẑ axes" : "x red, y green, z blue",
+                                            name, w.link, side_view ? ", projected on the x–z plane" : "")) +
                   "</div>\n<ul class=\"key\">";
   const auto item = [&](const char* css, const std::string& who, const Vec3& v) {
     h += "<li><span class=\"swatch " + std::string(css) + "\"></span>" +
