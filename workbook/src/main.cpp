@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
   app.add_option("--both", both, "write workbook-student.pdf and workbook-instructor.pdf into DIR");
   app.add_flag("--quiet", quiet, "no summary line");
   app.add_flag("--json", json,
-               "the summary as one JSON object: {\"workbooks\": [{path, edition, pages, chapters, smallest_text_pt, seconds}]}");
+               "the summary as one JSON object: {\"workbooks\": [{path, edition, pages, chapters, smallest_text_pt, "
+               "smallest_render_text_pt, seconds}]}; the sizes are the smallest text as printed (pt), figures "
+               "included, and inside the 3D figures");
   if (const int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
   return cli::guarded("workbook", [&]() {
     try {
@@ -33,7 +35,8 @@ int main(int argc, char** argv) {
         const auto r = workbook::write_workbook(o, figures, path);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         written.push_back({{"path", path.string()}, {"edition", workbook::to_string(e)},
-                           {"pages", r.pages}, {"chapters", r.chapters}, {"smallest_text_pt", r.smallest_text_pt}, {"seconds", s}});
+                           {"pages", r.pages}, {"chapters", r.chapters}, {"smallest_text_pt", r.smallest_text_pt},
+                           {"smallest_render_text_pt", r.smallest_render_text_pt}, {"seconds", s}});
         if (!quiet && !json)
           std::cout << path.string() << ": " << r.pages << " pages, " << workbook::to_string(e)
                     << " edition, " << format_number(s, NumberStyle::decimals(1)) << " s\n";

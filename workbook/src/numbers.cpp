@@ -17,8 +17,9 @@
 
 namespace dynlab::workbook {
 
-// The workbook prints through the project's one number policy (dynlab/util/number_format.hpp).
-std::string number(double x, int digits) { return format_number(x, NumberStyle::toolbox(digits)); }
+// The workbook prints through the project's one number policy (dynlab/util/number_format.hpp),
+// typeset: a true minus sign (U+2212) in prose, tables and the expected answers alike.
+std::string number(double x, int digits) { return format_number(x, NumberStyle::toolbox(digits).typeset()); }
 
 namespace {
 
@@ -100,6 +101,17 @@ std::string num(double x, int digits) {
 }
 
 std::string par(double x) { return format_number(x, NumberStyle::shortest().typeset()); }
+
+std::string typeset_minus(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool starts_number = text[i] == '-' && i + 1 < text.size() &&
+                               ((text[i + 1] >= '0' && text[i + 1] <= '9') || text[i + 1] == '.') &&
+                               (i == 0 || std::string(" ([,;:=/|").find(text[i - 1]) != std::string::npos);
+    out += starts_number ? std::string("−") : std::string(1, text[i]);
+  }
+  return out;
+}
 
 std::string par3(const Vec3& v) {
   return "(" + par(v.x()) + ", " + par(v.y()) + ", " + par(v.z()) + ")";

@@ -57,6 +57,9 @@ const Numbers& numbers();
 std::string num(double x, int digits = 4);
 /// A parameter of a worked example as typed in prose: its shortest form, a true minus sign.
 std::string par(double x);
+/// Text written elsewhere (a grader case's note: "τ = [-196, -98]") with each hyphen-minus that
+/// starts a number replaced by the true minus sign U+2212, as the workbook prints numbers.
+std::string typeset_minus(const std::string& text);
 /// "(x, y, z)" of a worked example's parameters.
 std::string par3(const Vec3& v);
 /// "(x, y, z)" of a computed vector, each with four decimals.

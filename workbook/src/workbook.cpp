@@ -64,6 +64,7 @@ Result lay_out(cairo_surface_t* surface, bool dry, const Options& options, Figur
   r.chapters = render(w);
   r.pages = d.page();
   r.smallest_text_pt = d.smallest_text();
+  r.smallest_render_text_pt = d.smallest_raster_text();
   return r;
 }
 

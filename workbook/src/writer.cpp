@@ -6,7 +6,6 @@
 
 #include "dynlab/document/plain_math.hpp"
 #include "dynlab/grader/assignment.hpp"
-#include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/expected.hpp"
 
 namespace dynlab::workbook {
@@ -29,9 +28,8 @@ std::string tolerances(const grader::Assignment& a) {
       const std::pair<double, double> t{o.abs_tol, o.rel_tol};
       if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
       seen.push_back(t);
-      const NumberStyle bound = NumberStyle::shortest();
-      out += (out.empty() ? "" : ", or ") + std::string("|a − e| ≤ ") + format_number(t.first, bound) + " + " +
-             format_number(t.second, bound) + " |e|";
+      out += (out.empty() ? "" : ", or ") + std::string("|a − e| ≤ ") + par(t.first) + " + " + par(t.second) +
+             " |e|";
     }
   return out;
 }
@@ -142,7 +140,7 @@ void Writer::expected_outputs(const std::string& assignment) {
   for (const ExpectedAnswer& e : expected_answers(assignment)) {
     std::vector<std::string> lines;
     lines.push_back("Case <tt>" + escape_markup(e.case_id) + "</tt>" +
-                    (e.note.empty() ? "" : " — " + escape_markup(e.note)) + ".");
+                    (e.note.empty() ? "" : " — " + escape_markup(typeset_minus(e.note))) + ".");
     std::string inputs;
     for (const CaseValue& v : e.inputs) {
       const bool shown = v.values.size() <= 9;

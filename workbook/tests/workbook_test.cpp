@@ -204,7 +204,7 @@ TEST_CASE("text has every chapter and the lecture's numbers", "[workbook]") {
   for (const std::string& title : chapter_titles) CHECK(t.find(title) != std::string::npos);
   for (const char* title : {"Contents", "Puma 560", "Notation"}) CHECK(t.find(title) != std::string::npos);
   for (const char* number : {"31.6399", "6.0351", "253.6866", "25.86", "3.6594", "4.4137", "0.9378",
-                             "0.1925", "0.1713", "0.1941", "-196"})
+                             "0.1925", "0.1713", "0.1941", "−196"})
     CHECK(squeeze(t).find(number) != std::string::npos);
   CHECK(squeeze(t).find("−98(l1+l2)") != std::string::npos);
   CHECK(t.find("build/bin/grade --assignment newton-euler") != std::string::npos);
@@ -410,7 +410,9 @@ TEST_CASE("the instructor edition's expected answers are the grader's references
           // The toolbox's "format short": an exact zero is "0", a value that rounds to zero has no sign.
           char independent[64];
           std::snprintf(independent, sizeof independent, "%.4f", std::abs(x) < 0.5e-4 ? 0.0 : x);
-          CHECK(shown == (x == 0 ? std::string("0") : std::string(independent)));
+          std::string typeset = independent;  // with the typographic minus sign
+          if (typeset[0] == '-') typeset = "−" + typeset.substr(1);
+          CHECK(shown == (x == 0 ? std::string("0") : typeset));
         }
         CHECK(printed.find(squeeze("Expected " + v.name + " = " + v.text)) != std::string::npos);
         ++outputs;
@@ -422,7 +424,7 @@ TEST_CASE("the instructor edition's expected answers are the grader's references
   // inertia (3.6594 …) and joint 1's friction as "Cq̇"; the grader expects the rigid-body M.
   CHECK(printed.find(squeeze("Expected M = [2.8753")) != std::string::npos);
   CHECK(printed.find(squeeze("diag M(qn) = 3.6594")) == std::string::npos);
-  CHECK(printed.find(squeeze("Expected Cqd = (-0.0957, 0.3858")) != std::string::npos);
+  CHECK(printed.find(squeeze("Expected Cqd = (−0.0957, 0.3858")) != std::string::npos);
 }
 
 namespace {
@@ -619,4 +621,41 @@ TEST_CASE("both editions write one unit style: N·m and rad/s²", "[workbook][co
     INFO("\"" << (found ? m[0].str() : "") << "\"");
     CHECK_FALSE(found);
   }
+}
+
+TEST_CASE("the figures' text prints legibly: nothing under 7 pt, 3D captions at least 8 pt",
+          "[workbook][figures]") {
+  // The sizes as printed: the engine's text and every placed figure's text, from the figures'
+  // layout logs and the scale each is printed at (the 3D figures' captions scale with their
+  // printed width; Fig. 3.1's boxes are 7 pt at its natural size and must not be shrunk).
+  for (const auto& w : built().summary["workbooks"]) {
+    INFO(w["path"].get<std::string>());
+    REQUIRE(w.contains("smallest_render_text_pt"));
+    const double render = w["smallest_render_text_pt"].get<double>();
+    CHECK(render > 0);  // the 3D figures were placed and their text measured
+    CHECK(render >= 8.0 - 1e-9);
+    CHECK(w["smallest_text_pt"].get<double>() <= render + 1e-9);  // the figures count in it
+  }
+}
+
+TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and expected answers",
+          "[workbook][minus]") {
+  // pdftotext of both editions: a hyphen-minus right before a digit, where a number starts
+  // (after a space, a bracket, a comma, '=' ...), is a number printed with the wrong sign.
+  const std::regex hyphen_number(R"((^|[\s(\[,;:=/|])-[0-9.])");
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    std::smatch m;
+    const bool found = std::regex_search(*text, m, hyphen_number);
+    const std::string around =
+        found ? text->substr(static_cast<std::size_t>(std::max<long>(0, m.position(0) - 30)), 70) : "";
+    INFO("hyphen-minus number in: \"" << around << "\"");
+    CHECK_FALSE(found);
+    // The check can fail: the statics example's torques are negative.
+    CHECK(squeeze(*text).find("τ=(−196,−98)") != std::string::npos);
+  }
+  // The instructor's expected answers: the grader's references, with the typeset sign.
+  CHECK(squeeze(built().instructor_text).find("ExpectedCqd=(−0.0957,") != std::string::npos);
+  // The regex itself flags what the issue saw.
+  CHECK(std::regex_search(std::string("τ = (-196, -98) N·m"), hyphen_number));
+  CHECK_FALSE(std::regex_search(std::string("τ = (−196, −98) N·m, build/bin/grade --assignment x"), hyphen_number));
 }

@@ -65,9 +65,12 @@ void Document::show(PangoLayout* l, double x, double y) {
   note_sizes(l);
 }
 
-void Document::note_sizes(PangoLayout* l) {
-  const double size = smallest_font_size(l);
-  if (size > 0 && (smallest_text_ == 0 || size < smallest_text_)) smallest_text_ = size;
+void Document::note_sizes(PangoLayout* l) { note_size(smallest_font_size(l)); }
+
+void Document::note_size(double size, bool raster) {
+  if (!(size > 0)) return;
+  if (smallest_text_ == 0 || size < smallest_text_) smallest_text_ = size;
+  if (raster && (smallest_raster_text_ == 0 || size < smallest_raster_text_)) smallest_raster_text_ = size;
 }
 
 LayoutPtr Document::text_layout(const std::string& markup, const TextStyle& style) {

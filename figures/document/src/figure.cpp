@@ -15,6 +15,8 @@ void Document::figure(const FigureArt& art, const std::string& caption, double w
   double w = width() * width_fraction;
   const double aspect = art.width > 0 && art.height > 0 ? art.height / art.width : 0.6;
   if (art.raster && art.width > 0) w = std::min(w, art.width * 72 / min_dpi);
+  const double narrowest = std::min(art.min_width, width());
+  w = std::max(w, narrowest);
   double h = w * aspect;
   if (h > max_figure_height()) {
     h = max_figure_height();
@@ -27,7 +29,7 @@ void Document::figure(const FigureArt& art, const std::string& caption, double w
     const double room = bottom() - y_ - heading;
     double s = 1;
     if (block > room) s = (room - (block - h)) / h;  // shrink to the rest of the page?
-    if (s >= figure_shrink_limit) {
+    if (s >= figure_shrink_limit && w * s >= narrowest - 1e-9) {
       place_leads(block * s);
       f.w *= s;
       f.h *= s;
@@ -45,7 +47,7 @@ void Document::place_figure(const Float& f) {
   y_ += 4;
   if (!dry_) {
     if (f.art->draw) {
-      f.art->draw(cr_, x, y_, f.w, f.h);
+      note_size(f.art->draw(cr_, x, y_, f.w, f.h), f.art->raster);
     } else {
       cairo_save(cr_);
       cairo_set_source_rgb(cr_, 0.6, 0.6, 0.6);

@@ -13,8 +13,9 @@
 
 namespace dynlab::workbook {
 
-/// The workbook's one number format: fixed `digits` decimals, and a value that rounds to zero
-/// printed without its sign ("0.0000", never "-0.0000").
+/// The workbook's one number format: fixed `digits` decimals (an exact zero as "0"), a true minus
+/// sign U+2212 ("−0.0957"), and a value that rounds to zero printed without its sign ("0.0000",
+/// never "−0.0000").
 std::string number(double value, int digits = 4);
 
 /// One value of a case (an input or an expected output), as stored and as printed.

@@ -37,8 +37,9 @@ class OutputError : public std::invalid_argument {
 /// are embedded as images.
 class Figures {
  public:
-  /// Pixels of a 3D render per point of its registry size (1024 × 768 at 1): 1.25 gives the
-  /// Puma's 1280 px, over 220 dpi at up to 5.8 inches (the text is 6.4 inches wide).
+  /// Pixels of a 3D render per point of its registry size (1024 × 768 at 1), at least: each render
+  /// is made with the pixels of its print width (figures::render_print_width_pt) at the
+  /// document's min_dpi, 1320 px for 432 pt at 220 dpi.
   static constexpr double print_scale_3d = 1.25;
   Figures();
   ~Figures();
@@ -64,7 +65,8 @@ struct Options {
 struct Result {
   int pages = 0;
   int chapters = 0;  ///< numbered chapters (the appendix not counted)
-  double smallest_text_pt = 0;  ///< the smallest font size of any text on its pages
+  double smallest_text_pt = 0;  ///< the smallest font size of any text on its pages, figures' too
+  double smallest_render_text_pt = 0;  ///< the smallest of the text inside its 3D figures, as printed
 };
 
 /// Lays out and writes the workbook atomically (temporary file beside `out`, then rename).

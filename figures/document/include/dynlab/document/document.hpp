@@ -72,7 +72,12 @@ struct PageStyle {
 struct FigureArt {
   double width = 400, height = 300;
   bool raster = false;
-  std::function<void(cairo_t* cr, double x, double y, double w, double h)> draw;
+  /// The narrowest it may be printed (points) with its text still legible; 0: no limit. A figure
+  /// is widened to it (up to the text width) and never shrunk below it to fit a page.
+  double min_width = 0;
+  /// Draws into (x, y, w, h); returns the smallest size (points, as printed) of the text it drew,
+  /// 0 if it drew none.
+  std::function<double(cairo_t* cr, double x, double y, double w, double h)> draw;
 };
 
 /// One piece of a displayed math row: Pango markup, or a bracketed matrix of markup cells.
@@ -126,8 +131,12 @@ class Document {
                    PangoAlignment align = PANGO_ALIGN_LEFT);
   static double height_of(PangoLayout* l);
   static double width_of(PangoLayout* l);
-  /// The smallest font size (points) of any text drawn so far by show(); 0 before any.
+  /// The smallest font size (points) of any text drawn so far by show() or inside a placed
+  /// figure (as printed); 0 before any.
   double smallest_text() const { return smallest_text_; }
+  /// The smallest font size (points, as printed) of the text inside the raster (3D) figures
+  /// placed so far; 0 before any.
+  double smallest_raster_text() const { return smallest_raster_text_; }
   /// Draws a layout with its top-left corner at (x, y) in the current source colour, and its
   /// combining accents as ink (accents.hpp).
   void show(PangoLayout* l, double x, double y);
@@ -162,7 +171,8 @@ class Document {
              const std::vector<std::vector<std::string>>& rows, const std::vector<double>& widths,
              const std::string& caption = "");
   /// A figure `width_fraction` of the text width wide (a raster never below min_dpi, never taller
-  /// than max_figure_height), with a caption below; floats to the next page if it does not fit.
+  /// than max_figure_height, never narrower than its min_width), with a caption below; floats to
+  /// the next page if it does not fit.
   void figure(const FigureArt& art, const std::string& caption, double width_fraction);
   /// A shaded box with a bold title, kept on one page.
   void box(const std::string& title, const std::vector<std::string>& paragraphs, Rgb fill);
@@ -191,6 +201,8 @@ class Document {
   void decorate();
   /// Keeps smallest_text() up to date with the text of `l`.
   void note_sizes(PangoLayout* l);
+  /// Keeps smallest_text() (and smallest_raster_text() if `raster`) up to date with `size`.
+  void note_size(double size, bool raster = false);
   void running_header();
   void footer();
   struct Float {
@@ -226,6 +238,7 @@ class Document {
   int page_ = 0;
   double y_ = 0;
   double smallest_text_ = 0;
+  double smallest_raster_text_ = 0;
   std::vector<Lead> leads_;
   std::deque<Float> floats_;
 };
