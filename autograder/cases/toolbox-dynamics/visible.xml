@@ -31,7 +31,7 @@
     <expected name="f" vector="0 0 253.68659999999997" />
     <expected name="n" vector="-51.949865429999996 -48.16198624727305 0" />
   </case>
-  <case id="puma560-qn" function="external_wrench_torque" weight="1" note="what rne(qn, qz, qz, 'fext', W) adds to τ: J_eᵀ W">
+  <case id="puma560-qn" function="external_wrench_torque" weight="1" note="what rne(qn, qz, qz, 'fext', W) adds to τ: Jₑᵀ W">
     <input name="W" vector="2.738297703212762 -15.199337382124432 -13.531344843761968 12.933423324998621 18.907521615152632 7.643454805333615" />
     <input name="q" vector="0 0.7853981633974483 3.141592653589793 0 0.7853981633974483 0" />
     <input name="robot" string="puma560" />

@@ -346,7 +346,7 @@ void toolbox_dynamics(Builder& b, Random& r) {
   b.add(true, "stanford-random", "base_wrench_at_rest", {{"robot", "stanford"}, {"q", j(random_q(r, model("stanford")))}});
   // The JᵀW term: a wrench at the tool, in the tool's frame (the toolbox's fext).
   b.add(false, pose, "external_wrench_torque", {{"robot", tb.robot}, {"q", q_tb}, {"W", j(r.vector(6, 20))}},
-        "what rne(" + tb.configuration + ", qz, qz, 'fext', W) adds to τ: J_eᵀ W");
+        "what rne(" + tb.configuration + ", qz, qz, 'fext', W) adds to τ: Jₑᵀ W");
   for (const char* robot : {"puma560", "puma560akb"})  // no tool transform: fext's frame n is jacobe's
     b.add(std::string(robot) != "puma560", std::string(robot) + "-random", "external_wrench_torque",
           {{"robot", robot}, {"q", j(random_q(r, model(robot)))}, {"W", j(r.vector(6, 20))}});

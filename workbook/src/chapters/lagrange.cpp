@@ -76,7 +76,7 @@ void coriolis_and_torque(Writer& w, Document& d, const Numbers& n) {
           {{"h (kg m²)", num(n.lag.h)},
            {"C<sub>11</sub>, C<sub>12</sub>", num(n.lag.C(0, 0)) + ", " + num(n.lag.C(0, 1))},
            {"C<sub>21</sub>, C<sub>22</sub>", num(n.lag.C(1, 0)) + ", " + num(n.lag.C(1, 1))},
-           {"τ (N m)", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},
+           {"τ (" + units::torque + ")", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},
           {0.4, 0.6});
   d.paragraph(
       "The exercise asks for both (<tt>two_link_coriolis</tt>, <tt>two_link_torque</tt>). Check yours: "

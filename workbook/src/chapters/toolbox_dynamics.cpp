@@ -1,6 +1,7 @@
 // The workbook's chapter on the toolbox session's second half (Lecture 14): friction, the
 // payload, the base wrench before and after it, the JᵀW term and the motors' inertia.
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -24,7 +25,7 @@ void friction_part(Writer& w, Document& d, const Numbers& n) {
   const LinkDynamics& j1 = n.puma.robot().links[0].dyn;
   d.paragraph("Joint 1 of the Puma 560 has B = " + par(j1.B) + ", Tc⁺ = " + par(j1.Tc_pos) + ", Tc⁻ = " + par(j1.Tc_neg) +
               ", G = " + par(j1.G) + ". At q̇ = (" + row_text_commas(n.qd1) +
-              ") rad/s lib's <tt>friction</tt> gives τ<sub>f</sub> = (" + row_of(n.tau_f_qd1) + ") N m.");
+              ") rad/s lib's <tt>friction</tt> gives τ<sub>f</sub> = (" + row_of(n.tau_f_qd1) + ") " + units::torque + ".");
 }
 
 void payload_part(Writer& w, Document& d, const Numbers& n) {
@@ -35,7 +36,7 @@ void payload_part(Writer& w, Document& d, const Numbers& n) {
               "inertia tensor stays). At rest the base carries the whole weight, so W<sub>b</sub> = "
               "[f; n] needs no dynamics:");
   d.equations({"f\t = Σ<sub>i</sub> m<sub>i</sub> g,   n = Σ<sub>i</sub> p<sub>Ci</sub> × m<sub>i</sub> g"}, w.next_eq());
-  d.table({"At q<sub>n</sub>", "f (N)", "n (N m)"},
+  d.table({"At q<sub>n</sub>", "f (N)", "n (" + units::torque + ")"},
           {{"before the payload", vec3(n.base_wrench_unloaded.head<3>()), vec3(n.base_wrench_unloaded.tail<3>())},
            {"after it (the lecture's W<sub>b</sub>)", vec3(n.base_wrench.head<3>()), vec3(n.base_wrench.tail<3>())}},
           {0.34, 0.33, 0.33});
