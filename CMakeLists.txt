@@ -61,10 +61,28 @@ if(TARGET grade AND TARGET lessons)
   if(TARGET workbook)
     list(APPEND bundle_deps workbook)
   endif()
+  if(TARGET ethics-reflection)
+    list(APPEND bundle_deps ethics-reflection)
+  endif()
+  # What each known mistake outputs on the visible cases only (never the hidden ones, never the
+  # variant's change), so the bundle's grader names a mistake as the course grader does.
+  set(variant_outputs)
+  file(GLOB fingerprint_folders LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/autograder/fingerprints/*)
+  foreach(folder ${fingerprint_folders})
+    get_filename_component(name ${folder} NAME)
+    file(GLOB changes CONFIGURE_DEPENDS ${folder}/*.change)
+    file(GLOB model_answer CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solutions/${name}/*)
+    set(file ${CMAKE_BINARY_DIR}/variant-outputs/${name}.visible.json)
+    add_custom_command(OUTPUT ${file}
+                       COMMAND grade --assignment ${name} --cases visible --quiet --write-variant-outputs ${file}
+                       DEPENDS grade ${changes} ${model_answer} ${PROJECT_SOURCE_DIR}/autograder/cases/${name}/visible.xml
+                       COMMENT "The known mistakes' outputs on ${name}'s visible cases" VERBATIM)
+    list(APPEND variant_outputs ${file})
+  endforeach()
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/dynlab-student.tar.gz
                      COMMAND ${PROJECT_SOURCE_DIR}/autograder/tools/make-student-bundle ${PROJECT_SOURCE_DIR}
                              ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/dynlab-student.tar.gz
-                     DEPENDS ${bundle_deps} ${PROJECT_SOURCE_DIR}/autograder/tools/make-student-bundle
+                     DEPENDS ${bundle_deps} ${variant_outputs} ${PROJECT_SOURCE_DIR}/autograder/tools/make-student-bundle
                      COMMENT "Writing the student bundle")
   add_custom_target(student-bundle ALL DEPENDS ${CMAKE_BINARY_DIR}/dynlab-student.tar.gz)
   if(TARGET autograder_tests)
@@ -76,6 +94,11 @@ endif()
 # XML reader, the number formatter, the Eigen-JSON codec): a second one anywhere fails this test.
 if(DYNLAB_TESTS)
   add_test(NAME "one definition each" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-one-definition)
+  # Issue 17: the class report, a student report and the ethics summary in chromium (headless): no
+  # console message, nothing wider than 1280 or 390 px. Skipped, and says so, without chromium.
+  add_test(NAME "pages in a browser" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-pages-in-browser
+                                             ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
   # Issue 16, over every executable: the input policy's seeded fuzz test, and every writer against
   # a link, a read-only file and a FIFO.
   if(TARGET grade AND TARGET workbook AND TARGET figures AND TARGET lessons AND TARGET ethics-reflection)

@@ -1,16 +1,25 @@
-// The student bundle holds what students need and never the solutions or the hidden cases; the
-// grader inside it works from where it is unpacked.
+// The student bundle holds what students need and never the solutions, the variants' changes or
+// the hidden cases; the grader inside it works from where it is unpacked, its README's commands
+// work there as written (and are the README's and the workbook's), and it names a known mistake as
+// the course grader does.
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
+#include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/fingerprints.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 
 namespace {
+
+const std::string archive = std::string(DYNLAB_BINARY_DIR) + "/dynlab-student.tar.gz";
 
 std::string capture(const std::string& command) {
   std::string out;
@@ -23,18 +32,70 @@ std::string capture(const std::string& command) {
   return out;
 }
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh folder with the bundle unpacked in it; removed at the end of the test.
+struct Unpacked {
+  std::string dir;
+  explicit Unpacked(const std::string& name) : dir("/tmp/dynlab-bundle-test-" + name) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    REQUIRE(std::system(("tar -xzf " + archive + " -C " + dir).c_str()) == 0);
+  }
+  ~Unpacked() { fs::remove_all(dir); }
+  std::string root() const { return dir + "/dynlab-student"; }
+};
+
+/// The lines of the first ```sh block of a Markdown file.
+std::vector<std::string> commands_of(const std::string& markdown) {
+  std::vector<std::string> lines;
+  const auto start = markdown.find("```sh\n");
+  if (start == std::string::npos) return lines;
+  std::istringstream block(markdown.substr(start + 6, markdown.find("```", start + 6) - start - 6));
+  for (std::string line; std::getline(block, line);)
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+json results_of(const std::string& out) {
+  const auto brace = out.find('{');
+  REQUIRE(brace != std::string::npos);
+  return json::parse(out.substr(brace));
+}
+
+/// The "mistake:<variant>" tags of the failed tests, and every "Likely mistake" sentence.
+std::set<std::string> diagnoses(const json& results) {
+  std::set<std::string> out;
+  for (const json& t : results.at("tests")) {
+    for (const json& tag : t.value("tags", json::array()))
+      if (tag.get<std::string>().rfind("mistake:", 0) == 0) out.insert(tag.get<std::string>());
+    const std::string text = t.value("output", std::string());
+    for (auto at = text.find("Likely mistake: "); at != std::string::npos; at = text.find("Likely mistake: ", at + 1))
+      out.insert(text.substr(at, text.find('\n', at) - at));
+  }
+  return out;
+}
+
 }  // namespace
 
-TEST_CASE("the student bundle has exercises, visible cases and the grader, never solutions or hidden cases",
+TEST_CASE("the student bundle has exercises, visible cases, the grader and the scenarios, never answers",
           "[autograder][bundle]") {
-  const std::string archive = std::string(DYNLAB_BINARY_DIR) + "/dynlab-student.tar.gz";
   REQUIRE(fs::exists(archive));
   const std::string listing = capture("tar -tzf " + archive);
-  for (const char* must : {"dynlab-student/bin/grade", "dynlab-student/bin/lesson-newton-euler",
+  for (const char* must : {"dynlab-student/build/bin/grade", "dynlab-student/build/bin/lesson-newton-euler",
+                           "dynlab-student/build/bin/ethics-reflection",
+                           "dynlab-student/build/share/dynlab/ethics/scenarios/handover.xml",
+                           "dynlab-student/build/share/dynlab/ethics/data/rubric.xml",
+                           "dynlab-student/build/share/dynlab/variant-outputs/statics.json",
                            "dynlab-student/exercises/newton-euler/newton_euler.cpp",
                            "dynlab-student/exercises/newton-euler/newton_euler.hpp",
-                           "dynlab-student/share/dynlab/cases/newton-euler/visible.xml",
-                           "dynlab-student/share/dynlab/models/puma560.xml"}) {
+                           "dynlab-student/build/share/dynlab/cases/newton-euler/visible.xml",
+                           "dynlab-student/build/share/dynlab/models/puma560.xml"}) {
     INFO(must);
     CHECK_THAT(listing, Catch::Contains(must));
   }
@@ -42,6 +103,8 @@ TEST_CASE("the student bundle has exercises, visible cases and the grader, never
   CHECK_THAT(listing, !Catch::Contains("instructor"));
   CHECK_THAT(listing, !Catch::Contains("hidden.xml"));
   CHECK_THAT(listing, !Catch::Contains("solutions/"));
+  CHECK_THAT(listing, !Catch::Contains(".change"));  // a variant's change is half the answer
+  CHECK_THAT(listing, !Catch::Contains("fingerprints"));
   CHECK_THAT(listing, !Catch::Contains("harness-newton-euler-solution"));
   // No model answer hides inside an exercise file.
   const std::string stub = capture("tar -xzOf " + archive + " dynlab-student/exercises/newton-euler/newton_euler.cpp");
@@ -51,17 +114,102 @@ TEST_CASE("the student bundle has exercises, visible cases and the grader, never
   CHECK_THAT(text, Catch::Contains("Newton-Euler") && !Catch::Contains("Expected outputs"));
 }
 
+TEST_CASE("the bundle's variant outputs hold the visible cases only, and no variant's source",
+          "[autograder][bundle]") {
+  const Unpacked u("outputs");
+  const fs::path share = fs::path(u.root()) / "build/share/dynlab";
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(share / "variant-outputs")) {
+    ++files;
+    const std::string name = entry.path().stem().string();
+    INFO(name);
+    const json file = json::parse(slurp(entry.path().string()));
+    CHECK(file.at("assignment") == name);
+    CHECK(file.at("messages").size() == file.at("variants").size());
+    CHECK(file.dump().find("+++") == std::string::npos);  // no diff, no change file's text
+    const std::string visible = slurp((share / "cases" / name / "visible.xml").string());
+    const std::string hidden = slurp(std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/" + name + "/hidden.xml");
+    REQUIRE(file.at("outputs").size() > 0);
+    for (const json& o : file.at("outputs")) {
+      // A case is its function and id: two functions may share an id ("puma560-random").
+      const std::string id = "<case id=\"" + o.at("case").get<std::string>() + "\" function=\"" +
+                             o.at("function").get<std::string>() + "\"";
+      INFO(id);
+      CHECK(visible.find(id) != std::string::npos);
+      if (!hidden.empty()) CHECK(hidden.find(id) == std::string::npos);
+    }
+  }
+  std::size_t assignments = 0;  // one file for each assignment with known mistakes
+  for (const auto& d : fs::directory_iterator(std::string(DYNLAB_SOURCE_DIR) + "/autograder/fingerprints"))
+    assignments += d.is_directory();
+  CHECK(files == assignments);
+}
+
+TEST_CASE("the bundle's README commands work there literally, and are README.md's and the workbook's",
+          "[autograder][bundle]") {
+  const Unpacked u("readme");
+  const std::vector<std::string> commands = commands_of(slurp(u.root() + "/README.md"));
+  REQUIRE(commands.size() >= 3);
+  const std::string readme = slurp(std::string(DYNLAB_SOURCE_DIR) + "/README.md");
+  const std::vector<std::string> ours = commands_of(readme.substr(readme.find("## Students")));
+  CHECK(ours == commands);  // one set of commands
+  const std::string workbook = capture("pdftotext " + u.root() + "/workbook-student.pdf -");
+  CHECK_THAT(workbook, Catch::Contains("build/bin/grade --assignment newton-euler"));
+  CHECK_THAT(workbook, !Catch::Contains("--target grade") && !Catch::Contains("--target exercises"));
+  CHECK_THAT(readme, !Catch::Contains("--target grade") && !Catch::Contains("--target exercises"));
+  bool graded = false, scenarios = false;
+  for (const std::string& command : commands) {
+    INFO(command);
+    const std::string out = capture("cd " + u.root() + " && " + command + " </dev/null 2>&1; echo \"exit=$?\"");
+    INFO(out);
+    CHECK_THAT(out, Catch::EndsWith("exit=0\n"));
+    graded = graded || out.find("not done yet") != std::string::npos;
+    scenarios = scenarios || out.find("handover") != std::string::npos;
+  }
+  CHECK(graded);     // the grade command graded the stubs
+  CHECK(scenarios);  // ethics-reflection found its scenarios
+  CHECK(fs::exists(u.root() + "/grade-out/newton-euler/report.html"));
+}
+
 TEST_CASE("the bundled grader grades the unpacked stubs as not done yet", "[autograder][bundle]") {
-  const std::string archive = std::string(DYNLAB_BINARY_DIR) + "/dynlab-student.tar.gz";
-  const std::string dir = "/tmp/dynlab-bundle-test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  REQUIRE(std::system(("tar -xzf " + archive + " -C " + dir).c_str()) == 0);
-  const std::string out = capture("cd " + dir + " && dynlab-student/bin/grade --assignment statics --json 2>&1");
+  const Unpacked u("stubs");
+  const std::string out = capture("cd " + u.root() + " && build/bin/grade --assignment statics --json 2>&1");
   INFO(out);
-  const auto j = nlohmann::json::parse(out.substr(out.find('{')));
+  const json j = results_of(out);
   CHECK(j["score"].get<double>() == 0);
   REQUIRE(j["tests"].size() > 0);
   CHECK_THAT(j["tests"][0]["output"].get<std::string>(), Catch::Contains("not done yet"));
-  fs::remove_all(dir);
+}
+
+TEST_CASE("a known mistake graded from the unpacked bundle gets the course grader's diagnosis",
+          "[autograder][bundle]") {
+  const Unpacked u("mistakes");
+  const std::string name = "statics";
+  const dynlab::grader::Assignment& a = dynlab::grader::find_assignment(name);
+  // The course grader's own outputs of the variants, on every case, written here afresh.
+  const std::string all = u.dir + "/all-cases.json";
+  REQUIRE(dynlab::test::run("grade", "--assignment " + name + " --cases all --quiet --write-variant-outputs " + all)
+              .exit_code == 0);
+  const auto variants = dynlab::grader::fingerprints(a);
+  REQUIRE(variants.size() >= 2);
+  for (const auto& f : variants) {
+    INFO(f.name);
+    const std::string submission = u.dir + "/" + f.name;
+    dynlab::grader::write_changed_solution(a, f.change, submission);
+    const auto course = dynlab::test::run("grade", "--assignment " + name + " --submission " + submission +
+                                                       " --cases visible --json --variant-outputs " + all +
+                                                       " --out " + u.dir + "/course-" + f.name);
+    INFO(course.err);
+    const std::set<std::string> expected = diagnoses(results_of(course.out));
+    REQUIRE(!expected.empty());
+    CHECK(expected.count("mistake:" + f.name) == 1);
+    // The student's copy: the mistake in the bundle's exercises/, graded with the README's command.
+    for (const std::string& file : a.files())
+      fs::copy_file(submission + "/" + file, u.root() + "/exercises/" + name + "/" + file,
+                    fs::copy_options::overwrite_existing);
+    const std::string local =
+        capture("cd " + u.root() + " && build/bin/grade --assignment " + name + " --json 2>&1");
+    INFO(local);
+    CHECK(diagnoses(results_of(local)) == expected);
+  }
 }

@@ -225,8 +225,13 @@ int run(const Args& args) {
                                fingerprints(*a).size(), which, args.write_variant_outputs);
     return 0;
   }
-  if (!args.variant_outputs.empty()) {
-    variants.load(args.variant_outputs);
+  // The student bundle has no variants' changes (they would give the answer away), only what the
+  // known mistakes output on the visible cases: enough to name a mistake locally.
+  const std::string known = !args.variant_outputs.empty() ? args.variant_outputs
+                            : fingerprints(*a).empty()    ? bundled_variant_outputs(*a)
+                                                          : std::string();
+  if (!known.empty()) {
+    variants.load(known);
     options.fingerprints = &variants;
   }
   const std::string out = args.out.empty() ? "grade-out/" + a->name : args.out;

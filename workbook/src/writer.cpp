@@ -112,7 +112,8 @@ void Writer::exercises(const std::string& assignment) {
               escape_markup(a->stem) +
               ".cpp</tt> (the declarations are in the matching <tt>.hpp</tt>), "
               "then run the grader:");
-  d.code("cmake --build build --target grade\nbuild/bin/grade --assignment " + a->name);
+  // The same command as README.md and the student bundle's README (student_bundle_test checks).
+  d.code("build/bin/grade --assignment " + a->name);
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : a->functions) {
     std::string outs;

@@ -38,7 +38,9 @@ std::string executable_dir() {
   return ec ? std::string() : exe.parent_path().string();
 }
 
-/// The student bundle: <root>/bin/grade, <root>/exercises, <root>/share/dynlab/{cases,include,lib}.
+/// The student bundle: <root>/bin/grade, <root>/share/dynlab/{cases,include,lib} and the exercises
+/// in <root>/exercises or beside <root> (the bundle's build/bin/grade next to its exercises/, as in
+/// the source tree, so that one set of commands works in both).
 std::optional<Toolchain> bundled_toolchain() {
   const fs::path root = fs::path(executable_dir()).parent_path();
   const fs::path share = root / "share" / "dynlab";
@@ -46,7 +48,8 @@ std::optional<Toolchain> bundled_toolchain() {
   if (!fs::is_directory(share / "cases", ec) || !fs::is_directory(share / "lib", ec)) return std::nullopt;
   Toolchain c;
   c.compiler = "/usr/bin/c++";
-  c.exercises_dir = (root / "exercises").string();
+  const fs::path inside = root / "exercises";
+  c.exercises_dir = (fs::is_directory(inside, ec) ? inside : root.parent_path() / "exercises").string();
   c.cases_dir = (share / "cases").string();
   c.bin_dir = (root / "bin").string();
   c.library_dir = (share / "lib").string();

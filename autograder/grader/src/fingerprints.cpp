@@ -23,6 +23,12 @@ std::string fingerprints_dir() {
   return (fs::path(toolchain().cases_dir).parent_path() / "fingerprints").string();
 }
 
+std::string bundled_variant_outputs(const Assignment& a) {
+  const fs::path file = fs::path(toolchain().cases_dir).parent_path() / "variant-outputs" / (a.name + ".json");
+  std::error_code ec;
+  return fs::is_regular_file(file, ec) ? file.string() : std::string();
+}
+
 std::vector<Fingerprint> fingerprints(const Assignment& a) {
   std::vector<Fingerprint> out;
   std::error_code ec;
@@ -140,9 +146,13 @@ void FingerprintCache::save(const std::vector<CaseSet>& sets, const std::string&
     if (!value.is_null())
       outputs.push_back({{"variant", s.variants[k].name}, {"function", function}, {"case", id}, {"outputs", value}});
   }
-  json names = json::array();
-  for (const Fingerprint& f : s.variants) names.push_back(f.name);
-  const json file = {{"assignment", s.assignment.name}, {"variants", names}, {"outputs", outputs}};
+  json names = json::array(), messages = json::object();
+  for (const Fingerprint& f : s.variants) {
+    names.push_back(f.name);
+    messages[f.name] = f.message;  // the diagnosis a student reads, so a bundle needs no .change file
+  }
+  const json file = {
+      {"assignment", s.assignment.name}, {"variants", names}, {"messages", messages}, {"outputs", outputs}};
   write_file_atomically(path, file.dump() + "\n");
 }
 
@@ -156,6 +166,9 @@ void FingerprintCache::load(const std::string& path) {
   }
   if (!file.is_object() || file.value("assignment", std::string()) != s.assignment.name)
     throw std::runtime_error(path + ": not the variants' outputs for " + s.assignment.name);
+  const json messages = file.value("messages", json::object());  // kept: items() refers to it
+  if (s.variants.empty())  // the student bundle: no variant's change, only its name and sentence
+    for (const auto& [name, message] : messages.items()) s.variants.push_back({name, "", message.get<std::string>()});
   std::map<std::string, std::size_t> index;
   for (std::size_t k = 0; k < s.variants.size(); ++k) index[s.variants[k].name] = k;
   std::size_t listed = 0;

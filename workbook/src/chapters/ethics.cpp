@@ -53,7 +53,8 @@ void scenarios(Writer& w, Document& d, const Numbers& /*n*/) {
   try {
     const ethics::Catalogue cat = ethics::load_catalogue();
     d.paragraph(
-        "The reflection module (<tt>build/bin/ethics-reflection</tt>) ships these scenarios; "
+        "The reflection module (<tt>build/bin/ethics-reflection --scenario ID</tt>, in the source "
+        "tree and in the student bundle) ships these scenarios; "
         "pick one, answer its questions there, and use the space below for notes.");
     for (const auto& s : cat.scenarios) {
       std::vector<std::string> lines{escape_markup(s.summary)};

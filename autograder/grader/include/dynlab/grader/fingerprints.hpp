@@ -33,6 +33,10 @@ void write_changed_solution(const Assignment& assignment, const std::string& cha
 /// Where the variants live: autograder/fingerprints beside the cases folder.
 std::string fingerprints_dir();
 
+/// The student bundle's copy of the variants' outputs on the visible cases
+/// (share/dynlab/variant-outputs/<assignment>.json), or "" when there is none.
+std::string bundled_variant_outputs(const Assignment& assignment);
+
 /// The variants' builds and outputs for one grading run: nothing is built until a failing case
 /// needs it; the build folders are removed with the object.
 class FingerprintCache {
