@@ -94,15 +94,15 @@ endif()
 # XML reader, the number formatter, the Eigen-JSON codec): a second one anywhere fails this test.
 if(DYNLAB_TESTS)
   add_test(NAME "one definition each" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-one-definition)
-  # Issue 17: the class report, a student report and the ethics summary in chromium (headless): no
-  # console message, nothing wider than 1280 or 390 px. Skipped, and says so, without chromium.
-  add_test(NAME "pages in a browser" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-pages-in-browser
-                                             ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
   # Issue 16, over every executable: the input policy's seeded fuzz test, and every writer against
   # a link, a read-only file and a FIFO.
   if(TARGET grade AND TARGET workbook AND TARGET figures AND TARGET lessons AND TARGET ethics-reflection)
     add_test(NAME "fuzz inputs" COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz-inputs ${CMAKE_BINARY_DIR})
     add_test(NAME "writers refuse what is not theirs" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-writers ${CMAKE_BINARY_DIR})
+    # Issue 17: the class report, a student report and the ethics summary in chromium (headless): no
+    # console message, nothing wider than 1280 or 390 px. Skipped, and says so, without chromium (scripts/install-deps installs it).
+    add_test(NAME "pages in a browser" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-pages-in-browser
+                                               ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
   endif()
 endif()
