@@ -21,6 +21,8 @@ function(dynlab_add_tests name)
   # markedly faster than Release's -O3 (the code under test is lib's, built as configured).
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: "
+  # --warn NoTests: a ctest test whose name Catch2 matches no test case (a name with ";", which
+  # CMake splits) fails, instead of passing with "No tests ran".
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT ${ARG_TIMEOUT})
 endfunction()

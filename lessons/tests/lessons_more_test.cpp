@@ -374,7 +374,7 @@ void check_lagrange_lesson(const json& j, const Eigen::Vector2d& th, const Eigen
 
 }  // namespace
 
-TEST_CASE("lesson-lagrange: by hand, general Lagrange and Newton-Euler agree; fdyn conserves k + u", "[lessons]") {
+TEST_CASE("lesson-lagrange: by hand, general Lagrange and Newton-Euler agree, fdyn conserves k + u", "[lessons]") {
   const json j = lesson_json("lesson-lagrange");
   const Eigen::Vector2d th(M_PI / 6, -M_PI / 6), thd(1, 0.5), thdd(0.5, -1);
   check_close(vec2_of(j["q"]), th, 1e-15);

@@ -566,7 +566,7 @@ TEST_CASE("no text on the pages is smaller than 7 pt", "[workbook][math]") {
   }
 }
 
-TEST_CASE("chapter 6 states the statics sign convention once; Q7.1 uses its holding torque",
+TEST_CASE("chapter 6 states the statics sign convention once, Q7.1 uses its holding torque",
           "[workbook][content]") {
   const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
   const Eigen::Vector2d hold = dynlab::examples::holding_torques(arm);

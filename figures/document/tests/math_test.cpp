@@ -117,7 +117,7 @@ TEST_CASE("each accented symbol of body text shows its accent as ink over its ba
   for (const auto& [with, without] : accented) check_accent(draw_text, with, without);
 }
 
-TEST_CASE("pre-scripts stack before their base; d/dt is a stacked fraction", "[document][math]") {
+TEST_CASE("pre-scripts stack before their base, d/dt is a stacked fraction", "[document][math]") {
   auto out = dynlab::document::PdfOutput::discard();
   Document d(out.surface(), PageStyle{}, true);
   const double s = dynlab::document::script_size(dynlab::document::MathFonts::size);

@@ -114,7 +114,7 @@ TEST_CASE("bad --dpi and --width values are refused, naming the value", "[figure
   CHECK(run("--dpi 200 --width 50mm") == 0);
 }
 
-TEST_CASE("SVG and PDF keep their text as text; a 3D page is its print size", "[figures][exports]") {
+TEST_CASE("SVG and PDF keep their text as text, a 3D page is its print size", "[figures][exports]") {
   figures::Context& ctx = export_context();
   const std::string svg = read_all(figures::generate(ctx, "friction-joint1", export_dir(), plot2d::Format::svg));
   CHECK(svg.find("<text") != std::string::npos);

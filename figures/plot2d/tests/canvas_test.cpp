@@ -57,7 +57,7 @@ TEST_CASE("one drawing code path gives PNG, SVG and PDF files", "[canvas]") {
   }
 }
 
-TEST_CASE("PNG size is points × dpi / 72; drawing is in points", "[canvas]") {
+TEST_CASE("PNG size is points × dpi / 72, drawing is in points", "[canvas]") {
   Canvas c(Format::png, {200, 100});
   CHECK(c.pixel_size() == std::pair<int, int>{400, 200});  // default 144 dpi
   Canvas hi(Format::png, {100, 50}, CanvasOptions{216});

@@ -57,7 +57,7 @@ TEST_CASE("layout_problems finds overlaps, covered data and boxes off the canvas
   CHECK(layout_problems(cells, page).size() == 3);
 }
 
-TEST_CASE("a line plot logs its series and legend; a legend placed over data is found",
+TEST_CASE("a line plot logs its series and legend, a legend placed over data is found",
           "[layout]") {
   LinePlot plot;
   std::vector<double> x, y;

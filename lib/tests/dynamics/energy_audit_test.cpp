@@ -38,7 +38,7 @@ TEST_CASE("at rest the audit sees only the potential energy", "[energy_audit]") 
   CHECK_FALSE(a.conserved());  // the arm moved between rest states: energy came from somewhere
 }
 
-TEST_CASE("a free swing is conserved; the same swing with a kick is not", "[energy_audit]") {
+TEST_CASE("a free swing is conserved, the same swing with a kick is not", "[energy_audit]") {
   const Model& two = test::model("twolink");
   FdynOptions free_motion;
   free_motion.dynamics.friction = false;

@@ -68,7 +68,7 @@ TEST_CASE("urdf: the UR5 URDF and its DH model have the same dynamics", "[urdf]"
   CHECK(a.tau.norm() > 1);
 }
 
-TEST_CASE("urdf: the merged gripper weighs on the base; off-chain links do not", "[urdf]") {
+TEST_CASE("urdf: the merged gripper weighs on the base, off-chain links do not", "[urdf]") {
   const Model gripper(load_urdf(data("ur5.urdf"), LoadOptions{false, "", "gripper_base"}).robot);
   NewtonEulerData d;
   for (unsigned seed = 1; seed <= 3; ++seed) {

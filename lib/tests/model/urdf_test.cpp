@@ -77,7 +77,7 @@ const test::Tolerance exact{1e-15, 1e-15};
 
 // ---- the UR5 file: chain cut, base, tool, merging -----------------------------------------------
 
-TEST_CASE("urdf: a vendor-style UR5 URDF loads; the default tip ends the longest path", "[urdf]") {
+TEST_CASE("urdf: a vendor-style UR5 URDF loads, the default tip ends the longest path", "[urdf]") {
   const LoadedRobot loaded = load_urdf(data("ur5.urdf"));
   const Robot& r = loaded.robot;
   CHECK(r.name == "ur5");
@@ -121,7 +121,7 @@ TEST_CASE("urdf: each URDF link keeps its joint's place in the file", "[urdf]") 
   }
 }
 
-TEST_CASE("urdf: an explicit tip cuts the chain there; the fixed path to it is the tool",
+TEST_CASE("urdf: an explicit tip cuts the chain there, the fixed path to it is the tool",
           "[urdf]") {
   const Robot r = load_urdf(data("ur5.urdf"), chain("", "tool0")).robot;
   REQUIRE(r.n() == 6);
@@ -187,7 +187,7 @@ TEST_CASE("urdf: fixed links merge into their moving parent: mass, COM and tenso
   CHECK(d.I == d.I.transpose());
 }
 
-TEST_CASE("urdf: the default tip counts moving joints, then all joints; ties go to document order",
+TEST_CASE("urdf: the default tip counts moving joints, then all joints, ties go to document order",
           "[urdf]") {
   const Robot r = load_urdf(data("tree.urdf")).robot;  // a floating joint off the chain is fine
   CHECK(names(r) == std::vector<std::string>{"a", "zeta_1", "zeta_2"});
@@ -251,7 +251,7 @@ TEST_CASE("urdf: an axis of any direction becomes a z joint with exactly the URD
   }
 }
 
-TEST_CASE("urdf: axis-aligned axes give exact rotations; z needs none", "[urdf]") {
+TEST_CASE("urdf: axis-aligned axes give exact rotations, z needs none", "[urdf]") {
   const Link z = parse_urdf(one_joint("revolute", "0 0 1"), "t.urdf").robot.links[0];
   CHECK(z.post.R == Mat3::Identity());
   CHECK(z.pre.R == rpy_to_matrix(Vec3(0.3, -0.2, 0.1)));
@@ -304,7 +304,7 @@ TEST_CASE("urdf: a fixed joint's axis and limit are ignored", "[urdf]") {
 
 // ---- inertial data ----------------------------------------------------------------------------
 
-TEST_CASE("urdf: URDF's inertia matrix is the tensor; its origin rotates it into the link frame",
+TEST_CASE("urdf: URDF's inertia matrix is the tensor, its origin rotates it into the link frame",
           "[urdf]") {
   const auto link_dyn = [](const std::string& inertial) {
     const std::string text =
@@ -342,7 +342,7 @@ TEST_CASE("urdf: URDF's inertia matrix is the tensor; its origin rotates it into
   CHECK_CLOSE(ur5.links[1].dyn.r, Vec3(-0.2125, 0.06, 0), exact);
 }
 
-TEST_CASE("urdf: massless links: none without <inertial>; zero mass keeps its inertia", "[urdf]") {
+TEST_CASE("urdf: massless links: none without <inertial>, zero mass keeps its inertia", "[urdf]") {
   const std::string text = one_joint("revolute", "0 0 1");
   CHECK(parse_urdf(text, "t.urdf").robot.links[0].dyn.m == 0);
   CHECK(parse_urdf(text, "t.urdf").robot.links[0].dyn.I == Mat3::Zero());

@@ -64,7 +64,7 @@ TEST_CASE("the printed value is the number rounded to the digits asked for", "[n
   }
 }
 
-TEST_CASE("decimals keep zero's digits; shortest drops trailing zeros", "[number_format]") {
+TEST_CASE("decimals keep zero's digits, shortest drops trailing zeros", "[number_format]") {
   CHECK(format_number(0.0, NumberStyle::decimals(2)) == "0.00");
   CHECK(format_number(5.0, NumberStyle::decimals(2)) == "5.00");
   CHECK(format_number(9.81, NumberStyle::shortest()) == "9.81");
