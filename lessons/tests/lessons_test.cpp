@@ -71,7 +71,8 @@ TEST_CASE("lesson-statics: the two-link arm holding 10 kg", "[lessons]") {
 }
 
 TEST_CASE("every lesson has --help and refuses bad input with exit code 2", "[lessons][errors]") {
-  for (const char* lesson : {"lesson-newton-euler", "lesson-equations-of-motion", "lesson-statics"}) {
+  for (const char* lesson : {"lesson-newton-euler", "lesson-equations-of-motion", "lesson-statics",
+                             "lesson-trajectory-torques"}) {
     INFO(lesson);
     const auto help = run(lesson, "--help");
     CHECK(help.exit_code == 0);

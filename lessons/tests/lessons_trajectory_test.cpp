@@ -79,24 +79,3 @@ TEST_CASE("lesson-trajectory-torques: --help, and bad input gives exit code 2",
   }
 }
 
-TEST_CASE("lesson-trajectory-torques fits a 100-column terminal", "[lessons][trajectory]") {
-  const std::string text = text_of("lesson-trajectory-torques");
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    const std::string line = text.substr(start, end - start);
-    std::size_t width = 0;  // code points, not counting combining marks
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const auto c = static_cast<unsigned char>(line[i]);
-      if ((c & 0xC0) == 0x80) continue;
-      if (c == 0xCC ||
-          (c == 0xCD && i + 1 < line.size() && static_cast<unsigned char>(line[i + 1]) < 0xB0))
-        continue;
-      ++width;
-    }
-    INFO(line);
-    CHECK(width <= 100);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-}

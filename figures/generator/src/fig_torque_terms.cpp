@@ -22,20 +22,6 @@ namespace {
 constexpr std::array<TorqueTerm, 4> stack_order{TorqueTerm::gravity, TorqueTerm::friction,
                                                 TorqueTerm::inertial, TorqueTerm::coriolis};
 
-std::string term_markup(TorqueTerm term) {
-  switch (term) {
-    case TorqueTerm::inertial:
-      return "M(q)q̈";
-    case TorqueTerm::coriolis:
-      return "C(q,q̇)q̇";
-    case TorqueTerm::gravity:
-      return "G(q)";
-    case TorqueTerm::friction:
-      return "F(q̇)";
-  }
-  return "";
-}
-
 /// The joints whose torque reaches 1 % of the peak (the others carry nothing worth drawing).
 std::vector<int> drawn_joints(const TorqueTerms& terms) {
   const double peak = terms.total.cwiseAbs().maxCoeff();
@@ -49,7 +35,7 @@ LinePlot joint_panel(const TorqueTerms& terms, int joint, const PeakTorque& peak
   LinePlot plot;
   plot.title = peak.joint == joint
                    ? fmt::format("joint {}: the peak, {} N·m at t = {} s, mostly {}", joint + 1,
-                                 num(peak.tau, "%.1f"), num(peak.t, "%.2f"), term_markup(peak.term))
+                                 num(peak.tau, "%.1f"), num(peak.t, "%.2f"), torque_term_symbol(peak.term))
                    : fmt::format("joint {}", joint + 1);
   plot.x.label = "t [s]";
   plot.y.label = fmt::format("τ<sub>{}</sub> [N·m]", joint + 1);
@@ -60,7 +46,7 @@ LinePlot joint_panel(const TorqueTerms& terms, int joint, const PeakTorque& peak
     const TorqueTerm term = stack_order[k];
     sum += terms.term(term).col(joint);
     const bool last = k + 1 == stack_order.size();
-    const std::string label = (k ? "+ " : "") + term_markup(term) + (last ? " = τ" : "");
+    const std::string label = (k ? "+ " : "") + torque_term_symbol(term) + (last ? " = τ" : "");
     plot.add_eigen(legend ? label : "", terms.t, sum,
                    SeriesStyle{last ? okabe_ito::black : series_color(static_cast<int>(k) + 1),
                                last ? Dash::solid : Dash::dashed, Marker::none, last ? 1.6 : 1.4});
