@@ -113,7 +113,7 @@ std::string summary_chart(const GradeResult& g) {
 }  // namespace
 
 std::string markdown_summary(const GradeResult& g) {
-  std::string text = terminal_summary(g, false);
+  std::string text = terminal_summary(g, false, HiddenCases::withheld);
   text.erase(0, text.find('\n') + 1);  // its first line (title and score) is the heading above
   for (std::size_t at; (at = text.find("(see the report)")) != std::string::npos;)
     text.replace(at, 16, "(see the tests below)");  // Gradescope shows no report.html
@@ -152,7 +152,7 @@ namespace {
 /// The terminal summary as PrairieLearn shows a grading's output: plain text in a box, without
 /// the pointer to report.html, which PrairieLearn never shows.
 std::string plain_summary(const GradeResult& g) {
-  std::string text = terminal_summary(g, false);
+  std::string text = terminal_summary(g, false, HiddenCases::withheld);
   for (std::size_t at; (at = text.find("(see the report)")) != std::string::npos;)
     text.replace(at, 16, "(see the tests below)");
   return text;
@@ -171,7 +171,8 @@ json prairielearn_results(const GradeResult& g) {
     tests.push_back({{"name", case_name(c) + (c.manual ? " (manual grading, not scored here)" : "")},
                      {"points", c.score},
                      {"max_points", c.max_score},
-                     {"message", c.passed && !c.manual ? "correct" : c.reason},
+                     // a hidden case's reason can carry its inputs (a student's exception text)
+                     {"message", c.passed && !c.manual ? "correct" : hidden ? "failed" : c.reason},
                      {"output", output}});
   }
   const double fraction = g.max_score > 0 ? std::clamp(g.score / g.max_score, 0.0, 1.0) : 0.0;
@@ -247,7 +248,7 @@ std::vector<std::string> likely_mistakes(const GradeResult& g) {
 
 }  // namespace
 
-std::string terminal_summary(const GradeResult& g, bool color) {
+std::string terminal_summary(const GradeResult& g, bool color, HiddenCases hidden_cases) {
   const auto paint = [&](const char* code, const std::string& s) {
     return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s;
   };
@@ -276,6 +277,10 @@ std::string terminal_summary(const GradeResult& g, bool color) {
       continue;
     }
     ++shown[c.function];
+    if (hidden_cases == HiddenCases::withheld && c.set == "hidden") {
+      out += "  " + paint("31", "✗") + " " + c.function + ": a hidden case failed (its values are shown after the due date)\n";
+      continue;
+    }
     out += "  " + paint("31", "✗") + " " + case_name(c) + ": " + c.reason + "\n";
     if (const std::string d = first_detail(c); !d.empty()) out += "      " + d + "\n";
   }

@@ -25,8 +25,13 @@ std::string markdown_summary(const GradeResult& result);
 /// cases with an expected-vs-actual chart and, where a robot is involved, the robot at that pose.
 std::string html_report(const GradeResult& result);
 
+/// Whose eyes a summary is for. The instructor's terminal may show every case; a summary a student
+/// reads at once (Gradescope's and PrairieLearn's top-level output) names a failed hidden case
+/// without its reason or values, which Gradescope shows only after the due date.
+enum class HiddenCases { shown, withheld };
+
 /// A few lines for the terminal: score, build problems, each failing case in one line.
-std::string terminal_summary(const GradeResult& result, bool color);
+std::string terminal_summary(const GradeResult& result, bool color, HiddenCases hidden_cases = HiddenCases::shown);
 
 /// Where write_reports' wall time went (issue 20), seconds: all of it, and the 3D render's share.
 struct ReportTimings {
