@@ -8,6 +8,8 @@
 #include "dynlab/cli/format.hpp"
 #include "dynlab/cli/input_policy.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
+#include "dynlab/model/diagnostics.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/util/number_format.hpp"
 
@@ -124,10 +126,15 @@ void add_model_commands(Registry& registry) {
     CLI::App* sub = registry.add("show", "print the model as the toolbox displays it (p560, p560.links(j).dyn), and "
                                          "its data warnings on stderr",
                                  *c, [c, link] {
-      c->robot.verbose = true;  // show is where a robot's data is looked at: its warnings belong here
       const Model m = cli::load_model(c->robot);
       if (*link < 0 || *link > m.n())
         throw cli::UsageError(fmt::format("--link {}: {} has links 1..{}", *link, m.robot().name, m.n()));
+      // show is where a robot's data is looked at, so its warnings belong here, once the request is
+      // known to be valid: a refused one gets its one line of error, not the warning before it
+      if (!c->robot.verbose) {
+        const LoadedRobot shown{m.robot(), validate(m.robot())};
+        if (!shown.warnings.empty()) std::cerr << cli::warning_summary(shown) << "\n";
+      }
       if (c->json) {
         nlohmann::json j = robot_json(m);
         if (*link > 0) j = j["links"][static_cast<std::size_t>(*link - 1)];
