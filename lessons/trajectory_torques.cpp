@@ -130,7 +130,7 @@ int run(const Args& a) {
   page.text("  " + peak_sentence(m, peak) + ".");
   doc["peak"] = peak_json(peak);
 
-  page.section("The same path, faster and slower: M q̈ and C q̇ scale as 1/T², G does not");
+  page.section("The same path, faster and slower: M q̈ and C q̇ scale as 1/T², viscous friction as 1/T, G not at all");
   page.text(fmt::format("  {:>8}  {:>10}  {:>10}  {:>10}  {:>10}  {:>10}   {}", "T [s]", "max|Mq̈|",
                         "max|Cq̇|", "max|G|", "max|F|", "peak |τ|", "where, and its largest term"));
   for (const double T : durations) {

@@ -166,21 +166,25 @@ void FingerprintCache::load(const std::string& path) {
   }
   if (!file.is_object() || file.value("assignment", std::string()) != s.assignment.name)
     throw std::runtime_error(path + ": not the variants' outputs for " + s.assignment.name);
-  const json messages = file.value("messages", json::object());  // kept: items() refers to it
-  if (s.variants.empty())  // the student bundle: no variant's change, only its name and sentence
-    for (const auto& [name, message] : messages.items()) s.variants.push_back({name, "", message.get<std::string>()});
-  std::map<std::string, std::size_t> index;
-  for (std::size_t k = 0; k < s.variants.size(); ++k) index[s.variants[k].name] = k;
-  std::size_t listed = 0;
-  for (const json& name : file.value("variants", json::array())) listed += index.count(name.get<std::string>());
-  if (listed != s.variants.size())
-    throw std::runtime_error(path + ": written for other variants than autograder/fingerprints/" + s.assignment.name +
-                             " holds; write it again (grade --write-variant-outputs)");
-  for (const json& o : file.value("outputs", json::array())) {
-    const auto it = index.find(o.value("variant", std::string()));
-    if (it != index.end())
-      s.outputs[std::make_tuple(it->second, o.value("function", std::string()), o.value("case", std::string()))] =
-          o.at("outputs");
+  try {  // a file of the right assignment whose parts have the wrong types is refused naming it too
+    const json messages = file.value("messages", json::object());  // kept: items() refers to it
+    if (s.variants.empty())  // the student bundle: no variant's change, only its name and sentence
+      for (const auto& [name, message] : messages.items()) s.variants.push_back({name, "", message.get<std::string>()});
+    std::map<std::string, std::size_t> index;
+    for (std::size_t k = 0; k < s.variants.size(); ++k) index[s.variants[k].name] = k;
+    std::size_t listed = 0;
+    for (const json& name : file.value("variants", json::array())) listed += index.count(name.get<std::string>());
+    if (listed != s.variants.size())
+      throw std::runtime_error(path + ": written for other variants than autograder/fingerprints/" + s.assignment.name +
+                               " holds; write it again (grade --write-variant-outputs)");
+    for (const json& o : file.value("outputs", json::array())) {
+      const auto it = index.find(o.value("variant", std::string()));
+      if (it != index.end())
+        s.outputs[std::make_tuple(it->second, o.value("function", std::string()), o.value("case", std::string()))] =
+            o.at("outputs");
+    }
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not the variants' outputs (" + e.what() + ")");
   }
   s.loaded = true;
 }

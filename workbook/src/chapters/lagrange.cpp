@@ -73,7 +73,7 @@ void coriolis_and_torque(Writer& w, Document& d, const Numbers& n) {
                "τ\t = d/dt ∂ℒ/∂θ̇ − ∂ℒ/∂θ = M(θ) θ̈ + C(θ, θ̇) θ̇ + G(θ)"},
               w.next_eq());
   d.table({"Quantity", "Value"},
-          {{"h (kg m²)", num(n.lag.h)},
+          {{"h (" + units::inertia + ")", num(n.lag.h)},
            {"C<sub>11</sub>, C<sub>12</sub>", num(n.lag.C(0, 0)) + ", " + num(n.lag.C(0, 1))},
            {"C<sub>21</sub>, C<sub>22</sub>", num(n.lag.C(1, 0)) + ", " + num(n.lag.C(1, 1))},
            {"τ (" + units::torque + ")", num(n.lag.tau(0)) + ", " + num(n.lag.tau(1))}},

@@ -51,7 +51,7 @@ void wrench_and_motors(Writer& w, Document& d, const Numbers& n) {
   d.equations({"τ<sub>W</sub>\t = J<sub>e</sub>(q)<sup>T</sup> W",
                "itorque(q, q̈)\t = (M(q) + diag(G² Jm)) q̈"},
               w.next_eq());
-  d.paragraph("For the Puma 560, G² Jm = (" + row_of(n.armature) + ") kg m².");
+  d.paragraph("For the Puma 560, G² Jm = (" + row_of(n.armature) + ") " + units::inertia + ".");
 }
 
 void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
