@@ -9,8 +9,12 @@
 #include <filesystem>
 #include <string>
 
+#include "dynlab/dynamics/force_ellipsoid.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/dynamics/torque_terms.hpp"
+#include "dynlab/examples/force_ellipse.hpp"
+#include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/model/robot_file.hpp"
@@ -166,4 +170,32 @@ TEST_CASE("ne-vs-lagrange draws the motion put into its context", "[figures][exa
   CHECK(text.find("alongatestmotion,twolink") != std::string::npos);
   CHECK(text.find("joint1") != std::string::npos);
   CHECK(text.find("joint3") == std::string::npos);  // a two-joint arm
+}
+
+// The figures of the timed trajectory and of the force ellipse name what lib computes for them.
+TEST_CASE("torque-terms names lib's peak, its joint and its term", "[figures][torque-terms]") {
+  const examples::TimedTrajectory& e = examples::timed_trajectory();
+  const Model puma(load_robot(e.robot).robot);
+  const PeakTorque peak = peak_torque(
+      torque_terms(puma, jtraj(*puma.robot().configuration(e.from),
+                               *puma.robot().configuration(e.to), e.times(e.duration))));
+  const std::string text = figure_text(fresh_context(), "torque-terms");
+  INFO(text);
+  CHECK(text.find("joint" + std::to_string(peak.joint + 1) + ":thepeak," +
+                  plot2d::format_number(peak.tau, "%.1f")) != std::string::npos);
+  REQUIRE(peak.term == TorqueTerm::gravity);  // the default motion's (lib's torque_terms_test)
+  CHECK(text.find("mostlyG(q)") != std::string::npos);
+  CHECK(text.find(plot2d::format_number(e.duration, "%g") + "s") != std::string::npos);
+  CHECK(text.find("peak") != std::string::npos);
+}
+
+TEST_CASE("force-ellipse names lib's semi-axes at the example's pose", "[figures][force-ellipse]") {
+  const examples::ForceEllipseArm& arm = examples::force_ellipse_arm();
+  const ForceEllipse2 e = planar_2r_force_ellipse(arm.l1, arm.l2, arm.theta);
+  const std::string text = figure_text(fresh_context(), "force-ellipse");
+  INFO(text);
+  CHECK(text.find("strongest:" + plot2d::format_number(e.semi_axes(0), "%.2f") + "N") !=
+        std::string::npos);
+  CHECK(text.find("weakest:" + plot2d::format_number(e.semi_axes(1), "%.2f") + "N") !=
+        std::string::npos);
 }
