@@ -22,6 +22,10 @@ namespace {
 
 const std::string source = DYNLAB_SOURCE_DIR;
 const std::string fast = " --assignment newton-euler --cases visible --wall 0.5";
+// The known mistakes' outputs on the visible cases, written by the build (grade
+// --write-variant-outputs): a run given them builds no variant. The first batch below builds them
+// itself, once for the class; the runs that test resuming, --force and interruption read them.
+const std::string known = " --variant-outputs " + std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/newton-euler.visible.json";
 
 fs::path fresh(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("dynlab-batch-test-" + name + "-" + std::to_string(::getpid()));
@@ -114,12 +118,12 @@ TEST_CASE("grade --batch grades a class, resumes, and --force regrades", "[batch
   CHECK(html.find("<td>outward_pass: puma560-qn-rest</td><td><meter") != std::string::npos);  // bars named by test
   CHECK(count(html, " / 40.00</td>") == 7);
 
-  r = run("grade", args);  // everything graded: all skipped
+  r = run("grade", args + known);  // everything graded: all skipped
   CHECK(r.exit_code == 0);
   CHECK(count(r.out, "skipped (already graded)") == 7);
 
   fs::remove(out / "bob" / "results.json");
-  r = run("grade", args);
+  r = run("grade", args + known);
   CHECK(count(r.out, "skipped (already graded)") == 6);
   CHECK(r.out.find("bob: ") != std::string::npos);
   CHECK(r.out.find("bob: skipped") == std::string::npos);
@@ -136,7 +140,7 @@ TEST_CASE("grade --batch --force regrades, and an interrupted batch loses nothin
   add_student(cls, "a3", samples + "crashes");
   const fs::path out = fresh("small-out");
   const std::string grade = std::string(DYNLAB_BINARY_DIR) + "/bin/grade";
-  const std::string args = "--batch " + cls.string() + fast + " --out " + out.string();
+  const std::string args = "--batch " + cls.string() + fast + known + " --out " + out.string();
 
   // Start in the background, kill it once the first student is graded.
   const pid_t pid = ::fork();
@@ -172,6 +176,10 @@ TEST_CASE("grade --batch --force regrades, and an interrupted batch loses nothin
   CHECK(r.exit_code == 0);
   CHECK(count(r.out, "skipped") == 0);
   CHECK(r.out.find("3 graded") != std::string::npos);
+  CHECK(r.out.find("building the known mistakes") == std::string::npos);  // --variant-outputs: none built
+  std::ifstream a2(out / "a2" / "results.json");  // typical-mistakes: its gravity sign named from the file
+  const std::string results((std::istreambuf_iterator<char>(a2)), std::istreambuf_iterator<char>());
+  CHECK(count(results, "Likely mistake: ") >= 1);
   fs::remove_all(cls);
   fs::remove_all(out);
 }

@@ -163,6 +163,13 @@ int run_batch(const Args& args, const Assignment& a) {
               << std::flush;
     if (p.done == p.total) std::cout << "\n";
   };
+  // Known mistakes' outputs from --write-variant-outputs: the class is diagnosed from them, and the
+  // batch builds no variant (as a single grading does with the same option).
+  FingerprintCache known(a, o.grade.limits);
+  if (!args.variant_outputs.empty()) {
+    known.load(args.variant_outputs);
+    o.grade.fingerprints = &known;
+  }
   const BatchSummary s = grade_batch(a, load_sets(a, which), o);
   if (!args.quiet)
     std::cout << fmt::format("{} students: {} graded, {} already graded before, {} errors in {} s\n"
