@@ -37,6 +37,13 @@ json grade_json(const std::string& args) {
   return json::parse(r.out);
 }
 
+/// --variant-outputs with the known mistakes' outputs on the visible cases, as the build writes them
+/// (grade --write-variant-outputs): a grading that is not about the diagnosis then builds no
+/// variant. "a known mistake's diagnosis is in the terminal" keeps building them on demand.
+std::string known_visible(const std::string& assignment) {
+  return " --variant-outputs " + std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/" + assignment + ".visible.json";
+}
+
 const json* test_named(const json& results, const std::string& name) {
   for (const json& t : results["tests"])
     if (t["name"] == name) return &t;
@@ -109,7 +116,8 @@ TEST_CASE("the stubs of Lagrange in full and of the toolbox session fail every c
 }
 
 TEST_CASE("typical mistakes: the first wrong link and quantity, with the lecture equation", "[autograder]") {
-  const json r = grade_json("--assignment newton-euler --submission " + samples + "newton-euler/typical-mistakes");
+  const json r = grade_json("--assignment newton-euler --submission " + samples + "newton-euler/typical-mistakes" +
+                            known_visible("newton-euler"));
   CHECK(r["score"].get<double>() < 10);
   const json* rne = test_named(r, "rne: puma560-qn-rest");
   REQUIRE(rne);
@@ -176,7 +184,7 @@ VecX joint_torques_from_force(const MatX& J, const Vec3& F) {
 Eigen::Vector2d two_link_tip_torques(double, double, double, double, const Eigen::Vector2d&) {
   throw std::runtime_error("my own error"); }
 })";
-  const json r = grade_json("--assignment statics --cases visible --submission " + dir);
+  const json r = grade_json("--assignment statics --cases visible --submission " + dir + known_visible("statics"));
   CHECK_THAT(test_named(r, "joint_torques: puma560-qn")->at("output").get<std::string>(),
              Catch::Contains("τ₁ (tau): expected") && Catch::Contains("every value has the opposite sign"));
   CHECK_THAT(test_named(r, "joint_torques_from_force: puma560-qn-weight")->at("output").get<std::string>(),
@@ -198,7 +206,7 @@ VecX joint_torques(const MatX& J, const Vec6& F) {
 VecX joint_torques_from_force(const MatX& J, const Vec3& F) { return J.topRows(3).transpose() * F; }
 Eigen::Vector2d two_link_tip_torques(double, double, double, double, const Eigen::Vector2d&) { return {0, 0}; }
 })";
-  const json r = grade_json("--assignment statics --cases visible --submission " + dir);
+  const json r = grade_json("--assignment statics --cases visible --submission " + dir + known_visible("statics"));
   CHECK_THAT(test_named(r, "joint_torques: puma560-qn")->at("output").get<std::string>(),
              Catch::Contains("τ₃ (tau): expected") && Catch::Contains("got -inf (an infinite value never passes)"));
   CHECK(test_named(r, "joint_torques_from_force: puma560-qn-weight")->at("status") == "passed");

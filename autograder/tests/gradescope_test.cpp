@@ -256,6 +256,8 @@ TEST_CASE("gradescope: setup.sh refuses Ubuntu 22.04's CMake 3.22 with a sentenc
 }
 
 TEST_CASE("gradescope: without OSMesa the report draws the robot in 2D and says so", "[gradescope]") {
+  // The known mistakes' outputs as the build wrote them: this test is about the picture, and a
+  // grading given them builds no variant.
   const fs::path dir = fs::temp_directory_path() / ("dynlab-no-osmesa-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const dynlab::grader::Assignment& ne = dynlab::grader::find_assignment("newton-euler");
@@ -265,7 +267,8 @@ TEST_CASE("gradescope: without OSMesa the report draws the robot in 2D and says 
   dynlab::grader::write_variant(ne, *variant, (dir / "submission").string());
   std::string log;
   const int status = shell("DYNLAB_RENDER3D=off " + std::string(DYNLAB_BINARY_DIR) +
-                               "/bin/grade --assignment newton-euler --cases visible --quiet --submission " +
+                               "/bin/grade --assignment newton-euler --cases visible --quiet --variant-outputs " +
+                               std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/newton-euler.visible.json --submission " +
                                (dir / "submission").string() + " --out " + (dir / "out").string(),
                            dir / "root", &log);
   INFO(log);
