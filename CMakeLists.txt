@@ -106,3 +106,10 @@ if(DYNLAB_TESTS)
     set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
   endif()
 endif()
+
+# Last, after every test is registered: the slow tests' costs, so that ctest -j2 starts them first
+# (tests/CMakeLists.txt). Its check expects the whole course's tests, so only the whole build adds it.
+if(DYNLAB_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt AND TARGET grade AND TARGET workbook
+   AND TARGET figures AND TARGET lessons AND TARGET ethics-reflection)
+  add_subdirectory(tests ${CMAKE_BINARY_DIR}/test-costs)  # build/tests holds the test programs
+endif()
