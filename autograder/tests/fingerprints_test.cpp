@@ -2,7 +2,10 @@
 // submission is recognised by its own sentence, once, and by no other variant's; the model
 // answer's outputs never match a variant; a sample with several mistakes at once gets no wrong
 // single-mistake claim. Each assignment's variants are built once for the whole test binary, and
-// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time.
+// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time. On the
+// visible cases the variants' outputs are the ones the build stored (grade --write-variant-outputs,
+// the file the student bundle ships), so they are not run a second time either; on the hidden cases
+// this test runs them itself.
 // Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
 // term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
 #include <unistd.h>
@@ -46,6 +49,18 @@ FingerprintCache& shared_cache(const Assignment& a) {
   return *cache;
 }
 
+/// The variants' outputs on the visible cases as the build wrote them (build/variant-outputs), loaded
+/// once per assignment: what the Gradescope image and the student bundle diagnose from.
+FingerprintCache& stored_visible(const Assignment& a) {
+  static std::map<std::string, std::unique_ptr<FingerprintCache>> caches;
+  std::unique_ptr<FingerprintCache>& cache = caches[a.name];
+  if (!cache) {
+    cache = std::make_unique<FingerprintCache>(a, test_limits());
+    cache->load(std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/" + a.name + ".visible.json");
+  }
+  return *cache;
+}
+
 /// The assignments that keep variants, with them.
 std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> with_variants() {
   std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> out;
@@ -60,7 +75,7 @@ std::string graded_details(const Assignment& a, const std::string& submission,
                            const BuildResult* prebuilt = nullptr) {
   GradeOptions options;
   options.limits = test_limits();
-  options.fingerprints = &shared_cache(a);
+  options.fingerprints = &stored_visible(a);
   options.prebuilt = prebuilt;
   const GradeResult g = grade_submission(a, submission, {case_set(a, "visible")}, options);
   INFO(g.build.stage << ": " << g.build.message);
@@ -128,15 +143,17 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
   }
   SECTION("the model answer's outputs match no variant on any case") {
     // What add_likely_mistakes would ask of a failed case, asked of every case with the model
-    // answer's outputs (its harness, built with the grader): no variant may claim them.
+    // answer's outputs (its harness, built with the grader): no variant may claim them. The
+    // hidden cases' variant outputs are computed here, by the variants this test built.
     for (const auto& [a, variants] : with_variants()) {
       const std::string harness = toolchain().bin_dir + "/harness-" + a->name + "-solution";
-      for (const char* set : {"visible", "hidden"}) {
+      for (const std::string set : {"visible", "hidden"}) {
+        FingerprintCache& known = set == "visible" ? stored_visible(*a) : shared_cache(*a);
         for (const Case& c : case_set(*a, set).cases) {
           INFO(a->name << " " << set << " " << c.function << ": " << c.id);
           const json outputs = run_case(harness, c, test_limits());
           std::string claimed;
-          for (const Fingerprint* f : shared_cache(*a).matches(c, outputs)) claimed += f->name + " ";
+          for (const Fingerprint* f : known.matches(c, outputs)) claimed += f->name + " ";
           CHECK(claimed.empty());
         }
       }
