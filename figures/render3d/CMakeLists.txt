@@ -4,12 +4,14 @@
 #
 # GL comes from libOSMesa ONLY: linking libGL (OpenGL::GL) as well lets glvnd take the gl* calls
 # and the images come out black (see /work/shared/stack-notes.md).
+# zlib (zlib1g-dev) deflates and checksums the animated PNGs (apng.hpp).
+find_package(ZLIB REQUIRED)
 file(GLOB render3d_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(dynlab_render3d STATIC ${render3d_sources})
 target_include_directories(dynlab_render3d PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_render3d
   PUBLIC dynlab_dynamics PkgConfig::CAIRO
-  PRIVATE PkgConfig::OSMESA fmt::fmt dynlab_warnings)
+  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB fmt::fmt dynlab_warnings)
 target_compile_definitions(dynlab_render3d PRIVATE GL_GLEXT_PROTOTYPES=1)
 
 file(GLOB render3d_tests CONFIGURE_DEPENDS tests/*_test.cpp)
