@@ -1,11 +1,14 @@
 // fdyn (Boost.Odeint's adaptive Dormand-Prince 5(4) on accel) against the Lagrangian energies:
 // without torque or friction the total energy k + u is conserved; the gravity torque holds the
-// Puma still. (accel's round trip with rne is tested in equations_of_motion_test.cpp.)
+// Puma still; with viscous friction (the falling arm) the energy lost is the friction's work and
+// Lagrange's equation holds at every sample. (accel's round trip with rne is tested in equations_of_motion_test.cpp.)
 #include <catch2/catch.hpp>
 
 #include "dynlab/dynamics/energy_audit.hpp"
 #include "dynlab/dynamics/forward_dynamics.hpp"
+#include "dynlab/dynamics/friction.hpp"
 #include "dynlab/dynamics/lagrange.hpp"
+#include "dynlab/model/nofriction.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -57,4 +60,69 @@ TEST_CASE("fdyn with the gravity torque keeps the Puma still at qn", "[forward_d
                             [&](double, const VecX&, const VecX&) { return tau; }, free_motion());
   CHECK_CLOSE(r.q, q0.transpose().replicate(r.t.size(), 1), (test::Tolerance{1e-9, 0}));
   CHECK_CLOSE(r.qd, MatX::Zero(r.t.size(), 6), (test::Tolerance{1e-9, 0}));
+}
+
+namespace {
+/// The falling arm of the motion figures, run finely: the Puma without Coulomb friction, released
+/// at rest from qz for 2 s.
+struct Fall {
+  Model model;
+  FdynResult run;
+};
+const Fall& fine_fall() {
+  static const Fall fall = [] {
+    Fall f{Model(nofriction(test::robot("puma560"))), {}};
+    FdynOptions o;  // viscous friction and gravity on, tolerances 1e-10
+    o.samples = 2001;  // h = 1 ms: Simpson's and the central difference's steps below
+    f.run = fdyn(f.model, 2.0, *f.model.robot().configuration("qz"),
+                 VecX::Zero(f.model.n()), nullptr, o);
+    return f;
+  }();
+  return fall;
+}
+}  // namespace
+
+TEST_CASE("the falling arm loses to viscous friction exactly the work it does, E(t) = E0 + W(t)",
+          "[forward_dynamics][friction]") {
+  // W(t) = ∫ q̇ᵀ τ_f dt (τ_f = friction(q̇) ≤ 0 against the motion), by Simpson's rule on the 1 ms
+  // samples: its error h⁴/180 · T · max|P''''| stays below 1e-6 J here; the integrator's error
+  // is the 1e-8 J of the free swing above. The bound, 1e-6 of the energy traded plus 1e-12 |E0|
+  // (energy_audit's): measured 2e-9 J of a 7e-5 J bound; a friction term missing from fdyn or counted
+  // twice breaks it at order one (W is several joules).
+  const Fall& f = fine_fall();
+  const EnergyAudit a = energy_audit(f.model, f.run);
+  const Eigen::Index last = f.run.t.size() - 1;
+  const double h = f.run.t(1) - f.run.t(0);
+  VecX power(last + 1);
+  for (Eigen::Index s = 0; s <= last; ++s) {
+    const VecX qd = f.run.qd.row(s).transpose();
+    power(s) = qd.dot(friction(f.model, qd));  // P = q̇ᵀ τ_f
+  }
+  REQUIRE(last % 2 == 0);
+  double W = power(0) + power(last);
+  for (Eigen::Index s = 1; s < last; ++s) W += (s % 2 ? 4 : 2) * power(s);
+  W *= h / 3;
+  const double E_end = a.kinetic(last) + a.potential(last);
+  INFO("E0 " << a.E0 << " J, E(T) " << E_end << " J, W " << W << " J, bound " << a.bound << " J");
+  REQUIRE(W < -1);  // friction really takes energy out
+  CHECK(std::abs(E_end - (a.E0 + W)) <= a.bound);
+}
+
+TEST_CASE("along the fall, Lagrange's M q̈ + C q̇ + G − τ_f is zero (τ = 0)",
+          "[forward_dynamics][friction]") {
+  // fdyn solves Newton-Euler's M and bias; the residual uses lib's Lagrangian M, C and G, built
+  // independently. q̈ is the central difference of fdyn's q̇ at 1 ms: error h²/6 · |q⁗|, about
+  // 1e-5 rad/s² here, times |M| ≲ 5 kg·m²: ~1e-4 N·m against gravity torques of tens of N·m.
+  // Bound: 1e-3 N·m + 1e-5 max|G| per joint; a wrong M, C or G term is order one.
+  const Fall& f = fine_fall();
+  const double h = f.run.t(1) - f.run.t(0);
+  for (Eigen::Index s = 1; s + 1 < f.run.t.size(); s += 100) {
+    INFO("t = " << f.run.t(s) << " s");
+    const VecX q = f.run.q.row(s).transpose(), qd = f.run.qd.row(s).transpose();
+    const VecX qdd = (f.run.qd.row(s + 1) - f.run.qd.row(s - 1)).transpose() / (2 * h);
+    const VecX G = lagrange_gravity(f.model, q);
+    const VecX residual = lagrange_inertia(f.model, q) * qdd + lagrange_coriolis(f.model, q, qd) * qd +
+                          G - friction(f.model, qd);
+    CHECK_CLOSE(residual, VecX::Zero(6), (test::Tolerance{1e-3 + 1e-5 * G.cwiseAbs().maxCoeff(), 0}));
+  }
 }
