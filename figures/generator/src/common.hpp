@@ -116,5 +116,7 @@ FigurePtr fig_friction(Context&);
 FigurePtr fig_base_wrench(Context&);
 FigurePtr fig_two_link_statics(Context&);
 FigurePtr fig_ne_vs_lagrange(Context&);
+/// The animated figures' registry entries (fig_motion.cpp): PNG animated, SVG/PDF the still.
+std::vector<FigureSpec> animated_specs();
 
 }  // namespace dynlab::figures::detail

@@ -120,6 +120,7 @@ const std::vector<FigureSpec>& registry() {
                      K::plot, {560, 420}, fig_torque_terms));
     s.push_back(spec("force-ellipse", "The two-link arm's force ellipse at a bent pose", K::plot, {460, 320},
                      fig_force_ellipse));
+    for (FigureSpec& animated : animated_specs()) s.push_back(std::move(animated));  // motion.hpp
     return s;
   }();
   return specs;

@@ -1,0 +1,135 @@
+// The animated figures (motion.hpp): each APNG parses back with one frame per sample of its clip,
+// the clip's size and delays equal to its time steps; its frames move, and the first and last are
+// the renders of the poses the motion starts and ends at (a round trip through the encoder); the
+// figures tool writes the animation as PNG and the still as PDF, and refuses bad options with 2.
+// Small renders (scale 0.2): about 3 s for everything.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "dynlab/examples/falling_arm.hpp"
+#include "dynlab/examples/timed_trajectory.hpp"
+#include "dynlab/figures/motion.hpp"
+#include "dynlab/render3d/apng.hpp"
+
+namespace fs = std::filesystem;
+using namespace dynlab;
+
+namespace {
+
+figures::Context& context() {
+  static figures::Context* ctx = [] {
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    return new figures::Context(0.2);
+  }();
+  return *ctx;
+}
+
+const render3d::Apng& decoded(const std::string& name) {
+  static std::map<std::string, render3d::Apng> cache;
+  if (!cache.count(name)) cache[name] = render3d::read_apng(figures::animate(context(), name));
+  return cache.at(name);
+}
+
+fs::path out_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("dynlab-motion-test-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("an animation parses back: a frame per sample, its size, delays of its time steps",
+          "[figures][motion]") {
+  for (const std::string& name : figures::animated_figures()) {
+    INFO(name);
+    const figures::MotionClip clip = figures::motion_clip(context(), name);
+    const render3d::RenderOptions view = figures::motion_view(context(), clip);
+    const render3d::Apng& apng = decoded(name);
+    CHECK(apng.width == view.width);
+    CHECK(apng.height == view.height);
+    CHECK(apng.plays == 0);
+    CHECK(apng.default_image_is_first);  // a viewer without APNG shows the start
+    REQUIRE(apng.frames.size() == static_cast<std::size_t>(clip.t.size()));
+    REQUIRE(clip.t.size() > 10);
+    for (std::size_t i = 0; i < apng.frames.size(); ++i) {
+      INFO("frame " << i);
+      const render3d::FrameDelay d = apng.frames[i].delay;
+      const double want = i + 1 < apng.frames.size()
+                              ? clip.t(static_cast<Eigen::Index>(i + 1)) - clip.t(static_cast<Eigen::Index>(i))
+                              : figures::motion_hold_s;
+      CHECK(std::abs(d.seconds() - want) <= 0.5 / d.den);  // frame_delay's rounding
+    }
+  }
+}
+
+TEST_CASE("the frames move, and the first and last are the poses the motion starts and ends at",
+          "[figures][motion]") {
+  for (const std::string& name : figures::animated_figures()) {
+    INFO(name);
+    const figures::MotionClip clip = figures::motion_clip(context(), name);
+    const render3d::RenderOptions view = figures::motion_view(context(), clip);
+    const render3d::Apng& apng = decoded(name);
+    // The start and end by name: jtraj-motion's qz and qr, fdyn-fall's qz and fdyn's last row.
+    const Robot& robot = clip.robot->robot();
+    const bool jtraj = name == "jtraj-motion";
+    const VecX first = *robot.configuration(jtraj ? examples::timed_trajectory().from
+                                                  : examples::falling_arm().from);
+    const VecX last = jtraj ? *robot.configuration(examples::timed_trajectory().to)
+                            : VecX(clip.q.row(clip.q.rows() - 1).transpose());
+    CHECK(apng.frames.front().image.rgba() ==
+          figures::render_motion_pose(context(), clip, view, first).rgba());
+    CHECK(apng.frames.back().image.rgba() ==
+          figures::render_motion_pose(context(), clip, view, last).rgba());
+    // Consecutive frames differ, but for the slowest steps (jtraj starts and stops with zero
+    // velocity and acceleration: its first step moves the tool about 0.1 mm, under a pixel here).
+    std::size_t moved = 0;
+    for (std::size_t i = 1; i < apng.frames.size(); ++i)
+      moved += apng.frames[i].image.rgba() != apng.frames[i - 1].image.rgba();
+    INFO(moved << " of " << apng.frames.size() - 1 << " steps change the picture");
+    CHECK(moved >= 3 * (apng.frames.size() - 1) / 4);
+    const std::size_t mid = apng.frames.size() / 2;
+    CHECK(apng.frames[mid].image.rgba() != apng.frames.front().image.rgba());
+    CHECK(apng.frames[mid].image.rgba() != apng.frames.back().image.rgba());
+  }
+}
+
+TEST_CASE("motion_clip refuses a figure that does not move", "[figures][motion]") {
+  CHECK_THROWS_AS(figures::motion_clip(context(), "puma-qn"), figures::FigureError);
+  CHECK(figures::is_animated("fdyn-fall"));
+  CHECK_FALSE(figures::is_animated("jtraj"));
+}
+
+TEST_CASE("figures writes an animation as an APNG and its still as PDF, bad options exit 2",
+          "[figures][motion]") {
+  const fs::path exe = fs::path(DYNLAB_BINARY_DIR) / "bin" / "figures";
+  REQUIRE(fs::exists(exe));
+  auto run = [&](const std::string& args) {
+    const std::string cmd = exe.string() + " --out " + out_dir().string() + " " + args + " >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(run("--only fdyn-fall --width 200") == 0);
+  std::ifstream in(out_dir() / "fdyn-fall.png", std::ios::binary);
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), {}};
+  const render3d::Apng apng = render3d::read_apng(bytes);
+  CHECK(apng.width == 200);
+  CHECK(apng.frames.size() == static_cast<std::size_t>(figures::motion_clip(context(), "fdyn-fall").t.size()));
+  REQUIRE(run("--only jtraj-motion --format pdf --width 200") == 0);
+  std::ifstream pdf(out_dir() / "jtraj-motion.pdf", std::ios::binary);
+  std::string head(5, '\0');
+  pdf.read(head.data(), 5);
+  CHECK(head == "%PDF-");
+  CHECK(run("--only jtraj-motion --format gif") == 2);
+  CHECK(run("--only jtraj-motion --width 0") == 2);
+  CHECK(run("--only jtraj-motion --dpi 1e9") == 2);
+  CHECK(run("--only jtraj-motions") == 2);
+}
