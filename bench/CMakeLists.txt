@@ -58,6 +58,10 @@ if(TARGET dynlab_grader AND TARGET dynlab_render3d)
   add_executable(dynlab-bench-presentation presentation_bench.cpp bench_main.cpp goals.cpp)
   target_link_libraries(dynlab-bench-presentation PRIVATE dynlab_grader dynlab_render3d benchmark::benchmark
                                                           dynlab_warnings)
+  if(TARGET dynlab_figures)  # the animation's frame time against a still (issue 18)
+    target_link_libraries(dynlab-bench-presentation PRIVATE dynlab_figures)
+    target_compile_definitions(dynlab-bench-presentation PRIVATE DYNLAB_BENCH_HAVE_FIGURES)
+  endif()
 endif()
 
 # The workbook, both editions end to end (issue 8: under 20 s on this 2-core machine).

@@ -9,6 +9,7 @@
 //   sandbox/case-process — one case's process under the sandbox (bubblewrap, own user, limits)
 //                         running /bin/true: what each case run costs before the harness works
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
+//   motion/frame-1024x768 — a frame of the jtraj animation (render + APNG) over its still render
 //   grade/class-of-30    — `grade --batch --jobs 2` on a class of 30 newton-euler submissions (the
 //                         model answer, the samples that build, crash or are refused, and every
 //                         known wrong variant, in turn; not the endless loop, whose CPU limit alone
@@ -36,6 +37,10 @@
 #include "dynlab/grader/report.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/render3d/render3d.hpp"
+#ifdef DYNLAB_BENCH_HAVE_FIGURES
+#include "dynlab/figures/motion.hpp"
+#include "dynlab/render3d/apng.hpp"
+#endif
 #include "dynlab/util/files.hpp"
 #include "goals.hpp"
 
@@ -244,6 +249,47 @@ void render_puma(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(render_puma)->Name("render/puma-1024x768")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+
+#ifdef DYNLAB_BENCH_HAVE_FIGURES
+/// One frame of the jtraj animation (render + APNG encoding, the figures' `animate` step) against
+/// its peer, the still render of the same pose and view, alternated in the same loop so that the
+/// machine's load weighs on both alike. The goal is the renderer's 12 fps at 1024x768: encoding
+/// may not slow a frame by more than the still's own time allows, frame / still <= 1.25 (a still
+/// at 12 fps leaves the animation at >= 9.6 fps); reported as the frame rate that ratio gives at
+/// the still's measured rate.
+void motion_frame(benchmark::State& state) {
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  dynlab::figures::Context ctx;
+  const dynlab::figures::MotionClip clip = dynlab::figures::motion_clip(ctx, "jtraj-motion");
+  const dynlab::render3d::RenderOptions view = dynlab::figures::motion_view(ctx, clip);
+  const auto rows = static_cast<int>(clip.q.rows());
+  dynlab::figures::render_motion_pose(ctx, clip, view, clip.q.row(0).transpose());  // shaders
+  dynlab::render3d::ApngWriter apng(view.width, view.height, rows);
+  double still_s = 0, frame_s = 0;
+  int i = 0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const dynlab::VecX q = clip.q.row(i % rows).transpose();
+    const auto t0 = clock::now();
+    benchmark::DoNotOptimize(dynlab::figures::render_motion_pose(ctx, clip, view, q));  // the peer
+    const auto t1 = clock::now();
+    if (i < rows) apng.add(dynlab::figures::render_motion_pose(ctx, clip, view, q), 0.04);
+    const auto t2 = clock::now();
+    still_s += std::chrono::duration<double>(t1 - t0).count();
+    frame_s += std::chrono::duration<double>(t2 - t1).count();
+    ++i;
+  }
+  const double ratio = frame_s / still_s, still_fps = i / still_s;
+  state.counters["still_ms"] = 1e3 * still_s / i;
+  state.counters["frame_ms"] = 1e3 * frame_s / i;
+  state.counters["frame_over_still"] = ratio;
+  char measured[64];
+  std::snprintf(measured, sizeof measured, "%.2f (still %.1f fps, frame %.1f fps)", ratio, still_fps,
+                still_fps / ratio);
+  dynlab::bench::record_goal("motion/frame-1024x768 over its still", measured, "<= 1.25", ratio <= 1.25);
+}
+BENCHMARK(motion_frame)->Name("motion/frame-1024x768")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(51);
+#endif
 
 }  // namespace
 
