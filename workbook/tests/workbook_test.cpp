@@ -317,8 +317,9 @@ TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]"
 }
 
 TEST_CASE("2D figures are vectors, only the 3D renders are images, at print resolution", "[workbook]") {
-  // The 3D figures of the workbook: box-inertia (2), puma-qn (3), base-wrench (4).
-  const int renders = 3;
+  // The 3D figures of the workbook: box-inertia (2), puma-qn (3), the stills of jtraj-motion and
+  // fdyn-fall and base-wrench (4).
+  const int renders = 5;
   for (const auto& pdf : {built().student(), built().instructor()}) {
     INFO(pdf.filename().string());
     const std::vector<ImageRow> rows = images(pdf);

@@ -38,6 +38,7 @@ r3::Scene motion_extent(const MotionClip& clip) {
   rows.push_back(clip.q.row(clip.q.rows() - 1).transpose());
   r3::Scene scene;
   scene.add_ghosts(*clip.robot, rows, 0.25f);
+  scene.add_robot(*clip.robot, rows.front());  // ghosts have no pedestal: the solid one frames it
   return scene;
 }
 
@@ -57,11 +58,15 @@ FigurePtr still(Context& ctx, const std::string& name) {
   const MotionClip clip = motion_clip(ctx, name);
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   const int strip = caption_strip_px(w, 2);
-  const r3::RenderOptions o = framed(clip, w, h - strip);
   r3::Scene scene;
   r3::TrajectoryStyle style;
   style.ghosts = 5;
   scene.add_trajectory(*clip.robot, clip.q, style);
+  r3::RenderOptions o;  // framed to what it draws, as the other 3D figures
+  o.width = w;
+  o.height = h - strip;
+  o.fit = r3::FitTo::scene;
+  o.margin = 0.05;
   const r3::Image image = ctx.renderer().render(scene, o);
   const std::vector<Vec3> drawn = r3::framing_points(scene, r3::FitTo::scene);
   const std::string caption = clip.title;

@@ -53,6 +53,14 @@ void toolbox_session(Writer& w, Document& d, const Numbers& n) {
       "plotted in " +
       f3 + ".");
   w.figure(f3, "friction-joint1", 0.7);
+  const std::string f_move = w.next_fig(), f_fall = w.next_fig();
+  d.paragraph("The motion itself: " + f_move + " is <tt>jtraj</tt> with a clock, " + f_fall +
+              " the arm released at rest under gravity and viscous friction (<tt>fdyn</tt> on "
+              "<tt>p560.nofriction()</tt>). On paper each is its still, the motion ghosted; "
+              "<tt>figures</tt> and the lessons' <tt>--figures</tt> write them as animated PNGs "
+              "(<tt>jtraj-motion.png</tt>, <tt>fdyn-fall.png</tt>) that a browser plays.");
+  w.figure(f_move, "jtraj-motion", 0.7);
+  w.figure(f_fall, "fdyn-fall", 0.7);
 }
 
 void payload_and_base_force(Writer& w, Document& d, const Numbers& n) {
