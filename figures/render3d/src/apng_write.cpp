@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fmt/format.h>
 
 #include "apng_chunks.hpp"
@@ -21,7 +22,7 @@ FrameDelay frame_delay(double seconds) {
     const double num = std::round(seconds * den);
     if (num <= 65535 && num >= 1) return {static_cast<std::uint16_t>(num), den};
   }
-  return {static_cast<std::uint16_t>(std::round(seconds)), 1};
+  throw ApngError(fmt::format("a frame delay of {} s is shorter than APNG's 1/10000 s step", seconds));
 }
 
 namespace {
@@ -35,13 +36,11 @@ struct Region {
 Region changed(const std::vector<std::uint8_t>& before, const std::vector<std::uint8_t>& now,
                int width, int height) {
   int x0 = width, y0 = height, x1 = -1, y1 = -1;
-  const auto* a = reinterpret_cast<const std::uint32_t*>(before.data());
-  const auto* b = reinterpret_cast<const std::uint32_t*>(now.data());
   for (int y = 0; y < height; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * width;
     int first = -1, last = -1;
     for (int x = 0; x < width; ++x)
-      if (a[row + x] != b[row + x]) {
+      if (std::memcmp(&before[(row + x) * 4], &now[(row + x) * 4], 4) != 0) {
         if (first < 0) first = x;
         last = x;
       }

@@ -75,7 +75,7 @@ TEST_CASE("frame_delay picks the finest denominator and refuses what APNG cannot
   CHECK(frame_delay(0.04).den == 10000);
   CHECK(frame_delay(100).den == 100);
   CHECK(frame_delay(100).num == 10000);
-  for (const double bad : {0.0, -1.0, 1e9, 1.0 / 0.0, 0.0 / 0.0}) CHECK_THROWS_AS(frame_delay(bad), ApngError);
+  for (const double bad : {0.0, -1.0, 1e-6, 1e9, 1.0 / 0.0, 0.0 / 0.0}) CHECK_THROWS_AS(frame_delay(bad), ApngError);
 }
 
 TEST_CASE("the writer refuses frames of another size, too many frames and too few", "[apng]") {

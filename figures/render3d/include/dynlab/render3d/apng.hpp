@@ -36,7 +36,7 @@ struct FrameDelay {
 };
 
 /// The delay closest to `seconds` with the finest denominator of 10000, 1000, 100, 10, 1 whose
-/// numerator fits 16 bits: within 0.5 / den of it. Throws ApngError unless 0 < seconds <= 65535.
+/// numerator fits 16 bits: within 0.5 / den of it. Throws ApngError unless 1/20000 <= seconds <= 65535.
 FrameDelay frame_delay(double seconds);
 
 /// Builds an APNG in memory, frame by frame (nothing but the compressed output and the previous
