@@ -30,6 +30,7 @@ struct Args {
   int samples = example().samples;
   int every = 5;
   bool json = false;
+  std::string figures;  ///< --figures DIR
 };
 
 std::string typed(double value) {
@@ -82,6 +83,13 @@ int run(const Args& a) {
   cli::note_input("--duration", MatX::Constant(1, 1, a.duration));
   const std::vector<double> durations = sweep_durations(a.durations);
   const Model m = cli::load_model(a.robot);
+  // The figures draw the worked example's motion (torque-terms, and jtraj-motion animated): a run
+  // with another motion would write figures that contradict its own numbers.
+  if (!a.figures.empty() && (m.robot().name != example().robot || a.from != example().from ||
+                             a.to != example().to || a.duration != example().duration ||
+                             a.samples != example().samples))
+    throw cli::UsageError("--figures draws the lecture's motion (figures torque-terms and jtraj-motion): "
+                          "use it without --robot, --from, --to, --duration and --samples");
   const VecX q0 = cli::joint_vector(m, a.from, "--from"), q1 = cli::joint_vector(m, a.to, "--to");
   const std::string units = lesson::joint_units(m, "N·m", "N");
   const VecX t = VecX::LinSpaced(a.samples, 0.0, a.duration);
@@ -152,6 +160,7 @@ int run(const Args& a) {
       fmt::format("--duration {} makes the same path four times as fast: which term takes over?\n"
                   "--from qz --to qn moves the wrist too; --durations 0.1,0.2,0.4 zooms in.",
                   typed(a.duration / 4)));
+  lesson::write_figures(a.figures, {"torque-terms", "jtraj-motion"}, {});  // the PNG is animated
   return page.finish();
 }
 
@@ -186,6 +195,7 @@ int main(int argc, char** argv) {
                    return s;
                  }()));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
+  lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("lesson-trajectory-torques", [&] { return run(a); });
 }

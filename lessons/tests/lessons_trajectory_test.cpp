@@ -1,6 +1,9 @@
 // lesson-trajectory-torques: the toolbox session's qz -> qr with a clock, τ split by term, the
 // peak named, and the duration sweep. The numbers are compared with lib's, computed here.
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "dynlab/dynamics/torque_terms.hpp"
@@ -79,3 +82,23 @@ TEST_CASE("lesson-trajectory-torques: --help, and bad input gives exit code 2",
   }
 }
 
+
+TEST_CASE("lesson-trajectory-torques --figures writes the motion animated, only for the lecture's motion",
+          "[lessons][trajectory][figures]") {
+  // The one run that proves a lesson writes an animation: 51 frames at 1024 x 768, about 9 s of
+  // CPU (the animation's own checks run small, in figures/generator/tests/motion_test.cpp).
+  const std::string dir = "/tmp/dynlab-lesson-trajectory-figures";
+  std::system(("rm -rf " + dir).c_str());
+  REQUIRE(run("lesson-trajectory-torques", "--figures " + dir).exit_code == 0);
+  std::ifstream in(dir + "/jtraj-motion.png", std::ios::binary);
+  const std::string png{std::istreambuf_iterator<char>(in), {}};
+  CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  CHECK(png.find("acTL") != std::string::npos);  // animated: the frame count chunk and frames
+  CHECK(png.find("fdAT") != std::string::npos);
+  for (const char* file : {"/jtraj-motion.svg", "/torque-terms.png", "/torque-terms.svg"})
+    CHECK(std::ifstream(dir + file).good());
+  const auto other = run("lesson-trajectory-torques", "--duration 1 --figures " + dir);
+  CHECK(other.exit_code == 2);
+  CHECK_THAT(other.err, Catch::Contains("--figures"));
+  std::system(("rm -rf " + dir).c_str());
+}
