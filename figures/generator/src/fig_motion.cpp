@@ -131,7 +131,7 @@ MotionClip motion_clip(Context& ctx, const std::string& name) {
     clip.t = run.t;
     clip.q = run.q;
     clip.title = fmt::format(
-        "fdyn from rest at {}, τ = 0: the {} falls under gravity for {} s\n"
+        "fdyn from rest at {}, τ = 0: the {} falls for {} s; no floor is modelled\n"
         "viscous friction on, Coulomb off (nofriction()); ghosts, the last pose solid",
         pose_sub(e.from), robot_title(ctx), num(e.duration, "%g"));
   } else {
