@@ -6,11 +6,15 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dynlab/document/document.hpp"
 #include "dynlab/plot2d/canvas.hpp"
 #include "dynlab/plot2d/figure.hpp"
 #include "dynlab/plot2d/layout_log.hpp"
+#include "dynlab/plot2d/type_scale.hpp"
 #include "dynlab/workbook/workbook.hpp"
 
 namespace dynlab::workbook {
@@ -19,17 +23,21 @@ using document::FigureArt;
 
 namespace {
 
-/// Legible text as printed: the figures' type scale gives 2D text at least 7 pt, and 3D
-/// captions at least 8 pt at their print width (figures::render_print_width_pt).
-constexpr double plot_text_floor_pt = 7;
-constexpr double render_text_floor_pt = 8;
+/// Legible text as printed: the figures' type scale gives 2D text at least plot2d::min_text_pt,
+/// and 3D captions at least plot2d::min_render_text_pt at their print width
+/// (figures::render_print_width_pt).
+constexpr double plot_text_floor_pt = plot2d::min_text_pt;
+constexpr double render_text_floor_pt = plot2d::min_render_text_pt;
 /// A figure printed narrower than it was designed is laid out in a rectangle up to 1/0.8 of the
 /// printed one and scaled down into it: its type shrinks by at most 20 %.
 constexpr double shrink_limit = 0.8;
 
 /// Draws `figure` into `area` of `cr`, scaled by `s` (laid out in area / s), and returns the
 /// smallest size of the text it drew, in the points `cr` had before (as printed on a page).
-double draw_logged(cairo_t* cr, const plot2d::Rect& area, double s, const plot2d::Figure& figure) {
+/// With `problems`, adds what plot2d::layout_problems finds in the layout as printed, each
+/// prefixed with `name`.
+double draw_logged(cairo_t* cr, const plot2d::Rect& area, double s, const plot2d::Figure& figure,
+                   std::vector<std::string>* problems = nullptr, const std::string& name = "") {
   plot2d::LayoutLog log;
   plot2d::Canvas canvas = plot2d::Canvas::wrap(cr, {area.width, area.height});
   canvas.set_layout_log(&log);  // the log's points are the page's: its sizes are as printed
@@ -41,6 +49,8 @@ double draw_logged(cairo_t* cr, const plot2d::Rect& area, double s, const plot2d
   double smallest = 0;
   for (const plot2d::LoggedBox& b : log.boxes)
     if (b.size > 0 && (smallest == 0 || b.size < smallest)) smallest = b.size;
+  if (problems)
+    for (const std::string& p : plot2d::layout_problems(log, area)) problems->push_back(name + ": " + p);
   return smallest;
 }
 
@@ -68,6 +78,7 @@ struct Figures::Impl {
   std::unique_ptr<figures::Context> ctx;
   std::map<std::string, FigureArt> arts;
   int built = 0;
+  std::vector<std::string> problems;  ///< of the figures drawn since take_layout_problems
 };
 
 Figures::Figures() : impl_(std::make_unique<Impl>()) {
@@ -106,14 +117,20 @@ const FigureArt& Figures::art(const std::string& name) {
       min_scale = std::clamp(plot_text_floor_pt / smallest, shrink_limit, 1.0);
       art.min_width = size.width * min_scale;
     }
-    art.draw = [figure, size, min_scale](cairo_t* cr, double x, double y, double w, double h) {
+    std::vector<std::string>* problems = &impl_->problems;
+    art.draw = [figure, size, min_scale, problems, name](cairo_t* cr, double x, double y, double w,
+                                                         double h) {
       const double s = std::clamp(w / size.width, min_scale, 1.0);
-      return draw_logged(cr, {x, y, w, h}, s, *figure);
+      return draw_logged(cr, {x, y, w, h}, s, *figure, problems, name);
     };
   } catch (const std::exception&) {
     art.draw = nullptr;  // drawn as a marked placeholder
   }
   return impl_->arts.emplace(name, std::move(art)).first->second;
+}
+
+std::vector<std::string> Figures::take_layout_problems() {
+  return std::exchange(impl_->problems, {});
 }
 
 std::string Figures::caption(const std::string& name) const {

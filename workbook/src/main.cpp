@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no summary line");
   app.add_flag("--json", json,
                "the summary as one JSON object: {\"workbooks\": [{path, edition, pages, chapters, smallest_text_pt, "
-               "smallest_render_text_pt, seconds}]}; the sizes are the smallest text as printed (pt), figures "
-               "included, and inside the 3D figures");
+               "smallest_render_text_pt, figure_layout_problems, seconds}]}; the sizes are the smallest text as "
+               "printed (pt), figures included, and inside the 3D figures; the problems are the figures' "
+               "overlapping or covering labels as printed");
   if (const int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
   return cli::guarded("workbook", [&]() {
     try {
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         written.push_back({{"path", path.string()}, {"edition", workbook::to_string(e)},
                            {"pages", r.pages}, {"chapters", r.chapters}, {"smallest_text_pt", r.smallest_text_pt},
-                           {"smallest_render_text_pt", r.smallest_render_text_pt}, {"seconds", s}});
+                           {"smallest_render_text_pt", r.smallest_render_text_pt},
+                           {"figure_layout_problems", r.figure_layout_problems}, {"seconds", s}});
         if (!quiet && !json)
           std::cout << path.string() << ": " << r.pages << " pages, " << workbook::to_string(e)
                     << " edition, " << format_number(s, NumberStyle::decimals(1)) << " s\n";

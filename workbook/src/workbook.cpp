@@ -104,7 +104,9 @@ Result write_workbook(const Options& options, Figures& figures, const fs::path& 
         }
       }();
       std::map<std::string, int> pages2 = pages;
+      figures.take_layout_problems();  // only what this edition's pages draw
       result = lay_out(pdf.surface(), false, options, figures, pages2);
+      result.figure_layout_problems = figures.take_layout_problems();
       try {
         pdf.finish();
       } catch (const std::runtime_error& e) {

@@ -659,3 +659,38 @@ TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and e
   CHECK(std::regex_search(std::string("τ = (-196, -98) N·m"), hyphen_number));
   CHECK_FALSE(std::regex_search(std::string("τ = (−196, −98) N·m, build/bin/grade --assignment x"), hyphen_number));
 }
+
+TEST_CASE("every figure as printed on its page: no overlapping labels, no label over data, nothing off it",
+          "[workbook][figures][layout]") {
+  // The figures' own layout test checks each at its natural size; a page prints a figure at the
+  // width it has (Fig. 3.1 was designed 520 pt wide for the 463 pt text block, and its labels
+  // crowded its boxes there). This is the same geometry check on the layouts as printed.
+  for (const auto& w : built().summary["workbooks"]) {
+    INFO(w["path"].get<std::string>());
+    REQUIRE(w.contains("figure_layout_problems"));
+    std::string all;
+    for (const auto& p : w["figure_layout_problems"]) all += "\n  " + p.get<std::string>();
+    INFO("problems:" << all);
+    CHECK(w["figure_layout_problems"].empty());
+  }
+}
+
+TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a third empty",
+          "[workbook][pages]") {
+  // The figure had floated to page 4, leaving about a third of page 3 blank under Eq. 1.3; it is
+  // designed for the room it prints in now (a page's text is pdftotext -f N -l N).
+  for (const fs::path& pdf : {built().student(), built().instructor()}) {
+    INFO(pdf.string());
+    int equation_page = 0, figure_page = 0;
+    for (int p = 1; p <= 8 && (!equation_page || !figure_page); ++p) {
+      const std::string text = run("pdftotext -f " + std::to_string(p) + " -l " + std::to_string(p) + " " +
+                                   pdf.string() + " -");
+      if (!equation_page && text.find("(1.3)") != std::string::npos) equation_page = p;
+      if (!figure_page && text.find("Figure 1.1") != std::string::npos &&
+          text.find("A point on a rotating body") != std::string::npos)
+        figure_page = p;
+    }
+    REQUIRE(equation_page > 0);
+    CHECK(figure_page == equation_page);
+  }
+}

@@ -136,46 +136,51 @@ FigurePtr fig_newton_euler_flow(Context&) {
   NewtonEulerData data;
   rne(model, q, qd, qdd, {}, data);
 
+  // Designed for the text block it is printed in (registry: 440 pt wide): four boxes of one
+  // quantity a line, and arrow labels that fit their gaps, so nothing crowds at 7 pt.
   Diagram d;
-  d.title = fmt::format("Newton–Euler on a planar 3R arm, q = {}, q̇ = {}, q̈ = {}", bracket(q), bracket(qd),
-                        bracket(qdd));
-  const double bw = 1.9, bh = 1.5, gap = 1.1;
+  d.title = fmt::format("Planar 3R arm at q = {}, q̇ = {}, q̈ = {}", bracket(q), bracket(qd), bracket(qdd));
+  const double bw = 3.2, bh = 3.9, gap = 2.5;
   auto box = [&](double x0, const std::string& head, const std::string& body) {
     const V2 a(x0, 0), b(x0 + bw, 0), c(x0 + bw, bh), e(x0, bh);
     const Stroke s{Color::hex(0x2B2B2B), 1};
     d.line(a, b, s).line(b, c, s).line(c, e, s).line(e, a, s);
-    d.text(V2(x0 + bw / 2, bh - 0.1), "<b>" + head + "</b>", Anchor::top, 0);
-    d.text(V2(x0 + bw / 2, bh / 2 - 0.12), body, Anchor::center, 7);
+    d.text(V2(x0 + bw / 2, bh - 0.25), "<b>" + head + "</b>", Anchor::top, 0);
+    d.text(V2(x0 + bw / 2, bh / 2 - 0.35), body, Anchor::center, 7);
   };
-  box(0, "base", fmt::format("ω<sub>0</sub> = 0\nv̇<sub>0</sub> = {}\n(cancels gravity)", vec2(model.robot().gravity, "%g")));
+  box(0, "base", fmt::format("ω<sub>0</sub> = 0\nv̇<sub>0</sub> = {}\n(cancels\ngravity)",
+                             vec2(model.robot().gravity, "%g")));
   for (int i = 0; i < 3; ++i) {
     const double x0 = (i + 1) * (bw + gap);
     const int k = i + 1;
     box(x0, fmt::format("link {}", k),
-        fmt::format("ω<sub>{k}</sub> = {}   ω̇<sub>{k}</sub> = {}\nv̇<sub>{k}</sub> = {}\n"
+        fmt::format("ω<sub>{k}</sub> = {}\nω̇<sub>{k}</sub> = {}\nv̇<sub>{k}</sub> = {}\n"
                     "f<sub>{k}</sub> = {}\nn<sub>{k}</sub> = {}\nτ<sub>{k}</sub> = {} N·m",
                     num(data.omega[i].z()), num(data.omega_dot[i].z()), vec2(data.v_dot[i], "%.1f"),
                     vec2(data.f[i], "%.1f"), num(data.n[i].z()), num(data.tau(i)),
                     fmt::arg("k", k)));
   }
-  // Outward arrows (top) and inward arrows (bottom) between neighbouring boxes.
+  // Outward arrows (upper half) and inward arrows (lower half) between neighbouring boxes,
+  // each labelled with what it carries.
   for (int i = 0; i < 3; ++i) {
     const double x_left = i * (bw + gap) + bw, x_right = x_left + gap;
     const int k = i + 1;
     ArrowStyle out = arrow_style(okabe_ito::blue);
     out.label_place = LabelPlace::middle;
-    d.arrow(V2(x_left + 0.05, bh * 0.8), V2(x_right - 0.05, bh * 0.8),
+    out.label_size = 8;
+    d.arrow(V2(x_left + 0.15, bh * 0.62), V2(x_right - 0.15, bh * 0.62),
             fmt::format("ω<sub>{0}</sub>, ω̇<sub>{0}</sub>, v̇<sub>{0}</sub>", k), out);
     ArrowStyle in = arrow_style(okabe_ito::vermillion);
     in.label_place = LabelPlace::middle;
-    d.arrow(V2(x_right - 0.05, bh * 0.2), V2(x_left + 0.05, bh * 0.2),
+    in.label_size = 8;
+    d.arrow(V2(x_right - 0.15, bh * 0.2), V2(x_left + 0.15, bh * 0.2),
             fmt::format("f<sub>{0}</sub>, n<sub>{0}</sub>", k), in);
   }
   const double width = 4 * bw + 3 * gap;
-  d.text(V2(width / 2, bh + 0.35), "outward, i = 1 → 3: angular velocity, angular and linear acceleration, each in frame {i}",
+  d.text(V2(width / 2, bh + 0.5), "outward, i = 1 → 3: ω<sub>i</sub>, ω̇<sub>i</sub>, v̇<sub>i</sub>, each in frame {i}",
          Anchor::bottom, 0);
-  d.text(V2(width / 2, -0.25),
-         "inward: forces and moments f<sub>i</sub>, n<sub>i</sub> exerted on link i by link i−1; "
+  d.text(V2(width / 2, -0.5),
+         "inward, i = 3 → 1: f<sub>i</sub>, n<sub>i</sub> exerted on link i by link i−1; "
          "τ<sub>i</sub> = n<sub>i</sub>·Ẑ<sub>i</sub>",
          Anchor::top, 0);
   return std::make_shared<Diagram>(std::move(d));

@@ -73,11 +73,11 @@ const std::vector<FigureSpec>& registry() {
     VecX coriolis_qd = VecX::Zero(6);
     coriolis_qd(tb.coriolis_joint) = 1;
     s.push_back(spec("rigid-body", "A point on a rotating body: velocity, tangential and centripetal acceleration",
-                     K::plot, {360, 270}, fig_rigid_body));
+                     K::plot, {360, 190}, fig_rigid_body));
     s.push_back(spec("box-inertia", "A solid box, its equivalent inertia ellipsoid and principal axes",
                      K::render, {800, 600}, fig_box_inertia));
     s.push_back(spec("newton-euler-flow", "Newton-Euler on a 3-link arm: ω, ω̇, v̇ outward, f, n inward",
-                     K::plot, {520, 210}, fig_newton_euler_flow));
+                     K::plot, {440, 175}, fig_newton_euler_flow));
     for (const char* c : {"qz", "qr", "qn", "qs"}) {
       std::string name = std::string("puma-") + c;
       std::string config = c;

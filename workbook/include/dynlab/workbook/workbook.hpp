@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dynlab::document {
 struct FigureArt;  // dynlab/document/document.hpp: a figure's size and how to draw it into a page
@@ -51,6 +52,9 @@ class Figures {
   std::string caption(const std::string& name) const;
   /// How many figures have been built so far (each at most once).
   int built() const;
+  /// What plot2d::layout_problems found in the figures drawn since the last call, each as drawn
+  /// on its page (its printed size and scale), "name: problem"; then forgets them.
+  std::vector<std::string> take_layout_problems();
 
  private:
   struct Impl;
@@ -67,6 +71,9 @@ struct Result {
   int chapters = 0;  ///< numbered chapters (the appendix not counted)
   double smallest_text_pt = 0;  ///< the smallest font size of any text on its pages, figures' too
   double smallest_render_text_pt = 0;  ///< the smallest of the text inside its 3D figures, as printed
+  /// The figures' layout problems as printed on its pages (overlapping labels, labels over data,
+  /// text off the figure), "name: problem"; empty when every figure is clean.
+  std::vector<std::string> figure_layout_problems;
 };
 
 /// Lays out and writes the workbook atomically (temporary file beside `out`, then rename).
