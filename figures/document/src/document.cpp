@@ -8,6 +8,7 @@
 #include "dynlab/document/accents.hpp"
 #include "dynlab/document/font_size.hpp"
 #include "dynlab/document/markup.hpp"
+#include "dynlab/document/pre_scripts.hpp"
 #include "dynlab/util/escape.hpp"
 
 namespace dynlab::document {
@@ -59,6 +60,7 @@ double Document::width_of(PangoLayout* l) {
 }
 
 void Document::show(PangoLayout* l, double x, double y) {
+  stack_pre_scripts(l);
   cairo_move_to(cr_, x, y);
   pango_cairo_show_layout(cr_, l);
   draw_accents(cr_, l, x, y);
@@ -289,6 +291,7 @@ double Document::draw_paragraph(const std::string& markup, const TextStyle& styl
   cairo_set_source_rgb(cr_, style.colour.r, style.colour.g, style.colour.b);
   double first_top = -1;
   note_sizes(l.get());
+  stack_pre_scripts(l.get());
   const std::vector<AccentMark> marks = accent_marks(l.get());
   PangoLayoutIter* it = pango_layout_get_iter(l.get());
   do {

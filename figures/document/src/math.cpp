@@ -210,6 +210,32 @@ struct Typesetter {
     return b;
   }
 
+  /// `limit` centred under `base` (lim over Δt → 0).
+  static MathBox under(MathBox base, MathBox limit, double size) {
+    const double gap = 0.1 * size;
+    MathBox b;
+    b.w = std::max(base.w, limit.w);
+    b.asc = base.asc;
+    const double drop = base.desc * 0.5 + gap + limit.asc;  // the limit's baseline below the base's
+    b.desc = std::max(base.desc, drop + limit.desc);
+    auto bs = std::make_shared<MathBox>(std::move(base));
+    auto lm = std::make_shared<MathBox>(std::move(limit));
+    const double w = b.w;
+    b.draw = [=](double x, double y) {
+      bs->draw(x + (w - bs->w) / 2, y);
+      lm->draw(x + (w - lm->w) / 2, y + drop);
+    };
+    return b;
+  }
+
+  /// Whether the script groups are one subscript after the word "lim" that ends `chars`.
+  static bool limit_word(const std::vector<const Node*>& chars, const std::vector<const Node*>& groups) {
+    if (groups.size() != 1 || groups.front()->kind != Node::sub || chars.size() < 3) return false;
+    const std::size_t n = chars.size();
+    if (chars[n - 3]->text != "l" || chars[n - 2]->text != "i" || chars[n - 1]->text != "m") return false;
+    return n == 3 || !is_latin(base_of(chars[n - 4]->text));
+  }
+
   MathBox fraction(MathBox num, MathBox den, double size) {
     const double axis = 0.25 * size, t = 0.045 * size, gap = 0.05 * size, side = 0.1 * size;
     const double inner = std::max(num.w, den.w);
@@ -340,6 +366,14 @@ struct Typesetter {
         const char32_t c = base_of(chars.back()->text);
         return !is_space(c) && !is_open(c) && !is_operator(c);
       }() : (last_is_base && pre.empty() && !out.empty());
+      if (follows_base && pre.empty() && limit_word(chars, groups)) {
+        // lim with its limit under it (lim over Δt → 0), not as a subscript
+        chars.resize(chars.size() - 3);
+        flush(false);
+        out.push_back(under(text("lim", false, size), row(groups.front()->kids, script_size(size), false), size));
+        last_is_base = false;
+        continue;
+      }
       if (follows_base && pre.empty()) {
         if (!chars.empty()) flush(true);
         MathBox base = std::move(out.back());

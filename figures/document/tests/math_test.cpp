@@ -132,6 +132,53 @@ TEST_CASE("pre-scripts stack before their base, d/dt is a stacked fraction", "[d
   CHECK(inline_d.asc + inline_d.desc < 1.3 * (r.asc + r.desc));
 }
 
+TEST_CASE("pre-scripts in body text stack before their base, as in displayed maths", "[document][math]") {
+  // Body text and table cells are Pango layouts, which set <sup>A</sup><sub>B</sub> side by side.
+  auto width = [](const std::string& markup) {
+    Canvas c;
+    draw_text(c, markup);
+    const Canvas::Box b = c.ink_box();
+    REQUIRE(b.x1 > b.x0);
+    return (b.x1 - b.x0) / scale;
+  };
+  const double pre = width("<sup>A</sup><sub>B</sub>R"), a = width("<sup>A</sup>R"), b = width("<sub>B</sub>R");
+  const double side = width("<sup>A</sup>R<sub>B</sub>") ;  // A and B as wide as side by side
+  INFO("stacked " << pre << " pt, A R " << a << " pt, B R " << b << " pt, A R B " << side << " pt");
+  CHECK(pre <= std::max(a, b) + 0.25);  // B under A: no wider than the wider script with R
+  CHECK(pre < side - 2);
+  // after an opening bracket and in a run of text too; a script after a letter is a post-script
+  CHECK(width("(<sup>A</sup><sub>B</sub>R") < width("(<sup>A</sup>R<sub>B</sub>") - 2);
+  CHECK(width("x<sup>A</sup><sub>B</sub>R") > width("x<sup>A</sup>R") + 2);
+  // the paragraph path (drawn line by line) stacks them too
+  auto paragraph_width = [](const std::string& markup) {
+    Canvas c;
+    Document d(c.s, PageStyle{}, true);
+    d.new_page();
+    d.paragraph(markup, "DejaVu Serif 10");
+    const Canvas::Box bx = c.ink_box();
+    REQUIRE(bx.x1 > bx.x0);
+    return (bx.x1 - bx.x0) / scale;
+  };
+  CHECK(paragraph_width("<sup>A</sup><sub>B</sub>R") < paragraph_width("<sup>A</sup>R<sub>B</sub>") - 2);
+}
+
+TEST_CASE("lim has its limit under it, not as a subscript", "[document][math]") {
+  auto out = dynlab::document::PdfOutput::discard();
+  Document d(out.surface(), PageStyle{}, true);
+  const double s = dynlab::document::script_size(dynlab::document::MathFonts::size);
+  const MathBox lim = typeset_math(d, "lim"), limit = typeset_math(d, "Δt→0", s);
+  const MathBox with = typeset_math(d, "lim<sub>Δt→0</sub>");
+  INFO("lim " << lim.w << " pt, limit " << limit.w << " pt, together " << with.w << " pt");
+  CHECK(with.w == Approx(std::max(lim.w, limit.w)).margin(1e-9));  // one above the other
+  CHECK(with.desc > lim.desc + 0.8 * (limit.asc + limit.desc) * 0.5);  // the limit hangs below
+  CHECK(with.asc == Approx(lim.asc).margin(1e-9));
+  // a subscript of another word stays a subscript, beside its base
+  const MathBox x = typeset_math(d, "x"), xs = typeset_math(d, "x<sub>Δt→0</sub>");
+  CHECK(xs.w > x.w + 0.9 * limit.w);
+  const MathBox slim = typeset_math(d, "slim<sub>Δt→0</sub>");  // not the word lim
+  CHECK(slim.w > typeset_math(d, "slim").w + 0.9 * limit.w);
+}
+
 TEST_CASE("no text is set below 7 pt, nested scripts included", "[document][math]") {
   auto out = dynlab::document::PdfOutput::discard();
   Document d(out.surface(), PageStyle{});

@@ -41,7 +41,7 @@ void theory(Writer& w, Document& d, const Numbers& /*n*/) {
 void worked_example(Writer& w, Document& d, const Numbers& n) {
   w.section("Worked example");
   const examples::RotatingBody& e = n.body;
-  d.paragraph("An arm {B} on a turntable is turned by ᴬ<sub>B</sub>R = rpy" + par3(e.rpy) + " (" +
+  d.paragraph("An arm {B} on a turntable is turned by <sup>A</sup><sub>B</sub>R = rpy" + par3(e.rpy) + " (" +
               par(n.body_turn_deg) + "° about z) from {A}; it turns with Ω = " +
               par3(e.body.omega) + " rad/s and speeds up with Ω̇ = " + par3(e.body.omegadot) +
               " rad/s², on a cart whose "

@@ -7,6 +7,7 @@
 //     after a space, an operator or an opening bracket) is a pre-script, and a pre-superscript and
 //     a pre-subscript stack over each other, right-aligned against their base (ᴬ_B R);
 //   - "num/den" without spaces around the slash is a stacked fraction (d/dt, ∂ℒ/∂Θ̇);
+//   - a subscript of "lim" is its limit, centred under it (lim over Δt→0);
 //   - a hyphen-minus is the minus sign U+2212;
 //   - accents are drawn by the document engine as ink over their base (accents.hpp).
 // Scripts are 70% of the size of their base, never below min_size.
