@@ -7,6 +7,7 @@
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/figures/figures.hpp"
+#include "dynlab/plot2d/type_scale.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/number_format.hpp"
 
@@ -38,11 +39,14 @@ int main(int argc, char** argv) {
   app.add_option("--format", format, "png, svg or pdf (3D figures: image inside an SVG/PDF page)")
       ->capture_default_str();
   std::string dpi_text, width_text;
+  const std::string default_dpi = format_number(plot2d::default_dpi, NumberStyle::significant(6));
   app.add_option("--dpi", dpi_text,
-                 "raster resolution: PNG dots per inch (2D default 144); 3D figures are rendered "
-                 "so that their print width (6 in) has it, also inside SVG/PDF pages");
+                 "raster resolution: PNG dots per inch (2D default " + default_dpi +
+                     "); 3D figures are rendered so that their print width (" +
+                     format_number(figures::render_print_width_pt / 72, NumberStyle::significant(6)) +
+                     " in) has it, also inside SVG/PDF pages");
   app.add_option("--width", width_text,
-                 "raster width: W or Wpx (pixels) or Wmm (millimetres at --dpi, default 144)");
+                 "raster width: W or Wpx (pixels) or Wmm (millimetres at --dpi, default " + default_dpi + ")");
   bool json = false;
   CLI::Option* list_flag = app.add_flag("--list", list, "print each figure's name and caption");
   app.add_flag("--json", json, "with --list: print one JSON object, {\"figures\": [{name, caption, kind}]}")
@@ -58,7 +62,7 @@ int main(int argc, char** argv) {
     try {
       if (!dpi_text.empty()) export_options.dpi = figures::parse_dpi(dpi_text);
       if (!width_text.empty())
-        export_options.width_px = figures::parse_width(width_text, export_options.dpi.value_or(144));
+        export_options.width_px = figures::parse_width(width_text, export_options.dpi.value_or(plot2d::default_dpi));
       fmt = figures::parse_format(format);
       figures::prepare_output_folder(out);
     } catch (const figures::FigureError& e) {

@@ -11,6 +11,7 @@
 
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/plot2d/layout_log.hpp"
+#include "dynlab/plot2d/type_scale.hpp"
 
 using namespace dynlab;
 
@@ -78,7 +79,8 @@ TEST_CASE("one type scale: no text under 7 pt, 3D captions at least 8 pt when pr
     for (const plot2d::LoggedBox& b : log.boxes) {
       if (b.size == 0) continue;
       INFO("'" << b.text << "' at " << b.size * to_print << " pt");
-      CHECK(b.size * to_print >= (spec.kind == figures::Kind::plot ? 7.0 : 8.0) - 1e-9);
+      CHECK(b.size * to_print >=
+            (spec.kind == figures::Kind::plot ? plot2d::min_text_pt : plot2d::min_render_text_pt) - 1e-9);
     }
   }
 }
@@ -134,4 +136,8 @@ TEST_CASE("jtraj's three panels share their x-axis", "[figures][layout]") {
     last_y = d.clip.y;
   }
   CHECK(panels == 3);
+}
+
+TEST_CASE("the type scale's default resolution is the canvas's", "[figures][layout]") {
+  CHECK(plot2d::CanvasOptions{}.dpi == plot2d::default_dpi);
 }
