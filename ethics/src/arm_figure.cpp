@@ -13,6 +13,21 @@
 
 namespace dynlab::ethics::detail {
 
+namespace {
+
+/// The region's limits from the data, for the title: the force threshold and, where the exercise
+/// gives a contact area, the pressure limit's force p_max · A; the lower one governs.
+std::string limits_line(const SafetyReference& ref, const SafetyExercise& exercise) {
+  const auto n = [](double v) { return format_number(v, NumberStyle::shortest()); };
+  if (!(ref.pressure_force > 0)) return fmt::format("limit: {} N force threshold", n(ref.threshold.force));
+  const bool pressure_governs = ref.pressure_force < ref.threshold.force;
+  return fmt::format("limits: {} N force threshold{};\n{} N pressure limit: {} N/cm² on {} cm²{}",
+                     n(ref.threshold.force), pressure_governs ? "" : " (governs)", n(ref.pressure_force),
+                     n(ref.threshold.pressure), n(exercise.contact_area), pressure_governs ? " (governs)" : "");
+}
+
+}  // namespace
+
 plot2d::Diagram arm_diagram(const Catalogue& catalogue, const SafetyExercise& exercise,
                             const std::string& stated_force) {
   using Eigen::Vector2d;
@@ -60,10 +75,12 @@ plot2d::Diagram arm_diagram(const Catalogue& catalogue, const SafetyExercise& ex
   const Vector2d tip = chain.back();
   const Vector2d u(exercise.direction(a), exercise.direction(b));
   const ForceThreshold* threshold = catalogue.thresholds.find(exercise.region);
+  const SafetyReference ref = solve_safety(catalogue, exercise);
   const std::string region =
-      threshold ? fmt::format("{}\n{} N threshold", escape_markup(threshold->title),
-                                format_number(threshold->force, NumberStyle::shortest()))
+      threshold ? fmt::format("{}\n{} N limit", escape_markup(threshold->title),
+                              format_number(ref.limit, NumberStyle::shortest()))
                 : std::string();
+  if (threshold) d.title += "\n" + limits_line(ref, exercise);
   const std::string label = trim(stated_force).empty()
                                 ? std::string("<i>u</i>")
                                 : fmt::format("F = {}", escape_markup(trim(stated_force)));

@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "dynlab/ethics/reflection.hpp"
+#include "dynlab/ethics/safety.hpp"
+#include "dynlab/util/number_format.hpp"
 #include "support.hpp"
 
 using namespace dynlab::ethics;
@@ -85,4 +87,32 @@ TEST_CASE("a long reflection flows onto further pages", "[export]") {
   CHECK(std::stoi(info.substr(p + 6)) >= 3);
   const std::string text = shell("pdftotext " + test::quote(files.pdf) + " -");
   CHECK(text.find("page 3") != std::string::npos);
+}
+
+TEST_CASE("the arm figure labels the limit that governs: the pressure limit at a bracket's edge",
+          "[export]") {
+  // puma-retrofit: the bracket's edge (a small contact area) reaches the skull's pressure limit
+  // at a lower force than the skull's force threshold. Both numbers come from the data.
+  const Scenario& s = catalogue().scenario("puma-retrofit");
+  REQUIRE(s.safety);
+  const SafetyReference ref = solve_safety(catalogue(), *s.safety);
+  REQUIRE(ref.pressure_force > 0);
+  REQUIRE(ref.pressure_force < ref.threshold.force);  // the exercise's point: pressure governs
+  const std::string dir = test::scratch_dir();
+  const ExportedFiles files = export_reflection(catalogue(), s, empty_reflection(s), dir);
+  const std::string text = shell("pdftotext " + test::quote(files.pdf) + " -");
+  const auto n = [](double v) { return dynlab::format_number(v, dynlab::NumberStyle::shortest()); };
+  const std::string pressure = n(ref.pressure_force) + " N pressure limit: " + n(ref.threshold.pressure) +
+                               " N/cm² on " + n(s.safety->contact_area) + " cm² (governs)";
+  INFO(text);
+  CHECK(text.find(pressure) != std::string::npos);
+  CHECK(text.find(n(ref.threshold.force) + " N force threshold;") != std::string::npos);
+  CHECK(text.find(n(ref.limit) + " N limit") != std::string::npos);  // at the body region
+  CHECK(ref.limit == ref.pressure_force);
+  // a region with no contact area keeps its force threshold alone
+  const Scenario& h = catalogue().scenario("handover");
+  REQUIRE(h.safety);
+  const std::string handover = shell("pdftotext " + test::quote(export_reflection(catalogue(), h, empty_reflection(h), dir).pdf) + " -");
+  CHECK(handover.find("N pressure limit:") == std::string::npos);
+  CHECK(handover.find("limit: ") != std::string::npos);
 }
