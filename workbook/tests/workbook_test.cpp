@@ -515,6 +515,7 @@ std::vector<std::string> markup_leaks(const std::string& text) {
   std::istringstream in(text);
   std::string word;
   while (in >> word) {
+    if (word == "<") continue;  // a relation between spaces (q̇ < 0) is maths, not markup
     if (word.find_first_of("^<") != std::string::npos) {
       leaks.push_back(word);
       continue;
@@ -542,6 +543,7 @@ TEST_CASE("no maths markup leaks onto the pages: no ^, _ or < where maths was me
   CHECK(markup_leaks("A_vdot_Q: ᴬV̇_Q = ᴬV̇_BORG + ᴬ_BR ᴮQ") ==
         std::vector<std::string>{"ᴬV̇_Q", "ᴬV̇_BORG", "ᴬ_BR"});
   CHECK(markup_leaks("^A_BR <sub>") == std::vector<std::string>{"^A_BR", "<sub>"});
+  CHECK(markup_leaks("Tc⁻ for q̇ < 0") == std::vector<std::string>{});
   // the function table still names what the student implements
   CHECK(b.student_text.find("A_vdot_Q") != std::string::npos);
 }
@@ -692,5 +694,35 @@ TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a 
     }
     REQUIRE(equation_page > 0);
     CHECK(figure_page == equation_page);
+  }
+}
+
+TEST_CASE("an equation with a relation sign prints whole: Eq. 7.1's 'q̇ < 0, none at rest'",
+          "[workbook][math]") {
+  // A raw '<' in an equation's markup opened a tag: the maths path dropped the rest of the line,
+  // and the page read "Tc⁻ for q̇" (the leak test passed, as nothing was printed).
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    const std::string flat = squeeze(*text);
+    CHECK(flat.find("<0,noneatrest") != std::string::npos);
+  }
+}
+
+TEST_CASE("every table is numbered in the chapter it is printed in", "[workbook][pages]") {
+  // Chapter 8's table was typed "Table 7.1". Each page's running header names its chapter.
+  const std::regex header(R"(Chapter ([0-9]+) ·)"), table(R"(Table ([0-9]+)\.[0-9]+)");
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    std::istringstream pages(*text);
+    std::string page;
+    int tables = 0;
+    while (std::getline(pages, page, '\f')) {
+      std::smatch h;
+      if (!std::regex_search(page, h, header)) continue;
+      for (auto it = std::sregex_iterator(page.begin(), page.end(), table); it != std::sregex_iterator(); ++it) {
+        INFO("page of chapter " << h[1] << ": " << (*it)[0]);
+        CHECK((*it)[1].str() == h[1].str());
+        ++tables;
+      }
+    }
+    CHECK(tables >= 2);
   }
 }

@@ -110,12 +110,11 @@ bool ends_operand(char32_t c) {
   return is_space(c) || is_open(c) || c == ')' || c == ']' || c == '}' || is_operator(c);
 }
 
-/// Words set upright: names of functions and of points.
-bool upright_word(const std::string& w) {
-  static const std::set<std::string> names = {"lim", "rne", "sin", "cos", "tan", "exp", "diag",
-                                              "rpy", "tip", "max", "min", "det", "tr",  "atan2",
-                                              "rad", "ORG", "BORG", "AORG"};
-  return names.count(w) > 0;
+/// Words set upright: names of functions and of points, words of text ("for", "none at rest",
+/// "loaded"): every run of three letters or more; a symbol is one or two letters (m, Tc, Jm).
+bool upright_word(const std::string& w, std::size_t letters) {
+  static const std::set<std::string> names = {"tr", "at", "if", "in", "is", "of", "on", "or", "to"};
+  return letters >= 3 || names.count(w) > 0;
 }
 
 struct Cluster {
@@ -274,7 +273,7 @@ struct Typesetter {
       std::size_t e = k;
       std::string word;
       while (e < nodes.size() && is_latin(base_of(nodes[e]->text))) word += nodes[e++]->text;
-      const bool up = upright_word(word);
+      const bool up = upright_word(word, e - k);  // letters, not bytes: q̇ is one
       for (; k < e; ++k) out.push_back({nodes[k]->text, !up});
     }
     return out;

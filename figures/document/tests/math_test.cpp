@@ -179,6 +179,25 @@ TEST_CASE("lim has its limit under it, not as a subscript", "[document][math]") 
   CHECK(slim.w > typeset_math(d, "slim").w + 0.9 * limit.w);
 }
 
+TEST_CASE("a relation sign written &lt; keeps the rest of the equation, words set upright",
+          "[document][math]") {
+  auto out = dynlab::document::PdfOutput::discard();
+  Document d(out.surface(), PageStyle{}, true);
+  const MathBox lt = typeset_math(d, "q &lt; 0"), all = typeset_math(d, "q &lt; 0,  none at rest");
+  CHECK(all.w > lt.w + typeset_math(d, "none").w);
+  // a word of text is upright, as wide as the upright font sets it (not the italic)
+  const MathBox word = typeset_math(d, "rest");
+  {
+    dynlab::document::LayoutPtr l = d.layout("rest", dynlab::document::MathFonts::upright + " " +
+                                       std::to_string(dynlab::document::MathFonts::size), 0);
+    CHECK(word.w == Approx(Document::width_of(l.get())).margin(1e-6));
+  }
+  // a symbol with its accent (two bytes more) is still a symbol: italic, as wide as q̇ in italic
+  dynlab::document::LayoutPtr qi = d.layout("q̇", dynlab::document::MathFonts::italic + " " +
+                                                     std::to_string(dynlab::document::MathFonts::size), 0);
+  CHECK(typeset_math(d, "q̇").w == Approx(Document::width_of(qi.get())).margin(1e-6));
+}
+
 TEST_CASE("no text is set below 7 pt, nested scripts included", "[document][math]") {
   auto out = dynlab::document::PdfOutput::discard();
   Document d(out.surface(), PageStyle{});

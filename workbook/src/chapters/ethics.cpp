@@ -9,12 +9,13 @@ namespace dynlab::workbook {
 
 namespace {
 
-void impact(Writer& /*w*/, Document& d, const Numbers& /*n*/) {
+void impact(Writer& w, Document& d, const Numbers& /*n*/) {
+  const std::string table = "Table " + std::to_string(w.chapter) + ".1";
   d.paragraph(
       "Ethics in robotics refers to the moral principles that govern the design, development, "
       "deployment and use of robots and autonomous systems. It involves considering the "
-      "societal, environmental and individual implications of these technologies. Table 7.1 "
-      "lists the areas the lecture names, with the question each raises.");
+      "societal, environmental and individual implications of these technologies. " + table +
+      " lists the areas the lecture names, with the question each raises.");
   d.table(
       {"Impact area", "Question to ask"},
       {{"Safety", "Can the robot harm people around it? What forces can it exert? (Chapter 4–6)"},
@@ -22,7 +23,7 @@ void impact(Writer& /*w*/, Document& d, const Numbers& /*n*/) {
        {"Employment", "Whose work does it change or replace?"},
        {"Autonomy", "Which decisions does it take without a human?"},
        {"Bias", "Does it work equally well for everyone?"}},
-      {0.25, 0.75}, "Table 7.1  The lecture's impact areas");
+      {0.25, 0.75}, table + "  The lecture's impact areas");
 }
 
 void ethical_dilemmas(Writer& w, Document& d, const Numbers& /*n*/) {

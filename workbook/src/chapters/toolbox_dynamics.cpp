@@ -20,7 +20,7 @@ void friction_part(Writer& w, Document& d, const Numbers& n) {
       "B, its Coulomb friction Tc (one value for each direction), its rotor inertia Jm, and the gear "
       "ratio G between motor and link. Seen from the link, through the gearbox:");
   d.equations({"τ<sub>f</sub>\t = −|G| (B |G| q̇ + Tc),   F(q̇) = −τ<sub>f</sub>",
-               "Tc\t = Tc⁺ for q̇ > 0,  Tc⁻ for q̇ < 0,  none at rest"},
+               "Tc\t = Tc⁺ for q̇ > 0,  Tc⁻ for q̇ &lt; 0,  none at rest"},
               w.next_eq());
   const LinkDynamics& j1 = n.puma.robot().links[0].dyn;
   d.paragraph("Joint 1 of the Puma 560 has B = " + par(j1.B) + ", Tc⁺ = " + par(j1.Tc_pos) + ", Tc⁻ = " + par(j1.Tc_neg) +
