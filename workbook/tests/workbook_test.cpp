@@ -333,7 +333,7 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
   // The plots' own words are text in the PDF: axis labels, legends, titles, tick labels.
   const std::string t = squeeze(built().student_text);
   for (const char* words :
-       {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints", "viscous", "Coulomb(",
+       {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints", "viscous", "Coulomb,|G|T",
         "PointQonabodyrotating", "outward,i=1→3", "(10kg·g,g=9.8m/s²)"})
     CHECK(t.find(words) != std::string::npos);
   // 3D figures' labels are text over their image as well.

@@ -220,7 +220,10 @@ FigurePtr fig_friction(Context& ctx) {
   plot.y.label = "τ<sub>f</sub> [N·m]";
   plot.add("total", x, total, SeriesStyle{series_color(0), Dash::solid, Marker::none, 2});
   plot.add("viscous", x, vis, SeriesStyle{series_color(1), Dash::dashed});
-  plot.add(fmt::format("Coulomb\n({} / {} N·m)", num(coulomb.Tc_pos_link), num(coulomb.Tc_neg_link)),
+  // The legend names the constants it prints (|G|Tc⁺, |G|Tc⁻), so their signs are not read as
+  // the curve's: τ_f is their negative.
+  plot.add(fmt::format("Coulomb, |G|T<sub>c</sub><sup>+</sup> / |G|T<sub>c</sub><sup>−</sup>\n= {} / {} N·m",
+                       num(coulomb.Tc_pos_link), num(coulomb.Tc_neg_link)),
            x, cou, SeriesStyle{series_color(2), Dash::dotted});
   plot.legend = LegendPlace::best;  // a corner the curves leave free, or beside the plot
   return std::make_shared<LinePlot>(std::move(plot));
