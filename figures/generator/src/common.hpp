@@ -85,8 +85,9 @@ VecX puma_config(const Context& ctx, const std::string& name);
 
 // The toolbox session's state of the context (FigureState): its robot, pose and velocity.
 const Model& session_robot(const Context& ctx);
-/// "Puma 560" for the Puma, the model's own name otherwise.
+/// "Puma 560" for the Puma, the model's own name otherwise: of the session's robot, or of `model`.
 std::string robot_title(const Context& ctx);
+std::string robot_title(const Model& model);
 VecX session_q(const Context& ctx);
 /// The pose's name in titles, as markup: "q<sub>n</sub>", or the lesson's label.
 std::string session_q_markup(const Context& ctx);

@@ -294,7 +294,7 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
       }
   LinePlot plot;
   plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " +
-               (given ? robot_title(ctx) : "Puma 560");
+               (given ? robot_title(ctx) : robot_title(ctx.puma()));
   plot.x.label = fmt::format("t [s]   (differences below {} N·m, {} of them, drawn at it)",
                              format_power_of_ten(floor_exponent), clipped);
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};

@@ -300,10 +300,12 @@ const Model& session_robot(const Context& ctx) {
   return ctx.state().robot ? *ctx.state().robot : ctx.puma();
 }
 
-std::string robot_title(const Context& ctx) {
-  const std::string& name = session_robot(ctx).robot().name;
+std::string robot_title(const Model& model) {
+  const std::string& name = model.robot().name;
   return name == "puma560" ? "Puma 560" : name;
 }
+
+std::string robot_title(const Context& ctx) { return robot_title(session_robot(ctx)); }
 
 VecX session_config(const Context& ctx, const std::string& name) {
   const VecX* q = session_robot(ctx).robot().configuration(name);

@@ -36,7 +36,8 @@ void payload_part(Writer& w, Document& d, const Numbers& n) {
               "inertia tensor stays). At rest the base carries the whole weight, so W<sub>b</sub> = "
               "[f; n] needs no dynamics:");
   d.equations({"f\t = Σ<sub>i</sub> m<sub>i</sub> g,   n = Σ<sub>i</sub> p<sub>Ci</sub> × m<sub>i</sub> g"}, w.next_eq());
-  d.table({"At q<sub>n</sub>", "f (N)", "n (" + units::torque + ")"},
+  const std::string& pose = n.session.configuration;  // the session's named configuration
+  d.table({"At " + pose.substr(0, 1) + "<sub>" + pose.substr(1) + "</sub>", "f (N)", "n (" + units::torque + ")"},
           {{"before the payload", vec3(n.base_wrench_unloaded.head<3>()), vec3(n.base_wrench_unloaded.tail<3>())},
            {"after it (the lecture's W<sub>b</sub>)", vec3(n.base_wrench.head<3>()), vec3(n.base_wrench.tail<3>())}},
           {0.34, 0.33, 0.33});
