@@ -334,7 +334,7 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
   // The plots' own words are text in the PDF: axis labels, legends, titles, tick labels.
   const std::string t = squeeze(built().student_text);
   for (const char* words :
-       {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints", "viscous", "Coulomb(",
+       {"t/T(normalisedtime)", "joints1,4,5,6stayat0", "maxoverjoints", "viscous", "Coulomb,|G|T",
         "PointQonabodyrotating", "outward,i=1→3", "(10kg·g,g=9.8m/s²)"})
     CHECK(t.find(words) != std::string::npos);
   // 3D figures' labels are text over their image as well.
@@ -516,6 +516,7 @@ std::vector<std::string> markup_leaks(const std::string& text) {
   std::istringstream in(text);
   std::string word;
   while (in >> word) {
+    if (word == "<") continue;  // a relation between spaces (q̇ < 0) is maths, not markup
     if (word.find_first_of("^<") != std::string::npos) {
       leaks.push_back(word);
       continue;
@@ -543,6 +544,7 @@ TEST_CASE("no maths markup leaks onto the pages: no ^, _ or < where maths was me
   CHECK(markup_leaks("A_vdot_Q: ᴬV̇_Q = ᴬV̇_BORG + ᴬ_BR ᴮQ") ==
         std::vector<std::string>{"ᴬV̇_Q", "ᴬV̇_BORG", "ᴬ_BR"});
   CHECK(markup_leaks("^A_BR <sub>") == std::vector<std::string>{"^A_BR", "<sub>"});
+  CHECK(markup_leaks("Tc⁻ for q̇ < 0") == std::vector<std::string>{});
   // the function table still names what the student implements
   CHECK(b.student_text.find("A_vdot_Q") != std::string::npos);
 }
@@ -659,4 +661,69 @@ TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and e
   // The regex itself flags what the issue saw.
   CHECK(std::regex_search(std::string("τ = (-196, -98) N·m"), hyphen_number));
   CHECK_FALSE(std::regex_search(std::string("τ = (−196, −98) N·m, build/bin/grade --assignment x"), hyphen_number));
+}
+
+TEST_CASE("every figure as printed on its page: no overlapping labels, no label over data, nothing off it",
+          "[workbook][figures][layout]") {
+  // The figures' own layout test checks each at its natural size; a page prints a figure at the
+  // width it has (Fig. 3.1 was designed 520 pt wide for the 463 pt text block, and its labels
+  // crowded its boxes there). This is the same geometry check on the layouts as printed.
+  for (const auto& w : built().summary["workbooks"]) {
+    INFO(w["path"].get<std::string>());
+    REQUIRE(w.contains("figure_layout_problems"));
+    std::string all;
+    for (const auto& p : w["figure_layout_problems"]) all += "\n  " + p.get<std::string>();
+    INFO("problems:" << all);
+    CHECK(w["figure_layout_problems"].empty());
+  }
+}
+
+TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a third empty",
+          "[workbook][pages]") {
+  // The figure had floated to page 4, leaving about a third of page 3 blank under Eq. 1.3; it is
+  // designed for the room it prints in now (a page's text is pdftotext -f N -l N).
+  for (const fs::path& pdf : {built().student(), built().instructor()}) {
+    INFO(pdf.string());
+    int equation_page = 0, figure_page = 0;
+    for (int p = 1; p <= 8 && (!equation_page || !figure_page); ++p) {
+      const std::string text = run("pdftotext -f " + std::to_string(p) + " -l " + std::to_string(p) + " " +
+                                   pdf.string() + " -");
+      if (!equation_page && text.find("(1.3)") != std::string::npos) equation_page = p;
+      if (!figure_page && text.find("Figure 1.1") != std::string::npos &&
+          text.find("A point on a rotating body") != std::string::npos)
+        figure_page = p;
+    }
+    REQUIRE(equation_page > 0);
+    CHECK(figure_page == equation_page);
+  }
+}
+
+TEST_CASE("an equation with a relation sign prints whole: Eq. 7.1's 'q̇ < 0, none at rest'",
+          "[workbook][math]") {
+  // A raw '<' in an equation's markup opened a tag: the maths path dropped the rest of the line,
+  // and the page read "Tc⁻ for q̇" (the leak test passed, as nothing was printed).
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    const std::string flat = squeeze(*text);
+    CHECK(flat.find("<0,noneatrest") != std::string::npos);
+  }
+}
+
+TEST_CASE("every table is numbered in the chapter it is printed in", "[workbook][pages]") {
+  // Chapter 8's table was typed "Table 7.1". Each page's running header names its chapter.
+  const std::regex header(R"(Chapter ([0-9]+) ·)"), table(R"(Table ([0-9]+)\.[0-9]+)");
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    std::istringstream pages(*text);
+    std::string page;
+    int tables = 0;
+    while (std::getline(pages, page, '\f')) {
+      std::smatch h;
+      if (!std::regex_search(page, h, header)) continue;
+      for (auto it = std::sregex_iterator(page.begin(), page.end(), table); it != std::sregex_iterator(); ++it) {
+        INFO("page of chapter " << h[1] << ": " << (*it)[0]);
+        CHECK((*it)[1].str() == h[1].str());
+        ++tables;
+      }
+    }
+    CHECK(tables >= 2);
+  }
 }
