@@ -35,6 +35,9 @@ json to_json(const MatX& m);  ///< rows
 json to_json(const std::vector<Vec3>& per_link);  ///< one [x y z] row per link
 /// Whether the seccomp filter of seal.cpp is in force (main refuses to run a case without it).
 bool sealed();
+/// With --cases (argv[1]): serves the cases on stdin, one forked child per case; returns true in
+/// each child and never returns in the server (case_server.cpp). False without --cases.
+bool serve_cases(int argc, char** argv);
 /// The shipped robot named in inputs["robot"], loaded once.
 const Model& robot_model(const json& inputs);
 

@@ -5,6 +5,9 @@
 // it holds against `dlsym(RTLD_DEFAULT, "system")` and inline-asm `syscall`, which the link-time
 // check cannot see.
 //
+// With --cases, the case server (case_server.cpp) runs here first and forks one child per case;
+// each child then seals itself as a harness started alone does.
+//
 // It runs from .preinit_array, which the dynamic loader calls before every constructor of the
 // program and of its libraries. The grader refuses a submission object with a .preinit_array or
 // an ifunc of its own (build.cpp), so nothing of the submission can run before this.
@@ -31,7 +34,9 @@ const char* const never_needed[] = {
     "move_mount", "open_tree", "fsopen", "fsmount", "fsconfig", "fspick", "mknod", "mknodat", "pidfd_getfd",
     "kcmp", "seccomp"};
 
-void seal(int, char**, char**) {
+void seal(int argc, char** argv, char**) {
+  // With --cases the server stays here; each case's child returns and seals itself (case_server.cpp).
+  dynlab::harness::serve_cases(argc, argv);
   const scmp_filter_ctx ctx = seccomp_init(SCMP_ACT_ALLOW);
   if (!ctx) return;
   bool ok = true;

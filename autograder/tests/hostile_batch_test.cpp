@@ -216,7 +216,7 @@ TEST_CASE("a looping submission costs seconds, and keeps the credit of what work
     else
       timed_out += output.find("CPU time") != std::string::npos || output.find("timed out") != std::string::npos;
   }
-  CHECK(timed_out == 2);
+  CHECK(timed_out == 1);  // the case server stops a function at its first timeout (issue 20)
   CHECK(not_run >= 1);
   // A budget smaller than the build: nothing runs, and the report says why.
   const json spent = dynlab::test::grade_statics(dynlab::test::statics_submission("budget", "", "return right();"),

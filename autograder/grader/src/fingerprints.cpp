@@ -1,5 +1,6 @@
 #include "dynlab/grader/fingerprints.hpp"
 
+#include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/variant_change.hpp"
 #include "dynlab/util/files.hpp"
@@ -115,18 +116,36 @@ struct FingerprintCache::State {
     }
     return outputs[key] = std::move(out);
   }
+
+  /// Variant k's outputs on every case not known yet: one case server per function.
+  void serve_all(std::size_t k, const std::vector<CaseSet>& sets) {
+    if (loaded || !builds[k].ok) return;
+    std::map<std::string, std::vector<const Case*>> by_function;
+    for (const CaseSet& set : sets)
+      for (const Case& c : set.cases)
+        if (!outputs.count(std::make_tuple(k, c.function, c.id))) by_function[c.function].push_back(&c);
+    for (const auto& [function, cases] : by_function) {
+      std::vector<CaseOutcome> served;
+      try {
+        served = run_function_cases(builds[k].binary, cases, limits);
+      } catch (const GraderOverloaded&) {
+        continue;  // outputs_of runs these cases one by one when they are asked for
+      }
+      for (std::size_t i = 0; i < cases.size(); ++i)
+        if (!served[i].grader_failed)
+          outputs[std::make_tuple(k, function, cases[i]->id)] = served[i].has_outputs ? served[i].outputs : json();
+    }
+  }
 };
 
 void FingerprintCache::prepare(const std::vector<CaseSet>& sets) {
   State& s = *state_;
   if (s.variants.empty()) return;
   s.build_all();
-  // One case at a time: bubblewrap's inner process outlives its monitor as a zombie that the
+  // One variant's case server at a time: bubblewrap's inner process outlives its monitor as a zombie that the
   // machine's init reaps (slowly, in a container), and those zombies count against nobody's
   // process limit; from two threads they piled up until bubblewrap failed with EAGAIN.
-  for (std::size_t k = 0; k < s.variants.size(); ++k)
-    for (const CaseSet& set : sets)
-      for (const Case& c : set.cases) s.outputs_of(k, c);
+  for (std::size_t k = 0; k < s.variants.size(); ++k) s.serve_all(k, sets);
 }
 
 const BuildResult* FingerprintCache::build_of(const std::string& variant_name) {

@@ -1,5 +1,6 @@
 #include "dynlab/grader/grade.hpp"
 
+#include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 
@@ -193,6 +194,8 @@ void stage(const fs::path& file, const fs::path& dir, unsigned mode) {
   write_new_file(dir.string(), file.filename().string(), read_file(file.string()), mode);
 }
 
+}  // namespace
+
 /// The case's scratch folder holds all the harness may see: its own link to the harness and to
 /// each robot model. Inside bubblewrap nothing else of the file system but the system's folders
 /// exists; in the plain sandbox Landlock keeps it to the same.
@@ -207,31 +210,22 @@ std::string stage_case(const std::string& scratch, const std::string& harness, c
   return (fs::path(scratch) / fs::path(harness).filename()).string();
 }
 
-}  // namespace
-
-json run_case(const std::string& harness, const Case& c, const Limits& limits, std::string* reason, RunResult* run) {
-  const std::string token = random_token();
-  const json request = {{"token", token}, {"function", c.function}, {"inputs", c.inputs}};
+std::string models_for(const std::string& harness) {
   // A built submission carries its own copy of the models (build_submission); the trusted
   // solution harness of the build tree reads the shipped ones.
   const fs::path beside = fs::path(harness).parent_path() / "models";
   std::error_code ec;
-  const std::string models = fs::is_directory(beside, ec) ? beside.string() : models_dir();
-  const ScratchDir scratch("dynlab-case");
-  const std::string staged = stage_case(scratch.path, harness, models);
-  Limits isolated = limits;
-  isolated.isolate = true;
-  isolated.own_user = true;
-  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + (fs::path(scratch.path) / "models").string());
-  const RunResult r = run_sandboxed({staged}, request.dump(), scratch.path, isolated);
-  if (run) *run = r;
+  return fs::is_directory(beside, ec) ? beside.string() : models_dir();
+}
+
+json case_outputs(const RunResult& r, const std::string& channel, const std::string& token, std::string* reason) {
   const auto fail = [&](const std::string& why) -> json {
     if (reason) *reason = why;
     throw std::runtime_error(why);
   };
   // The harness writes one line on fd 3; only a line with this run's token counts.
   json result;
-  std::istringstream lines(r.channel);
+  std::istringstream lines(channel);
   for (std::string line; std::getline(lines, line);) {
     try {
       json j = json::parse(line);
@@ -241,7 +235,7 @@ json run_case(const std::string& harness, const Case& c, const Limits& limits, s
   }
   if (result.is_null()) {
     if (r.timed_out || r.cpu_exceeded || r.signal) return fail(r.describe());
-    if (!r.channel.empty()) return fail("the result channel held something the harness did not write");
+    if (!channel.empty()) return fail("the result channel held something the harness did not write");
     return fail(r.exit_code == 0 ? "ended without a result (exit() called, or the harness was bypassed)"
                                  : r.describe());
   }
@@ -253,6 +247,20 @@ json run_case(const std::string& harness, const Case& c, const Limits& limits, s
     if (reason) *reason = "output truncated";
   }
   return flatten(result["outputs"]);
+}
+
+json run_case(const std::string& harness, const Case& c, const Limits& limits, std::string* reason, RunResult* run) {
+  const std::string token = random_token();
+  const json request = {{"token", token}, {"function", c.function}, {"inputs", c.inputs}};
+  const ScratchDir scratch("dynlab-case");
+  const std::string staged = stage_case(scratch.path, harness, models_for(harness));
+  Limits isolated = limits;
+  isolated.isolate = true;
+  isolated.own_user = true;
+  isolated.environment.push_back("DYNLAB_MODELS_DIR=" + (fs::path(scratch.path) / "models").string());
+  const RunResult r = run_sandboxed({staged}, request.dump(), scratch.path, isolated);
+  if (run) *run = r;
+  return case_outputs(r, r.channel, token, reason);
 }
 
 double case_points(const Assignment& a, const std::vector<CaseSet>& sets, const Case& c) {
@@ -274,12 +282,13 @@ std::vector<std::string> protections(const GradeOptions& options, bool sealed) {
   const bool bwrap = bubblewrap_usable(l.drop_privileges);
   std::vector<std::string> out = {
       fmt::format("CPU {} s, wall {} s, memory {} MiB, files {} MiB, output {} KiB per case; after a "
-                  "timeout later cases get {} s, a function that timed out twice is not run again, and the "
+                  "timeout later functions get {} s, a function's cases stop at its first timeout, and the "
                   "submission stops after {} s in all",
                   whole(l.cpu_seconds), whole(l.wall_seconds), l.memory_bytes >> 20, l.file_bytes >> 20,
                   l.output_bytes >> 10, whole(std::min(l.wall_seconds, after_timeout_seconds)),
                   whole(options.budget_seconds)),
-      "own process group and scratch folder per case (0700, removed after the case)",
+      "one sandboxed process, process group and scratch folder per function (0700, removed after it); each "
+      "case a fresh fork of the harness as loaded, before any of the submission's code ran",
       l.drop_privileges ? describe_case_users() : "runs as the grader's user",
       bwrap ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases and solutions invisible"
       : landlock_abi() > 0
@@ -317,14 +326,52 @@ bool secrets_closed(const Assignment& a, const Limits& limits) {
   return true;
 }
 
-/// Why a case is not run, or empty: containment of runaways (issue: a looping submission must
-/// cost seconds, not minutes) and the submission's time budget.
-std::string skip_reason(const std::map<std::string, int>& timeouts, const std::string& function, double elapsed,
-                        double budget) {
-  const auto it = timeouts.find(function);
-  if (it != timeouts.end() && it->second >= 2) return "not run: earlier cases of this function timed out";
-  if (elapsed > budget) return "not run: the submission's time budget (" + whole(budget) + " s) is spent";
-  return "";
+/// Runs one function's cases (indices into g.cases) through the case server, retrying the
+/// grader's own trouble; fills their results. Whether any ran out of time.
+bool run_function(const std::string& binary, const Assignment& a, const std::vector<const Case*>& cases,
+                  const std::vector<std::size_t>& at, const Limits& limits, GradeResult& g) {
+  std::vector<CaseOutcome> outcomes;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      outcomes = run_function_cases(binary, cases, limits);
+      break;
+    } catch (const GraderOverloaded& e) {
+      if (attempt < 3) {
+        ::usleep(static_cast<useconds_t>(200000 * (attempt + 1)));
+        continue;
+      }
+      for (const std::size_t i : at) g.cases[i].reason = e.what(), g.cases[i].grader_failed = true;
+      g.grader_failed = true;
+      return false;
+    }
+  }
+  bool timed_out = false;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    CaseResult& r = g.cases[at[k]];
+    const CaseOutcome& o = outcomes[k];
+    g.timings.case_runs += o.ran ? 1 : 0;
+    r.timed_out = o.timed_out;
+    timed_out = timed_out || o.timed_out;
+    r.grader_failed = o.grader_failed;
+    g.grader_failed = g.grader_failed || o.grader_failed;
+    if (!o.has_outputs) {
+      r.reason = o.reason;
+      continue;
+    }
+    r.actual = o.outputs;
+    compare_outputs(a.function(cases[k]->function), cases[k]->expected, r.actual, r);
+    if (o.reason == "output truncated") r.details += "(output truncated)\n";
+  }
+  return timed_out;
+}
+
+/// The functions of the case sets in the order their first case comes.
+std::vector<std::string> functions_in_order(const std::vector<CaseSet>& sets) {
+  std::vector<std::string> out;
+  for (const CaseSet& s : sets)
+    for (const Case& c : s.cases)
+      if (std::find(out.begin(), out.end(), c.function) == out.end()) out.push_back(c.function);
+  return out;
 }
 
 }  // namespace
@@ -341,8 +388,7 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
   g.protections = protections(options, sealed);
   const ScratchDir work("dynlab-build");
   g.build = options.prebuilt ? *options.prebuilt : build_submission(a, submission_dir, work.path);
-  std::map<std::string, int> timeouts;  // per function
-  Limits limits = options.limits;
+  std::vector<const Case*> flat;
   for (const CaseSet& s : sets) {
     for (const Case& c : s.cases) {
       CaseResult r;
@@ -359,59 +405,41 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
         r.reason = "not run: this machine's sandbox cannot keep the hidden cases and model answers from a "
                    "submission (no bubblewrap, no Landlock, and other users can read them)";
         r.grader_failed = g.grader_failed = true;  // the machine's shortcoming, not the student's
-      } else if (std::string skip = skip_reason(timeouts, c.function, elapsed(), options.budget_seconds); !skip.empty()) {
-        r.reason = skip;
-      } else {
-        const double case_start = elapsed();
-        run_one(g.build.binary, a, c, limits, r, g);
-        g.timings.cases += elapsed() - case_start;
-        ++g.timings.case_runs;
-        if (r.timed_out) {
-          ++timeouts[c.function];
-          limits.wall_seconds = std::min(limits.wall_seconds, after_timeout_seconds);
-          limits.cpu_seconds = std::min(limits.cpu_seconds, after_timeout_seconds);
-        }
       }
-      g.score += r.score;
-      g.max_score += r.max_score;
       g.cases.push_back(std::move(r));
+      flat.push_back(&c);
     }
+  }
+  // One case server per function; once a function ran out of time, later functions get
+  // after_timeout_seconds per case (a looping submission must cost seconds, not minutes).
+  Limits limits = options.limits;
+  for (const std::string& function : functions_in_order(sets)) {
+    if (!g.build.ok || !sealed) break;
+    std::vector<const Case*> cases;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < flat.size(); ++i)
+      if (flat[i]->function == function) cases.push_back(flat[i]), at.push_back(i);
+    if (elapsed() > options.budget_seconds) {
+      for (const std::size_t i : at)
+        g.cases[i].reason = "not run: the submission's time budget (" + whole(options.budget_seconds) + " s) is spent";
+      continue;
+    }
+    const double cases_start = elapsed();
+    if (run_function(g.build.binary, a, cases, at, limits, g)) {
+      limits.wall_seconds = std::min(limits.wall_seconds, after_timeout_seconds);
+      limits.cpu_seconds = std::min(limits.cpu_seconds, after_timeout_seconds);
+    }
+    g.timings.cases += elapsed() - cases_start;
+  }
+  for (const CaseResult& r : g.cases) {
+    g.score += r.score;
+    g.max_score += r.max_score;
   }
   const double mistakes_start = elapsed();
   add_likely_mistakes(a, sets, options.limits, g, options.fingerprints);  // builds the known wrong variants only if a case failed
   g.timings.mistakes = elapsed() - mistakes_start;
   g.timings.total = elapsed();
   return g;
-}
-
-void run_one(const std::string& binary, const Assignment& a, const Case& c, const Limits& limits, CaseResult& r,
-             GradeResult& g) {
-  // The grader's own trouble (no fork, no free user) is retried, and never scored as the student's.
-  for (int attempt = 0;; ++attempt) {
-    std::string why;
-    RunResult run;
-    try {
-      r.actual = run_case(binary, c, limits, &why, &run);
-      compare_outputs(a.function(c.function), c.expected, r.actual, r);
-      if (why == "output truncated") r.details += "(output truncated)\n";
-      return;
-    } catch (const GraderOverloaded& e) {
-      if (attempt < 3) {
-        ::usleep(static_cast<useconds_t>(200000 * (attempt + 1)));
-        continue;
-      }
-      r.reason = e.what();
-      r.grader_failed = true;
-      g.grader_failed = true;
-      return;
-    } catch (const Interrupted&) {
-      throw;
-    } catch (const std::runtime_error& e) {
-      r.reason = e.what();
-      r.timed_out = run.timed_out || run.cpu_exceeded;
-      return;
-    }
-  }
 }
 
 }  // namespace dynlab::grader

@@ -32,8 +32,8 @@ struct CaseResult {
 /// Where one grading's wall time went (issue 20), in seconds; the build's stages are in
 /// GradeResult::build. Carried into results.json as extra_data.timings (report.cpp).
 struct GradeTimings {
-  double cases = 0;       ///< running the cases: each a sandboxed process (bubblewrap's start included)
-  int case_runs = 0;      ///< processes started for them
+  double cases = 0;       ///< running the cases: one sandboxed case server per function (bubblewrap's start included)
+  int case_runs = 0;      ///< cases run (each a fresh fork in its function's server)
   double mistakes = 0;    ///< matching the known wrong variants (and building them, when not shared)
   double total = 0;       ///< grade_submission from start to end
 };
@@ -48,8 +48,9 @@ struct GradeResult {
   GradeTimings timings;
 };
 
-/// Once a case timed out, later cases get at most this many seconds (wall and CPU): the model
-/// answers take milliseconds, and a looping submission must not cost minutes.
+/// Once a case timed out, its function's later cases are not run (case_server.hpp) and later
+/// functions' cases get at most this many seconds (wall and CPU): the model answers take
+/// milliseconds, and a looping submission must not cost minutes.
 constexpr double after_timeout_seconds = 2;
 
 class FingerprintCache;
@@ -77,11 +78,6 @@ GradeResult grade_submission(const Assignment& assignment, const std::string& su
 /// std::runtime_error with the reason (used by make-cases with the solution's harness).
 json run_case(const std::string& harness, const Case& c, const Limits& limits, std::string* reason = nullptr,
               RunResult* run = nullptr);
-
-/// Runs one case of a built submission into r (retrying the grader's own failures); rethrows
-/// Interrupted.
-void run_one(const std::string& binary, const Assignment& assignment, const Case& c, const Limits& limits,
-             CaseResult& r, GradeResult& g);
 
 /// The remark on a wrong output that is the expected one with every sign flipped. A diagnosis
 /// (a known mistake's fingerprint) replaces it: add_likely_mistakes removes it where one matches.

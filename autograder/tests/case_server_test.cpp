@@ -1,0 +1,131 @@
+// The case server (issue 20): one sandboxed harness per function, a fresh fork per case. Each
+// case must stay as isolated as when it runs alone (static state, crashes), and a function that
+// runs out of time costs one full timeout, not one per case.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/build.hpp"
+#include "dynlab/grader/case_server.hpp"
+#include "dynlab/grader/cases.hpp"
+#include "dynlab/grader/fingerprints.hpp"
+#include "dynlab/grader/grade.hpp"
+#include "hostile_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace dynlab::grader;
+
+namespace {
+
+CaseSet statics_cases(const std::string& set) {
+  return read_cases(toolchain().cases_dir + "/statics/" + set + ".xml");
+}
+
+/// The visible statics cases of one function.
+std::vector<const Case*> cases_of(const CaseSet& set, const std::string& function) {
+  std::vector<const Case*> out;
+  for (const Case& c : set.cases)
+    if (c.function == function) out.push_back(&c);
+  return out;
+}
+
+/// A statics submission built in its own work folder (removed with it).
+struct Built {
+  explicit Built(const std::string& name, const std::string& includes, const std::string& body)
+      : source(dynlab::test::statics_submission(name, includes, body)), work("dynlab-case-server-test") {
+    result = build_submission(find_assignment("statics"), source, work.path);
+  }
+  ~Built() { fs::remove_all(source); }
+  std::string source;
+  ScratchDir work;
+  BuildResult result;
+};
+
+}  // namespace
+
+TEST_CASE("a submission that keeps static state gets in the case server what each case gets alone", "[case-server]") {
+  // Right only on the first call in its process: a case that inherited another's state would fail.
+  const Built b("static-state", "", "static int calls = 0; return ++calls == 1 ? right() : Eigen::Vector2d(1234, 5678);");
+  REQUIRE(b.result.ok);
+  const CaseSet visible = statics_cases("visible");
+  const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(cases.size() >= 2);
+  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  REQUIRE(served.size() == cases.size());
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    INFO(cases[k]->id << ": " << served[k].reason);
+    REQUIRE(served[k].has_outputs);
+    CHECK(served[k].outputs == run_case(b.result.binary, *cases[k], Limits{}));  // alone: its own process
+    CaseResult r;
+    r.max_score = 1;
+    compare_outputs(find_assignment("statics").function("two_link_tip_torques"), cases[k]->expected,
+                    served[k].outputs, r);
+    CHECK(r.passed);
+  }
+}
+
+TEST_CASE("a crash in one case of the case server leaves the next case untouched", "[case-server]") {
+  // Crashes on the first visible case's inputs only (its l1), right on every other.
+  const CaseSet visible = statics_cases("visible");
+  const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(cases.size() >= 2);
+  const double l1 = cases[0]->inputs.at("l1").get<double>();
+  char value[40];
+  std::snprintf(value, sizeof value, "%.17g", l1);
+  const Built b("crash-once", "#include <cstdlib>\n",
+                std::string("if (std::abs(l1 - ") + value + ") < 1e-12) std::abort(); return right();");
+  REQUIRE(b.result.ok);
+  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  CHECK_THAT(served[0].reason, Catch::Contains("signal 6"));
+  int others = 0;
+  for (std::size_t k = 1; k < cases.size(); ++k) {
+    INFO(cases[k]->id << ": " << served[k].reason);
+    if (std::abs(cases[k]->inputs.at("l1").get<double>() - l1) < 1e-12) continue;
+    CHECK(served[k].has_outputs);
+    ++others;
+  }
+  CHECK(others >= 1);
+}
+
+TEST_CASE("a sleeping submission costs one full timeout per function, and every later case says why", "[case-server]") {
+  // The sample that sleeps in every function, graded on the visible and hidden cases with a 3 s
+  // wall limit: the first case of the first function at 3 s, the first case of each later
+  // function at the after-timeout limit, nothing else run; no case passes.
+  const Assignment& a = find_assignment("newton-euler");
+  const fs::path dir = fs::temp_directory_path() / "dynlab-case-server-sleeps";
+  write_changed_solution(a, std::string(DYNLAB_SOURCE_DIR) + "/autograder/samples/newton-euler/sleeps.change",
+                         dir.string());
+  const std::vector<CaseSet> sets = {read_cases(toolchain().cases_dir + "/newton-euler/visible.xml"),
+                                     read_cases(toolchain().cases_dir + "/newton-euler/hidden.xml")};
+  GradeOptions options;
+  options.limits.wall_seconds = 3;
+  const GradeResult g = grade_submission(a, dir.string(), sets, options);
+  fs::remove_all(dir);
+  REQUIRE(g.build.ok);
+  std::map<std::string, int> full_timeouts, not_run, cases;
+  for (const CaseResult& r : g.cases) {
+    INFO(r.id << ": " << r.reason);
+    CHECK_FALSE(r.passed);
+    CHECK(r.score == 0);
+    ++cases[r.function];
+    if (r.timed_out) {
+      ++full_timeouts[r.function];
+      CHECK_THAT(r.reason, Catch::StartsWith("timed out after"));
+    } else {
+      ++not_run[r.function];
+      CHECK_THAT(r.reason, Catch::StartsWith("not run: earlier cases of this function timed out (") &&
+                               Catch::Contains("timed out after"));
+    }
+  }
+  REQUIRE(cases.size() == 3);
+  for (const auto& [function, n] : cases) {
+    INFO(function);
+    CHECK(full_timeouts[function] == 1);
+    CHECK(not_run[function] == n - 1);
+  }
+  CHECK(g.timings.case_runs == 3);  // one case run per function: 3 s + 2 x after_timeout_seconds in all
+}
