@@ -6,6 +6,9 @@
 //                         sandbox's containment must grade it in under 30 s (issues 13, 20)
 //   grade/sleeping-submission — the sample that sleeps in every function (no CPU limit ends it,
 //                         only the wall clock): also under 30 s (issue 20)
+//   grade/cases-server-vs-process — the model answer's cases, one sandboxed process per case
+//                         against one case server per function (a fresh fork per case), same
+//                         build, interleaved: server_vs_process is their ratio (issue 20)
 //   sandbox/case-process — one case's process under the sandbox (bubblewrap, own user, limits)
 //                         running /bin/true: what each case run costs before the harness works
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
@@ -32,6 +35,7 @@
 #include "dynlab/grader/batch.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/build.hpp"
+#include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/report.hpp"
 #include "dynlab/model/robot_file.hpp"
@@ -189,17 +193,19 @@ void grade_runaway(benchmark::State& state, const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("dynlab-bench-" + name);
   write_changed_solution(a, (samples_dir(a) / (name + ".change")).string(), dir.string());
   double seconds = 0;
-  int timed_out = 0;
+  int timed_out = 0, not_run = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const GradeResult r = grade_submission(a, dir.string(), sets, {});
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!r.build.ok) state.SkipWithError(("the " + name + " sample did not build").c_str());
-    timed_out = 0;
+    timed_out = not_run = 0;
     for (const CaseResult& c : r.cases) timed_out += c.timed_out ? 1 : 0;
+    for (const CaseResult& c : r.cases) not_run += c.reason.rfind("not run:", 0) == 0 ? 1 : 0;
   }
   state.counters["goal_s"] = 30;
-  state.counters["timed_out_cases"] = timed_out;
+  state.counters["timed_out_cases"] = timed_out;  // full timeouts: one per function (the case server stops it)
+  state.counters["not_run_cases"] = not_run;
   dynlab::bench::record_goal("grade/" + name, seconds_text(seconds), "< 30 s", seconds < 30);
   fs::remove_all(dir);
 }
@@ -232,6 +238,56 @@ void case_process(benchmark::State& state) {
   state.counters["bubblewrap"] = bubblewrap_usable(limits.drop_privileges) ? 1 : 0;
 }
 BENCHMARK(case_process)->Name("sandbox/case-process")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(30);
+
+/// The model answer's visible and hidden cases, run with one build in two ways, interleaved in
+/// each iteration: a fresh sandboxed process per case (run_case, as the grader ran every case
+/// before the case server) and one case server per function (run_function_cases, as it grades
+/// now). Counters: seconds of each per iteration and server_vs_process, their ratio (issue 20).
+void cases_server_vs_process(benchmark::State& state) {
+  using namespace dynlab::grader;
+  const Assignment& a = find_assignment("newton-euler");
+  const std::vector<CaseSet> sets = all_newton_euler_cases();
+  const ScratchDir work("dynlab-bench-server");
+  const BuildResult b = build_submission(a, toolchain().solutions_dir + "/newton-euler", work.path);
+  if (!b.ok) {
+    state.SkipWithError("the model answer did not build");
+    return;
+  }
+  std::map<std::string, std::vector<const Case*>> by_function;
+  std::size_t n = 0;
+  for (const CaseSet& s : sets)
+    for (const Case& c : s.cases) by_function[c.function].push_back(&c), ++n;
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto each_process = [&] {
+    const auto t = std::chrono::steady_clock::now();
+    for (const auto& [function, cases] : by_function)
+      for (const Case* c : cases) benchmark::DoNotOptimize(run_case(b.binary, *c, Limits{}));
+    return since(t);
+  };
+  const auto one_server = [&] {
+    const auto t = std::chrono::steady_clock::now();
+    for (const auto& [function, cases] : by_function)
+      for (const CaseOutcome& o : run_function_cases(b.binary, cases, Limits{}))
+        if (!o.has_outputs) state.SkipWithError(("a model answer's case failed: " + o.reason).c_str());
+    return since(t);
+  };
+  double per_process = 0, served = 0;
+  bool server_first = false;
+  for (auto _ : state) {  // the order alternates, so neither way always runs on a warmer machine
+    if (server_first) served += one_server();
+    per_process += each_process();
+    if (!server_first) served += one_server();
+    server_first = !server_first;
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.counters["cases"] = static_cast<double>(n);
+  state.counters["process_per_case_s"] = per_process / it;
+  state.counters["server_per_function_s"] = served / it;
+  state.counters["server_vs_process"] = served / per_process;
+}
+BENCHMARK(cases_server_vs_process)->Name("grade/cases-server-vs-process")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
 
 void render_puma(benchmark::State& state) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
