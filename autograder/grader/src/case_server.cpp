@@ -142,7 +142,7 @@ std::vector<CaseOutcome> run_function_cases(const std::string& harness, const st
       o.reason = e.what();
     }
     if (o.timed_out)
-      stopped = "not run: earlier cases of this function timed out (" + cases[k]->id + ": " + r.describe_end() + ")";
+      stopped = "not run: earlier cases of this function timed out (" + cases[k]->id + ": " + r.describe() + ")";
   }
   return out;
 }
