@@ -65,8 +65,16 @@ endforeach()
 set_target_properties(dynlab_location PROPERTIES EXPORT_NAME location)
 
 file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
-add_library(dynlab_examples STATIC ${examples_sources})
-target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE dynlab_warnings)
+# The students' variant ranges are data (data/student-variants.xml), embedded as text so that every
+# room reads the same file without finding it at run time; configure_file re-runs when it changes.
+file(READ data/student-variants.xml DYNLAB_VARIANT_RANGES_TEXT)
+set(DYNLAB_VARIANT_RANGES_FILE lib/data/student-variants.xml)
+configure_file(src/examples/variant_ranges_data.cpp.in variant_ranges_data.cpp @ONLY)
+add_library(dynlab_examples STATIC ${examples_sources} ${CMAKE_CURRENT_BINARY_DIR}/variant_ranges_data.cpp)
+# The keyed PRF of the students' variants is HMAC-SHA256 from OpenSSL's libcrypto (libssl-dev):
+# well kept, in every distribution, and no cryptography of ours.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE OpenSSL::Crypto fmt::fmt dynlab_warnings)
 
 foreach(layer model kinematics dynamics)
   target_precompile_headers(dynlab_${layer} PRIVATE <Eigen/Dense> <string> <vector>)

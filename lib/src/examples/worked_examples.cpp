@@ -15,12 +15,14 @@ const char* to_string(Source source) {
       return "the Robotics Toolbox's";
     case Source::ours:
       return "the courseware's choice";
+    case Source::student:
+      return "this student's own";
   }
   return "the courseware's choice";
 }
 
-const RotatingBody& rotating_body() {
-  static const RotatingBody example = [] {
+static RotatingBody lecture_rotating_body() {
+  return [] {
     RotatingBody e;
     e.rpy = Vec3(0, 0, M_PI / 6);  // the arm 30° round from {A}'s x axis
     e.body.R = rpy_to_matrix(e.rpy);
@@ -33,15 +35,14 @@ const RotatingBody& rotating_body() {
     e.provenance = {Source::ours, "the lecture gives the formulas without numbers"};
     return e;
   }();
-  return example;
 }
 
 MassProperties SolidBox::mass_properties() const {
   return solid_box(mass, size.x(), size.y(), size.z());
 }
 
-const SolidBox& box() {
-  static const SolidBox example = [] {
+static SolidBox lecture_box() {
+  return [] {
     SolidBox e;
     e.mass = 12;
     e.size = Vec3(0.4, 0.2, 0.1);
@@ -50,7 +51,6 @@ const SolidBox& box() {
     e.provenance = {Source::ours, "the lecture defines the integrals without a numeric body"};
     return e;
   }();
-  return example;
 }
 
 Eigen::Vector2d StaticsArm::tip_force() const {
@@ -61,8 +61,8 @@ Eigen::Vector2d StaticsArm::torques() const {
   return planar_2r_statics(l1, l2, theta(0), theta(1), tip_force());
 }
 
-const StaticsArm& statics_arm() {
-  static const StaticsArm example = [] {
+static StaticsArm lecture_statics_arm() {
+  return [] {
     StaticsArm e;
     e.l1 = 1;
     e.l2 = 1;
@@ -76,11 +76,10 @@ const StaticsArm& statics_arm() {
               "the weight at the tip of the stretched arm; g makes m g the lecture's tip force"};
     return e;
   }();
-  return example;
 }
 
-const ToolboxSession& toolbox_session() {
-  static const ToolboxSession example = [] {
+static ToolboxSession lecture_toolbox_session() {
+  return [] {
     ToolboxSession e;
     e.robot = "puma560";
     e.configuration = "qn";
@@ -93,7 +92,21 @@ const ToolboxSession& toolbox_session() {
     e.provenance = {Source::lecture, "the lecture's Robotics Toolbox session on mdl_puma560"};
     return e;
   }();
-  return example;
+}
+
+Robot StaticsArm::robot() const {
+  Robot arm;
+  arm.name = "statics-arm";
+  for (const double length : {l1, l2}) {
+    Link link;
+    link.name = "link" + std::to_string(arm.links.size() + 1);
+    link.dh.a = length;
+    link.dyn.m = link_mass;
+    link.dyn.r = Vec3(-length / 2, 0, 0);  // mdl_twolink: a point mass at the link's middle
+    arm.links.push_back(link);
+  }
+  arm.gravity = Vec3(0, g, 0);  // the base's upward acceleration: −y pulls
+  return arm;
 }
 
 Robot NewtonEulerArm::robot() const {
@@ -112,8 +125,8 @@ Robot NewtonEulerArm::robot() const {
   return arm;
 }
 
-const NewtonEulerArm& newton_euler_arm() {
-  static const NewtonEulerArm example = [] {
+static NewtonEulerArm lecture_newton_euler_arm() {
+  return [] {
     NewtonEulerArm e;
     e.lengths = Vec3(0.5, 0.4, 0.3);
     e.masses = Vec3(4, 3, 2);
@@ -124,7 +137,31 @@ const NewtonEulerArm& newton_euler_arm() {
     e.provenance = {Source::ours, "the lecture draws the recursion without numbers; a small arm that moves every joint"};
     return e;
   }();
-  return example;
 }
+
+namespace {
+
+Examples& selection() {
+  static Examples selected = lecture_examples();
+  return selected;
+}
+
+}  // namespace
+
+const Examples& lecture_examples() {
+  static const Examples lecture{lecture_rotating_body(), lecture_box(), lecture_statics_arm(),
+                                lecture_toolbox_session(), lecture_newton_euler_arm(), ""};
+  return lecture;
+}
+
+const Examples& selected_examples() { return selection(); }
+
+void select_examples(const Examples& examples) { selection() = examples; }
+
+const RotatingBody& rotating_body() { return selection().rotating_body; }
+const SolidBox& box() { return selection().box; }
+const StaticsArm& statics_arm() { return selection().statics_arm; }
+const ToolboxSession& toolbox_session() { return selection().toolbox_session; }
+const NewtonEulerArm& newton_euler_arm() { return selection().newton_euler_arm; }
 
 }  // namespace dynlab::examples

@@ -24,9 +24,10 @@ enum class Source {
   lecture,  ///< printed in Lecture 14
   toolbox,  ///< the Robotics Toolbox (its models or the lecture's toolbox session)
   ours,     ///< chosen by the courseware; the lecture gives none
+  student,  ///< drawn for one student within stated ranges (student_variant.hpp)
 };
 
-/// "the lecture's", "the Robotics Toolbox's", "the courseware's choice".
+/// "the lecture's", "the Robotics Toolbox's", "the courseware's choice", "this student's own".
 const char* to_string(Source source);
 
 /// One group of parameters and its origin, said in a sentence a reader can be shown.
@@ -74,6 +75,9 @@ struct StaticsArm {
   Eigen::Vector2d tip_force() const;
   /// lib's planar_2r_statics: τ = Jᵀ F_tip (N·m) at theta.
   Eigen::Vector2d torques() const;
+  /// The arm as mdl_twolink models it: point masses link_mass at the links' middles, in a
+  /// vertical plane (standard DH along x, base acceleration g ŷ), without the load.
+  Robot robot() const;
 };
 const StaticsArm& statics_arm();
 
@@ -105,5 +109,24 @@ struct NewtonEulerArm {
   Robot robot() const;
 };
 const NewtonEulerArm& newton_euler_arm();
+
+/// Every worked example at once: the lecture's set, or one student's (student_variant.hpp).
+struct Examples {
+  RotatingBody rotating_body;
+  SolidBox box;
+  StaticsArm statics_arm;
+  ToolboxSession toolbox_session;
+  NewtonEulerArm newton_euler_arm;
+  std::string student;  ///< the student ID the set was drawn for; empty for the lecture's
+};
+
+/// The lecture's set: the numbers above, as the lecture and the courseware define them.
+const Examples& lecture_examples();
+
+/// The set the accessors above read: the lecture's until select_examples is called. A room calls
+/// it once, at startup in main, before it reads any example (references handed out stay valid and
+/// read the new set). Not thread-safe: nothing may read an example while it runs.
+const Examples& selected_examples();
+void select_examples(const Examples& examples);
 
 }  // namespace dynlab::examples
