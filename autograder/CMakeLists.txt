@@ -94,9 +94,9 @@ endif()
 
 set(DYNLAB_HARNESS_TARGETS ${harness_targets} CACHE INTERNAL "the harness libraries, for the student bundle")
 add_executable(grade tools/grade.cpp)
-target_link_libraries(grade PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
+target_link_libraries(grade PRIVATE dynlab_grader dynlab_cli_student dynlab_warnings)
 add_executable(make-cases tools/make_cases.cpp)
-target_link_libraries(make-cases PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
+target_link_libraries(make-cases PRIVATE dynlab_grader dynlab_cli_student dynlab_warnings)
 add_executable(make-samples tools/make_samples.cpp)
 target_link_libraries(make-samples PRIVATE dynlab_grader dynlab_cli dynlab_warnings)
 # The sample submissions, written at build time: a known mistake is its one change against the

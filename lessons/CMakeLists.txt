@@ -1,7 +1,7 @@
 # lessons/: one small executable per lesson; each only presents what lib computes.
 add_library(dynlab_lesson STATIC common/lesson.cpp common/commentary.cpp)
 target_include_directories(dynlab_lesson PUBLIC common)
-target_link_libraries(dynlab_lesson PUBLIC dynlab_cli dynlab::dynlab dynlab_examples PRIVATE dynlab_warnings)
+target_link_libraries(dynlab_lesson PUBLIC dynlab_cli_student dynlab::dynlab dynlab_examples PRIVATE dynlab_warnings)
 if(TARGET dynlab_figures)
   target_link_libraries(dynlab_lesson PRIVATE dynlab_figures)
   target_compile_definitions(dynlab_lesson PRIVATE DYNLAB_HAVE_FIGURES=1)

@@ -179,6 +179,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "lesson-equations-of-motion"); code >= 0) return code;
   CLI::App app(fmt::format("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F "
                            "+ G + JᵀW in turn.\n"
                            "Default: the {} at {}, exactly the lecture's commands.",
@@ -197,6 +198,7 @@ int main(int argc, char** argv) {
   app.add_option("--steps", a.steps, "jtraj steps")->capture_default_str()->check(CLI::Range(2, 1000));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("lesson-equations-of-motion", [&] { return run(a); });
 }

@@ -378,6 +378,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "lesson-inertia-tensors"); code >= 0) return code;
   const examples::SolidBox& e = example();
   CLI::App app(
       fmt::format(
@@ -403,6 +404,7 @@ int main(int argc, char** argv) {
       ->default_str(csv(example().rpy));
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("lesson-inertia-tensors", [&] { return run(a); });
 }

@@ -187,6 +187,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "lesson-rigid-body-acceleration"); code >= 0) return code;
   const examples::RotatingBody& e = example();
   CLI::App app(
       fmt::format(
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
   app.add_option("--h", a.h, "finite-difference step Δt (s)")->capture_default_str();
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("lesson-rigid-body-acceleration", [&] { return run(a); });
 }

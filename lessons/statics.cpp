@@ -189,6 +189,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "lesson-statics"); code >= 0) return code;
   const examples::StaticsArm& e = example();
   CLI::App app(
       fmt::format(
@@ -208,6 +209,7 @@ int main(int argc, char** argv) {
   cli::add_robot_options(app, a.robot);
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("lesson-statics", [&] { return run(a); });
 }

@@ -16,7 +16,7 @@ export CCACHE_BASEDIR="$src"  # paths relative to the sources: a rebuilt image r
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libpugixml-dev libfmt-dev libcli11-dev
           nlohmann-json3-dev libboost-dev libcairo2-dev libpango1.0-dev libosmesa6-dev fonts-dejavu-core
-          bubblewrap unzip libseccomp-dev libarchive-dev)
+          bubblewrap unzip libseccomp-dev libarchive-dev libssl-dev)
 
 # The CMake CMakeLists.txt asks for, read from it; an older one is refused with a sentence that
 # says what to do, not a bare CMake error at configure.

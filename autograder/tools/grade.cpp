@@ -4,6 +4,8 @@
 //   grade --assignment newton-euler --submission DIR      # a submission, visible + hidden cases
 //   grade --assignment newton-euler --solution            # the model answer
 //   grade --batch SUBMISSIONS --assignment newton-euler --out DIR [--jobs N] [--force]
+//   grade --assignment statics --submission DIR --student ID [--course-secret FILE]  # their own variant
+//   grade --batch SUBMISSIONS --assignment statics --out DIR --own-variants [--roster FILE]
 //   grade package --gradescope newton-euler --out autograder.zip  # for Gradescope's fleet
 //   grade package --prairielearn newton-euler --out grader.zip    # PrairieLearn's external grader
 #include <unistd.h>
@@ -14,6 +16,8 @@
 #include <iostream>
 
 #include "dynlab/cli/cli.hpp"
+#include "dynlab/cli/student.hpp"
+#include "dynlab/examples/student_variant.hpp"
 #include "dynlab/grader/batch.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/ethics_assignment.hpp"
@@ -21,6 +25,8 @@
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/gradescope_package.hpp"
 #include "dynlab/grader/report.hpp"
+#include "dynlab/grader/roster.hpp"
+#include "dynlab/grader/student_cases.hpp"
 #include "dynlab/util/files.hpp"
 #include "dynlab/util/number_format.hpp"
 
@@ -39,6 +45,8 @@ struct Args {
   std::string gradescope, prairielearn;  ///< with the package subcommand: the assignment to package, for which system
   std::string results_format = "gradescope";  ///< results.json for Gradescope or PrairieLearn
   std::string write_variant_outputs, variant_outputs;  ///< the known mistakes' outputs: written once, then read
+  std::string roster;         ///< with --batch: folder -> student ID (implies own_variants)
+  bool own_variants = false;  ///< with --batch: each student against their own variant
 };
 
 /// --out of a grading run, before any work: a new path or a folder, whose results.json and
@@ -122,6 +130,29 @@ std::vector<CaseSet> load_sets(const Assignment& a, const std::string& which) {
   return sets;
 }
 
+/// The cases of the student --student selected: their variant, their seed, the model answer's references.
+std::vector<CaseSet> own_sets(const Assignment& a, const std::string& which, const std::string& id,
+                              const examples::CourseSecret& secret) {
+  examples::select_examples(examples::student_examples(secret.key, id));
+  return student_case_sets(a, which, examples::student_seed(secret.key, id));
+}
+
+/// With --own-variants or --roster: each student's ID (the roster's, else the folder's name) and
+/// their own cases, made in the student's own grading process.
+void grade_own_variants(const Args& args, const Assignment& a, const std::string& which, BatchOptions& o) {
+  if (args.roster.empty() && !args.own_variants) return;
+  auto roster = std::make_shared<Roster>();
+  if (!args.roster.empty()) *roster = read_roster(args.roster);
+  const examples::CourseSecret secret = cli::course_secret_for_roster("grade");
+  const bool by_roster = !args.roster.empty();
+  o.sets_for = [&a, which, secret, roster, by_roster](const Student& s) {
+    const auto found = roster->id_of.find(s.name);
+    if (by_roster && found == roster->id_of.end())
+      throw std::runtime_error("'" + s.name + "' is not in the roster: no student ID to grade it against");
+    return own_sets(a, which, by_roster ? found->second : s.name, secret);
+  };
+}
+
 std::string clock(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   return fmt::format("{}:{:02d}", s / 60, s % 60);
@@ -143,6 +174,7 @@ int run_batch(const Args& args, const Assignment& a) {
   o.grade.limits.cpu_seconds = args.cpu;
   o.grade.limits.wall_seconds = args.wall;
   o.grade.budget_seconds = args.budget;
+  grade_own_variants(args, a, which, o);
   const bool tty = ::isatty(1) != 0;
   o.message = [&](const std::string& what) {
     if (!args.quiet) std::cout << what << "..." << std::endl;
@@ -211,6 +243,11 @@ int run(const Args& args) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(e.what());
   }
+  const cli::StudentSelection& student = cli::selected_student();
+  if (!args.batch.empty() && !student.id.empty())
+    throw cli::UsageError("--batch grades a class: --own-variants or --roster give each student their ID, not --student");
+  if (args.batch.empty() && (args.own_variants || !args.roster.empty()))
+    throw cli::UsageError("--own-variants and --roster go with --batch");
   if (!args.batch.empty()) {
     if (args.solution || !args.submission.empty()) throw cli::UsageError("--batch grades a folder of submissions: no --submission/--solution");
     return run_batch(args, *a);
@@ -228,7 +265,8 @@ int run(const Args& args) {
   const std::string which = !args.cases.empty() ? args.cases : student_mode ? "visible" : "all";
   if (which != "visible" && which != "hidden" && which != "all")
     throw cli::UsageError("--cases takes visible, hidden or all");
-  const std::vector<CaseSet> sets = load_sets(*a, which);
+  const std::vector<CaseSet> sets =
+      student.id.empty() ? load_sets(*a, which) : own_sets(*a, which, student.id, student.secret);
   GradeOptions options;
   options.limits.cpu_seconds = args.cpu;
   options.limits.wall_seconds = args.wall;
@@ -297,6 +335,7 @@ int interrupted() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "grade"); code >= 0) return code;
   CLI::App app("grade: builds a submission against the harness, runs every case in its own sandboxed process,\n"
                "and writes results.json (Gradescope's format) and report.html. Without --submission it grades\n"
                "your own exercises/<assignment>/ against the visible cases.",
@@ -322,6 +361,11 @@ int main(int argc, char** argv) {
   app.add_option("--batch", a.batch, "grade a class: a folder with one folder or .zip per student (needs --out)");
   app.add_option("--jobs", a.jobs, "with --batch: students graded in parallel")->capture_default_str();
   app.add_flag("--force", a.force, "with --batch: regrade students already graded");
+  cli::add_student_options(app);
+  app.add_flag("--own-variants", a.own_variants,
+               "with --batch: grade each student against their own variant, the student ID being their folder's name");
+  app.add_option("--roster", a.roster,
+                 "with --batch: a CSV, folder,student_id, naming each folder's student ID (implies --own-variants)");
   app.add_flag("--quiet", a.quiet, "print nothing; only write the files");
   app.add_option("--write-variant-outputs", a.write_variant_outputs,
                  "build the known mistakes, run them on the cases and write their outputs to FILE (no grading)");

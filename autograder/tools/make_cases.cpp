@@ -1,9 +1,12 @@
 // make-cases: generates every assignment's cases from the fixed seed and computes their reference
 // outputs with the solutions' harness; --check compares with the stored files instead of writing.
+// --student ID writes that student's own cases (their worked examples, their seed) into --out.
 #include <filesystem>
 #include <iostream>
 
 #include "dynlab/cli/cli.hpp"
+#include "dynlab/cli/student.hpp"
+#include "dynlab/examples/student_variant.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
 #include "dynlab/grader/case_generator.hpp"
@@ -14,6 +17,7 @@ using namespace dynlab;
 using namespace dynlab::grader;
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "make-cases"); code >= 0) return code;
   CLI::App app("make-cases: writes autograder/cases/<assignment>/{visible,hidden}.xml from a fixed seed, with\n"
                "reference outputs computed by the solutions. --check fails if the stored files differ.",
                "make-cases");
@@ -24,8 +28,13 @@ int main(int argc, char** argv) {
   app.add_option("--assignment", only, "only this assignment");
   app.add_option("--seed", seed, "random seed")->capture_default_str();
   app.add_flag("--check", check, "compare with the stored files; exit 1 if any differs");
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   return cli::guarded("make-cases", [&] {
+    if (const cli::StudentSelection& student = cli::selected_student(); !student.id.empty()) {
+      if (out.empty()) throw cli::UsageError("--student writes a student's own cases: give --out DIR (the shipped cases are the lecture's)");
+      if (app.count("--seed") == 0) seed = examples::student_seed(student.secret.key, student.id);
+    }
     const std::string dir = out.empty() ? toolchain().cases_dir : out;
     if (!only.empty()) {
       try {

@@ -11,6 +11,7 @@
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/cli/format.hpp"
+#include "dynlab/cli/student.hpp"  // --student: the lessons that print a worked example
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/model.hpp"
 #include "dynlab/types.hpp"

@@ -51,7 +51,7 @@ int grade_one(const Assignment& a, const std::vector<CaseSet>& sets, const Stude
     }
     GradeOptions options = o.grade;
     options.quiet = true;
-    g = grade_submission(a, fs::absolute(folder).string(), sets, options);
+    g = grade_submission(a, fs::absolute(folder).string(), o.sets_for ? o.sets_for(s) : sets, options);
     g.submission = s.name;
     if (g.grader_failed)  // not the student's result: no results.json, so a rerun grades again
       throw std::runtime_error("the grader could not run some cases (" + first_grader_failure(g) + "): regrade this student");

@@ -55,6 +55,9 @@ struct BatchOptions {
   GradeOptions grade;
   std::function<void(const BatchProgress&)> progress;  ///< called after each student
   std::function<void(const std::string&)> message;    ///< what the batch does between students
+  /// Each student's own cases (their variant of the worked examples), made in the student's
+  /// grading process; unset: every student is graded against the sets grade_batch is given.
+  std::function<std::vector<CaseSet>(const Student&)> sets_for;
 };
 
 struct BatchSummary {

@@ -1,0 +1,26 @@
+// A student's own cases (see the header).
+#include "dynlab/grader/student_cases.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "dynlab/grader/build.hpp"
+#include "dynlab/grader/case_generator.hpp"
+
+namespace dynlab::grader {
+
+std::vector<CaseSet> student_case_sets(const Assignment& assignment, const std::string& which, unsigned seed) {
+  const std::string harness = toolchain().bin_dir + "/harness-" + assignment.name + "-solution";
+  if (!std::filesystem::exists(harness))
+    throw std::runtime_error("a student's own cases need the model answer's harness " + harness +
+                             ", which only the course's build has (build it first)");
+  std::vector<CaseSet> sets;
+  for (CaseSet& set : generate_case_inputs(assignment.name, seed)) {
+    if (which != "all" && which != set.set) continue;
+    fill_references(set, harness);
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+}  // namespace dynlab::grader
