@@ -66,7 +66,8 @@ set_target_properties(dynlab_location PROPERTIES EXPORT_NAME location)
 
 file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
 # The students' variant ranges are data (data/student-variants.xml), embedded as text so that every
-# room reads the same file without finding it at run time; configure_file re-runs when it changes.
+# room reads the same file without finding it at run time; CMake re-configures when it changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/student-variants.xml)
 file(READ data/student-variants.xml DYNLAB_VARIANT_RANGES_TEXT)
 set(DYNLAB_VARIANT_RANGES_FILE lib/data/student-variants.xml)
 configure_file(src/examples/variant_ranges_data.cpp.in variant_ranges_data.cpp @ONLY)

@@ -6,15 +6,14 @@
      poses used (the <check> bounds); otherwise the next draw is taken. Units are the ones named:
      m, kg, deg (stored in rad). -->
 <student-variants format="dynlab-student-variants" version="1">
-  <!-- Lecture: "Static Forces - Example". A desk-sized arm, a load a person can lift, and a pose
-       away from the stretched (singular) one. -->
+  <!-- Lecture: "Static Forces - Example". A desk-sized arm and a load a person can lift. The pose
+       stays the lecture's stretched arm (θ = 0): the lesson and the workbook work the example
+       there, and the general pose is their exercise (theta1/theta2 in deg could vary it). -->
   <example name="statics_arm">
     <parameter name="l1" unit="m" min="0.4" max="1.5" step="0.05"/>
     <parameter name="l2" unit="m" min="0.3" max="1.2" step="0.05"/>
     <parameter name="link_mass" unit="kg" min="0.5" max="3" step="0.1"/>
     <parameter name="load_mass" unit="kg" min="2" max="20" step="0.5"/>
-    <parameter name="theta1" unit="deg" min="-60" max="60" step="5"/>
-    <parameter name="theta2" unit="deg" min="20" max="140" step="5"/>
   </example>
   <!-- Lecture: "Mass Distribution". A box one hand can hold to one a crane lifts, rotated about z. -->
   <example name="box">

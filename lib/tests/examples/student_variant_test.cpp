@@ -27,7 +27,7 @@ constexpr const char* secret = "a course secret for the tests";
 /// Every number a variant draws, in one vector (for "differ" and "the same").
 std::vector<double> drawn(const examples::Examples& e) {
   const examples::StaticsArm& s = e.statics_arm;
-  return {s.l1, s.l2, s.link_mass, s.load_mass, s.theta(0), s.theta(1), e.box.mass, e.box.size.x(), e.box.size.y(),
+  return {s.l1, s.l2, s.link_mass, s.load_mass, e.box.mass, e.box.size.x(), e.box.size.y(),
           e.box.size.z(), e.box.rpy.z(), e.rotating_body.point.position.x(), e.rotating_body.point.position.y(),
           e.rotating_body.point.position.z(), e.rotating_body.rpy.z(), e.newton_euler_arm.q(0), e.newton_euler_arm.q(1),
           e.newton_euler_arm.q(2), e.toolbox_session.payload_mass, e.toolbox_session.payload_offset.z()};
@@ -85,7 +85,7 @@ TEST_CASE("the lecture's statics arm as a robot is mdl_twolink's links", "[examp
 
 TEST_CASE("500 student IDs get 500 different, valid variants within the ranges", "[examples][student]") {
   const examples::VariantRanges& ranges = examples::shipped_variant_ranges();
-  REQUIRE(ranges.parameters.size() == 20);
+  REQUIRE(ranges.parameters.size() == 18);
   std::set<std::vector<double>> seen;
   double worst_statics = 0, worst_ne = 0;
   for (int k = 0; k < 500; ++k) {
@@ -117,7 +117,7 @@ TEST_CASE("500 student IDs get 500 different, valid variants within the ranges",
 TEST_CASE("the ranges' order is the drawn vector's order", "[examples][student]") {
   // drawn() above lists the parameters in the file's order; a reordered file would make the grid
   // check compare the wrong numbers, so the order is pinned here.
-  const std::vector<std::string> order = {"l1", "l2", "link_mass", "load_mass", "theta1", "theta2", "mass", "a", "b",
+  const std::vector<std::string> order = {"l1", "l2", "link_mass", "load_mass", "mass", "a", "b",
                                           "c", "yaw", "Q_x", "Q_y", "Q_z", "yaw", "q1", "q2", "q3", "payload_mass",
                                           "payload_z"};
   const examples::VariantRanges& ranges = examples::shipped_variant_ranges();
@@ -138,7 +138,7 @@ TEST_CASE("the same ID and secret give the same variant, another secret another"
   // keyed draw, not a shared one with a small change).
   int differ = 0;
   for (std::size_t i = 0; i < drawn(a).size(); ++i) differ += drawn(a)[i] != drawn(other_secret)[i];
-  CHECK(differ >= 10);
+  CHECK(differ >= 9);
 }
 
 TEST_CASE("a student ID that could name another place is refused", "[examples][student]") {

@@ -4,7 +4,7 @@
 // ID cannot compute that student's numbers.
 //
 // Example:
-//   hmac_sha256("key", "The quick brown fox jumps over the lazy dog");  // f7bc83f4 … 2d1a3cd8 (RFC 4231 style vector)
+//   hmac_sha256("Jefe", "what do ya want for nothing?");  // 5bdcc146 … 64ec3843 (RFC 4231, test case 2)
 //   prf_u64("secret", "alice");  // the digest's first 8 bytes, big-endian
 #pragma once
 

@@ -1,7 +1,7 @@
 // Every student their own robot: a per-student set of worked examples (worked_examples.hpp),
 // drawn by a keyed PRF (keyed_prf.hpp: HMAC-SHA256 of the course secret and the student ID)
 // within the physical ranges of a data file, lib/data/student-variants.xml. The draw changes the
-// two-link arm's lengths, link mass, load and pose, the box's mass, sides and turn, the point on
+// two-link arm's lengths, link mass and load (its pose stays the lecture's; the file says why), the box's mass, sides and turn, the point on
 // the rotating body and the body's turn, the Newton-Euler arm's pose and the toolbox session's
 // payload; everything else stays the lecture's. A set is kept only when lib's validation passes
 // and M is well-conditioned at the poses used (the file's <check> bounds); otherwise the next
