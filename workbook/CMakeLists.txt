@@ -21,7 +21,7 @@ target_link_libraries(dynlab_workbook PUBLIC dynlab::dynlab
 target_compile_definitions(dynlab_workbook PRIVATE ${workbook_defs})
 
 add_executable(workbook src/main.cpp)
-target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli dynlab_warnings)
+target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli_student dynlab_warnings)
 
 if(DYNLAB_TESTS)
   dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp

@@ -4,11 +4,14 @@
 #include <nlohmann/json.hpp>
 
 #include "dynlab/cli/cli.hpp"
+#include "dynlab/cli/student.hpp"
 #include "dynlab/util/number_format.hpp"
 #include "dynlab/workbook/workbook.hpp"
 
 int main(int argc, char** argv) {
   using namespace dynlab;
+  // --student ID: the student's own worked examples, selected before any number is computed.
+  if (const int code = cli::select_student(argc, argv, "workbook"); code >= 0) return code;
   CLI::App app{"Writes the Lecture 14 workbook (A4 PDF): chapters, worked examples computed by lib, "
                "figures, exercises; the instructor edition adds the answers."};
   std::string out, edition = "student", both;
@@ -21,6 +24,7 @@ int main(int argc, char** argv) {
                "the summary as one JSON object: {\"workbooks\": [{path, edition, pages, chapters, smallest_text_pt, "
                "smallest_render_text_pt, seconds}]}; the sizes are the smallest text as printed (pt), figures "
                "included, and inside the 3D figures");
+  cli::add_student_options(app);
   if (const int rc = cli::parse(app, argc, argv); rc >= 0) return rc;
   return cli::guarded("workbook", [&]() {
     try {
