@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace dynlab {
 
@@ -122,6 +123,34 @@ Planar2rTerms planar_2r_dynamics(const Planar2rParameters& p, const Eigen::Vecto
   t.G = planar_2r_gravity(p, theta);
   t.tau = t.ddt_dL_dthetad - t.dL_dtheta;  // d/dt ∂L/∂θ̇ - ∂L/∂θ = τ
   return t;
+}
+
+Robot planar_2r_robot(const Planar2rParameters& p) {
+  const std::pair<const char*, double> values[] = {{"m1", p.m1},   {"m2", p.m2}, {"l1", p.l1}, {"lc1", p.lc1},
+                                                   {"lc2", p.lc2}, {"I1", p.I1}, {"I2", p.I2}, {"g", p.g}};
+  for (const auto& [name, value] : values)
+    if (!std::isfinite(value) || value < 0)
+      throw std::invalid_argument(fmt::format("planar_2r_robot: {} must be finite and not negative", name));
+  if (!(p.m1 > 0)) throw std::invalid_argument("planar_2r_robot: m1 must be positive");
+  if (!(p.m2 > 0)) throw std::invalid_argument("planar_2r_robot: m2 must be positive");
+  if (p.lc1 > p.l1) throw std::invalid_argument("planar_2r_robot: lc1 must lie on link 1 (lc1 <= l1)");
+  Robot robot;
+  robot.name = "planar-2r";
+  robot.comment = "planar 2R arm built from the textbook's parameters";
+  robot.base = rot_x(M_PI / 2);  // the world's upward g becomes +y0, as for twolink
+  robot.gravity = Vec3(0, 0, p.g);
+  const auto rod = [](const char* name, double a, double lc, double m, double I) {
+    Link link;
+    link.name = name;
+    link.dh.a = a;
+    link.dyn.m = m;
+    link.dyn.r = Vec3(lc - a, 0, 0);  // the DH frame sits at the link's far end
+    link.dyn.I = Vec3(0, I, I).asDiagonal();  // a slender rod along x: I about y and z
+    return link;
+  };
+  robot.links = {rod("link1", p.l1, p.lc1, p.m1, p.I1), rod("link2", p.lc2, p.lc2, p.m2, p.I2)};
+  robot.configurations.push_back({"qz", VecX::Zero(2)});
+  return robot;
 }
 
 }  // namespace dynlab

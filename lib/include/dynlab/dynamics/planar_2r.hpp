@@ -43,6 +43,13 @@ struct Planar2rParameters {
 /// Throws std::invalid_argument naming the first condition the model does not meet.
 Planar2rParameters planar_2r_parameters(const Model& model);
 
+/// The arm of parameters p as a model, the inverse of planar_2r_parameters (which reads p back):
+/// base = trotx(π/2) and gravity as twolink, link 1 of length l1 and link 2 ending at its centre
+/// of mass (its length does not enter the dynamics), each a slender rod along its x axis whose
+/// inertia about z is I1 or I2. Throws std::invalid_argument naming the first parameter that is
+/// negative or not finite, a mass that is not positive, or lc1 beyond l1.
+Robot planar_2r_robot(const Planar2rParameters& p);
+
 /// M(θ), 2 x 2 (lecture: "Inertia matrix"). Example: twolink at θ2 = 0: [[2.5 0.75]; [0.75 0.25]].
 /// Cost: O(1).
 Eigen::Matrix2d planar_2r_inertia(const Planar2rParameters& p, const Eigen::Vector2d& theta);
