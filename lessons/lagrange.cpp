@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
 
 #include "dynlab/dynamics/coriolis.hpp"
 #include "dynlab/dynamics/energy_audit.hpp"
@@ -15,6 +17,8 @@
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/planar_2r.hpp"
+#include "dynlab/dynamics/planar_rp.hpp"
+#include "dynlab/examples/planar_rp_arm.hpp"
 #include "dynlab/util/number_format.hpp"
 #include "lesson.hpp"
 
@@ -33,7 +37,22 @@ struct Args {
     return r;
   }();
   bool json = false;
+  std::string mechanism = "2r";              ///< --mechanism: 2r or rp
+  bool robot_given = false;                  ///< --robot was given
+  std::map<std::string, double> parameters;  ///< --m1, --l1, ... as given
 };
+
+/// The parameters the options set, in the lesson's order, and which mechanism has each.
+const char* const two_link_names[] = {"m1", "m2", "l1", "lc1", "lc2", "I1", "I2", "g"};
+const char* const parameter_help[] = {"link 1's mass (kg)",
+                                      "link 2's mass (kg)",
+                                      "link 1's length (m; two-link arm only)",
+                                      "joint 1 to link 1's centre of mass (m)",
+                                      "joint 2 to link 2's centre of mass (m; two-link arm only)",
+                                      "link 1's inertia about its centre of mass (kg·m²)",
+                                      "link 2's inertia about its centre of mass (kg·m²)",
+                                      "gravity (m/s², pulling along −y₀)"};
+const char* const rp_names[] = {"m1", "m2", "lc1", "I1", "I2", "g"};
 
 nlohmann::json v2(const Eigen::Vector2d& v) { return cli::json_vector(v); }  // refuses NaN and infinity
 
@@ -54,7 +73,45 @@ std::string right(const std::string& text, std::size_t width) {
   return w >= width ? text : std::string(width - w, ' ') + text;
 }
 
+/// A lib model builder's refusal ("planar_rp_robot: m1 must ...") as the option's ("--m1 must ...").
+cli::UsageError option_error(const std::invalid_argument& e) {
+  std::string why = e.what();
+  const std::size_t colon = why.find(": ");
+  return cli::UsageError("--" + (colon == std::string::npos ? why : why.substr(colon + 2)));
+}
+
+/// Whether a hand-derived quantity equals lib's, element by element, within
+/// derivation_abs_tol + derivation_rel_tol |lib| (planar_rp.hpp).
+bool agrees_with(const MatX& hand, const MatX& lib) {
+  return ((hand - lib).array().abs() <= derivation_abs_tol + derivation_rel_tol * lib.array().abs()).all();
+}
+
+/// The value of --name, or `otherwise` when it was not given.
+double given_or(const Args& a, const char* name, double otherwise) {
+  const auto it = a.parameters.find(name);
+  return it == a.parameters.end() ? otherwise : it->second;
+}
+
+/// The two-link arm of --robot with the parameters the options change (planar_2r_robot), keeping
+/// its named configurations.
+Model two_link_from_options(const Args& a) {
+  const Model loaded = cli::load_model(a.robot);
+  Planar2rParameters p = planar_2r_parameters(loaded);
+  double* const fields[] = {&p.m1, &p.m2, &p.l1, &p.lc1, &p.lc2, &p.I1, &p.I2, &p.g};
+  for (std::size_t i = 0; i < std::size(two_link_names); ++i) *fields[i] = given_or(a, two_link_names[i], *fields[i]);
+  try {
+    Robot built = planar_2r_robot(p);
+    built.configurations = loaded.robot().configurations;
+    return Model(built);
+  } catch (const std::invalid_argument& e) {
+    throw option_error(e);
+  }
+}
+
+int run_rp(const Args& a);
+
 int run(const Args& a) {
+  if (a.mechanism == "rp") return run_rp(a);
   {
     // Refuse another arm before loading it for real (whose warnings would come first): one line.
     const Robot probe = load_robot(a.robot.robot, LoadOptions{false, a.robot.base_link, a.robot.tip_link}).robot;
@@ -63,7 +120,8 @@ int run(const Args& a) {
                                         "lesson-equations-of-motion --robot {} shows its M, C and G",
                                         probe.name, probe.links.size(), a.robot.robot));
   }
-  const Model arm = cli::load_model(a.robot);  // a 2R arm out of the textbook's plane: planar_2r_parameters says why
+  // A 2R arm out of the textbook's plane: planar_2r_parameters says why.
+  const Model arm = a.parameters.empty() ? cli::load_model(a.robot) : two_link_from_options(a);
   const VecX q = cli::joint_vector(arm, a.q, "--q");
   const VecX qd = cli::joint_vector(arm, a.qd, "--qd");
   const VecX qdd = cli::joint_vector(arm, a.qdd, "--qdd");
@@ -75,7 +133,7 @@ int run(const Args& a) {
 
   lesson::Page page(a.json);
   nlohmann::json& doc = page.doc();
-  doc = {{"lesson", "lagrange"}, {"robot", arm.robot().name}, {"q", cli::json_vector(q)}, {"qd", cli::json_vector(qd)},
+  doc = {{"lesson", "lagrange"}, {"mechanism", "2r"}, {"robot", arm.robot().name}, {"q", cli::json_vector(q)}, {"qd", cli::json_vector(qd)},
          {"qdd", cli::json_vector(qdd)}};
   page.title("Lesson 5 — The Lagrangian formulation: L = k − u");
   page.text("Newton-Euler balances forces link by link; Lagrange starts from energy alone. Write the\n"
@@ -199,6 +257,10 @@ int run(const Args& a) {
   page.text(fmt::format("  Largest difference: {} between Lagrange and Newton-Euler, {} between the hand\n"
                         "  derivation and the general code: rounding, the last digits of a double.",
                         error_size(worst_lagrange_ne), error_size(worst_hand_lagrange)));
+  const bool agrees = agrees_with(t.tau, tau_ne) && agrees_with(t.M, M_ne) && agrees_with(t.C, C_ne) &&
+                      agrees_with(t.G, G_ne);
+  doc["agrees"] = agrees;
+  if (!agrees) throw std::runtime_error("the hand derivation and Newton-Euler disagree beyond rounding");
   doc["comparison"] = rows;
   doc["tau"] = {{"by_hand", v2(t.tau)}, {"lagrange", cli::json_vector(tau_lagrange)},
                 {"newton_euler", cli::json_vector(tau_ne)}};
@@ -256,6 +318,105 @@ int run(const Args& a) {
   return page.finish();
 }
 
+/// The RP arm's parameters: the example's, with the options' changes.
+PlanarRpParameters rp_parameters(const Args& a) {
+  PlanarRpParameters p = examples::planar_rp_arm().parameters;
+  double* const fields[] = {&p.m1, &p.m2, &p.lc1, &p.I1, &p.I2, &p.g};
+  for (std::size_t i = 0; i < std::size(rp_names); ++i) *fields[i] = given_or(a, rp_names[i], *fields[i]);
+  return p;
+}
+
+/// The RP arm's derivation (planar_rp.hpp) step by step, then against Newton-Euler and the
+/// general Lagrange code on the same arm's model (planar_rp_robot).
+int run_rp(const Args& a) {
+  if (a.robot_given) throw cli::UsageError("--robot picks a two-link arm; --mechanism rp builds its own arm from --m1 ... --g");
+  for (const char* name : {"l1", "lc2"})
+    if (a.parameters.count(name))
+      throw cli::UsageError(fmt::format("--{} is a two-link parameter; the RP arm has --m1 --m2 --lc1 --I1 --I2 --g", name));
+  const examples::PlanarRpArm& e = examples::planar_rp_arm();
+  const PlanarRpParameters p = rp_parameters(a);
+  const Model arm = [&] {
+    try {
+      return Model(planar_rp_robot(p));
+    } catch (const std::invalid_argument& x) {
+      throw option_error(x);
+    }
+  }();
+  const VecX q = a.q.empty() ? VecX(e.q) : cli::joint_vector(arm, a.q, "--q");
+  const VecX qd = cli::joint_vector(arm, a.qd, "--qd"), qdd = cli::joint_vector(arm, a.qdd, "--qdd");
+  const PlanarRpTerms t = planar_rp_dynamics(p, q, qd, qdd);
+  lesson::Page page(a.json);
+  nlohmann::json& doc = page.doc();
+  doc = {{"lesson", "lagrange"}, {"mechanism", "rp"}, {"q", cli::json_vector(q)}, {"qd", cli::json_vector(qd)},
+         {"qdd", cli::json_vector(qdd)}};
+  doc["parameters"] = {{"m1", p.m1}, {"m2", p.m2}, {"lc1", p.lc1}, {"I1", p.I1}, {"I2", p.I2}, {"g", p.g}};
+  page.title("Lesson 5 — The Lagrangian formulation: L = k − u, the RP arm");
+  page.text("A revolute joint θ at the base and a prismatic joint that slides link 2 along the arm: q = (θ, d),\n"
+            "d from joint 1's axis to link 2's centre of mass. The same recipe as for the two-link arm:");
+  page.equation("d/dt ∂L/∂q̇ − ∂L/∂q = τ");
+  page.section("The planar RP arm");
+  page.text(fmt::format("  m₁ = {} kg, m₂ = {} kg   lc₁ = {} m   I₁ = {}, I₂ = {} kg·m²   g = {} m/s², along −y₀",
+                        typed(p.m1), typed(p.m2), typed(p.lc1), typed(p.I1), typed(p.I2), typed(p.g)));
+  page.vector("q = (θ, d)", q, "rad, m", a.q.empty() ? "--q, default the courseware's example" : "--q");
+  page.vector("q̇", qd, "rad/s, m/s", "--qd");
+  page.vector("q̈", qdd, "rad/s², m/s²", "--qdd");
+  page.section("Step 1: the energies");
+  page.text("  Link 2's centre moves at d θ̇ across the arm and ḋ along it; both links turn at θ̇:");
+  page.equation("k = ½ (m₁ lc₁² + I₁ + I₂ + m₂ d²) θ̇² + ½ m₂ ḋ²");
+  page.equation("u = (m₁ lc₁ + m₂ d) g sin θ       (zero at joint 1's height)");
+  page.text(fmt::format("  k = {} J   u = {} J   L = k − u = {} J", format_number(t.k), format_number(t.u), format_number(t.L)));
+  const EulerLagrangeTerms el = euler_lagrange_terms(arm, q, qd, qdd);
+  const auto step = [&](const std::string& label, const Eigen::Vector2d& by_hand, const VecX& general, const std::string& unit) {
+    page.text("  " + lesson::pad(label, 12) + "= " + pair(by_hand) + " " + unit + "   general code (autodiff): " +
+              error_size(largest_difference(general, by_hand)) + " apart");
+  };
+  page.section("Step 2: ∂L/∂q̇, its time derivative and ∂L/∂q (u does not depend on q̇)");
+  page.equation("∂L/∂θ̇ = (m₁ lc₁² + I₁ + I₂ + m₂ d²) θ̇,   ∂L/∂ḋ = m₂ ḋ");
+  step("∂L/∂q̇", t.dL_dqd, el.dL_dqd, "");
+  page.equation("d/dt ∂L/∂θ̇ = (m₁ lc₁² + I₁ + I₂ + m₂ d²) θ̈ + 2 m₂ d ḋ θ̇,   d/dt ∂L/∂ḋ = m₂ d̈");
+  step("d/dt ∂L/∂q̇", t.ddt_dL_dqd, el.ddt_dL_dqd, "");
+  page.equation("∂L/∂θ = −(m₁ lc₁ + m₂ d) g cos θ,   ∂L/∂d = m₂ d θ̇² − m₂ g sin θ");
+  step("∂L/∂q", t.dL_dq, el.dL_dq, "");
+  page.section("Step 3: τ = M(q) q̈ + C(q, q̇) q̇ + G(q), C from the Christoffel symbols");
+  page.text("  Only M₁₁ depends on q, through d: ∂M₁₁/∂d = 2 m₂ d, and the Christoffel sums give C.");
+  page.equation("M = [ m₁lc₁² + I₁ + I₂ + m₂d²   0 ;  0   m₂ ],   C = [ m₂dḋ   m₂dθ̇ ;  −m₂dθ̇   0 ]");
+  page.equation("G = [ (m₁lc₁ + m₂d) g cos θ ;  m₂ g sin θ ],   τ₂ = m₂d̈ − m₂dθ̇² + m₂g sin θ");
+  page.matrix("M(q)", t.M, "");
+  page.matrix("C(q, q̇)", t.C, "");
+  page.vector("G(q)", t.G, "N·m, N");
+  page.vector("τ", t.tau, "N·m, N");
+  doc["closed_form"] = {{"k", t.k}, {"u", t.u}, {"L", t.L}, {"dL_dqd", v2(t.dL_dqd)}, {"ddt_dL_dqd", v2(t.ddt_dL_dqd)},
+                        {"dL_dq", v2(t.dL_dq)}, {"M", cli::json_rows(t.M)}, {"C", cli::json_rows(t.C)}, {"G", v2(t.G)},
+                        {"tau", v2(t.tau)}};
+  RneOptions rigid;
+  rigid.friction = false;
+  const VecX tau_ne = rne(arm, q, qd, qdd, rigid);
+  const MatX M_ne = inertia(arm, q), C_ne = coriolis(arm, q, qd);
+  const VecX G_ne = gravload(arm, q);
+  const LagrangeTerms lt = lagrange_terms(arm, q, qd);
+  page.section("Three derivations, one answer");
+  const double worst = std::max({largest_difference(t.tau, tau_ne), largest_difference(t.M, M_ne),
+                                 largest_difference(t.C, C_ne), largest_difference(t.G, G_ne)});
+  const double worst_general = std::max({largest_difference(t.tau, lagrange_inverse_dynamics(arm, q, qd, qdd)),
+                                         largest_difference(t.M, lt.M), largest_difference(t.C, lt.C),
+                                         largest_difference(t.G, lt.G)});
+  const bool agrees = agrees_with(t.tau, tau_ne) && agrees_with(t.M, M_ne) && agrees_with(t.C, C_ne) && agrees_with(t.G, G_ne);
+  page.vector("τ by rne", tau_ne, "N·m, N", "Newton-Euler on the same arm's model");
+  page.text(fmt::format("  Largest difference in τ, M, C and G: {} from Newton-Euler (rne, the CRBA, coriolis,\n"
+                        "  gravload), {} from the general Lagrange code. The bound is {} + {} |value|: {}.",
+                        error_size(worst), error_size(worst_general), error_size(derivation_abs_tol),
+                        error_size(derivation_rel_tol), agrees ? "they agree" : "BROKEN"));
+  doc["newton_euler"] = {{"tau", cli::json_vector(tau_ne)}, {"M", cli::json_rows(M_ne)}, {"C", cli::json_rows(C_ne)},
+                         {"G", cli::json_vector(G_ne)}};
+  doc["lagrange_general"] = {{"M", cli::json_rows(lt.M)}, {"C", cli::json_rows(lt.C)}, {"G", cli::json_vector(lt.G)}};
+  doc["largest_difference"] = {{"by_hand_vs_newton_euler", worst}, {"by_hand_vs_lagrange", worst_general}};
+  doc["agrees"] = agrees;
+  if (!agrees) throw std::runtime_error("the hand derivation and Newton-Euler disagree beyond rounding");
+  page.try_this("--m2 5 --q 0,1 makes the slide heavy and long: watch M₁₁ and the centrifugal −m₂dθ̇² in τ₂.\n"
+                "--g 0 leaves only M and C.");
+  return page.finish();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -270,7 +431,8 @@ int main(int argc, char** argv) {
           "the\n"
           "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u "
           "along fdyn.\n"
-          "Default: twolink ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}].",
+          "Default: twolink ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}]. --mechanism rp derives\n"
+          "the planar RP arm instead; --m1 ... --g change either arm, checked against Newton-Euler.",
           typed(p.m1), typed(p.l1), format_row(qn), a.qd, a.qdd),
       "lesson-lagrange");
   app.add_option("--q", a.q, "θ₁,θ₂ (rad) or a named configuration (default qn)");
@@ -278,8 +440,18 @@ int main(int argc, char** argv) {
   app.add_option("--qdd", a.qdd, "θ̈1,θ̈2 (rad/s²)")->capture_default_str();
   app.add_option("--duration", a.duration, "length of the fdyn run (s)")->capture_default_str();
   cli::add_robot_options(app, a.robot);
+  app.add_option("--mechanism", a.mechanism, "2r: the planar two-link arm; rp: a revolute joint and a slide along the arm")
+      ->check(CLI::IsMember({"2r", "rp"}))
+      ->capture_default_str();
+  std::map<std::string, double> values;
+  for (std::size_t i = 0; i < std::size(two_link_names); ++i)
+    app.add_option(std::string("--") + two_link_names[i], values[two_link_names[i]],
+                   std::string(parameter_help[i]) + "; default the robot's, or the RP example's");
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  a.robot_given = app.count("--robot") > 0;
+  for (const char* name : two_link_names)
+    if (app.count(std::string("--") + name)) a.parameters[name] = values[name];
   return cli::guarded("lesson-lagrange", [&] { return run(a); });
 }

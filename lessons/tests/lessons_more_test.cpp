@@ -7,6 +7,12 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "dynlab/dynamics/coriolis.hpp"
+#include "dynlab/dynamics/inertia_matrix.hpp"
+#include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/dynamics/planar_2r.hpp"
+#include "dynlab/dynamics/planar_rp.hpp"
+#include "dynlab/examples/planar_rp_arm.hpp"
 #include "run_support.hpp"
 
 using dynlab::test::run;
@@ -424,4 +430,76 @@ TEST_CASE("lesson-lagrange at another state, and its bad input", "[lessons][erro
   }
   check_fits_100_columns("lesson-lagrange");
   check_fits_100_columns("lesson-lagrange", "--q pi/2,0 --qd 3,0");
+}
+
+namespace {
+
+/// lib's RP arm: the closed form and Newton-Euler on its model (planar_rp.hpp).
+dynlab::PlanarRpParameters rp_of(const json& j) {
+  const json& p = j["parameters"];
+  return {p["m1"].get<double>(), p["m2"].get<double>(), p["lc1"].get<double>(),
+          p["I1"].get<double>(), p["I2"].get<double>(), p["g"].get<double>()};
+}
+
+}  // namespace
+
+TEST_CASE("lesson-lagrange --mechanism rp: the RP arm's derivation equals Newton-Euler for any parameters", "[lessons]") {
+  for (const char* args : {"", "--m1 3 --m2 0.7 --lc1 0.2 --I1 0.1 --I2 0.04 --g 3.7 --q 1.2,0.9 --qd=-2,0.4 --qdd 1,2"}) {
+    INFO(args);
+    const json j = lesson_json("lesson-lagrange", std::string("--mechanism rp ") + args);
+    CHECK(j["mechanism"] == "rp");
+    CHECK(j["agrees"] == true);
+    const dynlab::PlanarRpParameters p = rp_of(j);
+    const Eigen::Vector2d q = vec2_of(j["q"]), qd = vec2_of(j["qd"]), qdd = vec2_of(j["qdd"]);
+    const dynlab::Model arm(dynlab::planar_rp_robot(p));
+    dynlab::RneOptions rigid;
+    rigid.friction = false;
+    const json& c = j["closed_form"];
+    check_close(vec2_of(c["tau"]), dynlab::rne(arm, q, qd, qdd, rigid), 1e-9);  // lib's Newton-Euler, here
+    check_close(mat2_of(c["M"]), dynlab::inertia(arm, q), 1e-9);
+    check_close(mat2_of(c["C"]), dynlab::coriolis(arm, q, qd), 1e-9);
+    check_close(vec2_of(c["ddt_dL_dqd"]) - vec2_of(c["dL_dq"]), vec2_of(c["tau"]), 1e-12);  // Euler-Lagrange
+    CHECK(j["largest_difference"]["by_hand_vs_newton_euler"].get<double>() < 1e-9);
+    if (std::string(args).empty()) {  // the example's own numbers
+      const dynlab::examples::PlanarRpArm& e = dynlab::examples::planar_rp_arm();
+      CHECK(p.m2 == e.parameters.m2);
+      check_close(q, e.q, 0);
+    } else {
+      CHECK(p.m1 == 3);  // the options reach the arm
+      CHECK(p.g == 3.7);
+    }
+  }
+  check_fits_100_columns("lesson-lagrange", "--mechanism rp");
+  CHECK_THAT(lesson_text("lesson-lagrange", "--mechanism rp"), Catch::Contains("C = [ m₂dḋ   m₂dθ̇ ;  −m₂dθ̇   0 ]") &&
+                                                                   Catch::Contains("they agree"));
+}
+
+TEST_CASE("lesson-lagrange takes the two-link arm's masses and lengths and inertias as options", "[lessons]") {
+  const json j = lesson_json("lesson-lagrange", "--m1 2 --m2 0.5 --l1 0.8 --lc1 0.3 --lc2 0.6 --I1 0.05 --I2 0.02 --g 5");
+  CHECK(j["agrees"] == true);
+  const json& p = j["parameters"];
+  const dynlab::Planar2rParameters P{p["m1"].get<double>(), p["m2"].get<double>(), p["l1"].get<double>(),
+                                     p["lc1"].get<double>(), p["lc2"].get<double>(), p["I1"].get<double>(),
+                                     p["I2"].get<double>(), p["g"].get<double>()};
+  CHECK(P.m1 == 2);
+  CHECK(P.lc2 == 0.6);
+  CHECK(P.I2 == 0.02);
+  const Eigen::Vector2d q = vec2_of(j["q"]), qd = vec2_of(j["qd"]), qdd = vec2_of(j["qdd"]);
+  check_close(vec2_of(j["closed_form"]["tau"]), dynlab::planar_2r_dynamics(P, q, qd, qdd).tau, 1e-12);
+  check_close(vec2_of(j["tau"]["newton_euler"]), vec2_of(j["closed_form"]["tau"]), 1e-9);
+  check_close(q, Eigen::Vector2d(M_PI / 6, -M_PI / 6), 1e-15);  // twolink's qn is kept
+}
+
+TEST_CASE("lesson-lagrange refuses a mechanism or parameters no arm has, in one line with exit code 2", "[lessons][errors]") {
+  for (const char* bad : {"--mechanism 3r", "--m1 -1", "--m2 0", "--m1 nan", "--I1 inf", "--lc1 2 --l1 1",
+                          "--mechanism rp --l1 1", "--mechanism rp --lc2 0.3", "--mechanism rp --robot twolink",
+                          "--mechanism rp --m2 -2", "--mechanism rp --q 1,2,3"}) {
+    INFO(bad);
+    const auto r = run("lesson-lagrange", bad);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("error:"));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_THAT(run("lesson-lagrange", "--m1 -1").err, Catch::Contains("--m1"));
+  CHECK_THAT(run("lesson-lagrange", "--mechanism rp --lc1 -0.1").err, Catch::Contains("--lc1"));
 }
