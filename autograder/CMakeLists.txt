@@ -17,6 +17,7 @@ foreach(name ${DYNLAB_ASSIGNMENTS})
   target_link_libraries(dynlab_harness_${stem} PUBLIC dynlab_harness_main PRIVATE dynlab_warnings)
 endforeach()
 target_link_libraries(dynlab_harness_equations_of_motion PUBLIC dynlab_dynamics)
+target_link_libraries(dynlab_harness_trajectory_torques PUBLIC dynlab_dynamics)
 
 # What the grader needs to build a submission at grading time.
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

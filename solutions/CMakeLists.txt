@@ -22,6 +22,7 @@ if(solution_tests AND DYNLAB_TESTS)
   dynlab_add_tests(solutions_tests SOURCES ${solution_tests} ${PROJECT_SOURCE_DIR}/lib/tests/support/test_support.cpp
                    LIBS ${solution_libs})
   target_include_directories(solutions_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/tests/support)
+  target_link_libraries(solutions_tests PRIVATE dynlab_examples)  # the timed trajectory's durations
   foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
     target_include_directories(solutions_tests PRIVATE ${PROJECT_SOURCE_DIR}/exercises/${name})
   endforeach()

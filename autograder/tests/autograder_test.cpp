@@ -92,8 +92,8 @@ TEST_CASE("the exercise stubs compile, run and fail every case as not done yet",
   }
 }
 
-TEST_CASE("the stubs of Lagrange in full and of the toolbox session fail every case as not done yet", "[autograder]") {
-  for (const char* assignment : {"lagrange", "toolbox-dynamics"}) {
+TEST_CASE("the stubs of Lagrange in full, the toolbox session and the trajectory torques fail every case as not done yet", "[autograder]") {
+  for (const char* assignment : {"lagrange", "toolbox-dynamics", "trajectory-torques"}) {
     INFO(assignment);
     const json r = grade_json(std::string("--assignment ") + assignment);
     CHECK(r["score"].get<double>() == 0);

@@ -11,11 +11,14 @@
 #include "dynlab/dynamics/inertia_tensor.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/planar_2r.hpp"
+#include "dynlab/dynamics/planar_rp.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/dynamics/torque_terms.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
+#include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/robot_file.hpp"
 
 using namespace dynlab;
@@ -126,6 +129,14 @@ void check_case(const grader::Case& c) {
     const Eigen::Vector2d theta = v(in["theta"]), thetad = v(in["theta_dot"]);
     if (f == "two_link_coriolis") close(planar_2r_coriolis(P, theta, thetad), e["C"], what);
     if (f == "two_link_torque") close(planar_2r_dynamics(P, theta, thetad, v(in["theta_ddot"])).tau, e["tau"], what);
+  } else if (f.rfind("rp_", 0) == 0) {
+    const VecX p = v(in["parameters"]);
+    const PlanarRpParameters P{p(0), p(1), p(2), p(3), p(4), p(5)};
+    const Eigen::Vector2d q = v(in["q"]);
+    if (f == "rp_inertia") close(planar_rp_inertia(P, q), e["M"], what);
+    if (f == "rp_gravity") close(planar_rp_gravity(P, q), e["G"], what);
+    if (f == "rp_coriolis") close(planar_rp_coriolis(P, q, v(in["q_dot"])), e["C"], what);
+    if (f == "rp_torque") close(planar_rp_dynamics(P, q, v(in["q_dot"]), v(in["q_ddot"])).tau, e["tau"], what);
   } else if (f == "friction_torque") {
     close(friction(model_of(in), v(in["qd"])), e["tau_f"], what);
   } else if (f == "payload") {
@@ -171,6 +182,26 @@ void check_case(const grader::Case& c) {
     close(m(in["J"]).topRows(3).transpose() * v(in["F"]), e["tau"], what);
   } else if (f == "two_link_tip_torques") {
     close(planar_2r_statics(in["l1"], in["l2"], in["theta"][0], in["theta"][1], v(in["F_tip"])), e["tau"], what);
+  } else if (f == "jtraj_seconds") {
+    const Trajectory tr = jtraj(v(in["q0"]), v(in["q1"]), v(in["t"]));
+    close(tr.q, e["q"], what);
+    close(tr.qd, e["qd"], what);
+    close(tr.qdd, e["qdd"], what);
+  } else if (f == "torque_terms") {
+    const Trajectory one{VecX::Zero(1), v(in["q"]).transpose(), v(in["qd"]).transpose(), v(in["qdd"]).transpose()};
+    const TorqueTerms terms = torque_terms(model_of(in), one);
+    close(terms.inertial, e["inertial"], what);
+    close(terms.coriolis, e["coriolis"], what);
+    close(terms.gravity, e["gravity"], what);
+    close(terms.friction, e["friction"], what);
+  } else if (f == "peak_torque") {
+    const PeakTorque peak = peak_torque(torque_terms(model_of(in), jtraj(v(in["q0"]), v(in["q1"]), v(in["t"]))));
+    const auto scalar = [](double x) { return MatX::Constant(1, 1, x); };
+    close(scalar(peak.t), e["t"], what);
+    close(scalar(peak.joint + 1), e["joint"], what);  // the lecture counts joints from 1
+    close(scalar(peak.tau), e["tau"], what);
+    close(scalar(static_cast<int>(peak.term) + 1), e["term"], what);  // torque_term_order, from 1
+    close(scalar(peak.term_value), e["term_value"], what);
   } else {
     FAIL("no lib check for " << f);
   }

@@ -31,4 +31,25 @@ Eigen::Vector2d two_link_torque(const TwoLinkParameters& p, const Eigen::Vector2
   throw NotDoneYet("two_link_torque");
 }
 
+Eigen::Matrix2d rp_inertia(const RpParameters& p, double theta, double d) {
+  (void)p, (void)theta, (void)d;
+  throw NotDoneYet("rp_inertia");
+}
+
+Eigen::Vector2d rp_gravity(const RpParameters& p, double theta, double d) {
+  (void)p, (void)theta, (void)d;
+  throw NotDoneYet("rp_gravity");
+}
+
+Eigen::Matrix2d rp_coriolis(const RpParameters& p, double theta, double d, double theta_dot, double d_dot) {
+  (void)p, (void)theta, (void)d, (void)theta_dot, (void)d_dot;
+  throw NotDoneYet("rp_coriolis");
+}
+
+Eigen::Vector2d rp_torque(const RpParameters& p, const Eigen::Vector2d& q, const Eigen::Vector2d& q_dot,
+                          const Eigen::Vector2d& q_ddot) {
+  (void)p, (void)q, (void)q_dot, (void)q_ddot;
+  throw NotDoneYet("rp_torque");
+}
+
 }  // namespace dynlab::exercise

@@ -35,4 +35,29 @@ Eigen::Matrix2d two_link_coriolis(const TwoLinkParameters& p, double theta1, dou
 Eigen::Vector2d two_link_torque(const TwoLinkParameters& p, const Eigen::Vector2d& theta,
                                 const Eigen::Vector2d& theta_dot, const Eigen::Vector2d& theta_ddot);
 
+// The second mechanism: the planar RP arm. Joint 1 is revolute (θ from the x axis), joint 2 is
+// prismatic and slides link 2 along the arm; q = (θ, d), d being the distance from joint 1's axis
+// to link 2's centre of mass. Change the parameters and the same derivation must still hold.
+
+/// m1, m2 (kg); lc1 the distance from joint 1's axis to link 1's centre of mass (m); I1, I2 the
+/// links' inertias about their centres of mass, about joint 1's axis direction (kg m²); g (m/s²),
+/// pulling along −y.
+struct RpParameters {
+  double m1 = 0, m2 = 0, lc1 = 0, I1 = 0, I2 = 0, g = 0;
+};
+
+/// M(q) of the RP arm (2 × 2; M11 in kg m², M22 in kg), from k = ½ q̇ᵀ M(q) q̇.
+Eigen::Matrix2d rp_inertia(const RpParameters& p, double theta, double d);
+
+/// G(q) = ∂u/∂q of the RP arm (N·m for θ, N for d).
+Eigen::Vector2d rp_gravity(const RpParameters& p, double theta, double d);
+
+/// C(q, q̇) of the RP arm from the Christoffel symbols of your M (as two_link_coriolis).
+Eigen::Matrix2d rp_coriolis(const RpParameters& p, double theta, double d, double theta_dot, double d_dot);
+
+/// τ = M(q) q̈ + C(q, q̇) q̇ + G(q) of the RP arm: the joint torque and the slide's force (N·m, N).
+/// q, q_dot, q_ddot are (θ, d), (θ̇, ḋ), (θ̈, d̈).
+Eigen::Vector2d rp_torque(const RpParameters& p, const Eigen::Vector2d& q, const Eigen::Vector2d& q_dot,
+                          const Eigen::Vector2d& q_ddot);
+
 }  // namespace dynlab::exercise

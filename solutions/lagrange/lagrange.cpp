@@ -47,4 +47,33 @@ Eigen::Vector2d two_link_torque(const TwoLinkParameters& p, const Eigen::Vector2
   return M * theta_ddot + C * theta_dot + two_link_gravity(p, theta(0), theta(1));
 }
 
+// The RP arm: k = ½ (m1 lc1² + I1 + I2 + m2 d²) θ̇² + ½ m2 ḋ² (link 2's centre moves at d θ̇ across
+// the arm and ḋ along it; both links turn at θ̇), u = (m1 lc1 + m2 d) g sin θ.
+Eigen::Matrix2d rp_inertia(const RpParameters& p, double theta, double d) {
+  (void)theta;  // turning the whole arm changes nothing
+  Eigen::Matrix2d M;
+  M << p.m1 * p.lc1 * p.lc1 + p.I1 + p.I2 + p.m2 * d * d, 0, 0, p.m2;
+  return M;
+}
+
+Eigen::Vector2d rp_gravity(const RpParameters& p, double theta, double d) {
+  return {(p.m1 * p.lc1 + p.m2 * d) * p.g * std::cos(theta), p.m2 * p.g * std::sin(theta)};
+}
+
+// Only M11 depends on q, through d: ∂M11/∂d = 2 m2 d. The Christoffel sums give
+// C11 = m2 d ḋ, C12 = m2 d θ̇, C21 = −m2 d θ̇ (the centrifugal pull on the slide), C22 = 0.
+Eigen::Matrix2d rp_coriolis(const RpParameters& p, double theta, double d, double theta_dot, double d_dot) {
+  (void)theta;
+  const double h = p.m2 * d;
+  Eigen::Matrix2d C;
+  C << h * d_dot, h * theta_dot, -h * theta_dot, 0;
+  return C;
+}
+
+Eigen::Vector2d rp_torque(const RpParameters& p, const Eigen::Vector2d& q, const Eigen::Vector2d& q_dot,
+                          const Eigen::Vector2d& q_ddot) {
+  return rp_inertia(p, q(0), q(1)) * q_ddot + rp_coriolis(p, q(0), q(1), q_dot(0), q_dot(1)) * q_dot +
+         rp_gravity(p, q(0), q(1));
+}
+
 }  // namespace dynlab::exercise

@@ -11,8 +11,11 @@
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/dynamics/planar_2r.hpp"
+#include "dynlab/dynamics/planar_rp.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/dynamics/torque_terms.hpp"
+#include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "equations_of_motion.hpp"
 #include "inertia_tensors.hpp"
@@ -21,6 +24,7 @@
 #include "rigid_body_acceleration.hpp"
 #include "statics.hpp"
 #include "toolbox_dynamics.hpp"
+#include "trajectory_torques.hpp"
 #include "test_support.hpp"
 
 using namespace dynlab;
@@ -176,5 +180,67 @@ TEST_CASE("solution: the toolbox session's friction, payload, Wb, JᵀW and moto
     for (int i = 0; i < m.n(); ++i) armature(i) = m.body(i).armature;
     CHECK_CLOSE(ex::motor_inertia(robot), armature, tight);
     CHECK_CLOSE(ex::inertial_torque(inertia(m, q, InertiaOptions{false}), robot, qdd), itorque(m, q, qdd), tight);
+  }
+}
+
+TEST_CASE("solution: jtraj in seconds, the torque terms and the peak equal lib's jtraj and torque_terms and peak_torque", "[solutions]") {
+  for (const char* name : robots) {
+    INFO(name);
+    const Model& m = test::model(name);
+    const ex::InverseDynamics id = [&m](const VecX& q, const VecX& qd, const VecX& qdd, const Vec3& g0) {
+      return rne(m, q, qd, qdd, rigid(m, g0));
+    };
+    const VecX q0 = test::random_q(m, 11), q1 = test::random_q(m, 12), t = VecX::LinSpaced(9, 0, 1.7);
+    const ex::Motion mine = ex::jtraj_seconds(q0, q1, t);
+    const Trajectory tr = jtraj(q0, q1, t);
+    CHECK_CLOSE(mine.q, tr.q, tight);
+    CHECK_CLOSE(mine.qd, tr.qd, tight);
+    CHECK_CLOSE(mine.qdd, tr.qdd, tight);
+    const VecX q = test::random_q(m, 13), qd = test::random_vector(m.n(), 2, 14), qdd = test::random_vector(m.n(), 3, 15);
+    const ex::Terms terms = ex::torque_terms(id, m, q, qd, qdd);
+    const TorqueTerms lib = torque_terms(m, Trajectory{VecX::Zero(1), q.transpose(), qd.transpose(), qdd.transpose()});
+    CHECK_CLOSE(terms.inertial, VecX(lib.inertial.row(0).transpose()), tight);
+    CHECK_CLOSE(terms.coriolis, VecX(lib.coriolis.row(0).transpose()), tight);
+    CHECK_CLOSE(terms.gravity, VecX(lib.gravity.row(0).transpose()), tight);
+    CHECK_CLOSE(terms.friction, VecX(lib.friction.row(0).transpose()), tight);
+    // The four terms sum to rne with motors and friction: an identity with a third algorithm.
+    RneOptions full;
+    CHECK_CLOSE(VecX(terms.inertial + terms.coriolis + terms.gravity + terms.friction), rne(m, q, qd, qdd, full), tight);
+  }
+  // The peak along the lecture's path, at every duration of the lesson's sweep.
+  const examples::TimedTrajectory& e = examples::timed_trajectory();
+  const Model& puma = test::model(e.robot);
+  const ex::InverseDynamics id = [&puma](const VecX& q, const VecX& qd, const VecX& qdd, const Vec3& g0) {
+    return rne(puma, q, qd, qdd, rigid(puma, g0));
+  };
+  const VecX from = *puma.robot().configuration(e.from), to = *puma.robot().configuration(e.to);
+  for (const double T : e.durations) {
+    INFO("T = " << T);
+    const ex::Peak mine = ex::peak_torque(id, puma, from, to, e.times(T));
+    const PeakTorque lib = peak_torque(torque_terms(puma, jtraj(from, to, e.times(T))));
+    CHECK(mine.joint == lib.joint + 1);
+    CHECK(mine.term == static_cast<int>(lib.term) + 1);
+    CHECK_CLOSE(VecX(Vec3(mine.t, mine.tau, mine.term_value)), VecX(Vec3(lib.t, lib.tau, lib.term_value)), tight);
+  }
+}
+
+TEST_CASE("solution: the RP arm's M and C and G and τ equal lib's closed form and Newton-Euler on its model", "[solutions]") {
+  for (unsigned seed = 20; seed < 24; ++seed) {
+    const VecX draw = test::random_vector(6, 1, seed);  // in [−1, 1]: parameters a student could pick
+    const ex::RpParameters p{3 + 2 * draw(0), 3 + 2 * draw(1), 0.35 + 0.25 * draw(2), 0.15 + 0.15 * draw(3),
+                             0.15 + 0.15 * draw(4), 9.81};
+    const PlanarRpParameters P{p.m1, p.m2, p.lc1, p.I1, p.I2, p.g};
+    const Model arm(planar_rp_robot(P));
+    const Eigen::Vector2d q(3 * draw(5), 0.8 + 0.5 * draw(0)), qd = test::random_vector(2, 2, seed + 10),
+                          qdd = test::random_vector(2, 3, seed + 20);
+    INFO("seed " << seed);
+    CHECK_CLOSE(ex::rp_inertia(p, q(0), q(1)), planar_rp_inertia(P, q), tight);
+    CHECK_CLOSE(ex::rp_gravity(p, q(0), q(1)), planar_rp_gravity(P, q), tight);
+    CHECK_CLOSE(ex::rp_coriolis(p, q(0), q(1), qd(0), qd(1)), planar_rp_coriolis(P, q, qd), tight);
+    // The identity: the hand derivation against Newton-Euler and the CRBA on the arm's model.
+    CHECK_CLOSE(ex::rp_inertia(p, q(0), q(1)), inertia(arm, q), tight);
+    CHECK_CLOSE(ex::rp_coriolis(p, q(0), q(1), qd(0), qd(1)), coriolis(arm, q, qd), tight);
+    CHECK_CLOSE(ex::rp_gravity(p, q(0), q(1)), gravload(arm, q), tight);
+    CHECK_CLOSE(ex::rp_torque(p, q, qd, qdd), rne(arm, q, qd, qdd, rigid(arm, arm.gravity_base())), tight);
   }
 }

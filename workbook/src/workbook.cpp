@@ -29,6 +29,7 @@ std::vector<Chapter> chapters(const Numbers& n) {
           newton_euler_chapter(n), equations_of_motion_chapter(n),
           lagrange_chapter(n),     statics_chapter(n),
           toolbox_dynamics_chapter(n),
+          trajectory_torques_chapter(n),
           ethics_chapter(n)};
 }
 

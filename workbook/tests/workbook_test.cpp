@@ -47,7 +47,7 @@ std::string run(const std::string& command, int* status = nullptr) {
 const std::vector<std::string> chapter_titles = {
     "Rigid-body acceleration", "Inertia tensors", "Newton-Euler", "The equations of motion",
     "The Lagrangian formulation", "Static forces", "Friction, payload, wrenches and motors",
-    "Ethics in robotics"};
+    "Torques along a trajectory", "Ethics in robotics"};
 
 struct Built {
   fs::path dir;

@@ -58,4 +58,50 @@
     <input name="theta_dot" vector="1.1341017018682373 -0.6102500620461925" />
     <expected name="tau" vector="29.935551693076786 1.4568763602308339" />
   </case>
+  <case id="rp-random-3" function="rp_inertia" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="4.315123431764295 4.593918427625464 0.2930777910930752 0.04476597280822281 0.1908920022744803 9.81" />
+    <input name="q" vector="0.6123500583326642 0.44044524553090475" />
+    <expected name="M" rows="2" cols="2" matrix="1.4974872294502255 0  0 4.593918427625464" />
+  </case>
+  <case id="rp-random-3" function="rp_gravity" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="4.315123431764295 4.593918427625464 0.2930777910930752 0.04476597280822281 0.1908920022744803 9.81" />
+    <input name="q" vector="0.6123500583326642 0.44044524553090475" />
+    <expected name="G" vector="26.394770961688163 25.903775946706116" />
+  </case>
+  <case id="rp-random-3" function="rp_coriolis" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ)">
+    <input name="parameters" vector="4.315123431764295 4.593918427625464 0.2930777910930752 0.04476597280822281 0.1908920022744803 9.81" />
+    <input name="q" vector="0.6123500583326642 0.44044524553090475" />
+    <input name="q_dot" vector="0.6502328125704413 0.9769629914649898" />
+    <expected name="C" rows="2" cols="2" matrix="1.9767571486768607 1.3156612602340758  -1.3156612602340758 0" />
+  </case>
+  <case id="rp-random-3" function="rp_torque" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ), q̈ = (θ̈, d̈)">
+    <input name="parameters" vector="4.315123431764295 4.593918427625464 0.2930777910930752 0.04476597280822281 0.1908920022744803 9.81" />
+    <input name="q" vector="0.6123500583326642 0.44044524553090475" />
+    <input name="q_ddot" vector="-0.5673621668468423 -0.15660319304677106" />
+    <input name="q_dot" vector="0.6502328125704413 0.9769629914649898" />
+    <expected name="tau" vector="28.11585808346757 24.32886753071159" />
+  </case>
+  <case id="rp-random-4" function="rp_inertia" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="3.0316444996822227 3.621804562379554 0.47010124165544676 0.2910385695086281 0.14317749248722872 9.81" />
+    <input name="q" vector="-1.7791338246546615 0.4558985720576531" />
+    <expected name="M" rows="2" cols="2" matrix="1.8569634415856404 0  0 3.621804562379554" />
+  </case>
+  <case id="rp-random-4" function="rp_gravity" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="3.0316444996822227 3.621804562379554 0.47010124165544676 0.2910385695086281 0.14317749248722872 9.81" />
+    <input name="q" vector="-1.7791338246546615 0.4558985720576531" />
+    <expected name="G" vector="-6.242041796407127 -34.7616086874874" />
+  </case>
+  <case id="rp-random-4" function="rp_coriolis" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ)">
+    <input name="parameters" vector="3.0316444996822227 3.621804562379554 0.47010124165544676 0.2910385695086281 0.14317749248722872 9.81" />
+    <input name="q" vector="-1.7791338246546615 0.4558985720576531" />
+    <input name="q_dot" vector="-0.6407410938129805 -0.20981155336184698" />
+    <expected name="C" rows="2" cols="2" matrix="-0.3464357024574524 -1.0579760140550072  1.0579760140550072 0" />
+  </case>
+  <case id="rp-random-4" function="rp_torque" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ), q̈ = (θ̈, d̈)">
+    <input name="parameters" vector="3.0316444996822227 3.621804562379554 0.47010124165544676 0.2910385695086281 0.14317749248722872 9.81" />
+    <input name="q" vector="-1.7791338246546615 0.4558985720576531" />
+    <input name="q_ddot" vector="-1.5666163235650896 -1.0649764494876284" />
+    <input name="q_dot" vector="-0.6407410938129805 -0.20981155336184698" />
+    <expected name="tau" vector="-8.707239854401887 -39.29663395954198" />
+  </case>
 </cases>

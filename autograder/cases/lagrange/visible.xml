@@ -80,4 +80,50 @@
     <input name="theta_dot" vector="1.4105746020579353 -0.24440541725112278" />
     <expected name="tau" vector="90.72350901334639 11.886290467068614" />
   </case>
+  <case id="rp-random-1" function="rp_inertia" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="3.8775744514971957 1.0703756173545882 0.18848504648875666 0.22142650059266597 0.23412478886566387 9.81" />
+    <input name="q" vector="-0.7030382652745892 0.3258430886082383" />
+    <expected name="M" rows="2" cols="2" matrix="0.7069541347780045 0  0 1.0703756173545882" />
+  </case>
+  <case id="rp-random-1" function="rp_gravity" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="3.8775744514971957 1.0703756173545882 0.18848504648875666 0.22142650059266597 0.23412478886566387 9.81" />
+    <input name="q" vector="-0.7030382652745892 0.3258430886082383" />
+    <expected name="G" vector="8.079875943357438 -6.7889030810976" />
+  </case>
+  <case id="rp-random-1" function="rp_coriolis" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ)">
+    <input name="parameters" vector="3.8775744514971957 1.0703756173545882 0.18848504648875666 0.22142650059266597 0.23412478886566387 9.81" />
+    <input name="q" vector="-0.7030382652745892 0.3258430886082383" />
+    <input name="q_dot" vector="1.929336013778289 0.193878086228235" />
+    <expected name="C" rows="2" cols="2" matrix="0.06761973202873461 0.6729031979998754  -0.6729031979998754 0" />
+  </case>
+  <case id="rp-random-1" function="rp_torque" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ), q̈ = (θ̈, d̈)">
+    <input name="parameters" vector="3.8775744514971957 1.0703756173545882 0.18848504648875666 0.22142650059266597 0.23412478886566387 9.81" />
+    <input name="q" vector="-0.7030382652745892 0.3258430886082383" />
+    <input name="q_ddot" vector="-2.436568795418289 2.135756865266976" />
+    <input name="q_dot" vector="1.929336013778289 0.193878086228235" />
+    <expected name="tau" vector="6.618255927255566 -5.801097381605903" />
+  </case>
+  <case id="rp-random-2" function="rp_inertia" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="4.29712015358903 0.500513820743347 0.2543421809573213 0.22083895059624734 0.17665724607540687 9.81" />
+    <input name="q" vector="1.0367692465714322 0.8285009183013401" />
+    <expected name="M" rows="2" cols="2" matrix="1.019036242573887 0  0 0.500513820743347" />
+  </case>
+  <case id="rp-random-2" function="rp_gravity" weight="1" note="q = (θ, d)">
+    <input name="parameters" vector="4.29712015358903 0.500513820743347 0.2543421809573213 0.22083895059624734 0.17665724607540687 9.81" />
+    <input name="q" vector="1.0367692465714322 0.8285009183013401" />
+    <expected name="G" vector="7.528015845796289 4.226387430381402" />
+  </case>
+  <case id="rp-random-2" function="rp_coriolis" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ)">
+    <input name="parameters" vector="4.29712015358903 0.500513820743347 0.2543421809573213 0.22083895059624734 0.17665724607540687 9.81" />
+    <input name="q" vector="1.0367692465714322 0.8285009183013401" />
+    <input name="q_dot" vector="-1.1929046115098705 0.9806021391428754" />
+    <expected name="C" rows="2" cols="2" matrix="0.4066323296538264 -0.49466910367648637  0.49466910367648637 0" />
+  </case>
+  <case id="rp-random-2" function="rp_torque" weight="1" note="q = (θ, d), q̇ = (θ̇, ḋ), q̈ = (θ̈, d̈)">
+    <input name="parameters" vector="4.29712015358903 0.500513820743347 0.2543421809573213 0.22083895059624734 0.17665724607540687 9.81" />
+    <input name="q" vector="1.0367692465714322 0.8285009183013401" />
+    <input name="q_ddot" vector="0.8417128566148664 -2.8240959131253787" />
+    <input name="q_dot" vector="-1.1929046115098705 0.9806021391428754" />
+    <expected name="tau" vector="7.4156045900611325 2.2227953398102125" />
+  </case>
 </cases>

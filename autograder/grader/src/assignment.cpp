@@ -42,7 +42,13 @@ std::vector<Assignment> make() {
         {"two_link_kinetic_energy", 10, {out("k", "k", Layout::scalar, "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}},
         {"two_link_coriolis", 10,
          {out("C", "C", Layout::matrix, "C_kj = Σᵢ ½ (∂M_kj/∂θᵢ + ∂M_ki/∂θⱼ − ∂M_ij/∂θ_k) θ̇ᵢ, h = −m₂l₁lc₂s₂")}},
-        {"two_link_torque", 10, {out("tau", "τ", Layout::per_joint, "τ = M θ̈ + C θ̇ + G: the time derivative of ∂ℒ/∂θ̇, minus ∂ℒ/∂θ (Euler-Lagrange)")}}}},
+        {"two_link_torque", 10, {out("tau", "τ", Layout::per_joint, "τ = M θ̈ + C θ̇ + G: the time derivative of ∂ℒ/∂θ̇, minus ∂ℒ/∂θ (Euler-Lagrange)")}},
+        // The second mechanism: the planar RP arm, q = (θ, d).
+        {"rp_inertia", 5, {out("M", "M", Layout::matrix, "k = ½ (m₁lc₁² + I₁ + I₂ + m₂d²) θ̇² + ½ m₂ḋ² = ½ q̇ᵀ M q̇")}},
+        {"rp_gravity", 5, {out("G", "G", Layout::per_joint, "u = (m₁lc₁ + m₂d) g sin θ, G = ∂u/∂q")}},
+        {"rp_coriolis", 10,
+         {out("C", "C", Layout::matrix, "C_kj = Σᵢ ½ (∂M_kj/∂qᵢ + ∂M_ki/∂qⱼ − ∂M_ij/∂q_k) q̇ᵢ, ∂M₁₁/∂d = 2m₂d")}},
+        {"rp_torque", 10, {out("tau", "τ", Layout::per_joint, "τ = M q̈ + C q̇ + G: τ₂ = m₂d̈ − m₂dθ̇² + m₂g sin θ")}}}},
       {"statics", "statics", "Static forces", false,
        {{"joint_torques", 10, {out("tau", "τ", Layout::per_joint, "τ = J(q)ᵀ F")}},
         {"joint_torques_from_force", 10, {out("tau", "τ", Layout::per_joint, "τ = J_pᵀ F (the upper half of J)")}},
@@ -59,6 +65,23 @@ std::vector<Assignment> make() {
         {"external_wrench_torque", 10, {out("tau", "τ", Layout::per_joint, "τ = J_e(q)ᵀ W, W = fext in the end-effector frame")}},
         {"motor_inertia", 5, {out("Jm_link", "G²Jm", Layout::per_joint, "the link-side motor inertia G² Jm")}},
         {"inertial_torque", 5, {out("tau", "τ", Layout::per_joint, "itorque(q, q̈) = (M(q) + diag(G²Jm)) q̈")}}}},
+      // Torques along a real trajectory (issue 18): jtraj in seconds, τ(t) term by term, the peak.
+      {"trajectory-torques", "trajectory_torques", "Torques along a trajectory: jtraj in seconds, M q̈, C q̇, G, F and the peak", true,
+       {{"jtraj_seconds", 10,
+         {out("q", "q", Layout::matrix, "q = q₀ + (q₁ − q₀)(10s³ − 15s⁴ + 6s⁵), s = t/T"),
+          out("qd", "q̇", Layout::matrix, "q̇ = dq/ds · 1/T (rad/s)"),
+          out("qdd", "q̈", Layout::matrix, "q̈ = d²q/ds² · 1/T² (rad/s²)")}},
+        {"torque_terms", 10,
+         {out("inertial", "M q̈", Layout::per_joint, "M(q) q̈ = rne(q, 0, q̈) without gravity, plus G²Jm q̈ on the diagonal"),
+          out("coriolis", "C q̇", Layout::per_joint, "C(q, q̇) q̇ = rne(q, q̇, 0) without gravity"),
+          out("gravity", "G", Layout::per_joint, "G(q) = rne(q, 0, 0) with gravity"),
+          out("friction", "F", Layout::per_joint, "F(q̇) = −τ_f = |G| (B |G| q̇ + Tc)")}},
+        {"peak_torque", 10,
+         {out("tau", "τ at the peak", Layout::scalar, "the largest |τ| over every sample and joint, τ = M q̈ + C q̇ + G + F, signed"),
+          out("joint", "the peak's joint", Layout::scalar, "the joint of the largest |τ|, counted from 1"),
+          out("t", "t at the peak", Layout::scalar, "the time of the sample with the largest |τ| (s)"),
+          out("term", "the peak's term", Layout::scalar, "1 M q̈, 2 C q̇, 3 G, 4 F: the largest term times the sign of τ"),
+          out("term_value", "that term's value", Layout::scalar, "the dominant term's value at the peak, signed")}}}},
   };
 }
 

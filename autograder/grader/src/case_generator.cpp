@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/dynamics/torque_terms.hpp"
+#include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/grade.hpp"
@@ -260,6 +263,24 @@ void lagrange_in_full(Builder& b, Random& r, const json& twolink) {
   }
 }
 
+/// The second mechanism, the planar RP arm [m1, m2, lc1, I1, I2, g], drawn after every two-link
+/// case so that theirs stay as they were. No case has d = 0 or θ̇ = 0, where C loses its terms.
+void lagrange_rp(Builder& b, Random& r) {
+  for (int k = 0; k < 4; ++k) {
+    const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.1, 0.6), r.uniform(0, 0.3), r.uniform(0, 0.3), 9.81};
+    const json q = {r.uniform(-M_PI, M_PI), r.uniform(0.2, 1.5)};
+    const json q_dot = {r.uniform(0.5, 2) * (k % 2 ? -1 : 1), r.uniform(-1, 1)};
+    const std::string id = fmt::format("rp-random-{}", k + 1);
+    const bool hidden = k >= 2;
+    b.add(hidden, id, "rp_inertia", {{"parameters", p}, {"q", q}}, "q = (θ, d)");
+    b.add(hidden, id, "rp_gravity", {{"parameters", p}, {"q", q}}, "q = (θ, d)");
+    b.add(hidden, id, "rp_coriolis", {{"parameters", p}, {"q", q}, {"q_dot", q_dot}}, "q = (θ, d), q̇ = (θ̇, ḋ)");
+    b.add(hidden, id, "rp_torque",
+          {{"parameters", p}, {"q", q}, {"q_dot", q_dot}, {"q_ddot", {r.uniform(-3, 3), r.uniform(-3, 3)}}},
+          "q = (θ, d), q̇ = (θ̇, ḋ), q̈ = (θ̈, d̈)");
+  }
+}
+
 void lagrange(Builder& b, Random& r) {
   const json twolink = planar_2r_parameters(model("twolink"));  // mdl_twolink, as the statics arm
   for (const auto& [id, t1, t2] : {std::tuple{"twolink-qz", 0.0, 0.0}, std::tuple{"twolink-qn", M_PI / 6, -M_PI / 6}}) {
@@ -279,6 +300,7 @@ void lagrange(Builder& b, Random& r) {
           {{"parameters", p}, {"theta", theta}, {"theta_dot", {r.uniform(-2, 2), r.uniform(-2, 2)}}});
   }
   lagrange_in_full(b, r, twolink);
+  lagrange_rp(b, r);
 }
 
 void statics(Builder& b, Random& r) {
@@ -364,6 +386,77 @@ void toolbox_dynamics(Builder& b, Random& r) {
   itorque_case(true, "stanford-random", "stanford", random_q(r, model("stanford")), "a prismatic joint");
 }
 
+/// Torques along a real trajectory: the toolbox session's qz -> qr with the courseware's clock
+/// (dynlab/examples/timed_trajectory), then random paths. A peak case is kept only where lib's
+/// peak is unambiguous: above the last sample's |τ| by more than a Coulomb step (q̇ = 0 there
+/// only up to rounding, so Tc may or may not count; at t = 0 it is exactly 0), clear of the
+/// next-largest |τ| and of the next-largest term, so that rounding cannot move it.
+void trajectory_torques(Builder& b, Random& r) {
+  const examples::TimedTrajectory& e = examples::timed_trajectory();
+  const VecX from = config(e.robot, e.from), to = config(e.robot, e.to);
+  const std::string path = e.robot + "-" + e.from + "-" + e.to;
+  const auto seconds = [](double T) { return format_number(T, NumberStyle::shortest()) + "s"; };
+  const auto clear_peak = [](const Model& m, const VecX& q0, const VecX& q1, const VecX& t) {
+    const TorqueTerms terms = torque_terms(m, jtraj(q0, q1, t));
+    const PeakTorque peak = peak_torque(terms);
+    const Eigen::Index last = terms.total.rows() - 1;
+    double coulomb = 0;  // the largest Coulomb step a rounding of q̇ = 0 at either end could add
+    for (int i = 0; i < m.n(); ++i) coulomb = std::max({coulomb, std::abs(m.body(i).Tc_pos_link), std::abs(m.body(i).Tc_neg_link)});
+    const double end = terms.total.row(last).cwiseAbs().maxCoeff();
+    MatX others = terms.total.cwiseAbs();
+    others(peak.sample, peak.joint) = 0;
+    const double sign = peak.tau < 0 ? -1 : 1, margin = 1e-4 * std::abs(peak.tau);
+    int near_terms = 0;
+    for (const TorqueTerm which : torque_term_order)
+      near_terms += sign * (peak.term_value - terms.term(which)(peak.sample, peak.joint)) < margin;
+    return peak.sample < last && std::abs(peak.tau) > end + coulomb + margin &&
+           std::abs(peak.tau) - others.maxCoeff() > margin && near_terms == 1;  // only the term itself is near
+  };
+  const auto peak_case = [&](bool hidden, const std::string& id, const std::string& robot, const VecX& q0, const VecX& q1,
+                             const VecX& t, const std::string& note) {
+    if (!clear_peak(model(robot), q0, q1, t)) throw std::logic_error("trajectory-torques: " + id + " has no clear peak");
+    b.add(hidden, id, "peak_torque", {{"robot", robot}, {"q0", j(q0)}, {"q1", j(q1)}, {"t", j(t)}}, note);
+  };
+  // The lecture's path with the courseware's clock: the peak moves from G to M q̈ as T shrinks.
+  const std::string call = "jtraj(" + e.from + ", " + e.to + ", t)";
+  b.add(false, path + "-" + seconds(e.duration), "jtraj_seconds",
+        {{"q0", j(from)}, {"q1", j(to)}, {"t", j(VecX(VecX::LinSpaced(11, 0, e.duration)))}},
+        call + " with t = 0 … " + seconds(e.duration) + " in 11 samples: q̇ per second, q̈ per second²");
+  const Trajectory lecture = jtraj(from, to, e.times(e.duration));
+  const Eigen::Index row = lecture.q.rows() * 3 / 10;
+  b.add(false, path + "-" + seconds(e.duration) + "-row" + std::to_string(row + 1), "torque_terms",
+        {{"robot", e.robot}, {"q", j(VecX(lecture.q.row(row).transpose()))}, {"qd", j(VecX(lecture.qd.row(row).transpose()))},
+         {"qdd", j(VecX(lecture.qdd.row(row).transpose()))}},
+        call + " at t = " + seconds(lecture.t(row)) + ": joints 1, 4, 5 and 6 stand still");
+  double takeover = 0;  // visible: the lesson's duration and the longest one at which M q̈ takes over
+  for (const double T : e.durations)
+    if (peak_torque(torque_terms(model(e.robot), jtraj(from, to, e.times(T)))).term == TorqueTerm::inertial)
+      takeover = std::max(takeover, T);
+  for (const double T : e.durations)
+    peak_case(T != e.duration && T != takeover, path + "-" + seconds(T), e.robot, from, to, e.times(T),
+              call + " over " + seconds(T) + " in " + std::to_string(e.samples) + " samples" +
+                  (T == takeover ? ": the longest of the lesson's durations where M q̈ takes over from G" : ""));
+  // Random states and paths, on robots with modified DH frames and a prismatic joint among the hidden.
+  for (const char* robot : {"puma560", "puma560akb", "stanford"}) {
+    const Model& m = model(robot);
+    const bool hidden = std::string(robot) != "puma560";
+    b.add(hidden, std::string(robot) + "-random", "torque_terms",
+          {{"robot", robot}, {"q", j(random_q(r, m))}, {"qd", j(r.vector(m.n(), 2))}, {"qdd", j(r.vector(m.n(), 3))}},
+          "every joint moving, both signs of q̇");
+    const double T = r.uniform(1.2, 3.5);  // never 1 s, where 1/T and 1/T² hide
+    b.add(true, std::string(robot) + "-random", "jtraj_seconds",
+          {{"q0", j(random_q(r, m))}, {"q1", j(random_q(r, m))}, {"t", j(VecX(VecX::LinSpaced(7, 0, T)))}},
+          "T = " + seconds(T));
+    for (int attempt = 0;; ++attempt) {
+      const VecX q0 = random_q(r, m), q1 = random_q(r, m);
+      const VecX t = VecX::LinSpaced(41, 0, r.uniform(0.4, 3));
+      if (!clear_peak(m, q0, q1, t) && attempt < 20) continue;
+      peak_case(true, std::string(robot) + "-random", robot, q0, q1, t, "a random path");
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigned seed) {
@@ -376,6 +469,7 @@ std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigne
   else if (assignment == "lagrange") lagrange(b, r);
   else if (assignment == "statics") statics(b, r);
   else if (assignment == "toolbox-dynamics") toolbox_dynamics(b, r);
+  else if (assignment == "trajectory-torques") trajectory_torques(b, r);
   else throw std::invalid_argument("no case generator for '" + assignment + "'");
   for (int k = 0; k < 2; ++k) {
     b.sets[static_cast<std::size_t>(k)].assignment = assignment;

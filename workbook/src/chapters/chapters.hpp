@@ -15,6 +15,7 @@ Chapter equations_of_motion_chapter(const Numbers& n);
 Chapter lagrange_chapter(const Numbers& n);
 Chapter statics_chapter(const Numbers& n);
 Chapter toolbox_dynamics_chapter(const Numbers& n);
+Chapter trajectory_torques_chapter(const Numbers& n);
 Chapter ethics_chapter(const Numbers& n);
 
 /// Every chapter, in order.

@@ -1,6 +1,8 @@
 // The workbook's chapter on the Lagrangian formulation (Lecture 14).
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/dynamics/planar_rp.hpp"
+#include "dynlab/examples/planar_rp_arm.hpp"
 
 namespace dynlab::workbook {
 
@@ -83,6 +85,31 @@ void coriolis_and_torque(Writer& w, Document& d, const Numbers& n) {
       "Ṁ − 2C is skew-symmetric, and at rest τ = G.");
 }
 
+/// The second mechanism, the planar RP arm: the exercise's rp_* functions, with lib's numbers at
+/// the courseware's example (examples/planar_rp_arm.hpp).
+void rp_arm(Writer& w, Document& d, const Numbers& n) {
+  const examples::PlanarRpArm& e = examples::planar_rp_arm();
+  const PlanarRpParameters& p = e.parameters;
+  const PlanarRpTerms t = planar_rp_dynamics(p, e.q, n.lag_thetad, n.lag_thetadd);
+  w.section("A second mechanism: the RP arm");
+  d.paragraph("A revolute joint θ, then a prismatic joint that slides link 2 along the arm: q = (θ, d), d "
+              "from joint 1's axis to link 2's centre of mass. Only M<sub>11</sub> depends on q, through d, "
+              "and the Christoffel sums of ∂M<sub>11</sub>/∂d = 2m<sub>2</sub>d give C:");
+  d.equations({"k	 = ½ (m<sub>1</sub>l<sub>c1</sub>² + I<sub>1</sub> + I<sub>2</sub> + m<sub>2</sub>d²) θ̇² + "
+               "½ m<sub>2</sub>ḋ²,   u = (m<sub>1</sub>l<sub>c1</sub> + m<sub>2</sub>d) g sin θ",
+               "C	 = [m<sub>2</sub>dḋ, m<sub>2</sub>dθ̇; −m<sub>2</sub>dθ̇, 0],   "
+               "τ<sub>2</sub> = m<sub>2</sub>d̈ − m<sub>2</sub>dθ̇² + m<sub>2</sub>g sin θ"},
+              w.next_eq());
+  d.paragraph("With m<sub>1</sub> = " + par(p.m1) + ", m<sub>2</sub> = " + par(p.m2) + " kg, l<sub>c1</sub> = " +
+              par(p.lc1) + " m, I<sub>1</sub> = " + par(p.I1) + ", I<sub>2</sub> = " + par(p.I2) + " " +
+              units::inertia + " (" + origin(e.provenance) + ") at q = (" + num(e.q(0)) + ", " + par(e.q(1)) +
+              "), q̇ = (" + par(n.lag_thetad(0)) + ", " + par(n.lag_thetad(1)) + "), q̈ = (" + par(n.lag_thetadd(0)) +
+              ", " + par(n.lag_thetadd(1)) + "): M<sub>11</sub> = " + num(t.M(0, 0)) + ", C<sub>21</sub> = " +
+              num(t.C(1, 0)) + ", τ = (" + num(t.tau(0)) + ", " + num(t.tau(1)) +
+              "). <tt>lesson-lagrange --mechanism rp</tt> derives it step by step for any masses, lengths and "
+              "inertias, and checks each against Newton-Euler on the same arm.");
+}
+
 /// The chapter's paper questions (written with its "Check yourself" box).
 void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
   w.paper_question("Show that ∂ℒ/∂θ̇ = M(θ) θ̇ for the two-link arm.",
@@ -103,7 +130,7 @@ Chapter lagrange_chapter(const Numbers& /*n*/) {
            "• Apply the Euler-Lagrange equation and collect M, C and G.",
            "• Compare with the Newton-Euler result."},
           "Theory",
-          {theory, worked_example, coriolis_and_torque, paper_questions},
+          {theory, worked_example, coriolis_and_torque, rp_arm, paper_questions},
           "lagrange",
           {"□ I can write k and u for a two-link arm.",
            "□ I know that both formulations give the same τ."}};
