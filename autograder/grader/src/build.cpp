@@ -260,7 +260,8 @@ std::set<std::string> defined_symbols(const std::string& archive) {
 
 }  // namespace
 
-std::vector<std::string> forbidden_symbols(const std::string& object_file) {
+std::vector<std::string> forbidden_symbols(const std::string& object_file,
+                                           const std::vector<ForbiddenCall>& assignment_calls) {
   static const std::map<std::string, std::string> never_needed = {
       {"system", "runs a shell command"}, {"popen", "runs a shell command"}, {"fork", "starts processes"},
       {"vfork", "starts processes"}, {"clone", "starts processes"}, {"execve", "runs programs"},
@@ -299,6 +300,12 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file) {
     else if (dynamics.count(raw[i]))
       found.push_back(fmt::format("{} is lib's dynamics: implement it yourself (exercises may use "
                                   "lib's model and kinematics only)", shown));
+    else
+      for (const ForbiddenCall& c : assignment_calls)
+        if (shown.rfind(c.function + "(", 0) == 0) {
+          found.push_back(fmt::format("{} {}: this assignment may not call it", shown, c.reason));
+          break;
+        }
   }
   return found;
 }
@@ -458,7 +465,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       }
     }
     stage_start = std::chrono::steady_clock::now();
-    std::vector<std::string> bad = forbidden_symbols(object);
+    std::vector<std::string> bad = forbidden_symbols(object, forbidden_calls(a.name));
     const std::vector<std::string> sections = forbidden_sections(object);
     b.check_seconds += since(stage_start);
     bad.insert(bad.end(), sections.begin(), sections.end());

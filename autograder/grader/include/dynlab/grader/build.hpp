@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/forbidden_calls.hpp"
 
 namespace dynlab::grader {
 
@@ -46,8 +47,11 @@ struct BuildResult {
 BuildResult build_submission(const Assignment& assignment, const std::string& submission_dir,
                              const std::string& work_dir);
 
-/// Undefined symbols of an object file that a submission may not use, with the reason for each.
-std::vector<std::string> forbidden_symbols(const std::string& object_file);
+/// Undefined symbols of an object file that a submission may not use, with the reason for each:
+/// lib's dynamics, calls no exercise needs (system, fork, ...), and the assignment's own
+/// forbidden calls (forbidden_calls.hpp; every overload of each function named).
+std::vector<std::string> forbidden_symbols(const std::string& object_file,
+                                           const std::vector<ForbiddenCall>& assignment_calls = {});
 
 /// The submission's own assembly in gcc's output for it (asm statements, file-reading or
 /// text-building directives), described; empty when there is none.
