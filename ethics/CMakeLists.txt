@@ -27,6 +27,7 @@ target_link_libraries(ethics-reflection PRIVATE dynlab_ethics dynlab_cli dynlab_
 file(GLOB ethics_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(ethics_tests AND DYNLAB_TESTS)
   dynlab_add_tests(ethics_tests SOURCES ${ethics_tests} tests/support.cpp LIBS dynlab_ethics)
-  target_link_libraries(ethics_tests PRIVATE dynlab_html)  # the summary test compares stylesheets
+  # the summary test compares stylesheets; the scenario test works the torque limits out with the examples
+  target_link_libraries(ethics_tests PRIVATE dynlab_html dynlab_examples)
   add_dependencies(ethics_tests ethics-reflection)
 endif()

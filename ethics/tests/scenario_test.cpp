@@ -1,10 +1,14 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <regex>
 #include <set>
 
+#include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/ethics/catalogue.hpp"
 #include "dynlab/ethics/safety.hpp"
+#include "dynlab/examples/statics_sign.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "support.hpp"
 
 using namespace dynlab::ethics;
@@ -105,6 +109,30 @@ TEST_CASE("the data files carry their sources and the values the exercise needs"
   CHECK(c.rubric.criteria.size() == 4);
   CHECK(c.rubric.automatic_max() > 0);
   for (const RubricCriterion& r : c.rubric.criteria) CHECK(r.levels.size() >= 4);
+}
+
+// torque-limits.xml says where its numbers come from in words; lib works the claims out here.
+TEST_CASE("the torque limits are what their sources say", "[scenario][safety]") {
+  const Catalogue& c = catalogue();
+  // The two-link arm: about 1.5 times what holds the lecture's part at full reach with the links.
+  const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
+  const dynlab::Model twolink(dynlab::load_robot("twolink").robot);
+  const dynlab::VecX theta = arm.theta;
+  const dynlab::VecX hold = dynlab::examples::holding_torques(arm).cwiseAbs() + dynlab::gravload(twolink, theta).cwiseAbs();
+  const dynlab::VecX& two_max = c.torque_limits.find("twolink")->tau_max;
+  REQUIRE(two_max.size() == 2);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    INFO("joint " << i + 1 << ": limit " << two_max[i] << ", holding " << hold[i]);
+    CHECK(two_max[i] / hold[i] >= 1.4);
+    CHECK(two_max[i] / hold[i] <= 1.6);
+  }
+  // The Puma: its gravity torques at qn are at most half of each limit.
+  const dynlab::Model puma(dynlab::load_robot("puma560").robot);
+  const dynlab::VecX G = dynlab::gravload(puma, *puma.robot().configuration("qn"));
+  const dynlab::VecX& puma_max = c.torque_limits.find("puma560")->tau_max;
+  REQUIRE(puma_max.size() == G.size());
+  for (Eigen::Index i = 0; i < G.size(); ++i) CHECK(std::abs(G[i]) <= 0.5 * puma_max[i]);
+  CHECK(G.cwiseAbs().maxCoeff() > 10);  // the lecture's 31.6 N·m at joint 2: gravity is there
 }
 
 TEST_CASE("the handover exercise's numbers are lib's", "[scenario][safety]") {
