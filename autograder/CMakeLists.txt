@@ -83,6 +83,15 @@ target_link_libraries(dynlab_grader PUBLIC dynlab::dynlab nlohmann_json::nlohman
 if(TARGET dynlab_render3d)  # DYNLAB_RENDER3D=OFF (no OSMesa): report pictures are 2D side views
   target_link_libraries(dynlab_grader PRIVATE dynlab_render3d)
   target_compile_definitions(dynlab_grader PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=1)
+  # The picture as a grader built without OSMesa compiles it (its one #if), compiled here too, with
+  # the same warnings, so that CI, which has OSMesa, keeps the fallback compiling: one file, not a
+  # second build with DYNLAB_RENDER3D=OFF.
+  add_library(dynlab_grader_without_render3d OBJECT grader/src/robot_picture.cpp)
+  target_include_directories(dynlab_grader_without_render3d PRIVATE grader/include)
+  target_link_libraries(dynlab_grader_without_render3d PRIVATE dynlab::dynlab nlohmann_json::nlohmann_json
+                        dynlab_plot2d dynlab_html fmt::fmt dynlab_warnings)
+  target_compile_definitions(dynlab_grader_without_render3d PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=0)
+  add_dependencies(dynlab_grader dynlab_grader_without_render3d)
 else()
   target_compile_definitions(dynlab_grader PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=0)
 endif()
