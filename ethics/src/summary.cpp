@@ -345,7 +345,7 @@ std::string summary_html(const Catalogue& catalogue, const ClassSummary& summary
          Cell::text(fmt::format("{} of {}", e.report.answered, e.report.questions), "n"),
          Cell::text(std::to_string(e.words), "n"),
          Cell::text(score(e.report.automatic_points(), e.report.automatic_max()), "n"),
-         Cell::text(tied_names)});
+         Cell::text(tied_names, "list")});
   }
   page.table(reflections);
   if (!summary.unreadable.empty()) {

@@ -44,7 +44,11 @@ const std::string& stylesheet() {
       ".key{list-style:none;padding-left:0;margin:.3em 0}.swatch{display:inline-block;width:1.4em;"
       "height:.55em;margin-right:.45em;border-radius:2px;vertical-align:.1em}"
       ".swatch.expected{background:#0072B2}.swatch.yours{background:#CC79A7}\n"
-      "@media (max-width:480px){body{margin:1em auto;padding:0 .6em}th,td{padding:.25em .4em}"
+      // At phone widths a table fits the screen instead of scrolling sideways: smaller type, tight
+      // cells, headers in the body weight (bold DejaVu is wide), whole words kept, except in a
+      // list cell (td.list: names joined by commas), which may break anywhere.
+      "@media (max-width:480px){body{margin:1em auto;padding:0 .6em}table{font-size:.8em}"
+      "th,td{padding:.2em .25em}th{font-weight:normal}td.list{overflow-wrap:anywhere}"
       ".case{padding:.5em .6em}}\n";
   return css;
 }
