@@ -131,7 +131,8 @@ if(autograder_tests AND DYNLAB_TESTS)
                    LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   # The pages test compares stylesheets; the worked-example cases test reads the examples.
-  target_link_libraries(autograder_tests PRIVATE dynlab_html dynlab_examples)
+  # The picture test decodes the report's PNG with Cairo.
+  target_link_libraries(autograder_tests PRIVATE dynlab_html dynlab_examples PkgConfig::CAIRO)
   add_dependencies(autograder_tests grade make-cases exercises samples)
 endif()
 

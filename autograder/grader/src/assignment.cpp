@@ -1,13 +1,15 @@
 #include "dynlab/grader/assignment.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace dynlab::grader {
 
 namespace {
 
-OutputSpec out(const std::string& name, const std::string& symbol, Layout layout, const std::string& equation) {
-  return {name, 1e-6, 1e-6, equation, symbol, layout};
+OutputSpec out(const std::string& name, const std::string& symbol, Layout layout, const std::string& equation,
+               const std::string& unit = "", bool angular = false) {
+  return {name, 1e-6, 1e-6, equation, symbol, layout, unit, angular};
 }
 
 std::vector<Assignment> make() {
@@ -21,17 +23,17 @@ std::vector<Assignment> make() {
         {"parallel_axis", 10, {out("I_A", "ᴬI", Layout::matrix, "ᴬI = ᶜI + m (P_Cᵀ P_C 1 − P_C P_Cᵀ)")}}}},
       {"newton-euler", "newton_euler", "The iterative Newton-Euler formulation", false,
        {{"outward_pass", 10,
-         {out("omega", "ω", Layout::per_link, "ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR ⁱωᵢ + θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
-          out("omega_dot", "ω̇", Layout::per_link, "ⁱ⁺¹ω̇ᵢ₊₁ = ⁱ⁺¹ᵢR ⁱω̇ᵢ + ⁱ⁺¹ᵢR ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ + θ̈ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁"),
-          out("v_dot", "v̇", Layout::per_link, "ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR (ⁱω̇ᵢ × ⁱPᵢ₊₁ + ⁱωᵢ × (ⁱωᵢ × ⁱPᵢ₊₁) + ⁱv̇ᵢ)"),
-          out("v_dot_c", "v̇_C", Layout::per_link, "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_C + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_C) + ⁱ⁺¹v̇ᵢ₊₁"),
-          out("F", "F", Layout::per_link, "ⁱ⁺¹Fᵢ₊₁ = mᵢ₊₁ ⁱ⁺¹v̇_Cᵢ₊₁"),
-          out("N", "N", Layout::per_link, "ⁱ⁺¹Nᵢ₊₁ = ᶜI ⁱ⁺¹ω̇ᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × ᶜI ⁱ⁺¹ωᵢ₊₁")}},
+         {out("omega", "ω", Layout::per_link, "ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR ⁱωᵢ + θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁", "rad/s", true),
+          out("omega_dot", "ω̇", Layout::per_link, "ⁱ⁺¹ω̇ᵢ₊₁ = ⁱ⁺¹ᵢR ⁱω̇ᵢ + ⁱ⁺¹ᵢR ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ + θ̈ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁", "rad/s²", true),
+          out("v_dot", "v̇", Layout::per_link, "ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR (ⁱω̇ᵢ × ⁱPᵢ₊₁ + ⁱωᵢ × (ⁱωᵢ × ⁱPᵢ₊₁) + ⁱv̇ᵢ)", "m/s²"),
+          out("v_dot_c", "v̇_C", Layout::per_link, "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_C + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_C) + ⁱ⁺¹v̇ᵢ₊₁", "m/s²"),
+          out("F", "F", Layout::per_link, "ⁱ⁺¹Fᵢ₊₁ = mᵢ₊₁ ⁱ⁺¹v̇_Cᵢ₊₁", "N"),
+          out("N", "N", Layout::per_link, "ⁱ⁺¹Nᵢ₊₁ = ᶜI ⁱ⁺¹ω̇ᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × ᶜI ⁱ⁺¹ωᵢ₊₁", "N·m", true)}},
         {"inward_pass", 10,
-         {out("f", "f", Layout::per_link, "ⁱfᵢ = ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁ + ⁱFᵢ"),
-          out("n", "n", Layout::per_link, "ⁱnᵢ = ⁱNᵢ + ⁱᵢ₊₁R ⁱ⁺¹nᵢ₊₁ + ⁱP_Cᵢ × ⁱFᵢ + ⁱPᵢ₊₁ × ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁"),
-          out("tau", "τ", Layout::per_joint, "τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}},
-        {"rne", 20, {out("tau", "τ", Layout::per_joint, "outward iterations, then inward iterations, τᵢ = ⁱnᵢᵀ ⁱẐᵢ")}}}},
+         {out("f", "f", Layout::per_link, "ⁱfᵢ = ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁ + ⁱFᵢ", "N"),
+          out("n", "n", Layout::per_link, "ⁱnᵢ = ⁱNᵢ + ⁱᵢ₊₁R ⁱ⁺¹nᵢ₊₁ + ⁱP_Cᵢ × ⁱFᵢ + ⁱPᵢ₊₁ × ⁱᵢ₊₁R ⁱ⁺¹fᵢ₊₁", "N·m", true),
+          out("tau", "τ", Layout::per_joint, "τᵢ = ⁱnᵢᵀ ⁱẐᵢ", "N·m")}},
+        {"rne", 20, {out("tau", "τ", Layout::per_joint, "outward iterations, then inward iterations, τᵢ = ⁱnᵢᵀ ⁱẐᵢ", "N·m")}}}},
       {"equations-of-motion", "equations_of_motion", "The equations of motion from inverse dynamics", true,
        {{"inertia_matrix", 10, {out("M", "M", Layout::matrix, "column j of M(q) = rne(q, 0, e_j) without gravity")}},
         {"gravity_torque", 10, {out("G", "G", Layout::per_joint, "G(q) = rne(q, 0, 0)")}},
@@ -63,6 +65,25 @@ std::vector<Assignment> make() {
 }
 
 }  // namespace
+
+bool within_tolerance(const OutputSpec& spec, double expected, double actual) {
+  return std::abs(actual - expected) <= spec.abs_tol + spec.rel_tol * std::abs(expected);
+}
+
+const OutputSpec* find_output(const Assignment& assignment, const std::string& function, const std::string& output) {
+  for (const FunctionSpec& f : assignment.functions)
+    if (f.name == function)
+      for (const OutputSpec& o : f.outputs)
+        if (o.name == output) return &o;
+  return nullptr;
+}
+
+const OutputSpec* trace_output(const std::string& quantity) {
+  const Assignment& ne = find_assignment("newton-euler");
+  for (const char* function : {"outward_pass", "inward_pass"})
+    if (const OutputSpec* o = find_output(ne, function, quantity)) return o;
+  return nullptr;
+}
 
 const FunctionSpec& Assignment::function(const std::string& function_name) const {
   for (const FunctionSpec& f : functions)

@@ -89,7 +89,7 @@ bool every_sign_flipped(const std::vector<double>& e, const std::vector<double>&
   bool some_nonzero = false;
   for (std::size_t k = 0; k < e.size(); ++k) {
     const double allowed = spec.abs_tol + spec.rel_tol * std::abs(e[k]);
-    if (!(std::abs(a[k] + e[k]) <= allowed)) return false;
+    if (!within_tolerance(spec, e[k], -a[k])) return false;
     some_nonzero = some_nonzero || std::abs(e[k]) > allowed;
   }
   return some_nonzero;
@@ -115,7 +115,7 @@ std::string compare_one(const OutputSpec& spec, const json& expected, const json
     if (std::isinf(a[k]))
       return fmt::format("{}: expected {}, got {} (an infinite value never passes)", name,
                          format_number(e[k], value), a[k] > 0 ? "inf" : "-inf");
-    if (!(std::abs(a[k] - e[k]) <= allowed))
+    if (!within_tolerance(spec, e[k], a[k]))
       return fmt::format("{}: expected {}, got {}{} — error {}, allowed {}", name, format_number(e[k], value),
                          format_number(a[k], value), every_sign_flipped(e, a, spec) ? sign_remark : "",
                          format_number(std::abs(a[k] - e[k]), bound), format_number(allowed, bound));
@@ -129,12 +129,9 @@ const char* const outward_order[] = {"omega", "omega_dot", "v_dot", "v_dot_c", "
 /// (link, quantity), with the lecture equation for it.
 /// *tag gets the diagnosis id of the first wrong value ("first-wrong:trace.v_dot:link-2").
 std::string first_wrong_in_trace(const json& expected, const json& actual, std::string* tag) {
-  const Assignment& ne = find_assignment("newton-euler");
-  const auto spec_of = [&](const std::string& q) -> OutputSpec {
-    for (const char* fn : {"outward_pass", "inward_pass"})
-      for (const OutputSpec& o : ne.function(fn).outputs)
-        if (o.name == q) return o;
-    return {q, 1e-6, 1e-6, "", q, Layout::per_link};
+  const auto spec_of = [](const std::string& q) -> OutputSpec {
+    const OutputSpec* o = trace_output(q);
+    return o ? *o : OutputSpec{q, 1e-6, 1e-6, "", q, Layout::per_link, "", false};
   };
   if (!actual.contains("trace.omega"))
     return "No trace to compare: outward_pass or inward_pass did not run (not done yet, or an exception).";

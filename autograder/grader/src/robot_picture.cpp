@@ -148,6 +148,9 @@ std::string rendered(const Model& model, const VecX& q, const std::optional<Wron
   render3d::RenderOptions options;
   options.width = 480;
   options.height = 360;
+  // Framed on what is drawn (render3d's FitTo::scene framing points: the arm, its frame and the
+  // arrows), not on everything the arm could reach: the arm fills the picture.
+  options.fit = render3d::FitTo::scene;
   static render3d::Renderer renderer;
   return html::image(renderer.render(scene, options).png(), alt_text(w)) + (w ? key(*w, false) : "");
 }

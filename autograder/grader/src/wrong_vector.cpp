@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <map>
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -11,27 +10,6 @@
 namespace dynlab::grader {
 
 namespace {
-
-struct QuantityInfo {
-  const char* unit;
-  bool angular;
-};
-
-/// The units of the trace's quantities (SI, as the harness reports them).
-const std::map<std::string, QuantityInfo>& quantities() {
-  static const std::map<std::string, QuantityInfo> q = {
-      {"omega", {"rad/s", true}}, {"omega_dot", {"rad/s²", true}}, {"v_dot", {"m/s²", false}},
-      {"v_dot_c", {"m/s²", false}}, {"F", {"N", false}},          {"N", {"N·m", true}},
-      {"f", {"N", false}},         {"n", {"N·m", true}}};
-  return q;
-}
-
-std::string symbol_of(const std::string& quantity) {
-  for (const FunctionSpec& f : find_assignment("newton-euler").functions)
-    for (const OutputSpec& o : f.outputs)
-      if (o.name == quantity) return o.symbol;
-  return quantity;
-}
 
 std::optional<Vec3> vector_at(const json& outputs, const std::string& key, int link) {
   if (!outputs.is_object() || !outputs.contains(key)) return std::nullopt;
@@ -55,7 +33,7 @@ int first_wrong_link(const OutputSpec& spec, const json& expected, const json& a
     const auto e = vector_at(json{{"v", expected}}, "v", link), a = vector_at(json{{"v", actual}}, "v", link);
     if (!e || !a) return 0;
     for (int k = 0; k < 3; ++k)
-      if (!(std::abs((*a)[k] - (*e)[k]) <= spec.abs_tol + spec.rel_tol * std::abs((*e)[k]))) return link;
+      if (!within_tolerance(spec, (*e)[k], (*a)[k])) return link;
   }
   return 0;
 }
@@ -76,11 +54,8 @@ int link_of(const CaseResult& c, const std::string& tag, const std::string& quan
   if (!c.expected.is_object() || !c.expected.contains(quantity) || !c.actual.is_object() ||
       !c.actual.contains(quantity))
     return 0;
-  for (const FunctionSpec& f : find_assignment("newton-euler").functions)
-    if (f.name == c.function)
-      for (const OutputSpec& o : f.outputs)
-        if (o.name == quantity) return first_wrong_link(o, c.expected[quantity], c.actual[quantity]);
-  return 0;
+  const OutputSpec* spec = find_output(find_assignment("newton-euler"), c.function, quantity);
+  return spec ? first_wrong_link(*spec, c.expected[quantity], c.actual[quantity]) : 0;
 }
 
 }  // namespace
@@ -92,10 +67,11 @@ std::optional<WrongVector> first_wrong_vector(const CaseResult& c) {
     std::string quantity = tag.substr(tag.find(':') + 1);
     quantity = quantity.substr(0, quantity.find(':'));
     if (quantity.rfind("trace.", 0) == 0) quantity = quantity.substr(6);
+    // The assignment's spec names the quantity's symbol, unit and kind: one vector per link.
+    const OutputSpec* spec = trace_output(quantity);
+    if (!spec || spec->layout != Layout::per_link) continue;
     WrongVector w;
     w.quantity = quantity;
-    const auto info = quantities().find(w.quantity);
-    if (info == quantities().end()) continue;
     std::string key;
     w.link = link_of(c, tag, quantity, &key);
     if (w.link < 1) continue;
@@ -104,9 +80,9 @@ std::optional<WrongVector> first_wrong_vector(const CaseResult& c) {
     if (!e || !a) continue;
     w.expected = *e;
     w.actual = *a;
-    w.symbol = symbol_of(w.quantity);
-    w.unit = info->second.unit;
-    w.angular = info->second.angular;
+    w.symbol = spec->symbol;
+    w.unit = spec->unit;
+    w.angular = spec->angular;
     return w;
   }
   return std::nullopt;

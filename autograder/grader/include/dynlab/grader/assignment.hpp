@@ -24,7 +24,13 @@ struct OutputSpec {
   std::string equation;  ///< the lecture equation, for feedback
   std::string symbol;    ///< the lecture's symbol ("v̇", "τ"), for feedback
   Layout layout = Layout::matrix;
+  std::string unit;      ///< SI, as the harness reports it ("m/s²", "N·m"); empty where none is given
+  bool angular = false;  ///< a rate of turning or a moment (drawn as a double-headed arrow)
 };
+
+/// The one tolerance test of the grader: |actual - expected| <= abs_tol + rel_tol |expected|
+/// (false for NaN).
+bool within_tolerance(const OutputSpec& spec, double expected, double actual);
 
 struct FunctionSpec {
   std::string name;      ///< the harness adapter and the student's function
@@ -45,5 +51,12 @@ struct Assignment {
 const std::vector<Assignment>& assignments();
 /// Throws std::invalid_argument listing the known names.
 const Assignment& find_assignment(const std::string& name);
+
+/// The spec of one output of one function of an assignment; null when there is none.
+const OutputSpec* find_output(const Assignment& assignment, const std::string& function, const std::string& output);
+
+/// The spec of a Newton-Euler trace quantity ("v_dot", "n"): the output of outward_pass or
+/// inward_pass that rne's trace reports link by link; null for another name.
+const OutputSpec* trace_output(const std::string& quantity);
 
 }  // namespace dynlab::grader
