@@ -2,12 +2,16 @@
 // submission is recognised by its own sentence, once, and by no other variant's; the model
 // answer's outputs never match a variant; a sample with several mistakes at once gets no wrong
 // single-mistake claim. Each assignment's variants are built once for the whole test binary, and
-// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time.
+// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time; the
+// same builds, graded with the unpacked student bundle's cases and known mistakes' outputs, get
+// the course grader's diagnosis (every mistake of every assignment, at the cost of a grading).
 // Every assignment keeps variants; the named mistakes (gravity sign, missing centripetal
 // term, R for Rᵀ, COM in the wrong frame, degrees, motor inertia, J for Jᵀ) are among them.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -54,20 +58,59 @@ std::vector<std::pair<const Assignment*, std::vector<Fingerprint>>> with_variant
   return out;
 }
 
-/// Every case's details, one after another, of submission graded on the visible cases. prebuilt:
-/// the submission's build when the cache already made it (a known variant), so it is built once.
-std::string graded_details(const Assignment& a, const std::string& submission,
-                           const BuildResult* prebuilt = nullptr) {
+/// submission graded on `visible` with the known mistakes of `cache`. prebuilt: the submission's
+/// build when the cache already made it (a known variant), so it is built once.
+GradeResult graded(const Assignment& a, const std::string& submission, const CaseSet& visible,
+                   FingerprintCache& cache, const BuildResult* prebuilt) {
   GradeOptions options;
   options.limits = test_limits();
-  options.fingerprints = &shared_cache(a);
+  options.fingerprints = &cache;
   options.prebuilt = prebuilt;
-  const GradeResult g = grade_submission(a, submission, {case_set(a, "visible")}, options);
+  GradeResult g = grade_submission(a, submission, {visible}, options);
   INFO(g.build.stage << ": " << g.build.message);
   REQUIRE(g.build.ok);
+  return g;
+}
+
+std::string details_of(const GradeResult& g) {
   std::string all;
   for (const CaseResult& r : g.cases) all += r.details;
   return all;
+}
+
+/// Every case's details, one after another, of submission graded on the visible cases.
+std::string graded_details(const Assignment& a, const std::string& submission,
+                           const BuildResult* prebuilt = nullptr) {
+  return details_of(graded(a, submission, case_set(a, "visible"), shared_cache(a), prebuilt));
+}
+
+/// The diagnosis of a grading: each case's id and tags (mistake:..., first-wrong:...) and every
+/// "Likely mistake" sentence, in order.
+std::vector<std::string> diagnosis(const GradeResult& g) {
+  std::vector<std::string> out;
+  for (const CaseResult& r : g.cases) {
+    std::string line = r.function + " " + r.id + ":";
+    for (const std::string& tag : r.tags) line += " " + tag;
+    out.push_back(line);
+    for (auto at = r.details.find("Likely mistake: "); at != std::string::npos;
+         at = r.details.find("Likely mistake: ", at + 1))
+      out.push_back(r.details.substr(at, r.details.find('\n', at) - at));
+  }
+  return out;
+}
+
+/// The student bundle's share/dynlab (its visible cases and the known mistakes' outputs on them),
+/// unpacked once for the test binary from build/dynlab-student.tar.gz.
+std::string unpacked_bundle_share() {
+  static const ScratchDir dir("dynlab-bundle-share");  // removed when the test binary ends
+  static const std::string share = [] {
+    const std::string members = "dynlab-student/build/share/dynlab/cases dynlab-student/build/share/dynlab/variant-outputs";
+    const std::string command =
+        "tar -xzf " + std::string(DYNLAB_BINARY_DIR) + "/dynlab-student.tar.gz -C " + dir.path + " " + members;
+    REQUIRE(std::system(command.c_str()) == 0);
+    return dir.path + "/dynlab-student/build/share/dynlab";
+  }();
+  return share;
 }
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
@@ -118,13 +161,46 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
         const BuildResult* built = shared_cache(*a).build_of(f.name);
         REQUIRE(built);
         REQUIRE(built->ok);
-        const std::string details = graded_details(*a, f.name, built);
+        const GradeResult course = graded(*a, f.name, case_set(*a, "visible"), shared_cache(*a), built);
+        const std::string details = details_of(course);
         INFO(details);
         CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
         for (const Fingerprint& other : variants)
           if (other.name != f.name) CHECK(details.find(other.message) == std::string::npos);
       }
     }
+  }
+  SECTION("each variant graded with the unpacked student bundle's data gets the course grader's diagnosis") {
+    // The same build of each variant graded twice: by the course grader (the variants' changes,
+    // built and run) and as the bundle's grader does, from the bundle's visible cases and the
+    // known mistakes' outputs it ships (no change, no solution). Both must name the same mistakes
+    // on the same cases with the same sentences. The bundle's grader binary itself is tried on
+    // statics' mistakes in student_bundle_test.cpp.
+    const std::string share = unpacked_bundle_share();
+    std::size_t graded_variants = 0;
+    for (const auto& [a, variants] : with_variants()) {
+      INFO(a->name);
+      const std::string file = share + "/variant-outputs/" + a->name + ".json";
+      const json shipped = json::parse(dynlab::read_file(file));
+      for (const Fingerprint& f : variants) CHECK(shipped.at("messages").value(f.name, "") == f.message);
+      FingerprintCache bundle(*a, test_limits());
+      bundle.load(file);
+      const CaseSet bundle_visible = read_cases(share + "/cases/" + a->name + "/visible.xml");
+      for (const Fingerprint& f : variants) {
+        INFO(f.name);
+        const BuildResult* built = shared_cache(*a).build_of(f.name);
+        REQUIRE(built);
+        const std::vector<std::string> course =
+            diagnosis(graded(*a, f.name, case_set(*a, "visible"), shared_cache(*a), built));
+        const std::vector<std::string> local = diagnosis(graded(*a, f.name, bundle_visible, bundle, built));
+        CHECK(local == course);
+        CHECK(std::count_if(course.begin(), course.end(), [&](const std::string& line) {
+                return line.find("mistake:" + f.name) != std::string::npos;
+              }) >= 1);
+        ++graded_variants;
+      }
+    }
+    CHECK(graded_variants >= 37);  // every known mistake of every assignment
   }
   SECTION("the model answer's outputs match no variant on any case") {
     // What add_likely_mistakes would ask of a failed case, asked of every case with the model

@@ -181,6 +181,9 @@ TEST_CASE("the bundled grader grades the unpacked stubs as not done yet", "[auto
   CHECK_THAT(j["tests"][0]["output"].get<std::string>(), Catch::Contains("not done yet"));
 }
 
+// The bundle's own grader binary, from the README's command, on statics' mistakes. Every known
+// mistake of every assignment is graded with the unpacked bundle's data, on the variants' one
+// build, in fingerprints_test.cpp.
 TEST_CASE("a known mistake graded from the unpacked bundle gets the course grader's diagnosis",
           "[autograder][bundle]") {
   const Unpacked u("mistakes");
