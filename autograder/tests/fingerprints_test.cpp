@@ -185,8 +185,9 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     }
   }
   SECTION("each variant graded with the unpacked student bundle's data gets the course grader's diagnosis") {
-    // The same build of each variant graded twice: by the course grader (the variants' changes,
-    // built and run) and as the bundle's grader does, from the bundle's visible cases and the
+    // The same build of each variant graded twice: by the course grader (with the outputs its
+    // setup stored: the variants built and run by grade --write-variant-outputs) and as the
+    // bundle's grader does, from the bundle's visible cases and the
     // known mistakes' outputs it ships (no change, no solution). Both must name the same mistakes
     // on the same cases with the same sentences. The bundle's grader binary itself is tried on
     // statics' mistakes in student_bundle_test.cpp.

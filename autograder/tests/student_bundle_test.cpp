@@ -92,6 +92,7 @@ TEST_CASE("the student bundle has exercises, visible cases, the grader and the s
                            "dynlab-student/build/share/dynlab/ethics/scenarios/handover.xml",
                            "dynlab-student/build/share/dynlab/ethics/data/rubric.xml",
                            "dynlab-student/build/share/dynlab/variant-outputs/statics.json",
+                           "dynlab-student/build/share/dynlab/forbidden-calls.txt",
                            "dynlab-student/exercises/newton-euler/newton_euler.cpp",
                            "dynlab-student/exercises/newton-euler/newton_euler.hpp",
                            "dynlab-student/build/share/dynlab/cases/newton-euler/visible.xml",
