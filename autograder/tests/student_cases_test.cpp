@@ -38,7 +38,7 @@ std::vector<CaseSet> statics_cases_of(const std::string& id) {
 const Case& worked_example(const std::vector<CaseSet>& sets) {
   for (const CaseSet& set : sets)
     for (const Case& c : set.cases)
-      if (c.function == "two_link_tip_torques" && c.id == "lecture-10kg-at-zero") return c;
+      if (c.function == "two_link_tip_torques" && c.id == "student-example") return c;
   FAIL("no worked-example case");
   throw std::logic_error("unreachable");
 }
@@ -65,6 +65,9 @@ TEST_CASE("a student's cases carry their variant and differ from another student
   const Case& ca = worked_example(a);
   CHECK(ca.inputs["l1"].get<double>() == arm_a.l1);
   CHECK(ca.inputs["l2"].get<double>() == arm_a.l2);
+  // Its note names whose numbers they are: the student's, not "the lecture's".
+  CHECK(ca.note.find("the lecture's") == std::string::npos);
+  CHECK(ca.note.find("s1111111") != std::string::npos);
   // The reference comes from the model answer's harness; lib's planar_2r_statics agrees.
   const VecX expected = vector_from_json<VecX>(ca.expected["tau"], "tau");
   REQUIRE(expected.size() == 2);
@@ -110,8 +113,8 @@ TEST_CASE("a submission hard-coding one student's expected outputs fails under a
   REQUIRE(build.ok);
   const GradeResult under_a = graded((fs::path(dir.path) / "submission").string(), a, build);
   const GradeResult under_b = graded((fs::path(dir.path) / "submission").string(), b, build);
-  CHECK(result_of(under_a, "lecture-10kg-at-zero", "two_link_tip_torques").passed);
-  CHECK_FALSE(result_of(under_b, "lecture-10kg-at-zero", "two_link_tip_torques").passed);
+  CHECK(result_of(under_a, "student-example", "two_link_tip_torques").passed);
+  CHECK_FALSE(result_of(under_b, "student-example", "two_link_tip_torques").passed);
   CHECK(under_b.score < under_b.max_score);
 }
 

@@ -38,7 +38,7 @@ std::vector<Assignment> make() {
        {{"inertia_matrix", 10, {out("M", "M", Layout::matrix, "column j of M(q) = rne(q, 0, e_j) without gravity")}},
         {"gravity_torque", 10, {out("G", "G", Layout::per_joint, "G(q) = rne(q, 0, 0)")}},
         {"velocity_torque", 10, {out("Cqd", "C q̇", Layout::per_joint, "C(q, q̇) q̇ = rne(q, q̇, 0) without gravity")}}}},
-      {"lagrange", "lagrange", "The Lagrangian formulation of the two-link arm", false,
+      {"lagrange", "lagrange", "The Lagrangian formulation of the two-link and RP arms", false,
        {{"two_link_inertia", 10, {out("M", "M", Layout::matrix, "k = ½ θ̇ᵀ M(θ) θ̇")}},
         {"two_link_gravity", 10, {out("G", "G", Layout::per_joint, "G = ∂u/∂θ")}},
         {"two_link_kinetic_energy", 10, {out("k", "k", Layout::scalar, "k = Σ ½ m v_Cᵀ v_C + ½ ωᵀ I ω")}},

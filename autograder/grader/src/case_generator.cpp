@@ -24,6 +24,13 @@ namespace dynlab::grader {
 
 namespace {
 
+/// Whose worked example a case note names: the lecture's, or the selected student's variant of it
+/// (select_examples), so that a student's cases do not call their numbers the lecture's.
+std::string whose_example() {
+  const std::string& id = examples::selected_examples().student;
+  return id.empty() ? "the lecture's" : "student " + id + "'s";
+}
+
 /// A portable random stream: the same numbers with every standard library.
 class Random {
  public:
@@ -305,9 +312,10 @@ void lagrange(Builder& b, Random& r) {
 
 void statics(Builder& b, Random& r) {
   const examples::StaticsArm& arm = examples::statics_arm();
-  b.add(false, "lecture-10kg-at-zero", "two_link_tip_torques",
+  const bool lecture = examples::selected_examples().student.empty();
+  b.add(false, lecture ? "lecture-10kg-at-zero" : "student-example", "two_link_tip_torques",
         {{"l1", arm.l1}, {"l2", arm.l2}, {"theta", j(VecX(arm.theta))}, {"F_tip", j(VecX(arm.tip_force()))}},
-        "the lecture's example (dynlab/examples): τ = [" + format_row(arm.torques(), NumberStyle::shortest(), ", ") + "]", 2);
+        whose_example() + " example (dynlab/examples): τ = [" + format_row(arm.torques(), NumberStyle::shortest(), ", ") + "]", 2);
   for (int k = 0; k < 3; ++k)
     b.add(k >= 1, fmt::format("random-{}", k + 1), "two_link_tip_torques",
           {{"l1", r.uniform(0.2, 2)}, {"l2", r.uniform(0.2, 2)}, {"theta", {r.uniform(-M_PI, M_PI), r.uniform(-M_PI, M_PI)}},
@@ -353,15 +361,15 @@ void toolbox_dynamics(Builder& b, Random& r) {
     b.add(true, std::string(robot) + "-random", "friction_torque",
           {{"robot", robot}, {"qd", j(r.vector(model(robot).n(), 3))}});
   // The payload: the lecture's, then others.
-  b.add(false, tb.robot + "-lecture", "payload",
-        {{"robot", tb.robot}, {"m", tb.payload_mass}, {"p", j(VecX(tb.payload_offset))}}, "the lecture's p560." + payload_call);
+  b.add(false, tb.robot + (examples::selected_examples().student.empty() ? "-lecture" : "-student"), "payload",
+        {{"robot", tb.robot}, {"m", tb.payload_mass}, {"p", j(VecX(tb.payload_offset))}}, whose_example() + " p560." + payload_call);
   for (const char* robot : {"puma560", "stanford"})
     b.add(true, std::string(robot) + "-random", "payload",
           {{"robot", robot}, {"m", r.uniform(0.5, 10)}, {"p", j(r.vector(3, 0.2))}});
   // Wb before and after the payload.
   b.add(false, pose, "base_wrench_at_rest", {{"robot", tb.robot}, {"q", q_tb}}, "Wb before the payload");
   b.add(false, pose + "-payload", "base_wrench_at_rest", {{"robot", tb.robot}, {"q", q_tb}, {"payload_m", tb.payload_mass}, {"payload_p", j(VecX(tb.payload_offset))}},
-        "the lecture's [Q, Wb] = p560.rne(" + tb.configuration + ", qz, qz), after p560." + payload_call);
+        whose_example() + " [Q, Wb] = p560.rne(" + tb.configuration + ", qz, qz), after p560." + payload_call);
   b.add(true, "puma560-random", "base_wrench_at_rest", {{"robot", "puma560"}, {"q", j(random_q(r, puma))}});
   b.add(true, "puma560-random-payload", "base_wrench_at_rest",
         {{"robot", "puma560"}, {"q", j(random_q(r, puma))}, {"payload_m", r.uniform(0.5, 10)}, {"payload_p", j(r.vector(3, 0.2))}});
