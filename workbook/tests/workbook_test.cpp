@@ -614,10 +614,10 @@ TEST_CASE("Appendix A prints the Puma's parameters with the toolbox's digits", "
   CHECK(flat.find("qs=(") != std::string::npos);
 }
 
-TEST_CASE("both editions write one unit style: N·m and rad/s²", "[workbook][content][units]") {
+TEST_CASE("both editions write one unit style: N·m, kg·m² and rad/s²", "[workbook][content][units]") {
   // pdftotext of the rendered pages: the old spellings are not on any page. (Subscripts lose
   // their level in the text layer, so l₁ cannot be told from l1 here; the lessons' test checks it.)
-  const std::regex old_forms("\\bN m\\b|\\bNm\\b|rad/s\\^2|rad/s2\\b");
+  const std::regex old_forms("\\bN m\\b|\\bNm\\b|rad/s\\^2|rad/s2\\b|\\bkg m");
   for (const std::string* text : {&built().student_text, &built().instructor_text}) {
     std::smatch m;
     const bool found = std::regex_search(*text, m, old_forms);

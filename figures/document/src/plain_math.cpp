@@ -33,6 +33,18 @@ std::size_t utf8_length(char c) {
   return u < 0x80 ? 1 : u < 0xE0 ? 2 : u < 0xF0 ? 3 : 4;
 }
 
+
+/// ch, at plain[i], is ² or ³ with no other superscript character right before or after it.
+bool lone_square_or_cube(const std::string& plain, std::size_t i, const std::string& ch) {
+  if (ch != "²" && ch != "³") return false;
+  const std::size_t next = i + ch.size();
+  if (next < plain.size() && superscripts().count(plain.substr(next, utf8_length(plain[next])))) return false;
+  if (i == 0) return true;
+  std::size_t prev = i - 1;  // back to the lead byte of the character before
+  while (prev > 0 && (static_cast<unsigned char>(plain[prev]) & 0xC0) == 0x80) --prev;
+  return superscripts().count(plain.substr(prev, i - prev)) == 0;
+}
+
 }  // namespace
 
 std::string plain_math_markup(const std::string& plain) {
@@ -47,6 +59,15 @@ std::string plain_math_markup(const std::string& plain) {
   };
   for (std::size_t i = 0; i < plain.size();) {
     const std::string ch = plain.substr(i, utf8_length(plain[i]));
+    if (lone_square_or_cube(plain, i, ch)) {
+      // A lone ² or ³ (rad/s², d²q, G²Jm) keeps its own glyph: the ink is the same, and the text
+      // layer keeps "rad/s²" instead of "rad/s2" (the unit style the pages are checked for).
+      set(text);
+      out += ch;
+      i += ch.size();
+      after_sup = false;
+      continue;
+    }
     if (const auto s = superscripts().find(ch); s != superscripts().end()) {
       set(sup);
       out += s->second;

@@ -278,4 +278,7 @@ TEST_CASE("the plain notation's underscores become subscripts", "[document][math
   CHECK(plain_math_markup("a < b & c") == "a &lt; b &amp; c");
   CHECK(plain_math_markup("ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR") ==
         "<sup>i+1</sup>ω<sub>i+1</sub> = <sup>i+1</sup><sub>i</sub>R");
+  // A lone ² or ³ keeps its glyph (the text layer reads "rad/s²"); in a run it is a script.
+  CHECK(plain_math_markup("q̈ = d²q/ds² · 1/T² (rad/s²)") == "q̈ = d²q/ds² · 1/T² (rad/s²)");
+  CHECK(plain_math_markup("x⁻² + y³ᵀ") == "x<sup>−2</sup> + y<sup>3T</sup>");
 }

@@ -1,5 +1,6 @@
 // The workbook's chapter on inertia tensors (Lecture 14).
 #include "chapters.hpp"
+#include "../units.hpp"
 
 namespace dynlab::workbook {
 
@@ -37,7 +38,7 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
               ", as in the lesson); lib's <tt>solid_box</tt> gives the tensor "
               "about its centre:");
   d.math_row({MathItem::t("<sup>C</sup>I = "), MathItem::m(matrix_cells(n.box.I_com, 5)),
-              MathItem::t(" kg m²")});
+              MathItem::t(" " + units::inertia)});
   w.figure(f, "box-inertia", 0.6);
 }
 
@@ -46,7 +47,7 @@ void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
   w.paper_question("Show that I<sub>xx</sub> of a box with sides a, b, c is m (b² + c²)/12.",
                    "∭ (y² + z²) ρ dV over the box: ρ a c b³/12 + ρ a b c³/12 = m (b² + c²)/12. For "
                    "the example: " +
-                       num(n.box.I_com(0, 0), 5) + " kg m².",
+                       num(n.box.I_com(0, 0), 5) + " " + units::inertia + ".",
                    5);
   w.paper_question(
       "Why are the products of inertia of the box zero in its centre frame?",
