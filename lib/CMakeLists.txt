@@ -64,18 +64,22 @@ foreach(layer support model kinematics dynamics)
 endforeach()
 set_target_properties(dynlab_location PROPERTIES EXPORT_NAME location)
 
-file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
-# The students' variant ranges are data (data/student-variants.xml), embedded as text so that every
-# room reads the same file without finding it at run time; CMake re-configures when it changes.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/student-variants.xml)
-file(READ data/student-variants.xml DYNLAB_VARIANT_RANGES_TEXT)
-set(DYNLAB_VARIANT_RANGES_FILE lib/data/student-variants.xml)
-configure_file(src/examples/variant_ranges_data.cpp.in variant_ranges_data.cpp @ONLY)
-add_library(dynlab_examples STATIC ${examples_sources} ${CMAKE_CURRENT_BINARY_DIR}/variant_ranges_data.cpp)
-# The keyed PRF of the students' variants is HMAC-SHA256 from OpenSSL's libcrypto (libssl-dev):
-# well kept, in every distribution, and no cryptography of ours.
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE OpenSSL::Crypto fmt::fmt dynlab_warnings)
+# The course content is for the rooms: lib alone (-DDYNLAB_ROOMS=lib, the installed package) builds
+# the mathematics only and needs no OpenSSL (scripts/check-package configures it without pkg-config).
+if(NOT DYNLAB_ROOMS STREQUAL "lib")
+  file(GLOB examples_sources CONFIGURE_DEPENDS src/examples/*.cpp)
+  # The students' variant ranges are data (data/student-variants.xml), embedded as text so that every
+  # room reads the same file without finding it at run time; CMake re-configures when it changes.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/student-variants.xml)
+  file(READ data/student-variants.xml DYNLAB_VARIANT_RANGES_TEXT)
+  set(DYNLAB_VARIANT_RANGES_FILE lib/data/student-variants.xml)
+  configure_file(src/examples/variant_ranges_data.cpp.in variant_ranges_data.cpp @ONLY)
+  add_library(dynlab_examples STATIC ${examples_sources} ${CMAKE_CURRENT_BINARY_DIR}/variant_ranges_data.cpp)
+  # The keyed PRF of the students' variants is HMAC-SHA256 from OpenSSL's libcrypto (libssl-dev):
+  # well kept, in every distribution, and no cryptography of ours.
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE OpenSSL::Crypto fmt::fmt dynlab_warnings)
+endif()
 
 foreach(layer model kinematics dynamics)
   target_precompile_headers(dynlab_${layer} PRIVATE <Eigen/Dense> <string> <vector>)
@@ -96,7 +100,7 @@ endif()
 
 foreach(layer model kinematics dynamics examples)
   file(GLOB tests CONFIGURE_DEPENDS tests/${layer}/*_test.cpp)
-  if(tests AND DYNLAB_TESTS)
+  if(tests AND DYNLAB_TESTS AND TARGET dynlab_${layer})
     dynlab_add_tests(${layer}_tests SOURCES ${tests} tests/support/test_support.cpp
                      LIBS dynlab_${layer})
     target_include_directories(${layer}_tests PRIVATE tests/support)
