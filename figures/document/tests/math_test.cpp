@@ -179,7 +179,7 @@ TEST_CASE("lim has its limit under it, not as a subscript", "[document][math]") 
   CHECK(slim.w > typeset_math(d, "slim").w + 0.9 * limit.w);
 }
 
-TEST_CASE("a relation sign written &lt; keeps the rest of the equation, words set upright",
+TEST_CASE("a relation sign written as an escaped less-than keeps the rest of the equation, words set upright",
           "[document][math]") {
   auto out = dynlab::document::PdfOutput::discard();
   Document d(out.surface(), PageStyle{}, true);

@@ -43,6 +43,9 @@ const std::vector<Allowed> allowed = {
     {"lib/src/model/diagnostics.cpp", "", "diagnostics quote the offending number as typed (%g)"},
     {"lib/src/dynamics/inertia_tensor.cpp", "", "error messages name the failing value (%g)"},
     {"bench/", "", "the benchmark's own timing table, not courseware output"},
+    {"lib/src/examples/variant_check.cpp", "cond(M) = {:.4g}", "error messages name the failing value (%g)"},
+    {"lib/src/examples/student_variant.cpp", "strtod(fmt::format(\"{:.9g}\"",
+     "a variant's grid value rounded to 9 digits so it reads as its decimal; not printed"},
 };
 
 // fmt: {:.4f} {:>10.4f} {:g} {:.{}f} {:+.4f}; printf: %.4f %g %8.2e %.*f; iostream manipulators.
