@@ -24,6 +24,9 @@ namespace dynlab::grader {
 
 namespace {
 
+/// g of the random planar arms' cases: lib's default gravity (Robot::gravity), not a copy of its value.
+double standard_g() { return Robot().gravity.norm(); }
+
 /// Whose worked example a case note names: the lecture's, or the selected student's variant of it
 /// (select_examples), so that a student's cases do not call their numbers the lecture's.
 std::string whose_example() {
@@ -258,7 +261,7 @@ void lagrange_in_full(Builder& b, Random& r, const json& twolink) {
         {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}, {"theta_ddot", {0.5, 1.0}}}, "mdl_twolink");
   for (int k = 0; k < 3; ++k) {
     const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.3, 1.5), r.uniform(0.1, 0.5), r.uniform(0.1, 0.5),
-                    r.uniform(0, 0.3), r.uniform(0, 0.3), 9.81};
+                    r.uniform(0, 0.3), r.uniform(0, 0.3), standard_g()};
     const json theta = {r.uniform(-M_PI, M_PI), r.uniform(0.3, 2.8) * (k % 2 ? -1 : 1)};  // |s₂| well away from 0
     const json theta_dot = {r.uniform(0.5, 2), -r.uniform(0.5, 2) / 3};  // θ̇₁ + θ̇₂ ≠ 0
     const std::string id = fmt::format("random-{}", k + 1);
@@ -274,7 +277,7 @@ void lagrange_in_full(Builder& b, Random& r, const json& twolink) {
 /// case so that theirs stay as they were. No case has d = 0 or θ̇ = 0, where C loses its terms.
 void lagrange_rp(Builder& b, Random& r) {
   for (int k = 0; k < 4; ++k) {
-    const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.1, 0.6), r.uniform(0, 0.3), r.uniform(0, 0.3), 9.81};
+    const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.1, 0.6), r.uniform(0, 0.3), r.uniform(0, 0.3), standard_g()};
     const json q = {r.uniform(-M_PI, M_PI), r.uniform(0.2, 1.5)};
     const json q_dot = {r.uniform(0.5, 2) * (k % 2 ? -1 : 1), r.uniform(-1, 1)};
     const std::string id = fmt::format("rp-random-{}", k + 1);
@@ -298,7 +301,7 @@ void lagrange(Builder& b, Random& r) {
   }
   for (int k = 0; k < 3; ++k) {
     const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.3, 1.5), r.uniform(0.1, 0.5), r.uniform(0.1, 0.5),
-                    r.uniform(0, 0.3), r.uniform(0, 0.3), 9.81};
+                    r.uniform(0, 0.3), r.uniform(0, 0.3), standard_g()};
     const json theta = {r.uniform(-M_PI, M_PI), r.uniform(-M_PI, M_PI)};
     const std::string id = fmt::format("random-{}", k + 1);
     b.add(k >= 1, id, "two_link_inertia", {{"parameters", p}, {"theta", theta}}, "unequal links with inertia");
