@@ -1,6 +1,10 @@
 // The dynlab calculator end to end: the lecture's toolbox session, the JSON contract, and every
 // kind of bad input giving one line and exit code 2.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -142,4 +146,20 @@ TEST_CASE("bad input: one line, exit code 2", "[dynlab][errors]") {
   const auto help = run("dynlab", "rne --help");
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("--base-wrench"));
+}
+
+TEST_CASE("a malformed model file is named FILE:LINE:COLUMN with one error:, exit code 2", "[dynlab][errors]") {
+  char name[] = "/tmp/dynlab-malformed-XXXXXX.xml";
+  const int fd = mkstemps(name, 4);
+  REQUIRE(fd >= 0);
+  const std::string text = "<robot name=\"x\">\n<link\n";
+  REQUIRE(write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()));
+  close(fd);
+  const auto r = run("dynlab", std::string("rne --robot ") + name);
+  std::remove(name);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::StartsWith(std::string("dynlab: ") + name + ":2:"));
+  const auto first = r.err.find("error:");
+  REQUIRE(first != std::string::npos);
+  CHECK(r.err.find("error:", first + 1) == std::string::npos);  // once, not "error: FILE:L:C: error:"
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -214,23 +215,55 @@ MatX joint_matrix_file(const Model& model, const std::string& path, const std::s
   return m;
 }
 
+namespace {
+
+/// True when `message` already reads as a compiler-style diagnostic, "FILE:LINE:COLUMN: error: …"
+/// (the XML readers' errors), which must not get a second "error:".
+bool is_located_diagnostic(const std::string& message) {
+  const std::size_t error = message.find(": error: ");
+  if (error == std::string::npos || error == 0) return false;
+  const std::size_t column = message.rfind(':', error - 1);
+  if (column == std::string::npos || column == 0) return false;
+  const std::size_t line = message.rfind(':', column - 1);
+  const auto digits = [&](std::size_t from, std::size_t to) {
+    return to > from && std::all_of(message.begin() + static_cast<std::ptrdiff_t>(from),
+                                    message.begin() + static_cast<std::ptrdiff_t>(to),
+                                    [](char c) { return c >= '0' && c <= '9'; });
+  };
+  return line != std::string::npos && digits(line + 1, column) && digits(column + 1, error);
+}
+
+}  // namespace
+
+std::string error_line(const std::string& program, const std::string& message) {
+  return program + (is_located_diagnostic(message) ? ": " : ": error: ") + message;
+}
+
+namespace {
+
+void report_error(const std::string& program, const std::string& message) {
+  std::cerr << error_line(program, message) << "\n";
+}
+
+}  // namespace
+
 int guarded(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    report_error(program, e.what());
     return 2;
   } catch (const ModelError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    report_error(program, e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    report_error(program, e.what());
     return 2;
   } catch (const WriteRefused& e) {  // a link, a FIFO, a read-only file ... named as the output
-    std::cerr << program << ": error: " << e.what() << "\n";
+    report_error(program, e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    report_error(program, e.what());
     return 1;
   }
 }

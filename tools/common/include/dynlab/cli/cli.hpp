@@ -47,8 +47,12 @@ VecX fixed_vector(const std::string& text, int size, const std::string& what);
 /// line, '#' comments) or a JSON file whose "result" (or "q") is an array of rows.
 MatX joint_matrix_file(const Model& model, const std::string& path, const std::string& what);
 
+/// The line an error prints: "PROGRAM: error: MESSAGE", or "PROGRAM: FILE:L:C: error: …" when the
+/// message is already a located diagnostic (the XML readers'), so that it says "error:" once.
+std::string error_line(const std::string& program, const std::string& message);
+
 /// Runs body() with the executable's error policy: UsageError, ModelError, std::invalid_argument
-/// and WriteRefused (an output that is not ours to replace) print "<program>: error: <message>"
+/// and WriteRefused (an output that is not ours to replace) print error_line(program, message)
 /// and give 2; other exceptions 1.
 int guarded(const std::string& program, const std::function<int()>& body);
 
