@@ -13,7 +13,8 @@ endif()
 # and are laid out with the presentation layer's document engine (dynlab_document).
 file(GLOB workbook_chapters CONFIGURE_DEPENDS src/chapters/*.cpp)
 add_library(dynlab_workbook STATIC src/workbook.cpp src/writer.cpp src/numbers.cpp src/figures.cpp
-                                   src/front_matter.cpp src/expected.cpp ${workbook_chapters})
+                                   src/front_matter.cpp src/expected.cpp src/class_answers.cpp
+                                   ${workbook_chapters})
 target_include_directories(dynlab_workbook PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_workbook PUBLIC dynlab::dynlab
                       PRIVATE dynlab_document dynlab_grader dynlab_figures dynlab_examples
@@ -21,10 +22,23 @@ target_link_libraries(dynlab_workbook PUBLIC dynlab::dynlab
 target_compile_definitions(dynlab_workbook PRIVATE ${workbook_defs})
 
 add_executable(workbook src/main.cpp)
-target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli_student dynlab_warnings)
+# --roster reads the grader's roster CSV (the one reader, as grade --batch --roster does); the
+# workbook already takes its exercise list and expected answers from the grader.
+target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_grader dynlab_cli_student dynlab_examples
+                      dynlab_warnings)
+# --edition instructor --student ID prints the student's own cases, which the model answers'
+# harnesses compute (as for make-cases and grade).
+foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
+  add_dependencies(workbook harness-${name}-solution)
+endforeach()
 
 if(DYNLAB_TESTS)
   dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp
                    LIBS PkgConfig::CAIRO dynlab_workbook dynlab_grader dynlab_examples)
-  add_dependencies(workbook_tests workbook)
+  # make-cases --student is the independent check of the instructor edition's --student answers,
+  # which need the model answers' harnesses (as make-cases and grade do).
+  add_dependencies(workbook_tests workbook make-cases)
+  foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
+    add_dependencies(workbook_tests harness-${name}-solution)
+  endforeach()
 endif()

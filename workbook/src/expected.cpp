@@ -1,11 +1,15 @@
 // The instructor edition's expected answers, read from the grader's visible cases (see the header).
 #include "dynlab/workbook/expected.hpp"
 
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
 #include "dynlab/grader/cases.hpp"
+#include "dynlab/grader/student_cases.hpp"
 
 namespace dynlab::workbook {
 
@@ -61,10 +65,31 @@ std::string visible_cases_path(const std::string& assignment) {
   return grader::toolchain().cases_dir + "/" + assignment + "/visible.xml";
 }
 
-std::vector<ExpectedAnswer> expected_answers(const std::string& assignment) {
+namespace {
+
+/// The student's visible cases, as make-cases --student writes them; made once per process
+/// (both passes of both editions print them).
+const grader::CaseSet& student_visible_cases(const grader::Assignment& a, const AnswerKey& key) {
+  static std::map<std::tuple<std::string, std::string, unsigned>, grader::CaseSet> made;
+  const auto at = std::make_tuple(a.name, key.student, key.seed);
+  if (const auto found = made.find(at); found != made.end()) return found->second;
+  if (examples::selected_examples().student != key.student)
+    throw std::logic_error("the expected answers of student " + key.student +
+                           " need that student's examples selected first");
+  std::vector<grader::CaseSet> sets = grader::student_case_sets(a, "visible", key.seed);
+  if (sets.empty()) throw std::runtime_error("no visible cases of " + a.name + " for student " + key.student);
+  return made.emplace(at, std::move(sets.front())).first->second;
+}
+
+}  // namespace
+
+std::vector<ExpectedAnswer> expected_answers(const std::string& assignment, const AnswerKey& key) {
   const grader::Assignment& a = grader::find_assignment(assignment);
-  const std::string path = visible_cases_path(assignment);
-  const grader::CaseSet set = grader::read_cases(path);
+  const std::string path = key.student.empty()
+                               ? visible_cases_path(assignment)
+                               : "the visible cases of student " + key.student + " (" + assignment + ")";
+  const grader::CaseSet stored = key.student.empty() ? grader::read_cases(path) : grader::CaseSet{};
+  const grader::CaseSet& set = key.student.empty() ? stored : student_visible_cases(a, key);
   std::vector<ExpectedAnswer> out;
   for (const grader::FunctionSpec& f : a.functions) {
     const grader::Case* first = nullptr;

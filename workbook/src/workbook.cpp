@@ -35,18 +35,25 @@ std::vector<Chapter> chapters(const Numbers& n) {
 
 namespace {
 
-/// Writes the whole workbook; returns its number of chapters.
-int render(Writer& w) {
+/// Writes the whole workbook; returns its number of chapters. `class_tables`: the instructor
+/// edition's roster tables (none: no such appendix).
+int render(Writer& w, const std::vector<ClassAnswerTable>& class_tables) {
   title_page(w);
   const std::vector<Chapter> all = chapters(w.n);
   std::vector<TocEntry> toc;
   for (std::size_t i = 0; i < all.size(); ++i)
     toc.push_back({std::to_string(i + 1) + ". " + all[i].title, "ch" + std::to_string(i + 1)});
   toc.push_back({"Appendix: model parameters and notation", "appendix"});
+  const bool with_class = w.instructor() && !class_tables.empty();
+  if (with_class) toc.push_back({"Appendix B: class answers", "class-answers"});
   contents_page(w, toc);
   for (const Chapter& c : all) write_chapter(w, c);
   write_appendix(w);
   w.d.flush_floats();
+  if (with_class) {
+    write_class_answers(w, class_tables, "B");
+    w.d.flush_floats();
+  }
   return static_cast<int>(all.size());
 }
 
@@ -56,13 +63,14 @@ std::string edition_label(Edition e) {
 
 /// One pass over the workbook on `surface`; returns its page and chapter counts.
 Result lay_out(cairo_surface_t* surface, bool dry, const Options& options, Figures& figures,
-               std::map<std::string, int>& pages) {
+               const std::vector<ClassAnswerTable>& class_tables, std::map<std::string, int>& pages) {
   document::PageStyle page;
   page.header_right = "dynlab workbook · Lecture 14 · " + edition_label(options.edition);
   Document d(surface, page, dry);
   Writer w{d, figures, options.edition, numbers(), pages};
+  w.answers = options.answers;
   Result r;
-  r.chapters = render(w);
+  r.chapters = render(w, class_tables);
   r.pages = d.page();
   r.smallest_text_pt = d.smallest_text();
   r.smallest_render_text_pt = d.smallest_raster_text();
@@ -82,10 +90,14 @@ void check_folder(const fs::path& out) {
 
 Result write_workbook(const Options& options, Figures& figures, const fs::path& out) {
   check_folder(out);
+  const std::vector<ClassAnswerTable> class_tables =
+      options.edition == Edition::instructor && !options.roster.empty()
+          ? class_answers(options.roster, options.course_secret)
+          : std::vector<ClassAnswerTable>{};
   std::map<std::string, int> pages;
   {  // pass 1: page numbers for the contents
     document::PdfOutput dry = document::PdfOutput::discard();
-    lay_out(dry.surface(), true, options, figures, pages);
+    lay_out(dry.surface(), true, options, figures, class_tables, pages);
     dry.finish();
   }
   Result result;
@@ -106,7 +118,7 @@ Result write_workbook(const Options& options, Figures& figures, const fs::path& 
       }();
       std::map<std::string, int> pages2 = pages;
       figures.take_layout_problems();  // only what this edition's pages draw
-      result = lay_out(pdf.surface(), false, options, figures, pages2);
+      result = lay_out(pdf.surface(), false, options, figures, class_tables, pages2);
       result.figure_layout_problems = figures.take_layout_problems();
       try {
         pdf.finish();

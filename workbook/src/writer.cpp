@@ -123,11 +123,15 @@ void Writer::exercises(const std::string& assignment) {
   d.table({"Function", "Points", "Outputs and the lecture equation"}, rows, {0.28, 0.1, 0.62});
   if (!instructor()) return;
   expected_outputs(a->name);
+  const std::string source =
+      answers.student.empty()
+          ? "<tt>" + escape_markup(short_path(visible_cases_path(a->name))) +
+                "</tt>, written by <tt>make-cases</tt> from the model answers"
+          : "student " + escape_markup(answers.student) + "'s own, as <tt>make-cases --student " +
+                escape_markup(answers.student) + "</tt> writes them from the model answers";
   d.box("Grading notes",
         {"The expected outputs above are the grader's own references for its first visible case "
-         "of each function (<tt>" +
-             escape_markup(short_path(visible_cases_path(a->name))) +
-             "</tt>, written by <tt>make-cases</tt> from the model answers).",
+         "of each function (" + source + ").",
          "The grader compares every output with " + tolerances(*a) +
              " on its own cases (not only the lecture's examples); points are shared by the cases "
              "in proportion to their weights. Check that the student's code does not "
@@ -138,7 +142,7 @@ void Writer::exercises(const std::string& assignment) {
 /// Per function, the grader's own reference outputs for its first visible case (expected_answers:
 /// read from the cases the grader uses, not recomputed).
 void Writer::expected_outputs(const std::string& assignment) {
-  for (const ExpectedAnswer& e : expected_answers(assignment)) {
+  for (const ExpectedAnswer& e : expected_answers(assignment, answers)) {
     std::vector<std::string> lines;
     lines.push_back("Case <tt>" + escape_markup(e.case_id) + "</tt>" +
                     (e.note.empty() ? "" : " — " + escape_markup(typeset_minus(e.note))) + ".");

@@ -10,6 +10,7 @@
 
 #include "dynlab/document/document.hpp"
 #include "dynlab/util/escape.hpp"
+#include "dynlab/workbook/expected.hpp"
 #include "dynlab/workbook/workbook.hpp"
 #include "numbers.hpp"
 
@@ -40,6 +41,7 @@ struct Writer {
   const Numbers& n;
   std::map<std::string, int>&
       pages;  ///< dest -> page (filled by the dry pass, read by the real one)
+  AnswerKey answers{};  ///< whose expected answers the instructor edition prints
   int chapter = 0, fig = 0, eq = 0, question = 0, sections = 0;
   int outline_parent = 0;
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../writer.hpp"
+#include "dynlab/workbook/class_answers.hpp"
 
 namespace dynlab::workbook {
 
@@ -23,5 +24,9 @@ std::vector<Chapter> chapters(const Numbers& n);
 
 /// The appendix: the models' parameters and the notation.
 void write_appendix(Writer& w);
+
+/// The instructor edition's appendix `letter` ("B"): every roster student's answers, a table per
+/// varied example (dynlab/workbook/class_answers.hpp).
+void write_class_answers(Writer& w, const std::vector<ClassAnswerTable>& tables, const std::string& letter);
 
 }  // namespace dynlab::workbook

@@ -2,6 +2,9 @@
 // own references, read from the visible cases make-cases wrote (autograder/cases/<assignment>/
 // visible.xml, computed by the model answers), never recomputed here. So a TA marking with the
 // workbook and the grader marking a submission compare against the same numbers.
+// For one student (workbook --student ID) they are that student's own visible cases, made as
+// make-cases --student and grade --student make them (grader::student_case_sets: the student's
+// examples, selected in main, the student's seed, the model answer's harness).
 //
 // Example:
 //   for (const auto& a : workbook::expected_answers("statics"))
@@ -36,9 +39,18 @@ struct ExpectedAnswer {
   std::vector<CaseValue> outputs;  ///< in the grader's order (its assignment table)
 };
 
+/// Whose answers: the lecture's stored cases (no student), or one student's own.
+struct AnswerKey {
+  std::string student;  ///< the student ID; empty: the stored (lecture's) visible cases
+  unsigned seed = 0;    ///< the student's case seed (examples::student_seed), with a student
+};
+
 /// Every function of the assignment, in the grader's order. Throws std::runtime_error naming the
-/// file when the visible cases cannot be read or a function has no visible case.
-std::vector<ExpectedAnswer> expected_answers(const std::string& assignment);
+/// file when the visible cases cannot be read or a function has no visible case, or (with a
+/// student) when the model answer's harness is not built; std::logic_error when the student's
+/// examples are not the ones selected (examples::select_examples must come first). A student's
+/// cases are made once per process and assignment.
+std::vector<ExpectedAnswer> expected_answers(const std::string& assignment, const AnswerKey& key = {});
 
 /// The visible cases file expected_answers() reads for the assignment.
 std::string visible_cases_path(const std::string& assignment);

@@ -1,5 +1,6 @@
 // The Lecture 14 workbook: an A4 PDF (title page, contents with links, bookmarks, one chapter per
-// lesson, appendix) in a student or an instructor edition (the latter adds the answers).
+// lesson, appendix) in a student or an instructor edition (the latter adds the answers: the
+// lecture's, or one student's, and with a roster every student's in an appendix "Class answers").
 //
 // Example:
 //   workbook::Options o;  o.edition = workbook::Edition::instructor;
@@ -13,6 +14,9 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "dynlab/workbook/class_answers.hpp"
+#include "dynlab/workbook/expected.hpp"
 
 namespace dynlab::document {
 struct FigureArt;  // dynlab/document/document.hpp: a figure's size and how to draw it into a page
@@ -63,6 +67,13 @@ class Figures {
 
 struct Options {
   Edition edition = Edition::student;
+  /// Whose expected answers the instructor edition prints: the stored (lecture's) cases, or one
+  /// student's own (workbook --student ID; that student's examples are selected first).
+  AnswerKey answers;
+  /// The instructor edition's appendix "Class answers" (workbook --roster FILE): a row per
+  /// student; empty: no such appendix. The student edition never has it.
+  std::vector<RosterStudent> roster;
+  std::string course_secret;  ///< the key the roster's sets are drawn with
 };
 
 /// Statistics of one written workbook.
