@@ -23,7 +23,16 @@
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/workbook/class_answers.hpp"
 #include "dynlab/workbook/expected.hpp"
+#include "dynlab/dynamics/gravity.hpp"
+#include "dynlab/dynamics/inertia_solids.hpp"
+#include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/dynamics/rigid_body.hpp"
+#include "dynlab/dynamics/statics.hpp"
+#include "dynlab/examples/course_secret.hpp"
+#include "dynlab/examples/student_variant.hpp"
+#include "dynlab/model/model.hpp"
 
 namespace fs = std::filesystem;
 
@@ -726,4 +735,293 @@ TEST_CASE("every table is numbered in the chapter it is printed in", "[workbook]
     }
     CHECK(tables >= 2);
   }
+}
+
+// --- Issue 18: the instructor edition knows every student's answers -------------------------
+
+namespace {
+
+namespace ex = dynlab::examples;
+
+/// A course secret file and a roster; made once per test process, and the instructor editions
+/// written with them when a test first asks (each costs a workbook run): one with the roster's
+/// class answers, one with --student (the first roster student's own expected answers) beside
+/// that student's cases as make-cases --student writes them.
+struct Class {
+  fs::path dir;
+  std::string secret;                                       ///< the key in dir/secret
+  std::vector<std::pair<std::string, std::string>> roster;  ///< folder, ID
+  Class() {
+    dir = fs::temp_directory_path() / ("workbook-class-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "secret") << "a test course secret for the workbook's class answers\n";
+    secret = ex::course_secret((dir / "secret").string()).key;
+    // Long enough to run over several pages: two named students, then s1000 ... s1059.
+    roster = {{"alice", "s1234567"}, {"bob", "s7654321"}};
+    for (int i = 0; i < 60; ++i) roster.emplace_back("student-" + std::to_string(i), "s" + std::to_string(1000 + i));
+    std::ofstream csv(dir / "roster.csv");
+    csv << "folder,student_id\n# the test's class\n";
+    for (const auto& [folder, id] : roster) csv << folder << "," << id << "\n";
+  }
+  ~Class() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  Class(const Class&) = delete;
+  Class& operator=(const Class&) = delete;
+  std::string with_secret() const { return " --course-secret " + (dir / "secret").string(); }
+  fs::path pdf() const { return dir / "class.pdf"; }
+
+  struct Edition {
+    int rc = -1;
+    std::string text;       ///< pdftotext -layout
+    nlohmann::json summary;  ///< --json (the roster edition)
+    int cases_rc = -1;       ///< make-cases --student (the student edition)
+  };
+  /// workbook --edition instructor --roster.
+  const Edition& roster_edition() const {
+    static const Edition e = [this] {
+      Edition r;
+      const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
+                                      (dir / "roster.csv").string() + with_secret() + " --out " + pdf().string(),
+                                  &r.rc);
+      if (r.rc == 0) r.summary = nlohmann::json::parse(out);
+      r.text = run("pdftotext -layout " + pdf().string() + " -");
+      return r;
+    }();
+    return e;
+  }
+  /// workbook --edition instructor --student s1234567, and make-cases --student s1234567 into dir/cases.
+  const Edition& student_edition() const {
+    static const Edition e = [this] {
+      Edition r;
+      run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" +
+              with_secret() + " --out " + (dir / "student.pdf").string(),
+          &r.rc);
+      r.text = run("pdftotext -layout " + (dir / "student.pdf").string() + " -");
+      run(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + with_secret() + " --out " +
+              (dir / "cases").string() + " > /dev/null",
+          &r.cases_rc);
+      return r;
+    }();
+    return e;
+  }
+};
+
+const Class& a_class() {
+  static const Class c;
+  return c;
+}
+
+void close_to(double actual, double expected) {
+  CHECK(std::abs(actual - expected) <= 1e-12 + 1e-12 * std::abs(expected));
+}
+
+/// lib's answers for one student, computed here from the student's set (not by the workbook).
+std::vector<std::vector<double>> lib_answers(const ex::Examples& e) {
+  std::vector<std::vector<double>> out(5);
+  const Eigen::Vector3d Q = e.rotating_body.point.position;
+  const Eigen::Vector3d a = dynlab::point_acceleration(e.rotating_body.body, e.rotating_body.point).total;
+  out[0] = {Q.x(), Q.y(), Q.z(), e.rotating_body.rpy.z() * 180 / M_PI, a.x(), a.y(), a.z()};
+  const dynlab::MassProperties box = dynlab::solid_box(e.box.mass, e.box.size.x(), e.box.size.y(), e.box.size.z());
+  out[1] = {e.box.mass, e.box.size.x(), e.box.size.y(), e.box.size.z(), box.I_com(0, 0), box.I_com(1, 1), box.I_com(2, 2)};
+  const ex::NewtonEulerArm& arm = e.newton_euler_arm;
+  const dynlab::VecX tau = dynlab::rne(dynlab::Model(arm.robot()), arm.q, arm.qd, arm.qdd);
+  out[2] = {arm.q(0) * 180 / M_PI, arm.q(1) * 180 / M_PI, arm.q(2) * 180 / M_PI, tau(0), tau(1), tau(2)};
+  const Eigen::Vector2d t = dynlab::planar_2r_statics(e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.theta(0),
+                                                      e.statics_arm.theta(1),
+                                                      Eigen::Vector2d(0, -e.statics_arm.load_mass * e.statics_arm.g));
+  out[3] = {e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.load_mass, t(0), t(1)};
+  // The payload: the joints whose gravity torque the lecture's loaded arm needs at qn (2, 3, 5).
+  auto loaded_G = [](const ex::ToolboxSession& s) {
+    const dynlab::Model puma(dynlab::load_robot("puma560").robot);
+    const dynlab::Model loaded(dynlab::with_payload(puma.robot(), s.payload_mass, s.payload_offset));
+    return dynlab::gravload(loaded, *puma.robot().configuration("qn"));
+  };
+  const dynlab::VecX lecture = loaded_G(ex::lecture_examples().toolbox_session), G = loaded_G(e.toolbox_session);
+  out[4] = {e.toolbox_session.payload_mass, e.toolbox_session.payload_offset.z()};
+  for (int j = 0; j < 6; ++j)
+    if (std::abs(lecture(j)) > 1e-9) out[4].push_back(G(j));
+  CHECK(out[4].size() == 5);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("class answers: each student's row is lib's answer for their own numbers, and two students differ",
+          "[workbook][roster]") {
+  const Class& c = a_class();
+  std::vector<dynlab::workbook::RosterStudent> two{{"alice", "s1234567"}, {"bob", "s7654321"}};
+  const auto tables = dynlab::workbook::class_answers(two, c.secret);
+  REQUIRE(tables.size() == 5);
+  const std::vector<std::string> order{"rigid-body-acceleration", "inertia-tensors", "newton-euler", "statics",
+                                       "toolbox-dynamics"};
+  for (std::size_t s = 0; s < two.size(); ++s) {
+    const std::vector<std::vector<double>> expected = lib_answers(ex::student_examples(c.secret, two[s].id));
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      INFO(two[s].id << ", table of " << tables[t].assignment);
+      CHECK(tables[t].assignment == order[t]);
+      REQUIRE(tables[t].rows.size() == 2);
+      const auto& row = tables[t].rows[s];
+      CHECK(row.folder == two[s].folder);
+      CHECK(row.id == two[s].id);
+      REQUIRE(row.values.size() == expected[t].size());
+      for (std::size_t k = 0; k < expected[t].size(); ++k) close_to(row.values[k], expected[t][k]);
+    }
+  }
+  // The two students' answers differ in every table (their numbers are their own) ...
+  for (const auto& t : tables) {
+    INFO(t.assignment);
+    CHECK(dynlab::workbook::class_answer_cells(t, t.rows[0]) != dynlab::workbook::class_answer_cells(t, t.rows[1]));
+  }
+  // ... and neither is the lecture's.
+  const std::vector<std::vector<double>> lecture = lib_answers(ex::lecture_examples());
+  CHECK(tables[3].rows[0].values != lecture[3]);
+}
+
+TEST_CASE("workbook --roster: the class answers appendix prints every student's row, over pages that fit",
+          "[workbook][roster]") {
+  const Class& c = a_class();
+  const Class::Edition& e = c.roster_edition();
+  REQUIRE(e.rc == 0);
+  const std::string flat = squeeze(e.text);
+  std::vector<dynlab::workbook::RosterStudent> roster;
+  for (const auto& [folder, id] : c.roster) roster.push_back({folder, id});
+  const auto tables = dynlab::workbook::class_answers(roster, c.secret);
+  int rows = 0;
+  for (const auto& t : tables)
+    for (const auto& r : t.rows) {
+      std::string cells;
+      for (const std::string& cell : dynlab::workbook::class_answer_cells(t, r)) cells += cell;
+      INFO(t.assignment << ": " << cells);
+      CHECK(flat.find(squeeze(cells)) != std::string::npos);  // the row, on one line, in order
+      ++rows;
+    }
+  CHECK(rows == 5 * 62);
+  CHECK(flat.find("AppendixB:classanswers") != std::string::npos);  // in the contents
+  // The appendix runs over several pages, each with its running header and the table's header.
+  std::istringstream pages(e.text);
+  std::string page;
+  int class_pages = 0, headed = 0;
+  while (std::getline(pages, page, '\f'))
+    if (first_line(page).rfind("Appendix B · Class answers", 0) == 0) {
+      ++class_pages;
+      headed += squeeze(page).find("FolderID") != std::string::npos;
+    }
+  CHECK(class_pages >= 4);
+  CHECK(headed == class_pages);
+  // Every word inside the margins; the figures' layout problems still none.
+  const std::string html = run("pdftotext -bbox -f 2 " + c.pdf().string() + " -");
+  const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="[0-9.]+" xMax="([0-9.]+)" yMax="[0-9.]+">([^<]*)</word>)re");
+  std::vector<std::string> outside;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it)
+    if (std::stod((*it)[1].str()) < 66 - 2 || std::stod((*it)[2].str()) > 595.276 - 66 + 2)
+      outside.push_back((*it)[3].str());
+  if (outside.size() > 10) outside.resize(10);
+  CHECK(outside == std::vector<std::string>{});
+  CHECK(e.summary.at("workbooks").at(0).at("figure_layout_problems").empty());
+}
+
+TEST_CASE("the lecture's editions are unchanged by the roster: the same pages, then the appendix",
+          "[workbook][roster]") {
+  // Without --roster and --student (built()), no class answers and the lecture's expected answers;
+  // with a roster, every page but the contents is the same text until the new appendix.
+  const Class& c = a_class();
+  const Class::Edition& e = c.roster_edition();
+  REQUIRE(e.rc == 0);
+  CHECK(built().instructor_text.find("Class answers") == std::string::npos);
+  CHECK(built().student_text.find("Class answers") == std::string::npos);
+  std::vector<std::string> lecture, with_roster;
+  for (auto [text, out] : {std::pair{&built().instructor_text, &lecture}, std::pair{&e.text, &with_roster}}) {
+    std::istringstream in(*text);
+    std::string page;
+    while (std::getline(in, page, '\f')) out->push_back(page);
+  }
+  REQUIRE(with_roster.size() > lecture.size());
+  for (std::size_t p = 0; p < lecture.size(); ++p) {
+    INFO("page " << p + 1);
+    if (p != 1) CHECK(with_roster[p] == lecture[p]);  // page 2 is the contents
+  }
+  // A roster on the student edition is refused: it has no answers.
+  int rc = -1;
+  run(binary + " --roster " + (c.dir / "roster.csv").string() + " --out " + (c.dir / "x.pdf").string() + " 2>&1", &rc);
+  CHECK(rc == 2);
+}
+
+TEST_CASE("workbook --roster names a bad row by file:line:column and exits 2", "[workbook][roster]") {
+  const Class& c = a_class();
+  const fs::path bad = c.dir / "bad.csv";
+  std::ofstream(bad) << "folder,student_id\nalice,s1234567\nbob,../s7\n";
+  int rc = -1;
+  const std::string out = run(binary + " --edition instructor --roster " + bad.string() + " --course-secret " +
+                                  (c.dir / "secret").string() + " --out " + (c.dir / "bad.pdf").string() + " 2>&1",
+                              &rc);
+  CHECK(rc == 2);
+  CHECK(out.find(bad.string() + ":3:5: error:") != std::string::npos);
+  CHECK(std::count(out.begin(), out.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(c.dir / "bad.pdf"));
+  std::ofstream(bad) << "folder,student_id\n";
+  run(binary + " --edition instructor --roster " + bad.string() + " --out " + (c.dir / "bad.pdf").string() + " 2>&1",
+      &rc);
+  CHECK(rc == 2);  // no students
+}
+
+namespace {
+/// A case value printed as the workbook prints it: a number, "(a, b)" or "[a b; c d]".
+std::string printed(const nlohmann::json& v) {
+  if (v.is_number()) return dynlab::workbook::number(v.get<double>());
+  std::string out;
+  const bool matrix = !v.empty() && v[0].is_array();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!matrix) {
+      out += (i ? ", " : "") + dynlab::workbook::number(v[i].get<double>());
+      continue;
+    }
+    out += i ? "; " : "";
+    for (std::size_t j = 0; j < v[i].size(); ++j) out += (j ? " " : "") + dynlab::workbook::number(v[i][j].get<double>());
+  }
+  return matrix ? "[" + out + "]" : "(" + out + ")";
+}
+}  // namespace
+
+TEST_CASE("workbook --student: the instructor edition's expected answers are that student's generated cases",
+          "[workbook][roster]") {
+  const Class& c = a_class();
+  const Class::Edition& e = c.student_edition();
+  REQUIRE(e.rc == 0);
+  REQUIRE(e.cases_rc == 0);
+  const std::string flat = squeeze(e.text);
+  int outputs = 0;
+  std::map<std::string, int> differ;  ///< per assignment, the outputs that are not the lecture's
+  for (const dynlab::grader::Assignment& a : dynlab::grader::assignments()) {
+    const fs::path file = c.dir / "cases" / a.name / "visible.xml";
+    if (a.functions.empty() || !fs::exists(file)) continue;
+    const dynlab::grader::CaseSet set = dynlab::grader::read_cases(file.string());
+    const dynlab::grader::CaseSet stored = dynlab::grader::read_cases(
+        std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/" + a.name + "/visible.xml");
+    auto first_of = [](const dynlab::grader::CaseSet& cases, const std::string& function) {
+      const auto at = std::find_if(cases.cases.begin(), cases.cases.end(),
+                                   [&](const dynlab::grader::Case& k) { return k.function == function; });
+      REQUIRE(at != cases.cases.end());
+      return *at;
+    };
+    for (const dynlab::grader::FunctionSpec& f : a.functions) {
+      const dynlab::grader::Case first = first_of(set, f.name), lecture = first_of(stored, f.name);
+      for (const dynlab::grader::OutputSpec& o : f.outputs) {
+        INFO(a.name << ": " << f.name << " (case " << first.id << "), output " << o.name);
+        const std::string shown = printed(first.expected.at(o.name));
+        CHECK(flat.find(squeeze("Expected " + o.name + " = " + shown)) != std::string::npos);
+        differ[a.name] += shown != printed(lecture.expected.at(o.name));
+        ++outputs;
+      }
+    }
+  }
+  CHECK(outputs >= 18);
+  // Where the first case is a varied worked example, the student's own numbers, not the lecture's
+  // stored ones (the Puma's cases at qn are the same for everyone).
+  for (const char* varied : {"statics", "rigid-body-acceleration", "inertia-tensors", "toolbox-dynamics"}) {
+    INFO(varied);
+    CHECK(differ[varied] >= 1);
+  }
+  CHECK(flat.find(squeeze("student s1234567's own, as make-cases --student s1234567")) != std::string::npos);
 }
