@@ -1,6 +1,8 @@
 // The workbook's front matter: the title page and the contents page (entries are links).
 #include "front_matter.hpp"
 
+#include "dynlab/examples/worked_examples.hpp"
+
 namespace dynlab::workbook {
 
 namespace {
@@ -28,8 +30,10 @@ void title_page(Writer& w) {
   cairo_save(cr);
   title_band(w);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  d.show(d.layout(std::string("The dynlab workbook — <b>") +
-                      (w.instructor() ? "Instructor" : "Student") + " edition</b>",
+  // --student: whose numbers these are (the chapters say it per example; the cover says it once).
+  const std::string& student = examples::selected_examples().student;
+  d.show(d.layout(std::string("The dynlab workbook — <b>") + (w.instructor() ? "Instructor" : "Student") +
+                      " edition</b>" + (student.empty() ? "" : " for student " + escape_markup(student)),
                   "DejaVu Sans 16", d.width())
              .get(),
          d.left(), 290);

@@ -931,6 +931,7 @@ TEST_CASE("the lecture's editions are unchanged by the roster: the same pages, t
   REQUIRE(e.rc == 0);
   CHECK(built().instructor_text.find("Class answers") == std::string::npos);
   CHECK(built().student_text.find("Class answers") == std::string::npos);
+  CHECK(squeeze(built().instructor_text).find("editionforstudent") == std::string::npos);
   std::vector<std::string> lecture, with_roster;
   for (auto [text, out] : {std::pair{&built().instructor_text, &lecture}, std::pair{&e.text, &with_roster}}) {
     std::istringstream in(*text);
@@ -1024,4 +1025,5 @@ TEST_CASE("workbook --student: the instructor edition's expected answers are tha
     CHECK(differ[varied] >= 1);
   }
   CHECK(flat.find(squeeze("student s1234567's own, as make-cases --student s1234567")) != std::string::npos);
+  CHECK(flat.find(squeeze("Instructor edition for student s1234567")) != std::string::npos);  // the cover
 }
