@@ -1,4 +1,5 @@
-// Lecture: "Langangian Formulation": E = k + u is conserved along a free motion; its drift.
+// Lecture: "Langangian Formulation": E = k + u is conserved along a free motion, and falls by the
+// work of friction along a damped one; its drift from E₀ + W.
 #include "dynlab/dynamics/energy_audit.hpp"
 
 #include <cmath>
@@ -19,10 +20,12 @@ EnergyAudit energy_audit(const Model& model, const FdynResult& run, const Lagran
     a.kinetic(s) = e.kinetic;  // k
     a.potential(s) = e.potential;  // u
   }
+  a.work = run.friction_work.size() == samples ? run.friction_work : VecX::Zero(samples);
   const VecX E = a.kinetic + a.potential;  // E = k + u
   a.E0 = E(0);
-  a.drift = (E.array() - a.E0).abs().maxCoeff();
-  a.scale = a.kinetic.maxCoeff() + (a.potential.maxCoeff() - a.potential.minCoeff());
+  a.drift = (E.array() - a.E0 - a.work.array()).abs().maxCoeff();  // E(t) = E₀ + W(t)
+  a.scale = a.kinetic.maxCoeff() + (a.potential.maxCoeff() - a.potential.minCoeff()) +
+            a.work.cwiseAbs().maxCoeff();
   a.bound = energy_drift_allowed * a.scale + energy_rounding_allowed * std::abs(a.E0);
   return a;
 }
