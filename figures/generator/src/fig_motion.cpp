@@ -3,6 +3,8 @@
 // them with the time vector's steps as delays. The still fallback ghosts the same motion.
 #include "dynlab/figures/motion.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "common.hpp"
@@ -11,7 +13,6 @@
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
-#include "dynlab/model/nofriction.hpp"
 #include "dynlab/render3d/apng.hpp"
 #include "dynlab/render3d/framing.hpp"
 #include "dynlab/util/files.hpp"
@@ -37,6 +38,7 @@ r3::Scene motion_extent(const MotionClip& clip) {
   for (Eigen::Index i = 0; i < clip.q.rows(); i += 2) rows.push_back(clip.q.row(i).transpose());
   rows.push_back(clip.q.row(clip.q.rows() - 1).transpose());
   r3::Scene scene;
+  if (clip.ground_z) scene.set_ground_height(*clip.ground_z);
   scene.add_ghosts(*clip.robot, rows, 0.25f);
   scene.add_robot(*clip.robot, rows.front());  // ghosts have no pedestal: the solid one frames it
   return scene;
@@ -57,10 +59,12 @@ r3::RenderOptions framed(const MotionClip& clip, int width, int height) {
 FigurePtr still(Context& ctx, const std::string& name) {
   const MotionClip clip = motion_clip(ctx, name);
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
-  const int strip = caption_strip_px(w, 2);
+  const int lines = 1 + static_cast<int>(std::count(clip.title.begin(), clip.title.end(), '\n'));
+  const int strip = caption_strip_px(w, lines);
   r3::Scene scene;
+  if (clip.ground_z) scene.set_ground_height(*clip.ground_z);
   r3::TrajectoryStyle style;
-  style.ghosts = 5;
+  style.ghosts = 3;  // with the solid end pose: four arms, each still told apart
   scene.add_trajectory(*clip.robot, clip.q, style);
   r3::RenderOptions o;  // framed to what it draws, as the other 3D figures
   o.width = w;
@@ -122,18 +126,27 @@ MotionClip motion_clip(Context& ctx, const std::string& name) {
         pose_sub(from), pose_sub(to), robot_title(ctx), num(e.duration, "%g"), e.samples);
   } else if (name == "fdyn-fall") {
     const examples::FallingArm& e = examples::falling_arm();
-    const auto falling = std::make_shared<const Model>(nofriction(session_model(ctx)->robot()));
-    FdynOptions o;  // gravity, viscous friction and the motors' inertia on, as the toolbox's
-    o.samples = e.samples;
+    clip.robot = session_model(ctx);
     const VecX q0 = session_config(ctx, e.from);
-    const FdynResult run = fdyn(*falling, e.duration, q0, VecX::Zero(falling->n()), nullptr, o);
-    clip.robot = falling;
+    FdynResult run;
+    try {
+      run = examples::fall(*clip.robot, q0, e);  // gravity, full friction, the motors' inertia
+    } catch (const FdynBudgetExceeded& refused) {
+      throw FigureError(std::string("fdyn-fall: ") + refused.what());
+    }
     clip.t = run.t;
     clip.q = run.q;
+    clip.ground_z = examples::floor_z(*clip.robot, e);
+    const double end = run.t(run.t.size() - 1);
+    const std::string ending =
+        end < e.duration ? fmt::format("until a link reaches the floor at t = {} s", num(end, "%.2f"))
+                         : fmt::format("for {} s without reaching the floor", num(e.duration, "%g"));
     clip.title = fmt::format(
-        "fdyn from rest at {}, τ = 0: the {} falls for {} s; no floor is modelled\n"
-        "viscous friction on, Coulomb off (nofriction()); ghosts, the last pose solid",
-        pose_sub(e.from), robot_title(ctx), num(e.duration, "%g"));
+        "fdyn from rest at {}, τ = 0: the {} falls {}\n"
+        "viscous and Coulomb friction on (the Coulomb step smoothed below {} rad/s)\n"
+        "the floor {} m below the base; ghosts along the way, the last pose solid",
+        pose_sub(e.from), robot_title(ctx), ending, num(e.coulomb_velocity, "%g"),
+        num(e.floor_below_base, "%g"));
   } else {
     throw FigureError("'" + name + "' is not an animated figure (known: jtraj-motion, fdyn-fall)");
   }
@@ -147,6 +160,7 @@ r3::RenderOptions motion_view(Context& ctx, const MotionClip& clip) {
 r3::Image render_motion_pose(Context& ctx, const MotionClip& clip, const r3::RenderOptions& view,
                              const VecX& q) {
   r3::Scene scene;
+  if (clip.ground_z) scene.set_ground_height(*clip.ground_z);
   r3::RobotStyle style;
   style.frames = r3::frames_tool | r3::frames_base;
   scene.add_robot(*clip.robot, q, style);

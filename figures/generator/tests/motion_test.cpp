@@ -133,3 +133,22 @@ TEST_CASE("figures writes an animation as an APNG and its still as PDF, bad opti
   CHECK(run("--only jtraj-motion --dpi 1e9") == 2);
   CHECK(run("--only jtraj-motions") == 2);
 }
+
+TEST_CASE("fdyn-fall keeps full friction and ends on or above the floor it draws",
+          "[figures][motion]") {
+  // The clip is examples::fall on the session robot (Coulomb friction kept), and its ground is
+  // the example's floor: no pose of the animation is below what the viewer sees as the floor.
+  const examples::FallingArm& e = examples::falling_arm();
+  const figures::MotionClip clip = figures::motion_clip(context(), "fdyn-fall");
+  REQUIRE(clip.ground_z);
+  CHECK(*clip.ground_z == examples::floor_z(*clip.robot, e));
+  CHECK(*clip.ground_z < clip.robot->robot().base.p.z());
+  CHECK(clip.robot->body(1).Tc_pos_link > 0);  // not nofriction()
+  for (Eigen::Index s = 0; s < clip.q.rows(); ++s) {
+    INFO("sample " << s << " at t = " << clip.t(s) << " s");
+    CHECK(examples::height_above_floor(*clip.robot, clip.q.row(s).transpose()) > -1e-6);
+  }
+  CHECK(clip.t(clip.t.size() - 1) <= e.duration);
+  CHECK(clip.title.find("Coulomb") != std::string::npos);
+  CHECK(clip.title.find("floor") != std::string::npos);
+}

@@ -1,6 +1,6 @@
 // The animated figures (issue 18, "Motion"): the Puma moving qz → qr along the toolbox session's
-// timed jtraj, and falling from qz under gravity with viscous friction (lib's fdyn on the
-// nofriction() model). Each is a registry figure: as PNG it is an animated PNG (APNG; one frame per
+// timed jtraj, and falling from qz under gravity with the toolbox's full friction until it reaches
+// the floor or 2 s pass (lib's examples::fall). Each is a registry figure: as PNG it is an animated PNG (APNG; one frame per
 // sample, shown for the time to the next sample, the last held motion_hold_s), which any browser
 // plays and any PNG viewer shows as its first frame; as SVG/PDF, and built into the workbook, it is
 // its still fallback, the motion ghosted in one view.
@@ -13,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,13 @@ struct MotionClip {
   VecX t;
   MatX q;             ///< samples × n
   std::string title;  ///< what it shows, as markup (the still's caption)
+  std::optional<double> ground_z;  ///< the floor (world z) the motion ends on, if it has one
 };
 
 /// The clip of an animated figure on the context's session robot (FigureState): "jtraj-motion",
-/// jtraj(from, to, t) of examples::timed_trajectory(); "fdyn-fall", fdyn of examples::falling_arm()
-/// on nofriction(robot). Throws FigureError for another name or a robot without the poses.
+/// jtraj(from, to, t) of examples::timed_trajectory(); "fdyn-fall", examples::fall() of
+/// examples::falling_arm() on the robot, its floor drawn as the ground. Throws FigureError for
+/// another name, a robot without the poses, or a fall fdyn refuses (its work budget).
 MotionClip motion_clip(Context& ctx, const std::string& name);
 
 /// The view every frame of the clip shares, framed to the whole motion, at the context's frame
