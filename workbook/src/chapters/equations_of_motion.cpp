@@ -1,6 +1,7 @@
 // The workbook's chapter on the equations of motion (Lecture 14).
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/examples/falling_arm.hpp"
 
 namespace dynlab::workbook {
 
@@ -55,8 +56,12 @@ void toolbox_session(Writer& w, Document& d, const Numbers& n) {
   w.figure(f3, "friction-joint1", 0.7);
   const std::string f_move = w.next_fig(), f_fall = w.next_fig();
   d.paragraph("The motion itself: " + f_move + " is <tt>jtraj</tt> with a clock, " + f_fall +
-              " the arm released at rest under gravity and viscous friction (<tt>fdyn</tt> on "
-              "<tt>p560.nofriction()</tt>). On paper each is its still, the motion ghosted; "
+              " the arm released at rest under gravity and the toolbox's full friction, viscous "
+              "and Coulomb (<tt>fdyn</tt>; the Coulomb step is smoothed below " +
+              par(examples::falling_arm().coulomb_velocity) + " rad/s, so a joint it holds creeps "
+              "slower than that). The fall ends when a joint or the tool reaches the floor, " +
+              par(examples::falling_arm().floor_below_base) + " m below the base, or after " +
+              par(examples::falling_arm().duration) + " s. On paper each is its still, the motion ghosted; "
               "<tt>figures</tt> and the lessons' <tt>--figures</tt> write them as animated PNGs "
               "(<tt>jtraj-motion.png</tt>, <tt>fdyn-fall.png</tt>) that a browser plays.");
   w.figure(f_move, "jtraj-motion", 0.7);
