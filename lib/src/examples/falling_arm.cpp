@@ -26,12 +26,15 @@ const FallingArm& falling_arm() {
   return example;
 }
 
+double floor_z(const Model& model, const FallingArm& e) {
+  return model.robot().base.p.z() - e.floor_below_base;
+}
+
 double height_above_floor(const Model& model, const VecX& q, const FallingArm& e) {
   const ChainFrames f = chain_frames(model, q);
-  const double floor_z = f.base.p.z() - e.floor_below_base;
   double lowest = f.tool.p.z();
   for (int i = 0; i < f.n; ++i) lowest = std::min(lowest, f.link[static_cast<std::size_t>(i)].p.z());
-  return lowest - floor_z;
+  return lowest - floor_z(model, e);
 }
 
 FdynResult fall(const Model& model, const VecX& q0, const FallingArm& e) {

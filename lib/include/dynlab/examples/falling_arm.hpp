@@ -30,6 +30,8 @@ struct FallingArm {
 };
 const FallingArm& falling_arm();
 
+/// The floor's height in the world frame: the base frame's origin less e.floor_below_base (m).
+double floor_z(const Model& model, const FallingArm& e = falling_arm());
 /// The height above the floor of the lowest joint origin or tool point at q (m; ≤ 0 on or below it).
 double height_above_floor(const Model& model, const VecX& q, const FallingArm& e = falling_arm());
 
