@@ -22,6 +22,7 @@
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
+#include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
@@ -84,6 +85,37 @@ GradeResult graded(const Assignment& a, const std::string& submission, const Cas
   INFO(g.build.stage << ": " << g.build.message);
   REQUIRE(g.build.ok);
   return g;
+}
+
+/// The course grader's grading of a known variant on the visible cases, with the outputs the build
+/// stored and the variant's build from shared_cache: made once per variant for the test binary, and
+/// asked of by two sections (its sentence; the bundle's grader agreeing with it).
+const GradeResult& course_grading(const Assignment& a, const Fingerprint& f) {
+  static std::map<std::string, GradeResult> gradings;
+  const std::string key = a.name + "/" + f.name;
+  if (const auto it = gradings.find(key); it != gradings.end()) return it->second;
+  const BuildResult* built = shared_cache(a).build_of(f.name);
+  REQUIRE(built);
+  REQUIRE(built->ok);
+  return gradings[key] = graded(a, f.name, case_set(a, "visible"), stored_visible(a), built);
+}
+
+/// The outputs of harness on each of cases (one case server per function, as a grading runs
+/// them), by function and case id; a case without outputs fails the test.
+std::map<std::pair<std::string, std::string>, json> outputs_of(const std::string& harness, const CaseSet& cases) {
+  std::map<std::string, std::vector<const Case*>> by_function;
+  for (const Case& c : cases.cases) by_function[c.function].push_back(&c);
+  std::map<std::pair<std::string, std::string>, json> out;
+  for (const auto& [function, list] : by_function) {
+    const std::vector<CaseOutcome> served = run_function_cases(harness, list, test_limits());
+    REQUIRE(served.size() == list.size());
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      INFO(harness << " " << function << ": " << list[k]->id << ": " << served[k].reason);
+      REQUIRE(served[k].has_outputs);
+      out[{function, list[k]->id}] = served[k].outputs;
+    }
+  }
+  return out;
 }
 
 std::string details_of(const GradeResult& g) {
@@ -172,11 +204,7 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
       for (const Fingerprint& f : variants) {
         INFO(a->name << "/" << f.name);
         // The variant as the cache built it (write_variant, build_submission): built once per suite.
-        const BuildResult* built = shared_cache(*a).build_of(f.name);
-        REQUIRE(built);
-        REQUIRE(built->ok);
-        const GradeResult course = graded(*a, f.name, case_set(*a, "visible"), stored_visible(*a), built);
-        const std::string details = details_of(course);
+        const std::string details = details_of(course_grading(*a, f));
         INFO(details);
         CHECK(occurrences(details, "Likely mistake: " + f.message) == 1);  // once per report
         for (const Fingerprint& other : variants)
@@ -203,11 +231,9 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
       const CaseSet bundle_visible = read_cases(share + "/cases/" + a->name + "/visible.xml");
       for (const Fingerprint& f : variants) {
         INFO(f.name);
-        const BuildResult* built = shared_cache(*a).build_of(f.name);
-        REQUIRE(built);
-        const std::vector<std::string> course =
-            diagnosis(graded(*a, f.name, case_set(*a, "visible"), stored_visible(*a), built));
-        const std::vector<std::string> local = diagnosis(graded(*a, f.name, bundle_visible, bundle, built));
+        const std::vector<std::string> course = diagnosis(course_grading(*a, f));
+        const std::vector<std::string> local =
+            diagnosis(graded(*a, f.name, bundle_visible, bundle, shared_cache(*a).build_of(f.name)));
         CHECK(local == course);
         CHECK(std::count_if(course.begin(), course.end(), [&](const std::string& line) {
                 return line.find("mistake:" + f.name) != std::string::npos;
@@ -220,16 +246,19 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
   SECTION("the model answer's outputs match no variant on any case") {
     // What add_likely_mistakes would ask of a failed case, asked of every case with the model
     // answer's outputs (its harness, built with the grader): no variant may claim them. The
-    // hidden cases' variant outputs are computed here, by the variants this test built.
+    // hidden cases' variant outputs are computed here, by the variants this test built (each
+    // variant's case servers, as a batch's prepare runs them).
     for (const auto& [a, variants] : with_variants()) {
       const std::string harness = toolchain().bin_dir + "/harness-" + a->name + "-solution";
       for (const std::string set : {"visible", "hidden"}) {
+        const CaseSet cases = case_set(*a, set);
         FingerprintCache& known = set == "visible" ? stored_visible(*a) : shared_cache(*a);
-        for (const Case& c : case_set(*a, set).cases) {
+        if (set == "hidden") known.prepare({cases});
+        const auto model = outputs_of(harness, cases);
+        for (const Case& c : cases.cases) {
           INFO(a->name << " " << set << " " << c.function << ": " << c.id);
-          const json outputs = run_case(harness, c, test_limits());
           std::string claimed;
-          for (const Fingerprint* f : known.matches(c, outputs)) claimed += f->name + " ";
+          for (const Fingerprint* f : known.matches(c, model.at({c.function, c.id}))) claimed += f->name + " ";
           CHECK(claimed.empty());
         }
       }
