@@ -73,8 +73,13 @@ if(TARGET grade AND TARGET lessons)
     file(GLOB changes CONFIGURE_DEPENDS ${folder}/*.change)
     file(GLOB model_answer CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solutions/${name}/*)
     set(file ${CMAKE_BINARY_DIR}/variant-outputs/${name}.visible.json)
+    # The variants' builds stay in build/variant-builds (never in the bundle): the fingerprints test
+    # grades each variant as a submission with them instead of compiling all of them again.
+    set(builds ${CMAKE_BINARY_DIR}/variant-builds/${name})
     add_custom_command(OUTPUT ${file}
+                       COMMAND ${CMAKE_COMMAND} -E rm -rf ${builds}
                        COMMAND grade --assignment ${name} --cases visible --quiet --write-variant-outputs ${file}
+                               --keep-variant-builds ${builds}
                        DEPENDS grade ${changes} ${model_answer} ${PROJECT_SOURCE_DIR}/autograder/cases/${name}/visible.xml
                        COMMENT "The known mistakes' outputs on ${name}'s visible cases" VERBATIM)
     list(APPEND variant_outputs ${file})

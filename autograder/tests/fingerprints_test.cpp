@@ -45,11 +45,16 @@ CaseSet case_set(const Assignment& a, const std::string& set) {
   return read_cases(toolchain().cases_dir + "/" + a.name + "/" + set + ".xml");
 }
 
-/// One cache per assignment for the whole test binary: its variants are built once, not once per grading.
+/// One cache per assignment for the whole test binary, with the variants' builds the build kept
+/// (grade --write-variant-outputs --keep-variant-builds, build/variant-builds): write_variant and
+/// build_submission, as a grading's cache builds them, run once per build, not again here.
 FingerprintCache& shared_cache(const Assignment& a) {
   static std::map<std::string, std::unique_ptr<FingerprintCache>> caches;
   std::unique_ptr<FingerprintCache>& cache = caches[a.name];
-  if (!cache) cache = std::make_unique<FingerprintCache>(a, test_limits());
+  if (!cache) {
+    cache = std::make_unique<FingerprintCache>(a, test_limits());
+    cache->use_builds(std::string(DYNLAB_BINARY_DIR) + "/variant-builds/" + a.name);
+  }
   return *cache;
 }
 
@@ -273,6 +278,18 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     for (const Fingerprint& f : fingerprints(a))
       if (f.name != "gravity-sign" && f.name != "missing-centripetal") CHECK(details.find(f.message) == std::string::npos);
   }
+}
+
+TEST_CASE("the variants' builds are kept only in a new folder, and a missing one is no build", "[fingerprints]") {
+  const Assignment& a = find_assignment("statics");
+  const ScratchDir dir("dynlab-kept-builds");
+  FingerprintCache keeping(a, test_limits());
+  CHECK_THROWS_WITH(keeping.keep_builds(dir.path), Catch::Contains(dir.path) && Catch::Contains("already there"));
+  FingerprintCache using_none(a, test_limits());
+  using_none.use_builds(dir.path);
+  const BuildResult* built = using_none.build_of(fingerprints(a).front().name);
+  REQUIRE(built);
+  CHECK_FALSE(built->ok);
 }
 
 TEST_CASE("the known mistakes' outputs, saved once, diagnose without building a variant", "[fingerprints]") {

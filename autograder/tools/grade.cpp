@@ -45,6 +45,7 @@ struct Args {
   std::string gradescope, prairielearn;  ///< with the package subcommand: the assignment to package, for which system
   std::string results_format = "gradescope";  ///< results.json for Gradescope or PrairieLearn
   std::string write_variant_outputs, variant_outputs;  ///< the known mistakes' outputs: written once, then read
+  std::string keep_variant_builds;  ///< with --write-variant-outputs: where the variants' builds stay
   std::string roster;         ///< with --batch: folder -> student ID (implies own_variants)
   bool own_variants = false;  ///< with --batch: each student against their own variant
 };
@@ -280,6 +281,7 @@ int run(const Args& args) {
   options.budget_seconds = args.budget;
   FingerprintCache variants(*a, options.limits);
   if (!args.write_variant_outputs.empty()) {  // an image's setup: build and run the known mistakes once
+    if (!args.keep_variant_builds.empty()) variants.keep_builds(args.keep_variant_builds);
     variants.save(sets, args.write_variant_outputs);
     if (!args.quiet)
       std::cout << fmt::format("{}: the outputs of {} known mistakes on the cases ({}) are in {}\n", a->name,
@@ -376,6 +378,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", a.quiet, "print nothing; only write the files");
   app.add_option("--write-variant-outputs", a.write_variant_outputs,
                  "build the known mistakes, run them on the cases and write their outputs to FILE (no grading)");
+  app.add_option("--keep-variant-builds", a.keep_variant_builds,
+                 "with --write-variant-outputs: keep the known mistakes' builds in DIR (a new folder), for the tests");
   app.add_option("--variant-outputs", a.variant_outputs,
                  "the known mistakes' outputs from --write-variant-outputs: a failing submission is diagnosed "
                  "without building them")

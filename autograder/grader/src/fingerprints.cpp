@@ -70,6 +70,7 @@ struct FingerprintCache::State {
   bool loaded = false;  // the outputs came from a file (load): nothing is built or run
   std::vector<BuildResult> builds;  // parallel to variants
   std::vector<std::string> work_dirs;
+  std::string kept;  // keep_builds: the builds stay in kept/<variant>, not removed with the object
   // (variant, function, case id) -> outputs or null: an assignment's functions share case ids
   // ("puma560-qn" is an outward_pass, an inward_pass and an rne case).
   std::map<std::tuple<std::size_t, std::string, std::string>, json> outputs;
@@ -80,7 +81,10 @@ struct FingerprintCache::State {
     if (built || loaded) return;
     built = true;
     builds.resize(variants.size());
-    for (std::size_t k = 0; k < variants.size(); ++k) work_dirs.push_back(make_scratch_dir("dynlab-fingerprint", false));
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      work_dirs.push_back(kept.empty() ? make_scratch_dir("dynlab-fingerprint", false) : kept + "/" + variants[k].name);
+      if (!kept.empty()) fs::create_directory(work_dirs.back());
+    }
     // Two builders: the variants are independent, and the machine is usually shared.
     std::atomic<std::size_t> next{0};
     const auto worker = [&] {
@@ -156,6 +160,25 @@ const BuildResult* FingerprintCache::build_of(const std::string& variant_name) {
   return nullptr;
 }
 
+void FingerprintCache::keep_builds(const std::string& dir) {
+  if (!fs::path(dir).parent_path().empty()) fs::create_directories(fs::path(dir).parent_path());
+  if (!fs::create_directory(dir)) throw std::runtime_error(dir + ": already there (the variants' builds go into a new folder)");
+  fs::permissions(dir, fs::perms::owner_all);  // a variant is the model answer with one change
+  state_->kept = dir;
+}
+
+void FingerprintCache::use_builds(const std::string& dir) {
+  State& s = *state_;
+  s.built = true;
+  s.builds.assign(s.variants.size(), BuildResult());
+  for (std::size_t k = 0; k < s.variants.size(); ++k) {
+    BuildResult& b = s.builds[k];
+    b.binary = (fs::path(dir) / s.variants[k].name / "harness").string();
+    b.ok = fs::is_regular_file(b.binary);
+    if (!b.ok) b.message = b.binary + ": not built (grade --write-variant-outputs --keep-variant-builds)";
+  }
+}
+
 void FingerprintCache::save(const std::vector<CaseSet>& sets, const std::string& path) {
   prepare(sets);
   State& s = *state_;
@@ -212,7 +235,8 @@ FingerprintCache::FingerprintCache(const Assignment& a, const Limits& limits)
     : state_(std::make_unique<State>(a, limits)) {}
 
 FingerprintCache::~FingerprintCache() {
-  for (const std::string& dir : state_->work_dirs) remove_tree(dir);
+  if (state_->kept.empty())
+    for (const std::string& dir : state_->work_dirs) remove_tree(dir);
 }
 
 std::vector<const Fingerprint*> FingerprintCache::matches(const Case& c, const json& actual) {

@@ -64,6 +64,13 @@ class FingerprintCache {
   /// Gradescope or PrairieLearn image computes them once at setup, and every grading loads them.
   void save(const std::vector<CaseSet>& sets, const std::string& path);
 
+  /// Builds the variants in dir/<variant> (dir created here, 0700; an existing one is refused) and
+  /// keeps them there: the build keeps its builds for the tests that grade the variants (use_builds).
+  void keep_builds(const std::string& dir);
+
+  /// Takes the variants' builds from a folder keep_builds filled: nothing is compiled afterwards.
+  void use_builds(const std::string& dir);
+
   /// Takes the variants' outputs from a file save() wrote: nothing is built or run afterwards.
   /// Throws std::runtime_error naming the file when it is not for this assignment's variants.
   void load(const std::string& path);
