@@ -162,7 +162,8 @@ const BuildResult* FingerprintCache::build_of(const std::string& variant_name) {
 
 void FingerprintCache::keep_builds(const std::string& dir) {
   if (!fs::path(dir).parent_path().empty()) fs::create_directories(fs::path(dir).parent_path());
-  if (!fs::create_directory(dir)) throw std::runtime_error(dir + ": already there (the variants' builds go into a new folder)");
+  if (!fs::create_directory(dir))  // not ours to replace: refused as bad input (exit code 2)
+    throw std::invalid_argument(dir + ": already there (the variants' builds go into a new folder)");
   fs::permissions(dir, fs::perms::owner_all);  // a variant is the model answer with one change
   state_->kept = dir;
 }
