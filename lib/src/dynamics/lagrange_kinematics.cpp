@@ -96,6 +96,7 @@ void body_velocities(const BodyPosesT<T>& poses, const Model& model, const Joint
 DYNLAB_LAGRANGE_KINEMATICS(double)
 DYNLAB_LAGRANGE_KINEMATICS(AdQ)
 DYNLAB_LAGRANGE_KINEMATICS(AdQQd)
+DYNLAB_LAGRANGE_KINEMATICS(AdCounted)
 #undef DYNLAB_LAGRANGE_KINEMATICS
 
 }  // namespace dynlab::lagrange_detail

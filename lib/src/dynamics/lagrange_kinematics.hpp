@@ -3,8 +3,8 @@
 // scalar so that forward-mode automatic differentiation (Eigen's AutoDiffScalar) runs through it.
 // lib's kinematics is double-only, and the Lagrangian code must not share code with Newton-Euler
 // or the CRBA, so this is a separate, deliberately plain implementation. Private to
-// lib/src/dynamics/lagrange*.cpp; the templates are instantiated in lagrange_kinematics.cpp for
-// double, AdQ and AdQQd only.
+// lib/src/dynamics/lagrange*.cpp and op_count.cpp; the templates are instantiated in
+// lagrange_kinematics.cpp for double, AdQ, AdQQd and AdCounted (the operation counts) only.
 //
 // AutoDiffScalar and derivative sizes: Eigen adds two derivative vectors only when their sizes
 // agree (or one of them is a stored, empty vector). Every constant in this code is therefore
@@ -16,6 +16,7 @@
 #include <array>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "counted_scalar.hpp"
 #include "dynlab/model/model.hpp"
 
 namespace dynlab::lagrange_detail {
@@ -26,6 +27,25 @@ using AdQ = Eigen::AutoDiffScalar<DerQ>;
 /// Derivatives with respect to q and q̇ together (2n entries): for ∂L/∂q and ∂L/∂q̇ in one pass.
 using DerQQd = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * max_joints, 1>;
 using AdQQd = Eigen::AutoDiffScalar<DerQQd>;
+/// ∂/∂q on the counting scalar of op_count.cpp (counted_scalar.hpp): the operation counts.
+using DerCounted = Eigen::Matrix<op_count_detail::Counted, Eigen::Dynamic, 1, 0, max_joints, 1>;
+using AdCounted = Eigen::AutoDiffScalar<DerCounted>;
+
+}  // namespace dynlab::lagrange_detail
+
+namespace Eigen {
+/// An AdCounted mixes with a double (a model constant) as an AdQ does, giving an AdCounted.
+template <class BinaryOp>
+struct ScalarBinaryOpTraits<dynlab::lagrange_detail::AdCounted, double, BinaryOp> {
+  using ReturnType = dynlab::lagrange_detail::AdCounted;
+};
+template <class BinaryOp>
+struct ScalarBinaryOpTraits<double, dynlab::lagrange_detail::AdCounted, BinaryOp> {
+  using ReturnType = dynlab::lagrange_detail::AdCounted;
+};
+}  // namespace Eigen
+
+namespace dynlab::lagrange_detail {
 
 template <class T>
 using Vec3T = Eigen::Matrix<T, 3, 1>;
@@ -108,6 +128,7 @@ void body_velocities(const BodyPosesT<T>& poses, const Model& model, const Joint
 DYNLAB_LAGRANGE_KINEMATICS(double)
 DYNLAB_LAGRANGE_KINEMATICS(AdQ)
 DYNLAB_LAGRANGE_KINEMATICS(AdQQd)
+DYNLAB_LAGRANGE_KINEMATICS(AdCounted)
 #undef DYNLAB_LAGRANGE_KINEMATICS
 
 }  // namespace dynlab::lagrange_detail

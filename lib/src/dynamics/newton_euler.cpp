@@ -1,14 +1,13 @@
-// Lecture: "Iterative Newton-Euler Dynamic Formulation". One line per equation, numbered (1)-(9)
-// as newton_euler.hpp lists them; index i here is the lecture's i+1 (link i+1 is body i, frame
-// {i}). Each iteration works in locals and then writes them to the workspace d, which a lesson
-// prints (d.omega[i], d.F[i], ...). Ẑ, θ̇ Ẑ and a × θ̇ Ẑ are z_hat.hpp's: only z is nonzero.
+// Lecture: "Iterative Newton-Euler Dynamic Formulation". The checks, the joint angles and the
+// passes of newton_euler_passes.hpp, one line per equation, numbered (1)-(9) as newton_euler.hpp
+// lists them, into the workspace d, which a lesson prints (d.omega[i], d.F[i], ...). Ẑ, θ̇ Ẑ and
+// a × θ̇ Ẑ are z_hat.hpp's: only z is nonzero.
 #include "dynlab/dynamics/newton_euler.hpp"
 
 #include <stdexcept>
 
 #include "dynlab/kinematics/fkine.hpp"
-#include "dynlab/kinematics/parent_from_body.hpp"
-#include "z_hat.hpp"
+#include "newton_euler_passes.hpp"
 
 namespace dynlab {
 
@@ -35,75 +34,19 @@ void rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,
   check_inputs(model, q, qd, qdd);
   if (!options.fext.allFinite() || (options.gravity && !options.gravity->allFinite()))
     throw std::invalid_argument("fext or gravity has a non-finite value");
-  const int last = model.n() - 1;
   d.dof = model.n();
   d.tau.resize(d.dof);
   d.tau_rigid.resize(d.dof);
   JointAngles angle;  // every θ, cos θ, sin θ first, in one pass
   joint_angles(model, q, angle);
 
-  // Outward iterations i : 0 -> last (the lecture's i : 0 -> 5). Link 1's parent is the base, at
-  // rest (ω₀ = ω̇₀ = 0) and accelerating upward at g (⁰v̇₀ = 'gravity': the lecture's trick).
+  // The two passes, (1)-(9), and the extras: newton_euler_passes.hpp (one template, so that the
+  // operation counts of op_count.hpp run this same code).
   const Vec3 v_dot_0 =
       options.gravity ? Vec3(model.base().R.transpose() * *options.gravity) : model.gravity_base();
-  Transform X;  // ^{i-1}_{i}T, this iteration's step (kept in d.R, d.P for the inward pass)
-  Vec3 omega = Vec3::Zero(), omega_dot = Vec3::Zero(), v_dot = v_dot_0;
-  for (int i = 0; i <= last; ++i) {
-    const Body& b = model.body(i);
-    // The parent's ^{i}ω_{i}, ^{i}ω̇_{i}, ^{i}v̇_{i} (the lecture's i, this body's i-1).
-    const Vec3 omega_p = omega, omega_dot_p = omega_dot, v_dot_p = v_dot;
-    parent_from_body(b, angle[i], X);
-    const auto R = X.R.transpose();  // ^{i+1}_{i}R in the lecture's numbering
-    const Vec3& P = X.p;             // ^{i}P_{i+1}
-    const bool revolute = b.type == JointType::revolute;
-    const double theta_dot = revolute ? qd(i) : 0.0, theta_ddot = revolute ? qdd(i) : 0.0;
-    if (i == 0) {  // link 1: its parent, the base, has ω₀ = ω̇₀ = 0, and those terms drop out
-      omega = Vec3(0.0, 0.0, theta_dot);                                               // (1)
-      omega_dot = Vec3(0.0, 0.0, theta_ddot);                                          // (2)
-      v_dot = R * v_dot_p;                                                             // (3)
-    } else {
-      const Vec3 R_omega = R * omega_p;
-      omega = R_omega + theta_dot * Z;                                                 // (1)
-      omega_dot = R * omega_dot_p + cross(R_omega, theta_dot * Z) + theta_ddot * Z;    // (2)
-      v_dot = R * (omega_dot_p.cross(P) + omega_p.cross(omega_p.cross(P)) + v_dot_p);  // (3)
-    }
-    if (!revolute) v_dot = v_dot + 2 * cross(omega, qd(i) * Z) + qdd(i) * Z;           // (3p)
-    const Vec3 v_dot_c = omega_dot.cross(b.P_c) + omega.cross(omega.cross(b.P_c)) + v_dot;  // (4)
-    const Vec3 F = b.m * v_dot_c;                                                      // (5)
-    const Vec3 N = b.I_c * omega_dot + omega.cross(b.I_c * omega);                     // (6)
-    d.R[i] = R, d.P[i] = P, d.omega[i] = omega, d.omega_dot[i] = omega_dot, d.v_dot[i] = v_dot;
-    d.v_dot_c[i] = v_dot_c, d.F[i] = F, d.N[i] = N;
-  }
-
-  // Inward iterations i : last -> 0 (the lecture's i : 6 -> 1). Beyond the last link is the
-  // environment, which the tip pushes with fext: the f, n of "link n+1", in the last link frame,
-  // whose pose in {last} is X_link.
-  Vec3 f = options.fext.head<3>(), n = options.fext.tail<3>();
-  for (int i = last; i >= 0; --i) {
-    const Body& b = model.body(i);
-    // The step to body i+1 (the outward pass's, which d.R holds transposed), or X_link at the tip.
-    const Mat3 R = i < last ? Mat3(d.R[i + 1].transpose()) : b.X_link.R;  // ^{i}_{i+1}R
-    const Vec3 P = i < last ? d.P[i + 1] : b.X_link.p;                     // ^{i}P_{i+1}
-    const Vec3 R_f = R * f;          // ^{i}_{i+1}R ^{i+1}f_{i+1}
-    f = R_f + d.F[i];                                                            // (7)
-    n = d.N[i] + R * n + b.P_c.cross(d.F[i]) + P.cross(R_f);                     // (8)
-    d.tau_rigid(i) = b.type == JointType::revolute ? dot(n, Z) : dot(f, Z);      // (9)
-    d.f[i] = f, d.n[i] = n;
-  }
-
-  // The toolbox's extras: motor inertia G² Jm q̈ and friction -τ_f = B G² q̇ + |G| Tc.
-  d.tau = d.tau_rigid;
-  for (int i = 0; i <= last; ++i) {
-    const Body& b = model.body(i);
-    if (options.motor_inertia) d.tau(i) += b.armature * qdd(i);
-    if (options.friction)
-      d.tau(i) += b.B_link * qd(i) + (qd(i) > 0 ? b.Tc_pos_link : qd(i) < 0 ? b.Tc_neg_link : 0.0);
-  }
-  // The base wrench: what the base exerts on link 1 (f, n above), carried into frame {0} as (7)
-  // and (8) carry them, moment about the origin of {0}.
-  const auto R_0 = d.R[0].transpose();  // ^{0}_{1}R
-  const Vec3 f_0 = R_0 * f;
-  d.base_wrench << f_0, R_0 * n + d.P[0].cross(f_0);
+  const Vec3 f_tip = options.fext.head<3>(), n_tip = options.fext.tail<3>();
+  newton_euler_detail::rne_passes<double>(model, angle, qd, qdd, v_dot_0, f_tip, n_tip, options,
+                                          d);
 }
 
 VecX rne(const Model& model, const VecX& q, const VecX& qd, const VecX& qdd,

@@ -5,6 +5,8 @@
 // one.) Private to lib/src/dynamics (Newton-Euler and the CRBA).
 #pragma once
 
+#include <type_traits>
+
 #include "dynlab/types.hpp"
 
 namespace dynlab {
@@ -33,5 +35,34 @@ inline Vec3 cross(const Vec3& a, [[maybe_unused]] ZHat z) { return {a.y(), -a.x(
 inline Vec3 operator*(const Mat3& A, [[maybe_unused]] ZHat z) { return A.col(2); }
 /// aᵀ Ẑ = a_z.
 inline double dot(const Vec3& a, [[maybe_unused]] ZHat z) { return a.z(); }
+
+// The same for another scalar T (the counting scalar of op_count.cpp), so that Newton-Euler's one
+// template (newton_euler_passes.hpp) runs on it; double keeps the overloads above.
+template <class T>
+struct AlongZT {
+  T s;
+};
+template <class T>
+using IfOtherScalar = std::enable_if_t<Eigen::NumTraits<T>::IsComplex == 0 &&
+                                       !std::is_same_v<T, double> &&
+                                       !std::is_base_of_v<Eigen::EigenBase<T>, T>>;
+template <class T, class = IfOtherScalar<T>>
+AlongZT<T> operator*(const T& s, [[maybe_unused]] ZHat z) {
+  return {s};
+}
+template <class Derived, class T>
+Eigen::Matrix<T, 3, 1> operator+(const Eigen::MatrixBase<Derived>& a, const AlongZT<T>& b) {
+  Eigen::Matrix<T, 3, 1> out = a;
+  out.z() += b.s;
+  return out;
+}
+template <class T>
+Eigen::Matrix<T, 3, 1> cross(const Eigen::Matrix<T, 3, 1>& a, const AlongZT<T>& b) {
+  return {a.y() * b.s, -(a.x() * b.s), T(0.0)};
+}
+template <class T, class = IfOtherScalar<T>>
+T dot(const Eigen::Matrix<T, 3, 1>& a, [[maybe_unused]] ZHat z) {
+  return a.z();
+}
 
 }  // namespace dynlab
