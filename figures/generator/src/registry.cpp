@@ -12,6 +12,7 @@
 #include "common.hpp"
 #include "fig_torque_terms.hpp"
 #include "fig_force_ellipse.hpp"
+#include "fig_ne_lagrange_cost.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -115,6 +116,9 @@ const std::vector<FigureSpec>& registry() {
                      K::plot, {360, 240}, fig_two_link_statics));
     s.push_back(spec("ne-vs-lagrange", "|τ_NE − τ_Lagrange| along a random trajectory", K::plot,
                      {420, 230}, fig_ne_vs_lagrange));
+    s.push_back(spec("ne-lagrange-cost",
+                     "Operations of one τ(q, q̇, q̈): Newton–Euler against Lagrange over n",
+                     K::plot, {460, 280}, fig_ne_lagrange_cost));
     s.push_back(spec("torque-terms", "Torques along the timed " + jtraj_call.substr(0, jtraj_call.rfind(',')) +
                          "): G, F, Mq̈ and Cq̇ stacked per joint, the peak marked",
                      K::plot, {560, 420}, fig_torque_terms));
