@@ -1,6 +1,7 @@
 // The workbook's chapter on the Lagrangian formulation (Lecture 14).
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "cost.hpp"
 #include "dynlab/dynamics/planar_rp.hpp"
 #include "dynlab/examples/planar_rp_arm.hpp"
 
@@ -130,7 +131,7 @@ Chapter lagrange_chapter(const Numbers& /*n*/) {
            "• Apply the Euler-Lagrange equation and collect M, C and G.",
            "• Compare with the Newton-Euler result."},
           "Theory",
-          {theory, worked_example, coriolis_and_torque, rp_arm, paper_questions},
+          {theory, worked_example, coriolis_and_torque, rp_arm, cost_section, paper_questions},
           "lagrange",
           {"□ I can write k and u for a two-link arm.",
            "□ I know that both formulations give the same τ."}};
