@@ -27,10 +27,9 @@ FigurePtr fig_ne_lagrange_cost(Context&) {
   LinePlot p;
   p.title = crossover
                 ? fmt::format("Lagrange needs fewer operations from n = {}", crossover)
-                : fmt::format("No crossover in n = {}..{}: Lagrange needs {}× Newton–Euler's "
-                              "operations at n = {}",
-                              n.front(), n.back(), num(lagrange_y.back() / ne_y.back(), "%.0f"),
-                              n.back());
+                : fmt::format("No crossover in n = {}..{}; at n = {} Lagrange needs {}× as many",
+                              n.front(), n.back(), n.back(),
+                              num(lagrange_y.back() / ne_y.back(), "%.0f"));
   p.x.label = "n (links of a generated chain)";
   p.y = AxisOptions{"operations per τ(q, q̇, q̈): ×, +, ÷, cos, sin", {}, {}, Scale::log};
   // Each named with the growth it shows: the exact degree where one polynomial fits all points
@@ -45,7 +44,7 @@ FigurePtr fig_ne_lagrange_cost(Context&) {
         SeriesStyle{series_color(0), Dash::solid, Marker::circle});
   p.add(label("Lagrange (autodiff), O(n⁴)", lagrange), x, lagrange_y,
         SeriesStyle{series_color(1), Dash::dashed, Marker::square});
-  p.legend = LegendPlace::top_left;
+  p.legend = LegendPlace::bottom_right;  // under Newton-Euler's line, where nothing is drawn
   return std::make_shared<LinePlot>(std::move(p));
 }
 

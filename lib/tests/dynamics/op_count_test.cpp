@@ -106,9 +106,12 @@ TEST_CASE("Lagrange's count is a polynomial of degree 4 in n while Eigen's produ
   const double ne_slope = log_log_slope(ns(rows), totals(rows, false));
   CHECK(ne_slope > 0.95);
   CHECK(ne_slope < 1.1);
-  // Every added link costs Lagrange more than the one before (convex), Newton-Euler the same.
-  for (std::size_t k = 2; k < lagrange.size(); ++k)
-    CHECK(lagrange[k] - lagrange[k - 1] > lagrange[k - 1] - lagrange[k - 2]);
+  // While the loop holds, each added link costs Lagrange more than the one before (convex).
+  for (std::size_t k = 2; k < loop.size(); ++k)
+    CHECK(loop[k] - loop[k - 1] > loop[k - 1] - loop[k - 2]);
+  // And at every n it grows by more than Newton-Euler's whole count at that n.
+  for (std::size_t k = 1; k < lagrange.size(); ++k)
+    CHECK(lagrange[k] - lagrange[k - 1] > rows[k].newton_euler.total());
 }
 
 TEST_CASE("Newton-Euler is cheaper at every n of 2..12: no crossover", "[op_count]") {
