@@ -2,7 +2,7 @@
 <!-- Unimation Puma 560, standard DH: the Robotics Toolbox's mdl_puma560 (release 10.4).
      Kinematics and dynamics: Armstrong, Khatib & Burdick (1986); motor and friction data:
      Corke & Armstrong-Helouvry (1994/95). Format: lib/models/README.md. -->
-<robot name="puma560" manufacturer="Unimation" format="dynlab-robot" version="1">
+<robot name="puma560" title="Puma 560" manufacturer="Unimation" format="dynlab-robot" version="1">
   <comment>Puma 560 (standard DH), as mdl_puma560 of the Robotics Toolbox for MATLAB. Kinematics and dynamics: Armstrong, Khatib and Burdick 1986; motor and friction parameters: Corke and Armstrong-Helouvry 1994/95.</comment>
   <gravity xyz="0 0 9.81"/>
   <link name="link1" joint="revolute">

@@ -124,14 +124,33 @@ class XmlReader {
     return {rpy_to_matrix(vec3(node, "rpy", Vec3::Zero())), vec3(node, "xyz", Vec3::Zero())};
   }
 
+  /// The display name: plain text of one line that every room can print as it stands.
+  std::string title(const pugi::xml_node& root) const {
+    const std::string t = root.attribute("title").value();
+    if (t.empty()) fail(root, "title=\"\": give the robot's display name, or leave title out");
+    if (t.front() == ' ' || t.back() == ' ')
+      fail(root, fmt::format("title=\"{}\" starts or ends with a space", t));
+    if (t.size() > max_title_bytes)
+      fail(root, fmt::format("title=\"{}\" is longer than {} bytes", t, max_title_bytes));
+    for (char c : t) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail(root, "title holds a control character: a display name is one line of printable text");
+      if (c == '<' || c == '>' || c == '&')
+        fail(root, fmt::format("title=\"{}\" holds '{}': a display name is plain text, not markup", t, c));
+    }
+    return t;
+  }
+  static constexpr std::size_t max_title_bytes = 60;
+
   Robot robot(const pugi::xml_node& root) {
-    allow(root, {"name", "manufacturer", "format", "version"},
+    allow(root, {"name", "title", "manufacturer", "format", "version"},
           {"comment", "base", "tool", "gravity", "link", "configuration"}, {"link", "configuration"});
     check_format(root);
     Robot r;
     r.where = SourceLocation{origin_, 0, 0};
     r.name = root.attribute("name").value();
     if (r.name.empty()) fail(root, "<robot> needs a name");
+    if (root.attribute("title")) r.title = title(root);
     r.manufacturer = root.attribute("manufacturer").value();
     r.comment = root.child_value("comment");
     if (auto n = root.child("base")) r.base = pose(n);
@@ -270,6 +289,7 @@ std::string robot_to_xml(const Robot& robot) {
   pugi::xml_document doc;
   pugi::xml_node root = doc.append_child("robot");
   root.append_attribute("name") = robot.name.c_str();
+  if (!robot.title.empty()) root.append_attribute("title") = robot.title.c_str();
   if (!robot.manufacturer.empty()) root.append_attribute("manufacturer") = robot.manufacturer.c_str();
   root.append_attribute("format") = "dynlab-robot";
   root.append_attribute("version") = "1";

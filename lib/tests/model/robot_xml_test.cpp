@@ -89,7 +89,34 @@ TEST_CASE("load -> save -> load gives the identical robot", "[robot_xml]") {
       CHECK(la.qlim.has_value() == lb.qlim.has_value());
     }
     CHECK(b.configurations.size() == a.configurations.size());
+    CHECK(b.title == a.title);
   }
+}
+
+TEST_CASE("the display name is the model's title, else its name", "[robot_xml][title]") {
+  CHECK(test::robot("puma560").display_name() == "Puma 560");
+  CHECK(test::robot("puma560").name == "puma560");
+  const Robot untitled = parse_robot_xml(minimal(dh), "test.xml").robot;
+  CHECK(untitled.title.empty());
+  CHECK(untitled.display_name() == "t");
+  const std::string titled = "<robot name=\"t\" title=\"Test arm Ω\">\n  <link name=\"l1\" joint=\"revolute\">\n" +
+                             std::string(dh) + "\n  </link>\n</robot>\n";
+  const Robot r = parse_robot_xml(titled, "test.xml").robot;
+  CHECK(r.display_name() == "Test arm Ω");
+  CHECK(parse_robot_xml(robot_to_xml(r), "saved.xml").robot.title == "Test arm Ω");
+}
+
+TEST_CASE("a malformed display name is refused with file:line:column", "[robot_xml][title][errors]") {
+  const auto with_title = [](const std::string& title) {
+    return "<?xml version=\"1.0\"?>\n  <robot name=\"t\" title=\"" + title +
+           "\">\n  <link name=\"l1\" joint=\"revolute\">\n" + std::string(dh) + "\n  </link>\n</robot>\n";
+  };
+  CHECK_THAT(error_of(with_title("")), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("display name"));
+  CHECK_THAT(error_of(with_title(" Puma")), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("space"));
+  CHECK_THAT(error_of(with_title("Puma&#127;560")), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("control"));
+  CHECK_THAT(error_of(with_title("&lt;b&gt;Puma")), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("markup"));
+  CHECK_THAT(error_of(with_title(std::string(61, 'x'))), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("60 bytes"));
+  CHECK_THAT(error_of(with_title(std::string(60, 'x'))), Catch::Equals("(no error)"));
 }
 
 TEST_CASE("every valid number format is read", "[robot_xml]") {

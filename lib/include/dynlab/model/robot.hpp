@@ -69,7 +69,8 @@ struct NamedConfiguration {
 };
 
 struct Robot {
-  std::string name;
+  std::string name;          ///< the model's name in commands: "puma560"
+  std::string title;         ///< the name a student reads: "Puma 560" (empty: `name`)
   std::string manufacturer;
   std::string comment;  ///< free text: where the parameters come from
   std::vector<Link> links;
@@ -79,6 +80,8 @@ struct Robot {
   SourceLocation where;  ///< the file it came from
 
   int n() const { return static_cast<int>(links.size()); }
+  /// The robot's name in prose, captions and titles: its `title`, or its `name` if it has none.
+  const std::string& display_name() const { return title.empty() ? name : title; }
   /// The named configuration, or nullptr if there is none of that name.
   const VecX* configuration(std::string_view config_name) const;
 };
