@@ -85,9 +85,23 @@ VecX puma_config(const Context& ctx, const std::string& name);
 
 // The toolbox session's state of the context (FigureState): its robot, pose and velocity.
 const Model& session_robot(const Context& ctx);
-/// "Puma 560" for the Puma, the model's own name otherwise: of the session's robot, or of `model`.
+/// The robot's display name (its model file's title, "Puma 560"): of the session's robot, or of
+/// `model`.
 std::string robot_title(const Context& ctx);
 std::string robot_title(const Model& model);
+/// The display name of the lecture's robot (the toolbox session's model), for the registry's
+/// captions, which are written before any context exists.
+const std::string& lecture_robot_title();
+/// The lecture robot's named configurations, in its model file's order: qz, qr, qs, qn.
+const std::vector<std::string>& puma_pose_names();
+/// A named configuration in a caption's plain maths: "q_n" (set as qₙ by the workbook, as the
+/// figures write it); a name that is not q plus a suffix stays as it is.
+std::string pose_plain(const std::string& configuration);
+/// The same name as markup: "q<sub>n</sub>".
+std::string pose_name_markup(const std::string& configuration);
+/// A configuration as markup: "[0 π/4 π 0 π/4 0]", revolute joints through the one angle
+/// formatter (plot2d/angle_format.hpp), prismatic ones as decimals (m).
+std::string q_markup(const Model& model, const VecX& q);
 VecX session_q(const Context& ctx);
 /// The pose's name in titles, as markup: "q<sub>n</sub>", or the lesson's label.
 std::string session_q_markup(const Context& ctx);

@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/render3d/framing.hpp"
@@ -19,12 +20,20 @@ namespace r3 = render3d;
 
 namespace {
 
-std::string pose_markup(const std::string& configuration) {
-  if (configuration == "qz") return "q<sub>z</sub> = [0 0 0 0 0 0]  (zero angles)";
-  if (configuration == "qr") return "q<sub>r</sub> = [0 π/2 −π/2 0 0 0]  (ready, arm up)";
-  if (configuration == "qs") return "q<sub>s</sub> = [0 0 −π/2 0 0 0]  (stretched)";
-  if (configuration == "qn") return "q<sub>n</sub> = [0 π/4 π 0 π/4 0]  (nominal)";
-  return configuration;
+/// What each of the lecture robot's named poses is, in words (its angles are the model file's).
+std::string pose_words(const std::string& configuration) {
+  if (configuration == "qz") return "zero angles";
+  if (configuration == "qr") return "ready, arm up";
+  if (configuration == "qs") return "stretched";
+  if (configuration == "qn") return "nominal";
+  return "";
+}
+
+/// "q<sub>r</sub> = [0 π/2 −π/2 0 0 0]  (ready, arm up)": the name, the model's angles, the words.
+std::string pose_markup(const Context& ctx, const std::string& configuration) {
+  const std::string words = pose_words(configuration);
+  return pose_name_markup(configuration) + " = " + q_markup(ctx.puma(), puma_config(ctx, configuration)) +
+         (words.empty() ? "" : "  (" + words + ")");
 }
 
 // Each view is framed to what it draws (the pose, not the robot's reach), so the arm fills it.
@@ -94,8 +103,8 @@ FigurePtr fig_puma_pose(Context& ctx, const std::string& configuration) {
   const Model& robot = session ? session_robot(ctx) : ctx.puma();
   const VecX q = session ? session_q(ctx) : puma_config(ctx, configuration);
   const std::string label =
-      session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + bracket(session_q(ctx))
-              : "Puma 560 at " + pose_markup(configuration);
+      session ? robot_title(ctx) + " at " + session_q_markup(ctx) + " = " + q_markup(robot, q)
+              : robot_title(ctx.puma()) + " at " + pose_markup(ctx, configuration);
   return view_page(ctx, w, h, label + ";  tool point " + tool_swatch(), pose_scene(robot, q));
 }
 
@@ -106,8 +115,10 @@ FigurePtr fig_puma_poses(Context& ctx) {
   const int strip = caption_strip_px(w, 1);
   std::vector<r3::Image> images;
   std::vector<std::vector<Vec3>> outlines;
-  const std::vector<std::string> names{"qz", "qr", "qn", "qs"};
+  std::vector<std::string> names, captions;
+  for (const NamedConfiguration& c : ctx.puma().robot().configurations) names.push_back(c.name);
   for (const auto& n : names) {
+    captions.push_back(pose_markup(ctx, n));
     const r3::Scene scene = pose_scene(ctx.puma(), puma_config(ctx, n));
     images.push_back(ctx.renderer().render(scene, options(cw, ch - strip)));
     outlines.push_back(r3::framing_points(scene, r3::FitTo::scene));
@@ -117,7 +128,7 @@ FigurePtr fig_puma_poses(Context& ctx) {
       const double x = (i % 2) * cw, y = (i / 2) * ch;
       paint_image(c, images[i], x, y);
       log_view_data(c, images[i], outlines[i], x, y);
-      strip_caption(c, pose_markup(names[i]) + (i == 0 ? ";  tool point " + tool_swatch() : ""),
+      strip_caption(c, captions[i] + (i == 0 ? ";  tool point " + tool_swatch() : ""),
                     {x, y + ch - strip, double(cw), double(strip)}, w);
     }
     c.line({double(cw), 0}, {double(cw), double(h)}, plot2d::Stroke{plot2d::Color::hex(0x999999), 1});
@@ -127,14 +138,17 @@ FigurePtr fig_puma_poses(Context& ctx) {
 
 FigurePtr fig_gravity_path(Context& ctx) {
   const Model& puma = ctx.puma();
-  const Trajectory traj = jtraj(puma_config(ctx, "qz"), puma_config(ctx, "qr"), 10);
+  const examples::ToolboxSession& tb = examples::toolbox_session();
+  const Trajectory traj = jtraj(puma_config(ctx, tb.jtraj_from), puma_config(ctx, tb.jtraj_to), tb.jtraj_steps);
   r3::Scene scene;
   r3::TrajectoryStyle style;
   style.ghosts = 5;
   scene.add_trajectory(puma, traj.q, style);
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   return view_page(
-      ctx, w, h, "jtraj(q<sub>z</sub>, q<sub>r</sub>, 10): ghosts along the path, q<sub>r</sub> solid",
+      ctx, w, h,
+      "jtraj(" + pose_name_markup(tb.jtraj_from) + ", " + pose_name_markup(tb.jtraj_to) + ", " +
+          std::to_string(tb.jtraj_steps) + "): ghosts along the path, " + pose_name_markup(tb.jtraj_to) + " solid",
       scene, r3::ViewPreset::front);
 }
 

@@ -168,8 +168,12 @@ std::vector<unsigned char> animate(Context& ctx, const std::string& name) {
 namespace detail {
 
 std::vector<FigureSpec> animated_specs() {
-  return {animated_spec("jtraj-motion", "The Puma 560 moving along the timed jtraj(qz, qr, t), animated (still: ghosts)"),
-          animated_spec("fdyn-fall", "The Puma 560 falling from qz under gravity, viscous friction on (fdyn), animated")};
+  const examples::TimedTrajectory& path = examples::timed_trajectory();
+  const std::string robot = "The " + lecture_robot_title();
+  return {animated_spec("jtraj-motion", robot + " moving along the timed jtraj(" + pose_plain(path.from) + ", " +
+                                            pose_plain(path.to) + ", t), animated (still: ghosts)"),
+          animated_spec("fdyn-fall", robot + " falling from " + pose_plain(examples::falling_arm().from) +
+                                         " under gravity, viscous friction on (fdyn), animated")};
 }
 
 }  // namespace detail

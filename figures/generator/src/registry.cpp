@@ -13,6 +13,7 @@
 #include "fig_torque_terms.hpp"
 #include "fig_force_ellipse.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/plot2d/angle_format.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "dynlab/util/number_format.hpp"
 
@@ -66,8 +67,8 @@ const std::vector<FigureSpec>& registry() {
     std::vector<FigureSpec> s;
     // The captions name the worked examples' own numbers (dynlab/examples).
     const examples::ToolboxSession& tb = examples::toolbox_session();
-    const std::string jtraj_call =
-        "jtraj(" + tb.jtraj_from + ", " + tb.jtraj_to + ", " + std::to_string(tb.jtraj_steps) + ")";
+    const std::string jtraj_call = "jtraj(" + pose_plain(tb.jtraj_from) + ", " + pose_plain(tb.jtraj_to) +
+                                   ", " + std::to_string(tb.jtraj_steps) + ")";
     const std::string payload_call =
         "payload(" + num(tb.payload_mass, "%g") + ", " + bracket(tb.payload_offset) + ")";
     VecX coriolis_qd = VecX::Zero(6);
@@ -78,36 +79,39 @@ const std::vector<FigureSpec>& registry() {
                      K::render, {800, 600}, fig_box_inertia));
     s.push_back(spec("newton-euler-flow", "Newton-Euler on a 3-link arm: ω, ω̇, v̇ outward, f, n inward",
                      K::plot, {440, 175}, fig_newton_euler_flow));
-    for (const char* c : {"qz", "qr", "qn", "qs"}) {
-      std::string name = std::string("puma-") + c;
-      std::string config = c;
-      s.push_back(spec(name, "The Puma 560 at " + config, K::render, {1024, 768},
+    const std::string& robot = lecture_robot_title();
+    for (const std::string& config : puma_pose_names()) {
+      s.push_back(spec("puma-" + config, "The " + robot + " at " + pose_plain(config), K::render, {1024, 768},
                        [config](Context& ctx) { return fig_puma_pose(ctx, config); }));
     }
-    s.push_back(spec("puma-poses", "The Puma 560 at qz, qr, qn and qs (2 x 2 sheet)", K::render,
+    std::string poses;
+    for (std::size_t i = 0; i < puma_pose_names().size(); ++i)
+      poses += (i == 0 ? "" : i + 1 == puma_pose_names().size() ? " and " : ", ") + pose_plain(puma_pose_names()[i]);
+    s.push_back(spec("puma-poses", "The " + robot + " at " + poses + " (2 × 2 sheet)", K::render,
                      {1024, 768}, fig_puma_poses));
     s.push_back(spec("jtraj", jtraj_call + ": joint angles, velocities and accelerations", K::plot,
                      {360, 480}, fig_jtraj));
     s.push_back(spec("gravity-torques", "Gravity torques of joints 2 and 3 along " + jtraj_call,
                      K::plot, {360, 230}, fig_gravity_torques));
-    s.push_back(spec("gravity-path", "The Puma ghosted along " + jtraj_call + ", tool path",
+    s.push_back(spec("gravity-path", "The " + lecture_robot_title() + " ghosted along " + jtraj_call + ", tool path",
                      K::render, {1024, 768}, fig_gravity_path));
-    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(" + tb.configuration + ")",
+    const std::string qn = pose_plain(tb.configuration);
+    s.push_back(spec("inertia-qn", "The joint-space inertia matrix M(" + qn + ")",
                      K::plot, {360, 300}, fig_inertia_qn));
     s.push_back(spec(
         "payload-effect",
-        "M(" + tb.configuration + ") before and after " + payload_call + ", and the difference",
+        "M(" + qn + ") before and after " + payload_call + ", and the difference",
         K::plot, {800, 300}, fig_payload_effect));
     s.push_back(spec("inertia-q2q3", "M11 and M22 as functions of q2 and q3", K::plot, {640, 320},
                      fig_inertia_grid));
     s.push_back(
         spec("coriolis-qn",
-             "The Coriolis matrix C(" + tb.configuration + ", q̇) for q̇ = " + bracket(coriolis_qd),
+             "The Coriolis matrix C(" + qn + ", q̇) for q̇ = " + bracket(coriolis_qd),
              K::plot, {360, 300}, fig_coriolis));
     s.push_back(spec("friction-joint1", "Friction torque of joint 1: viscous plus asymmetric Coulomb",
                      K::plot, {360, 230}, fig_friction));
     s.push_back(spec("base-wrench",
-                     "The base wrench on the Puma at " + tb.configuration + " with " + payload_call,
+                     "The base wrench on the " + robot + " at " + qn + " with " + payload_call,
                      K::render, {1024, 768}, fig_base_wrench));
     s.push_back(spec("two-link-statics",
                      "The two-link arm holding " + num(examples::statics_arm().load_mass, "%g") +
@@ -301,9 +305,44 @@ const Model& session_robot(const Context& ctx) {
   return ctx.state().robot ? *ctx.state().robot : ctx.puma();
 }
 
-std::string robot_title(const Model& model) {
-  const std::string& name = model.robot().name;
-  return name == "puma560" ? "Puma 560" : name;
+std::string robot_title(const Model& model) { return model.robot().display_name(); }
+
+namespace {
+
+const Robot& lecture_robot() {
+  static const Robot robot = load_robot(examples::toolbox_session().robot).robot;
+  return robot;
+}
+
+}  // namespace
+
+const std::string& lecture_robot_title() { return lecture_robot().display_name(); }
+
+const std::vector<std::string>& puma_pose_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const NamedConfiguration& c : lecture_robot().configurations) out.push_back(c.name);
+    return out;
+  }();
+  return names;
+}
+
+std::string pose_plain(const std::string& configuration) {
+  return configuration.size() > 1 && configuration[0] == 'q' ? "q_" + configuration.substr(1) : configuration;
+}
+
+std::string pose_name_markup(const std::string& configuration) {
+  return configuration.size() > 1 && configuration[0] == 'q' ? "q<sub>" + configuration.substr(1) + "</sub>"
+                                                             : configuration;
+}
+
+std::string q_markup(const Model& model, const VecX& q) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const bool revolute = i < model.n() && model.robot().links[static_cast<std::size_t>(i)].type == JointType::revolute;
+    out += (i ? " " : "") + (revolute ? plot2d::format_angle(q(i)) : num(q(i), "%g"));
+  }
+  return out + "]";
 }
 
 std::string robot_title(const Context& ctx) { return robot_title(session_robot(ctx)); }
@@ -322,8 +361,7 @@ VecX session_q(const Context& ctx) {
 
 std::string session_q_markup(const Context& ctx) {
   if (!ctx.state().q_label.empty()) return ctx.state().q_label;
-  const std::string& c = ctx.state().session.configuration;
-  return c.size() > 1 && c[0] == 'q' ? "q<sub>" + c.substr(1) + "</sub>" : c;
+  return pose_name_markup(ctx.state().session.configuration);
 }
 
 VecX session_qd(const Context& ctx) {
