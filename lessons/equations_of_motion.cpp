@@ -9,6 +9,7 @@
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
+#include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/number_format.hpp"
 #include "commentary.hpp"
 #include "lesson.hpp"
@@ -183,7 +184,7 @@ int main(int argc, char** argv) {
   CLI::App app(fmt::format("Lesson 4: the lecture's toolbox session, each term of Q = Mq̈ + Cq̇ + F "
                            "+ G + JᵀW in turn.\n"
                            "Default: the {} at {}, exactly the lecture's commands.",
-                           session().robot == "puma560" ? "Puma 560" : session().robot,
+                           load_robot(session().robot).robot.display_name(),
                            session().configuration),
                "lesson-equations-of-motion");
   Args a;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dynlab/model/robot_file.hpp"
 #include "lesson_runs.hpp"
 
 namespace fs = std::filesystem;
@@ -28,7 +29,6 @@ struct Exception {
 };
 
 const Exception exceptions[] = {
-    {"equations_of_motion.cpp", "Puma 560", "the product's name (the model is puma560)"},
     {"lagrange.cpp", "Dormand-Prince 5(4)", "the integrator's name: order 5 with an order-4 error estimate"},
     {"lagrange.cpp", "\"1,0.5\"", "the --qd option's default in Args; prose prints it through {} fields"},
     {"lagrange.cpp", "\"0.5,-1\"", "the --qdd option's default in Args; prose prints it through {} fields"},
@@ -191,4 +191,31 @@ TEST_CASE("the numbers of the lessons' prose follow their options", "[lessons][l
   CHECK_THAT(text_of("lesson-newton-euler", "--help"),
              Catch::Contains("puma560 at qn at rest") && Catch::Contains("τ₂ = 31.6399") &&
                  Catch::Contains("τ₃ = 6.0351"));
+}
+
+TEST_CASE("no room types a robot's display name: lessons, figures and workbook print the model's title",
+          "[lessons][literals][title]") {
+  // The display names of the shipped models ("Puma 560"), from their files' title attributes.
+  std::vector<std::string> titles;
+  for (const std::string& name : dynlab::shipped_models()) {
+    const dynlab::Robot robot = dynlab::load_robot(name).robot;
+    if (!robot.title.empty()) titles.push_back(robot.title);
+  }
+  REQUIRE_FALSE(titles.empty());
+  const fs::path root(DYNLAB_SOURCE_DIR);
+  std::vector<fs::path> files = lesson_sources();
+  for (const char* dir : {"figures/generator/src", "workbook/src", "workbook/src/chapters"})
+    for (const auto& entry : fs::directory_iterator(root / dir))
+      if (entry.path().extension() == ".cpp" || entry.path().extension() == ".hpp") files.push_back(entry.path());
+  REQUIRE(files.size() >= 30);
+  std::string report;
+  for (const fs::path& path : files)
+    for (const Literal& lit : string_literals(read(path)))
+      for (const std::string& title : titles)
+        if (lit.text.find(title) != std::string::npos)
+          report += path.lexically_relative(root).string() + ":" + std::to_string(lit.line) + ": \"" + lit.text + "\"\n";
+  INFO("a robot's name typed into a room (print the model's display_name() instead):\n" << report);
+  CHECK(report.empty());
+  // The scanner sees a typed name.
+  CHECK(string_literals("f(\"the " + titles.front() + " at qn\");").front().text.find(titles.front()) != std::string::npos);
 }
