@@ -47,10 +47,10 @@ void write_appendix(Writer& w) {
            row_text_commas(named[k].q) + ")";
     d.paragraph(s + ".");
   };
-  w.section("Puma 560");
-  params(n.puma,
-         "Table A.1  Puma 560 (standard DH), total mass " + par(n.puma.total_mass()) + " kg");
-  motors(n.puma, "Table A.2  Puma 560 motors and friction, motor side (Lesson 4: the friction torque)");
+  const std::string& puma = n.puma.robot().display_name();
+  w.section(puma);
+  params(n.puma, "Table A.1  " + puma + " (standard DH), total mass " + par(n.puma.total_mass()) + " kg");
+  motors(n.puma, "Table A.2  " + puma + " motors and friction, motor side (Lesson 4: the friction torque)");
   configurations(n.puma);
   w.section("Two-link arm");
   params(n.two, "Table A.3  twolink, total mass " + par(n.two.total_mass()) + " kg");

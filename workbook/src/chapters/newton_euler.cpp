@@ -52,7 +52,7 @@ void theory(Writer& w, Document& d, const Numbers& n) {
 }
 
 void worked_example(Writer& w, Document& d, const Numbers& n) {
-  w.section("Worked example: the Puma 560 at qn");
+  w.section("Worked example: the " + n.puma.robot().display_name() + " at " + n.session.configuration);
   d.paragraph(
       "At rest (q̇ = q̈ = 0) only gravity loads the joints. lib's <tt>rne</tt> gives, as the "
       "toolbox's <tt>p560.rne(qn, qz, qz)</tt>:");
@@ -85,7 +85,7 @@ Chapter newton_euler_chapter(const Numbers& n) {
           {"• State Newton's and Euler's equations for one link.",
            "• Run the outward iterations (velocities, accelerations) and the inward iterations "
            "(forces, torques).",
-           "• Compute the gravity torques of the Puma 560 at its nominal pose."},
+           "• Compute the gravity torques of the " + n.puma.robot().display_name() + " at its nominal pose."},
           "Theory",
           {theory, worked_example, paper_questions},
           "newton-euler",

@@ -23,7 +23,7 @@ void friction_part(Writer& w, Document& d, const Numbers& n) {
                "Tc\t = Tc⁺ for q̇ > 0,  Tc⁻ for q̇ &lt; 0,  none at rest"},
               w.next_eq());
   const LinkDynamics& j1 = n.puma.robot().links[0].dyn;
-  d.paragraph("Joint 1 of the Puma 560 has B = " + par(j1.B) + ", Tc⁺ = " + par(j1.Tc_pos) + ", Tc⁻ = " + par(j1.Tc_neg) +
+  d.paragraph("Joint 1 of the " + n.puma.robot().display_name() + " has B = " + par(j1.B) + ", Tc⁺ = " + par(j1.Tc_pos) + ", Tc⁻ = " + par(j1.Tc_neg) +
               ", G = " + par(j1.G) + ". At q̇ = (" + row_text_commas(n.qd1) +
               ") rad/s lib's <tt>friction</tt> gives τ<sub>f</sub> = (" + row_of(n.tau_f_qd1) + ") " + units::torque + ".");
 }
@@ -52,7 +52,7 @@ void wrench_and_motors(Writer& w, Document& d, const Numbers& n) {
   d.equations({"τ<sub>W</sub>\t = J<sub>e</sub>(q)<sup>T</sup> W",
                "itorque(q, q̈)\t = (M(q) + diag(G² Jm)) q̈"},
               w.next_eq());
-  d.paragraph("For the Puma 560, G² Jm = (" + row_of(n.armature) + ") " + units::inertia + ".");
+  d.paragraph("For the " + n.puma.robot().display_name() + ", G² Jm = (" + row_of(n.armature) + ") " + units::inertia + ".");
 }
 
 void paper_questions(Writer& w, Document& /*d*/, const Numbers& n) {
