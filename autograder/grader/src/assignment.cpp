@@ -26,7 +26,7 @@ std::vector<Assignment> make() {
          {out("omega", "ω", Layout::per_link, "ⁱ⁺¹ωᵢ₊₁ = ⁱ⁺¹ᵢR ⁱωᵢ + θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁", "rad/s", true),
           out("omega_dot", "ω̇", Layout::per_link, "ⁱ⁺¹ω̇ᵢ₊₁ = ⁱ⁺¹ᵢR ⁱω̇ᵢ + ⁱ⁺¹ᵢR ⁱωᵢ × θ̇ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁ + θ̈ᵢ₊₁ ⁱ⁺¹Ẑᵢ₊₁", "rad/s²", true),
           out("v_dot", "v̇", Layout::per_link, "ⁱ⁺¹v̇ᵢ₊₁ = ⁱ⁺¹ᵢR (ⁱω̇ᵢ × ⁱPᵢ₊₁ + ⁱωᵢ × (ⁱωᵢ × ⁱPᵢ₊₁) + ⁱv̇ᵢ)", "m/s²"),
-          out("v_dot_c", "v̇_C", Layout::per_link, "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_C + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_C) + ⁱ⁺¹v̇ᵢ₊₁", "m/s²"),
+          out("v_dot_c", "v̇_C", Layout::per_link, "ⁱ⁺¹v̇_Cᵢ₊₁ = ⁱ⁺¹ω̇ᵢ₊₁ × ⁱ⁺¹P_Cᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × (ⁱ⁺¹ωᵢ₊₁ × ⁱ⁺¹P_Cᵢ₊₁) + ⁱ⁺¹v̇ᵢ₊₁", "m/s²"),
           out("F", "F", Layout::per_link, "ⁱ⁺¹Fᵢ₊₁ = mᵢ₊₁ ⁱ⁺¹v̇_Cᵢ₊₁", "N"),
           out("N", "N", Layout::per_link, "ⁱ⁺¹Nᵢ₊₁ = ᶜI ⁱ⁺¹ω̇ᵢ₊₁ + ⁱ⁺¹ωᵢ₊₁ × ᶜI ⁱ⁺¹ωᵢ₊₁", "N·m", true)}},
         {"inward_pass", 10,
