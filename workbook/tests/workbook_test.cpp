@@ -408,12 +408,13 @@ TEST_CASE("the instructor edition's expected answers are the grader's references
         for (double x : values) {
           const std::string shown = dynlab::workbook::number(x);
           CHECK(v.text.find(shown) != std::string::npos);
-          // The toolbox's "format short": an exact zero is "0", a value that rounds to zero has no sign.
+          // Four decimals for every value, an exact zero too ("0.0000" beside its neighbours: one
+          // rule for a printed row), and a value that rounds to zero has no sign.
           char independent[64];
           std::snprintf(independent, sizeof independent, "%.4f", std::abs(x) < 0.5e-4 ? 0.0 : x);
           std::string typeset = independent;  // with the typographic minus sign
           if (typeset[0] == '-') typeset = "−" + typeset.substr(1);
-          CHECK(shown == (x == 0 ? std::string("0") : typeset));
+          CHECK(shown == typeset);
         }
         CHECK(printed.find(squeeze("Expected " + v.name + " = " + v.text)) != std::string::npos);
         ++outputs;
@@ -661,6 +662,25 @@ TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and e
   // The regex itself flags what the issue saw.
   CHECK(std::regex_search(std::string("τ = (-196, -98) N·m"), hyphen_number));
   CHECK_FALSE(std::regex_search(std::string("τ = (−196, −98) N·m, build/bin/grade --assignment x"), hyphen_number));
+}
+
+TEST_CASE("a zero among four-decimal numbers prints with four decimals too", "[workbook][zeros]") {
+  // pdftotext of both editions: a bare "0" beside a four-decimal number in a row (G(qn), τ(qn),
+  // C, W_b, the jtraj table) is the toolbox's exact-zero "0" among "0.0000"s: one rule, not two.
+  const std::regex bare_zero(R"((\d\.\d{4}[ \t]+0([ \t\n]|$))|((^|[ \t\n(])0[ \t]+(−)?\d+\.\d{4}))");
+  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+    std::smatch m;
+    const bool found = std::regex_search(*text, m, bare_zero);
+    const std::string around =
+        found ? text->substr(static_cast<std::size_t>(std::max<long>(0, m.position(0) - 30)), 70) : "";
+    INFO("a bare 0 in: \"" << around << "\"");
+    CHECK_FALSE(found);
+  }
+  CHECK(dynlab::workbook::number(0.0) == "0.0000");
+  CHECK(dynlab::workbook::number(-1e-9) == "0.0000");
+  // The regex flags the old rows.
+  CHECK(std::regex_search(std::string("0 31.6399 6.0351 0 0.0283 0"), bare_zero));
+  CHECK_FALSE(std::regex_search(std::string("0.0000 31.6399 6.0351 0.0000 0.0283 0.0000"), bare_zero));
 }
 
 TEST_CASE("every figure as printed on its page: no overlapping labels, no label over data, nothing off it",

@@ -13,7 +13,7 @@
 
 namespace dynlab::workbook {
 
-/// The workbook's one number format: fixed `digits` decimals (an exact zero as "0"), a true minus
+/// The workbook's one number format: fixed `digits` decimals (an exact zero too: "0.0000"), a true minus
 /// sign U+2212 ("−0.0957"), and a value that rounds to zero printed without its sign ("0.0000",
 /// never "−0.0000").
 std::string number(double value, int digits = 4);
