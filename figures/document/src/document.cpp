@@ -13,6 +13,31 @@
 
 namespace dynlab::document {
 
+namespace {
+
+/// A code name of at most this many characters is kept on one line, its hyphens included.
+constexpr std::size_t unbroken_code_chars = 24;
+
+/// Code (<tt>) never gets a hyphen Pango invents ("joint_torques_from_for-ce"), and a short code
+/// name is not broken at all, not even at its own hyphen ("make-" / "cases").
+std::string code_without_breaks(const std::string& markup) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t open; (open = markup.find("<tt>", at)) != std::string::npos;) {
+    const std::size_t close = markup.find("</tt>", open);
+    if (close == std::string::npos) break;
+    const std::string code = markup.substr(open + 4, close - open - 4);
+    const bool short_name = code.find(' ') == std::string::npos && code.find('<') == std::string::npos &&
+                            code.size() <= unbroken_code_chars;
+    out += markup.substr(at, open - at) + "<tt><span insert_hyphens=\"false\"" +
+           (short_name ? " allow_breaks=\"false\"" : "") + ">" + code + "</span></tt>";
+    at = close + 5;
+  }
+  return out + markup.substr(at);
+}
+
+}  // namespace
+
 Document::Document(cairo_surface_t* surface, PageStyle style, bool dry)
     : surface_(surface),
       cr_(cairo_create(surface)),
@@ -40,9 +65,9 @@ LayoutPtr Document::layout(const std::string& markup, const std::string& font, d
   if (!valid_markup(markup))
     pango_layout_set_text(l.get(), markup.c_str(), -1);
   else if (markup.find("<su") == std::string::npos)
-    pango_layout_set_markup(l.get(), markup.c_str(), -1);
+    pango_layout_set_markup(l.get(), code_without_breaks(markup).c_str(), -1);
   else  // scripts of an explicit size, never below 7 pt
-    pango_layout_set_markup(l.get(), sized_scripts(markup, size).c_str(), -1);
+    pango_layout_set_markup(l.get(), code_without_breaks(sized_scripts(markup, size)).c_str(), -1);
   hide_combining_accents(l.get());
   return l;
 }
