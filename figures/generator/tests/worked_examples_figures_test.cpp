@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
+#include <vector>
 
 #include "dynlab/dynamics/force_ellipsoid.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
@@ -18,6 +20,7 @@
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "dynlab/plot2d/angle_format.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 
 namespace fs = std::filesystem;
@@ -198,4 +201,58 @@ TEST_CASE("force-ellipse names lib's semi-axes at the example's pose", "[figures
         std::string::npos);
   CHECK(text.find("weakest:" + plot2d::format_number(e.semi_axes(1), "%.2f") + "N") !=
         std::string::npos);
+}
+
+TEST_CASE("the 3D pose captions print the model's named configurations, multiples of π as π/2",
+          "[figures][captions]") {
+  figures::Context& ctx = fresh_context();
+  const Robot puma = load_robot(examples::toolbox_session().robot).robot;
+  REQUIRE(puma.configurations.size() >= 4);
+  for (const NamedConfiguration& c : puma.configurations) {
+    INFO(c.name);
+    const fs::path pdf = figures::generate(ctx, "puma-" + c.name, folder(), plot2d::Format::pdf);
+    std::string text;
+    FILE* p = popen(("pdftotext -raw " + pdf.string() + " -").c_str(), "r");
+    REQUIRE(p != nullptr);
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
+    pclose(p);
+    CHECK(text.find(puma.display_name() + " at") != std::string::npos);
+    // The bracket after "=": each entry parses back to the model file's angle.
+    const std::size_t open = text.find("= ["), close = text.find(']', open);
+    REQUIRE(open != std::string::npos);
+    REQUIRE(close != std::string::npos);
+    std::vector<std::string> entries;
+    std::string entry;
+    for (char ch : text.substr(open + 3, close - open - 3) + " ") {
+      if (ch == ' ') {
+        if (!entry.empty()) entries.push_back(entry);
+        entry.clear();
+      } else {
+        entry += ch;
+      }
+    }
+    REQUIRE(entries.size() == static_cast<std::size_t>(c.q.size()));
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      INFO(entries[k]);
+      const auto angle = plot2d::parse_angle(entries[k]);
+      REQUIRE(angle);
+      CHECK(std::abs(*angle - c.q(static_cast<Eigen::Index>(k))) <= 1e-12);
+      CHECK(entries[k].find("1.5708") == std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("captions write the poses as q_n (set as qₙ, as the figures do) and the robot by its title",
+          "[figures][captions]") {
+  const std::regex bare_pose(R"((^|[^A-Za-z_])q[zrns]([^A-Za-z_]|$))");
+  const std::string title = load_robot(examples::toolbox_session().robot).robot.display_name();
+  for (const figures::FigureSpec& spec : figures::registry()) {
+    INFO(spec.name << ": " << spec.caption);
+    CHECK_FALSE(std::regex_search(spec.caption, bare_pose));
+    if (spec.name.rfind("puma-", 0) == 0) CHECK(spec.caption.find(title) != std::string::npos);
+  }
+  CHECK(figures::find("puma-qn").caption == "The " + title + " at q_n");
+  CHECK(std::regex_search(std::string("The Puma 560 at qn"), bare_pose));
 }
