@@ -187,7 +187,7 @@ std::vector<FigureSpec> animated_specs() {
   return {animated_spec("jtraj-motion", robot + " moving along the timed jtraj(" + pose_plain(path.from) + ", " +
                                             pose_plain(path.to) + ", t), animated (still: ghosts)"),
           animated_spec("fdyn-fall", robot + " falling from " + pose_plain(examples::falling_arm().from) +
-                                         " under gravity, viscous friction on (fdyn), animated")};
+                                         " under gravity, viscous and Coulomb friction on, until it reaches the floor (fdyn), animated")};
 }
 
 }  // namespace detail
