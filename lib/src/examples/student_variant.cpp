@@ -32,7 +32,7 @@ void finish(Examples& e, const std::string& id, const VariantRanges& ranges) {
   e.rotating_body.body.R = rpy_to_matrix(e.rotating_body.rpy);
   const std::string note = "drawn for student " + id + " within " + ranges.file;
   for (Provenance* p : {&e.rotating_body.provenance, &e.box.provenance, &e.statics_arm.arm, &e.statics_arm.load,
-                        &e.newton_euler_arm.provenance, &e.toolbox_session.provenance})
+                        &e.newton_euler_arm.provenance, &e.toolbox_session.provenance, &e.lagrange_arm.provenance})
     *p = {Source::student, note};
   e.toolbox_session.provenance.note = "the lecture's toolbox session on mdl_puma560, with a payload " + note;
 }

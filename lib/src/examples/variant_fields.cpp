@@ -30,6 +30,13 @@ const VariantField fields[] = {
     {"newton_euler_arm", "q3", "deg", [](Examples& e, double v) { e.newton_euler_arm.q(2) = v; }},
     {"toolbox_session", "payload_mass", "kg", [](Examples& e, double v) { e.toolbox_session.payload_mass = v; }},
     {"toolbox_session", "payload_z", "m", [](Examples& e, double v) { e.toolbox_session.payload_offset.z() = v; }},
+    {"lagrange_arm", "m1", "kg", [](Examples& e, double v) { e.lagrange_arm.parameters.m1 = v; }},
+    {"lagrange_arm", "m2", "kg", [](Examples& e, double v) { e.lagrange_arm.parameters.m2 = v; }},
+    {"lagrange_arm", "l1", "m", [](Examples& e, double v) { e.lagrange_arm.parameters.l1 = v; }},
+    {"lagrange_arm", "lc1", "m", [](Examples& e, double v) { e.lagrange_arm.parameters.lc1 = v; }},
+    {"lagrange_arm", "lc2", "m", [](Examples& e, double v) { e.lagrange_arm.parameters.lc2 = v; }},
+    {"lagrange_arm", "I1", "kg m^2", [](Examples& e, double v) { e.lagrange_arm.parameters.I1 = v; }},
+    {"lagrange_arm", "I2", "kg m^2", [](Examples& e, double v) { e.lagrange_arm.parameters.I2 = v; }},
 };
 
 }  // namespace

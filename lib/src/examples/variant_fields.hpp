@@ -10,7 +10,7 @@ namespace dynlab::examples::detail {
 struct VariantField {
   const char* example;
   const char* name;
-  const char* unit;  ///< as the file states it: m, kg or deg
+  const char* unit;  ///< as the file states it: m, kg, kg m^2 or deg
   void (*set)(Examples&, double value);  ///< value in SI units (rad for deg)
 };
 
@@ -18,6 +18,7 @@ struct VariantField {
 const VariantField* find_variant_field(const std::string& example, const std::string& name);
 
 /// The checks a ranges file must state.
-inline constexpr const char* variant_checks[] = {"max_condition_statics_arm", "max_condition_newton_euler_arm"};
+inline constexpr const char* variant_checks[] = {"max_condition_statics_arm", "max_condition_newton_euler_arm",
+                                                 "max_condition_lagrange_arm"};
 
 }  // namespace dynlab::examples::detail

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/model/robot_file.hpp"
 
 namespace dynlab::examples {
 
@@ -139,6 +140,13 @@ static NewtonEulerArm lecture_newton_euler_arm() {
   }();
 }
 
+static LagrangeArm lecture_lagrange_arm() {
+  LagrangeArm e;
+  e.parameters = planar_2r_parameters(Model(load_robot("twolink").robot));
+  e.provenance = {Source::toolbox, "the Robotics Toolbox's mdl_twolink, read by lib's planar_2r_parameters"};
+  return e;
+}
+
 namespace {
 
 Examples& selection() {
@@ -150,7 +158,7 @@ Examples& selection() {
 
 const Examples& lecture_examples() {
   static const Examples lecture{lecture_rotating_body(), lecture_box(), lecture_statics_arm(),
-                                lecture_toolbox_session(), lecture_newton_euler_arm(), ""};
+                                lecture_toolbox_session(), lecture_newton_euler_arm(), lecture_lagrange_arm(), ""};
   return lecture;
 }
 
@@ -163,5 +171,6 @@ const SolidBox& box() { return selection().box; }
 const StaticsArm& statics_arm() { return selection().statics_arm; }
 const ToolboxSession& toolbox_session() { return selection().toolbox_session; }
 const NewtonEulerArm& newton_euler_arm() { return selection().newton_euler_arm; }
+const LagrangeArm& lagrange_arm() { return selection().lagrange_arm; }
 
 }  // namespace dynlab::examples

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/keyed_prf.hpp"
+#include "dynlab/kinematics/planar_2r.hpp"
 #include "dynlab/util/xml.hpp"
 #include "test_support.hpp"
 
@@ -27,10 +29,12 @@ constexpr const char* secret = "a course secret for the tests";
 /// Every number a variant draws, in one vector (for "differ" and "the same").
 std::vector<double> drawn(const examples::Examples& e) {
   const examples::StaticsArm& s = e.statics_arm;
-  return {s.l1, s.l2, s.link_mass, s.load_mass, e.box.mass, e.box.size.x(), e.box.size.y(),
+  const Planar2rParameters& p = e.lagrange_arm.parameters;
+  return {s.l1, s.l2, s.link_mass, s.load_mass, s.theta(0), s.theta(1), e.box.mass, e.box.size.x(), e.box.size.y(),
           e.box.size.z(), e.box.rpy.z(), e.rotating_body.point.position.x(), e.rotating_body.point.position.y(),
           e.rotating_body.point.position.z(), e.rotating_body.rpy.z(), e.newton_euler_arm.q(0), e.newton_euler_arm.q(1),
-          e.newton_euler_arm.q(2), e.toolbox_session.payload_mass, e.toolbox_session.payload_offset.z()};
+          e.newton_euler_arm.q(2), e.toolbox_session.payload_mass, e.toolbox_session.payload_offset.z(),
+          p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2};
 }
 
 std::string id(int k) { return fmt::format("s{:07d}", 1000000 + 7919 * k); }
@@ -66,6 +70,8 @@ TEST_CASE("without a student every accessor reads the lecture's set", "[examples
   CHECK(arm.load_mass == 10);
   CHECK(arm.g == 9.8);
   CHECK(arm.theta.isZero(0));
+  const Planar2rParameters& two = examples::lagrange_arm().parameters;  // mdl_twolink's
+  CHECK((two.m1 == 1 && two.m2 == 1 && two.l1 == 1 && two.lc1 == 0.5 && two.lc2 == 0.5 && two.I1 == 0 && two.I2 == 0));
   CHECK_CLOSE(arm.torques(), Eigen::Vector2d(-98 * (arm.l1 + arm.l2), -98 * arm.l2), (Tolerance{1e-12, 1e-12}));
   CHECK(examples::toolbox_session().payload_mass == 2.5);
   CHECK(examples::box().mass == 12);
@@ -85,9 +91,9 @@ TEST_CASE("the lecture's statics arm as a robot is mdl_twolink's links", "[examp
 
 TEST_CASE("500 student IDs get 500 different, valid variants within the ranges", "[examples][student]") {
   const examples::VariantRanges& ranges = examples::shipped_variant_ranges();
-  REQUIRE(ranges.parameters.size() == 18);
+  REQUIRE(ranges.parameters.size() == 27);
   std::set<std::vector<double>> seen;
-  double worst_statics = 0, worst_ne = 0;
+  double worst_statics = 0, worst_ne = 0, worst_lagrange = 0, worst_jacobian = 0;
   for (int k = 0; k < 500; ++k) {
     const examples::Examples e = examples::student_examples(secret, id(k));
     INFO(id(k));
@@ -95,6 +101,11 @@ TEST_CASE("500 student IDs get 500 different, valid variants within the ranges",
     CHECK(examples::variant_problems(e, ranges).empty());
     worst_statics = std::max(worst_statics, examples::statics_arm_condition(e.statics_arm));
     worst_ne = std::max(worst_ne, examples::newton_euler_arm_condition(e.newton_euler_arm));
+    worst_lagrange = std::max(worst_lagrange, examples::lagrange_arm_condition(e.lagrange_arm));
+    // The statics pose keeps J = planar_2r_jacobian invertible: |det J| = l1 l2 |s2| > 0.
+    const Eigen::JacobiSVD<Eigen::Matrix2d> J(planar_2r_jacobian(e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.theta));
+    worst_jacobian = std::max(worst_jacobian, J.singularValues()(0) / J.singularValues()(1));
+    CHECK(e.lagrange_arm.parameters.g == examples::lecture_examples().lagrange_arm.parameters.g);
     CHECK(seen.insert(drawn(e)).second);
     // Each drawn number lies on its grid, min + k step, within [min, max].
     const std::vector<double> values = drawn(e);
@@ -112,14 +123,16 @@ TEST_CASE("500 student IDs get 500 different, valid variants within the ranges",
   // The bounds M is held to (lib/data/student-variants.xml): cond₂(M) ≤ 500 at the poses used.
   CHECK(worst_statics <= ranges.checks.at("max_condition_statics_arm"));
   CHECK(worst_ne <= ranges.checks.at("max_condition_newton_euler_arm"));
+  CHECK(worst_lagrange <= ranges.checks.at("max_condition_lagrange_arm"));
+  CHECK(worst_jacobian < 50);  // sin 20° and the ranges' l2/l1 keep it far from singular (the grid's worst is 24)
 }
 
 TEST_CASE("the ranges' order is the drawn vector's order", "[examples][student]") {
   // drawn() above lists the parameters in the file's order; a reordered file would make the grid
   // check compare the wrong numbers, so the order is pinned here.
-  const std::vector<std::string> order = {"l1", "l2", "link_mass", "load_mass", "mass", "a", "b",
+  const std::vector<std::string> order = {"l1", "l2", "link_mass", "load_mass", "theta1", "theta2", "mass", "a", "b",
                                           "c", "yaw", "Q_x", "Q_y", "Q_z", "yaw", "q1", "q2", "q3", "payload_mass",
-                                          "payload_z"};
+                                          "payload_z", "m1", "m2", "l1", "lc1", "lc2", "I1", "I2"};
   const examples::VariantRanges& ranges = examples::shipped_variant_ranges();
   REQUIRE(ranges.parameters.size() == order.size());
   for (std::size_t i = 0; i < order.size(); ++i) CHECK(ranges.parameters[i].name == order[i]);
@@ -138,7 +151,7 @@ TEST_CASE("the same ID and secret give the same variant, another secret another"
   // keyed draw, not a shared one with a small change).
   int differ = 0;
   for (std::size_t i = 0; i < drawn(a).size(); ++i) differ += drawn(a)[i] != drawn(other_secret)[i];
-  CHECK(differ >= 9);
+  CHECK(differ >= 14);
 }
 
 TEST_CASE("a student ID that could name another place is refused", "[examples][student]") {
@@ -153,7 +166,8 @@ TEST_CASE("a student ID that could name another place is refused", "[examples][s
 TEST_CASE("a malformed ranges file names file, line and column", "[examples][student]") {
   const std::string head = "<student-variants>\n  <example name=\"box\">\n";
   const std::string checks = "  <check name=\"max_condition_statics_arm\" value=\"500\"/>\n"
-                             "  <check name=\"max_condition_newton_euler_arm\" value=\"500\"/>\n";
+                             "  <check name=\"max_condition_newton_euler_arm\" value=\"500\"/>\n"
+                             "  <check name=\"max_condition_lagrange_arm\" value=\"500\"/>\n";
   const auto message = [&](const std::string& parameter) -> std::string {
     try {
       examples::parse_variant_ranges(head + parameter + "  </example>\n" + checks + "</student-variants>\n", "r.xml");

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dynlab/dynamics/inertia_solids.hpp"
+#include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/model/robot.hpp"
 #include "dynlab/types.hpp"
@@ -110,6 +111,16 @@ struct NewtonEulerArm {
 };
 const NewtonEulerArm& newton_euler_arm();
 
+/// The planar two-link arm the Lagrangian formulation is worked for (lecture: "Lagrangian
+/// Formulation of Manipulator Dynamics", the textbook's arm): the lagrange assignment's fixed
+/// cases. The lecture's set reads mdl_twolink's numbers (m1 = m2 = 1 kg, l1 = 1 m,
+/// lc1 = lc2 = 0.5 m, I1 = I2 = 0, g = 9.81 m/s²).
+struct LagrangeArm {
+  Planar2rParameters parameters;
+  Provenance provenance;
+};
+const LagrangeArm& lagrange_arm();
+
 /// Every worked example at once: the lecture's set, or one student's (student_variant.hpp).
 struct Examples {
   RotatingBody rotating_body;
@@ -117,6 +128,7 @@ struct Examples {
   StaticsArm statics_arm;
   ToolboxSession toolbox_session;
   NewtonEulerArm newton_euler_arm;
+  LagrangeArm lagrange_arm;
   std::string student;  ///< the student ID the set was drawn for; empty for the lecture's
 };
 
