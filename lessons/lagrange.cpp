@@ -19,6 +19,7 @@
 #include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/dynamics/planar_rp.hpp"
 #include "dynlab/examples/planar_rp_arm.hpp"
+#include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/util/number_format.hpp"
 #include "lesson.hpp"
 
@@ -92,11 +93,14 @@ double given_or(const Args& a, const char* name, double otherwise) {
   return it == a.parameters.end() ? otherwise : it->second;
 }
 
-/// The two-link arm of --robot with the parameters the options change (planar_2r_robot), keeping
-/// its named configurations.
+/// Whether the two-link arm is the student's own (--student, and no --robot to pick another).
+bool own_arm(const Args& a) { return !examples::selected_examples().student.empty() && !a.robot_given; }
+
+/// The two-link arm of --robot (or the student's own, examples::lagrange_arm) with the parameters
+/// the options change (planar_2r_robot), keeping the robot's named configurations.
 Model two_link_from_options(const Args& a) {
   const Model loaded = cli::load_model(a.robot);
-  Planar2rParameters p = planar_2r_parameters(loaded);
+  Planar2rParameters p = own_arm(a) ? examples::lagrange_arm().parameters : planar_2r_parameters(loaded);
   double* const fields[] = {&p.m1, &p.m2, &p.l1, &p.lc1, &p.lc2, &p.I1, &p.I2, &p.g};
   for (std::size_t i = 0; i < std::size(two_link_names); ++i) *fields[i] = given_or(a, two_link_names[i], *fields[i]);
   try {
@@ -121,7 +125,7 @@ int run(const Args& a) {
                                         probe.name, probe.links.size(), a.robot.robot));
   }
   // A 2R arm out of the textbook's plane: planar_2r_parameters says why.
-  const Model arm = a.parameters.empty() ? cli::load_model(a.robot) : two_link_from_options(a);
+  const Model arm = a.parameters.empty() && !own_arm(a) ? cli::load_model(a.robot) : two_link_from_options(a);
   const VecX q = cli::joint_vector(arm, a.q, "--q");
   const VecX qd = cli::joint_vector(arm, a.qd, "--qd");
   const VecX qdd = cli::joint_vector(arm, a.qdd, "--qdd");
@@ -146,6 +150,9 @@ int run(const Args& a) {
                         "  I₁ = {}, I₂ = {} kg·m² (about the centre of mass)   g = {} m/s², pulling along −y₀",
                         typed(p.m1), typed(p.m2), typed(p.l1), typed(p.lc1), typed(p.lc2), typed(p.I1), typed(p.I2),
                         typed(p.g)));
+  if (own_arm(a))
+    page.text(fmt::format("  ({}: {})", examples::to_string(examples::lagrange_arm().provenance.source),
+                          examples::lagrange_arm().provenance.note));
   page.text("  θ₁ from the x₀ axis, θ₂ from link 1; s₁ = sin θ₁, c₁₂ = cos(θ₁ + θ₂), and so on.");
   page.vector("θ", q, "rad", a.q.empty() ? std::string("--q, default ") + (arm.robot().configuration("qn")   ? "qn"
                                                    : arm.robot().configuration("qz") ? "qz"
@@ -420,10 +427,11 @@ int run_rp(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = cli::select_student(argc, argv, "lesson-lagrange"); code >= 0) return code;
   Args a;
   const Model arm(
       load_robot("twolink").robot);  // the defaults' numbers, as the lesson will use them
-  const Planar2rParameters p = planar_2r_parameters(arm);
+  const Planar2rParameters p = examples::lagrange_arm().parameters;  // twolink's, or the student's own
   const VecX qn = cli::joint_vector(arm, "", "--q");
   CLI::App app(
       fmt::format(
@@ -431,9 +439,10 @@ int main(int argc, char** argv) {
           "the\n"
           "same M, C, G and τ from the general Lagrange code and from Newton-Euler, and k + u "
           "along fdyn.\n"
-          "Default: twolink ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}]. --mechanism rp derives\n"
+          "Default: {} ({} kg, {} m links) at qn = [{}], θ̇ = [{}], θ̈ = [{}]. --mechanism rp derives\n"
           "the planar RP arm instead; --m1 ... --g change either arm, checked against Newton-Euler.",
-          typed(p.m1), typed(p.l1), format_row(qn), a.qd, a.qdd),
+          examples::selected_examples().student.empty() ? "twolink" : "your own two-link arm", typed(p.m1), typed(p.l1),
+          format_row(qn), a.qd, a.qdd),
       "lesson-lagrange");
   app.add_option("--q", a.q, "θ₁,θ₂ (rad) or a named configuration (default qn)");
   app.add_option("--qd", a.qd, "θ̇1,θ̇2 (rad/s)")->capture_default_str();
@@ -449,6 +458,7 @@ int main(int argc, char** argv) {
                    std::string(parameter_help[i]) + "; default the robot's, or the RP example's");
   app.add_flag("--json", a.json, "the same numbers as one JSON object");
   lesson::add_figures_option(app, a.figures);
+  cli::add_student_options(app);
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   a.robot_given = app.count("--robot") > 0;
   for (const char* name : two_link_names)

@@ -37,6 +37,11 @@ struct Args {
 /// A parameter as a person types it: 10, 9.8, 0.5.
 std::string typed(double value) { return format_number(value, NumberStyle::shortest()); }
 
+/// An angle of a pose as "0.7854 rad (45°)".
+std::string pose_text(double radians) {
+  return fmt::format("{} rad ({}°)", format_number(radians), format_number(radians * 180 / M_PI, NumberStyle::toolbox(1)));
+}
+
 /// text as lines of at most `width` columns, each starting with `indent`.
 std::string wrapped(const std::string& text, std::size_t width, const std::string& indent) {
   std::string out, line = indent, word;
@@ -93,7 +98,7 @@ int run(const Args& a) {
       examples::to_string(e.load.source), e.load.note, typed(e.l1), typed(e.l2), typed(e.link_mass),
       examples::to_string(e.arm.source), e.arm.note));
 
-  page.section("At θ₁ = θ₂ = 0");
+  page.section("At θ₁ = θ₂ = 0, the lecture's stretched arm");
   page.equation(fmt::format(
       "τ = [ 0  l₁ + l₂ ; 0  l₂ ] [0 ; −{0}] = [ −{0} (l₁ + l₂) ; −{0} l₂ ]", typed(weight)));
   const Eigen::Vector2d F(0, -weight);
@@ -101,20 +106,38 @@ int run(const Args& a) {
   page.text(fmt::format("  with l₁ = {} m, l₂ = {} m:  τ = [ {} ] N·m", typed(a.l1), typed(a.l2),
                         format_row(tau0, NumberStyle::toolbox(), ", ")));
   doc["tau_zero"] = {tau0(0), tau0(1)};
-  page.section("Sign convention");
-  page.text(wrapped(examples::statics_sign_convention("F_tip", "Jᵀ", "τ_hold"), 96, "  "));
-  examples::StaticsArm held = example();
+  examples::StaticsArm held = example();  // this run's arm, at the example's pose
   held.l1 = a.l1;
   held.l2 = a.l2;
   held.load_mass = a.mass;
   held.g = a.g;
+  const bool own_pose = !held.theta.isZero(0);
+  const std::string at_example = own_pose ? fmt::format("at the example's pose θ₁ = {}, θ₂ = {}", pose_text(held.theta(0)),
+                                                        pose_text(held.theta(1)))
+                                          : std::string("at θ₁ = θ₂ = 0");
+  if (own_pose) {  // a student's own pose: the same product with the cosines left in
+    page.section(fmt::format("At the example's pose, θ₁ = {}, θ₂ = {} ({})", pose_text(held.theta(0)),
+                             pose_text(held.theta(1)), examples::to_string(held.load.source)));
+    page.equation(fmt::format("τ = Jᵀ [0 ; −{0}] = [ −{0} (l₁c₁ + l₂c₁₂) ; −{0} l₂c₁₂ ]", typed(weight)));
+    page.text(fmt::format("  c₁ = {}, c₁₂ = {}:  τ = [ {} ] N·m   (at θ = 0 both cosines are 1: the case above)",
+                          format_number(std::cos(held.theta(0))), format_number(std::cos(held.theta.sum())),
+                          format_row(held.torques(), NumberStyle::toolbox(), ", ")));
+  }
+  doc["tau_example"] = {held.torques()(0), held.torques()(1)};
+  doc["example_theta"] = {held.theta(0), held.theta(1)};
+  page.section("Sign convention");
+  page.text(wrapped(examples::statics_sign_convention("F_tip", "Jᵀ", "τ_hold"), 96, "  "));
+  const Eigen::Vector2d hold = examples::holding_torques(held);
+  page.text(wrapped(fmt::format("Here: τ_hold = −τ = [ {} ] N·m, the torques the motors supply {}.",
+                                format_row(hold, NumberStyle::toolbox(), ", "), at_example),
+                    96, "  "));
   held.theta = Eigen::Vector2d::Zero();
   const Eigen::Vector2d hold0 = examples::holding_torques(held);
-  page.text(fmt::format("  Here: τ_hold = −τ = [ {} ] N·m, the torques the motors supply at θ₁ = θ₂ = 0.",
-                        format_row(hold0, NumberStyle::toolbox(), ", ")));
   doc["tau_hold_zero"] = {hold0(0), hold0(1)};
+  doc["tau_hold_example"] = {hold(0), hold(1)};
 
-  page.section(fmt::format("At θ₁ = {}, θ₂ = {} rad (--angles)", typed(theta(0)), typed(theta(1))));
+  page.section(fmt::format("At θ₁ = {}, θ₂ = {} rad (--angles; by default the example's pose)", typed(theta(0)),
+                           typed(theta(1))));
   const Eigen::Vector2d tau = planar_2r_statics(a.l1, a.l2, theta(0), theta(1), F);
   page.text(fmt::format("  τ = Jᵀ F = [ {} ] N·m", format_row(tau, NumberStyle::toolbox(), ", ")));
   page.text("  Only the horizontal lever arms count: raising the arm towards vertical unloads the joints.\n"
@@ -194,10 +217,11 @@ int main(int argc, char** argv) {
   CLI::App app(
       fmt::format(
           "Lesson 6: static forces τ = JᵀF — the two-link arm holding {0} kg at its tip.\n"
-          "Default: the lecture's {0} kg at θ₁ = {3}, θ₂ = {4}, F_tip = [0 {5}] N (g = {6} m/s²),\n"
-          "on the courseware's arm, l₁ = {1} m, l₂ = {2} m (the lecture leaves them symbolic).",
+          "Default: {7} {0} kg at θ₁ = {3}, θ₂ = {4} rad, F_tip = [0 {5}] N (g = {6} m/s²),\n"
+          "on {8} arm, l₁ = {1} m, l₂ = {2} m (the lecture leaves them symbolic).",
           typed(e.load_mass), typed(e.l1), typed(e.l2), typed(e.theta(0)), typed(e.theta(1)),
-          typed(e.tip_force()(1)), typed(e.g)),
+          typed(e.tip_force()(1)), typed(e.g), examples::to_string(e.load.source),
+          e.arm.source == examples::Source::student ? "this student's own" : "the courseware's"),
       "lesson-statics");
   Args a;
   app.add_option("--l1", a.l1, "length of link 1 (m)")->capture_default_str();

@@ -35,12 +35,33 @@ TEST_CASE("with --student the lessons print the student's own worked examples", 
   std::string err;
   const json statics = run_json("lesson-statics", "--student s1234567", &err);
   CHECK(err == examples::development_secret_notice("lesson-statics") + "\n");
+  // The example is worked at the student's own pose (lib draws it); --angles defaults to it.
   const Eigen::Vector2d tau = own.statics_arm.torques();
-  REQUIRE(statics["tau_zero"].size() == 2);
-  for (int i = 0; i < 2; ++i) CHECK(std::abs(statics["tau_zero"][i].get<double>() - tau(i)) <= 1e-12 + 1e-12 * std::abs(tau(i)));
-  CHECK(statics["angles"][0].get<double>() == own.statics_arm.theta(0));
-  CHECK(statics["angles"][1].get<double>() == own.statics_arm.theta(1));
-  CHECK(statics["tau_zero"] != run_json("lesson-statics", "")["tau_zero"]);  // not the lecture's
+  REQUIRE(!own.statics_arm.theta.isZero(0));
+  REQUIRE(statics["tau_example"].size() == 2);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(std::abs(statics["tau_example"][i].get<double>() - tau(i)) <= 1e-12 + 1e-12 * std::abs(tau(i)));
+    CHECK(std::abs(statics["tau_hold_example"][i].get<double>() + tau(i)) <= 1e-12 + 1e-12 * std::abs(tau(i)));
+    CHECK(statics["example_theta"][i].get<double>() == own.statics_arm.theta(i));
+    CHECK(statics["angles"][i].get<double>() == own.statics_arm.theta(i));
+  }
+  const json lecture = run_json("lesson-statics", "");
+  CHECK(statics["tau_example"] != lecture["tau_example"]);  // not the lecture's
+  CHECK(lecture["tau_example"] == lecture["tau_zero"]);      // the lecture's pose is θ = 0
+  // The θ = 0 section stays, and says it is the lecture's case; the student's pose gets its own.
+  const auto text = run("lesson-statics", "--student s1234567");
+  CHECK(text.out.find("At θ₁ = θ₂ = 0, the lecture's stretched arm") != std::string::npos);
+  CHECK(text.out.find("At the example's pose, θ₁ = ") != std::string::npos);
+  CHECK(text.out.find("this student's own") != std::string::npos);
+  CHECK(run("lesson-statics", "").out.find("At the example's pose") == std::string::npos);
+
+  // lesson-lagrange derives the student's own two-link arm, and Newton-Euler agrees with it.
+  const json lagrange = run_json("lesson-lagrange", "--student s1234567");
+  const dynlab::Planar2rParameters& p = own.lagrange_arm.parameters;
+  CHECK(lagrange["parameters"] == json({{"m1", p.m1}, {"m2", p.m2}, {"l1", p.l1}, {"lc1", p.lc1}, {"lc2", p.lc2},
+                                        {"I1", p.I1}, {"I2", p.I2}, {"g", p.g}}));
+  CHECK(lagrange["parameters"] != run_json("lesson-lagrange", "")["parameters"]);
+  CHECK(lagrange["agrees"] == true);
 
   const json rigid = run_json("lesson-rigid-body-acceleration", "--student s1234567");
   for (int i = 0; i < 3; ++i) CHECK(rigid["point"][i].get<double>() == own.rotating_body.point.position(i));
@@ -56,7 +77,7 @@ TEST_CASE("a lesson's --course-secret file keys the student's numbers, and a bad
   CHECK(err.empty());  // a real secret: nothing to say
   const examples::Examples own = examples::student_examples("a lesson test's secret", "s1234567");
   CHECK(statics["angles"][0].get<double>() == own.statics_arm.theta(0));
-  CHECK(std::abs(statics["tau_zero"][1].get<double>() - own.statics_arm.torques()(1)) <= 1e-9);
+  CHECK(std::abs(statics["tau_example"][1].get<double>() - own.statics_arm.torques()(1)) <= 1e-9);
   std::remove(file.c_str());
   const auto bad = run("lesson-statics", "--student ../x");
   CHECK(bad.exit_code == 2);
