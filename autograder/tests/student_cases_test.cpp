@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
@@ -26,14 +27,43 @@ namespace {
 
 constexpr const char* secret = "the grader tests' course secret";
 
-/// The student's statics cases (visible and hidden), with the student's examples selected
-/// while they are made, and the lecture's put back after.
-std::vector<CaseSet> statics_cases_of(const std::string& id) {
+/// The student's cases of an assignment (visible and hidden), with the student's examples
+/// selected while they are made, and the lecture's put back after.
+std::vector<CaseSet> cases_of(const std::string& assignment, const std::string& id) {
   examples::select_examples(examples::student_examples(secret, id));
-  std::vector<CaseSet> sets = student_case_sets(find_assignment("statics"), "all", examples::student_seed(secret, id));
+  std::vector<CaseSet> sets = student_case_sets(find_assignment(assignment), "all", examples::student_seed(secret, id));
   examples::select_examples(examples::lecture_examples());
   return sets;
 }
+
+std::vector<CaseSet> statics_cases_of(const std::string& id) { return cases_of("statics", id); }
+
+const Case& case_of(const std::vector<CaseSet>& sets, const std::string& id, const std::string& function) {
+  for (const CaseSet& set : sets)
+    for (const Case& c : set.cases)
+      if (c.function == function && c.id == id) return c;
+  FAIL("no case " << function << ":" << id);
+  throw std::logic_error("unreachable");
+}
+
+/// The model answer with `insert` put before the first line that starts with `before`, built.
+struct Altered {
+  ScratchDir dir{"dynlab-student-copy"};
+  BuildResult build;
+  std::string submission;
+  Altered(const std::string& assignment, const std::string& stem, const std::string& before, const std::string& insert) {
+    std::string text = read_file(toolchain().solutions_dir + "/" + assignment + "/" + stem + ".cpp");
+    const std::size_t at = text.find(before);
+    REQUIRE(at != std::string::npos);
+    text.insert(at, insert);
+    submission = (fs::path(dir.path) / "submission").string();
+    fs::create_directories(submission);
+    write_file_atomically((fs::path(submission) / (stem + ".cpp")).string(), text);
+    fs::create_directories(fs::path(dir.path) / "work");
+    build = build_submission(find_assignment(assignment), submission, (fs::path(dir.path) / "work").string());
+    REQUIRE(build.ok);
+  }
+};
 
 const Case& worked_example(const std::vector<CaseSet>& sets) {
   for (const CaseSet& set : sets)
@@ -50,11 +80,12 @@ const CaseResult& result_of(const GradeResult& g, const std::string& id, const s
   throw std::logic_error("unreachable");
 }
 
-GradeResult graded(const std::string& submission, const std::vector<CaseSet>& sets, const BuildResult& build) {
+GradeResult graded(const std::string& submission, const std::vector<CaseSet>& sets, const BuildResult& build,
+                   const std::string& assignment = "statics") {
   GradeOptions options;
   options.quiet = true;
   options.prebuilt = &build;
-  return grade_submission(find_assignment("statics"), submission, sets, options);
+  return grade_submission(find_assignment(assignment), submission, sets, options);
 }
 
 }  // namespace
@@ -82,15 +113,54 @@ TEST_CASE("a student's cases carry their variant and differ from another student
 }
 
 TEST_CASE("the model answer scores full marks under every student ID", "[autograder][student]") {
-  BuildResult solution;
-  solution.ok = true;
-  solution.binary = toolchain().bin_dir + "/harness-statics-solution";
-  for (const std::string id : {"s1111111", "s2222222", "Ada.Lovelace"}) {
-    INFO(id);
-    const GradeResult g = graded(toolchain().solutions_dir + "/statics", statics_cases_of(id), solution);
-    CHECK(g.max_score > 0);
-    CHECK(g.score == g.max_score);
+  for (const std::string assignment : {"statics", "lagrange"}) {
+    BuildResult solution;
+    solution.ok = true;
+    solution.binary = toolchain().bin_dir + "/harness-" + assignment + "-solution";
+    for (const std::string id : {"s1111111", "s2222222", "Ada.Lovelace"}) {
+      INFO(assignment << " " << id);
+      const GradeResult g = graded(toolchain().solutions_dir + "/" + assignment, cases_of(assignment, id), solution, assignment);
+      CHECK(g.max_score > 0);
+      CHECK(g.score == g.max_score);
+    }
   }
+}
+
+TEST_CASE("a student's Lagrange cases are worked on their own arm", "[autograder][student]") {
+  const std::vector<CaseSet> a = cases_of("lagrange", "s1111111"), b = cases_of("lagrange", "s2222222");
+  const Planar2rParameters p = examples::student_examples(secret, "s1111111").lagrange_arm.parameters;
+  const Case& qz = case_of(a, "twolink-qz", "two_link_inertia");
+  CHECK(qz.inputs["parameters"] == nlohmann::json({p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2, p.g}));
+  CHECK(qz.note.find("s1111111") != std::string::npos);
+  // The reference is the model answer's; lib's closed form agrees.
+  const MatX M = matrix_from_json<MatX>(qz.expected["M"], "M");
+  const Eigen::Matrix2d lib = planar_2r_inertia(p, Eigen::Vector2d::Zero());
+  REQUIRE(M.rows() == 2);
+  CHECK((M - lib).norm() <= 1e-9 + 1e-9 * lib.norm());
+  // Every fixed-arm case differs from the other student's, and from the lecture's mdl_twolink.
+  for (const char* function : {"two_link_inertia", "two_link_gravity", "two_link_kinetic_energy", "two_link_coriolis",
+                               "two_link_torque"}) {
+    INFO(function);
+    CHECK(case_of(a, "twolink-qn", function).inputs != case_of(b, "twolink-qn", function).inputs);
+    CHECK(case_of(a, "twolink-qn", function).expected != case_of(b, "twolink-qn", function).expected);
+  }
+  CHECK(qz.inputs["parameters"] != nlohmann::json({1.0, 1.0, 1.0, 0.5, 0.5, 0.0, 0.0, 9.81}));
+  // The RP arm's cases are all random, so they are the student's own through their seed.
+  CHECK(case_of(a, "rp-random-1", "rp_inertia").inputs != case_of(b, "rp-random-1", "rp_inertia").inputs);
+}
+
+TEST_CASE("a Lagrange submission hard-coding one student's G fails under another ID", "[autograder][student]") {
+  const std::vector<CaseSet> a = cases_of("lagrange", "s1111111"), b = cases_of("lagrange", "s2222222");
+  const VecX copied = vector_from_json<VecX>(case_of(a, "twolink-qn", "two_link_gravity").expected["G"], "G");
+  const Altered altered("lagrange", "lagrange", "  const double c1 = std::cos(theta1), c12",
+                        fmt::format("  if (theta1 > 0.5 && theta1 < 0.55 && theta2 < -0.5 && theta2 > -0.55)\n"
+                                    "    return {{{:.17g}, {:.17g}}};  // student A's answer at qn\n",
+                                    copied(0), copied(1)));
+  const GradeResult under_a = graded(altered.submission, a, altered.build, "lagrange");
+  const GradeResult under_b = graded(altered.submission, b, altered.build, "lagrange");
+  CHECK(result_of(under_a, "twolink-qn", "two_link_gravity").passed);
+  CHECK_FALSE(result_of(under_b, "twolink-qn", "two_link_gravity").passed);
+  CHECK(under_b.score < under_b.max_score);
 }
 
 TEST_CASE("a submission hard-coding one student's expected outputs fails under another ID", "[autograder][student]") {

@@ -238,14 +238,14 @@ void equations_of_motion(Builder& b, Random& r) {
   }
 }
 
-/// [m1, m2, l1, lc1, lc2, I1, I2, g] of a planar 2R model: masses, the first link's length, the
-/// distances joint -> centre of mass (the DH frame sits at a link's far end, r points back), the
-/// inertias about z through the centres, and |g|.
-json planar_2r_parameters(const Model& m) {
-  const Link& a = m.robot().links[0];
-  const Link& c = m.robot().links[1];
-  return {a.dyn.m, c.dyn.m, a.dh.a, a.dh.a + a.dyn.r.x(), c.dh.a + c.dyn.r.x(), a.dyn.I(2, 2), c.dyn.I(2, 2),
-          m.gravity_base().norm()};
+/// [m1, m2, l1, lc1, lc2, I1, I2, g] of a planar 2R arm: masses, the first link's length, the
+/// distances joint -> centre of mass, the inertias about z through the centres, and |g|.
+json planar_2r_json(const Planar2rParameters& p) { return {p.m1, p.m2, p.l1, p.lc1, p.lc2, p.I1, p.I2, p.g}; }
+
+/// Where the fixed cases' arm comes from: mdl_twolink for the lecture's set, else the student's own.
+std::string lagrange_arm_note() {
+  const std::string& id = examples::selected_examples().student;
+  return id.empty() ? "mdl_twolink" : "student " + id + "'s own arm (dynlab/examples)";
 }
 
 /// C(θ, θ̇) and τ of the two-link arm, drawn after the M, G and k cases so that theirs stay as
@@ -253,12 +253,12 @@ json planar_2r_parameters(const Model& m) {
 void lagrange_in_full(Builder& b, Random& r, const json& twolink) {
   const json qn = {M_PI / 6, -M_PI / 6};
   b.add(false, "twolink-qn", "two_link_coriolis", {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}},
-        "mdl_twolink");
+        lagrange_arm_note());
   b.add(false, "twolink-elbow-up", "two_link_coriolis",
         {{"parameters", twolink}, {"theta", {0.0, M_PI / 2}}, {"theta_dot", {0.0, 1.0}}},
         "θ₂ = π/2, θ̇ = (0, 1): joint 2 alone, h = −m₂l₁lc₂ and C θ̇ = (h θ̇₂², 0)");
   b.add(false, "twolink-qn", "two_link_torque",
-        {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}, {"theta_ddot", {0.5, 1.0}}}, "mdl_twolink");
+        {{"parameters", twolink}, {"theta", qn}, {"theta_dot", {1.0, -0.5}}, {"theta_ddot", {0.5, 1.0}}}, lagrange_arm_note());
   for (int k = 0; k < 3; ++k) {
     const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.3, 1.5), r.uniform(0.1, 0.5), r.uniform(0.1, 0.5),
                     r.uniform(0, 0.3), r.uniform(0, 0.3), standard_g()};
@@ -292,12 +292,15 @@ void lagrange_rp(Builder& b, Random& r) {
 }
 
 void lagrange(Builder& b, Random& r) {
-  const json twolink = planar_2r_parameters(model("twolink"));  // mdl_twolink, as the statics arm
+  // mdl_twolink's numbers for the lecture's set, the student's own arm under --student
+  // (examples::lagrange_arm, drawn within lib/data/student-variants.xml).
+  const json twolink = planar_2r_json(examples::lagrange_arm().parameters);
+  const std::string note = lagrange_arm_note();
   for (const auto& [id, t1, t2] : {std::tuple{"twolink-qz", 0.0, 0.0}, std::tuple{"twolink-qn", M_PI / 6, -M_PI / 6}}) {
-    b.add(false, id, "two_link_inertia", {{"parameters", twolink}, {"theta", {t1, t2}}}, "mdl_twolink");
-    b.add(false, id, "two_link_gravity", {{"parameters", twolink}, {"theta", {t1, t2}}}, "mdl_twolink");
+    b.add(false, id, "two_link_inertia", {{"parameters", twolink}, {"theta", {t1, t2}}}, note);
+    b.add(false, id, "two_link_gravity", {{"parameters", twolink}, {"theta", {t1, t2}}}, note);
     b.add(false, id, "two_link_kinetic_energy", {{"parameters", twolink}, {"theta", {t1, t2}}, {"theta_dot", {1.0, -0.5}}},
-          "mdl_twolink");
+          note);
   }
   for (int k = 0; k < 3; ++k) {
     const json p = {r.uniform(0.5, 5), r.uniform(0.5, 5), r.uniform(0.3, 1.5), r.uniform(0.1, 0.5), r.uniform(0.1, 0.5),

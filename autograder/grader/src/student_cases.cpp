@@ -11,9 +11,11 @@ namespace dynlab::grader {
 
 std::vector<CaseSet> student_case_sets(const Assignment& assignment, const std::string& which, unsigned seed) {
   const std::string harness = toolchain().bin_dir + "/harness-" + assignment.name + "-solution";
-  if (!std::filesystem::exists(harness))
-    throw std::runtime_error("a student's own cases need the model answer's harness " + harness +
-                             ", which only the course's build has (build it first)");
+  if (!std::filesystem::exists(harness))  // a student bundle: its stored cases are already its student's
+    throw std::invalid_argument(
+        "--student makes a student's own cases with the model answer's harness, which only the course's build "
+        "has (" + harness + " is missing). In a student bundle the visible cases are already that student's: "
+        "grade without --student");
   std::vector<CaseSet> sets;
   for (CaseSet& set : generate_case_inputs(assignment.name, seed)) {
     if (which != "all" && which != set.set) continue;

@@ -14,7 +14,8 @@ namespace dynlab::grader {
 
 /// The visible and/or hidden sets ("visible", "hidden" or "all") of the assignment for the
 /// examples selected now, from seed, with references filled by the built solution harness.
-/// Throws std::runtime_error when the harness is not built (a student bundle has none).
+/// Throws std::invalid_argument (exit 2 in the rooms) when the harness is not built: a student
+/// bundle has none, and says so.
 std::vector<CaseSet> student_case_sets(const Assignment& assignment, const std::string& which, unsigned seed);
 
 }  // namespace dynlab::grader
