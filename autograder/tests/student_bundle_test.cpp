@@ -3,6 +3,8 @@
 // work there as written (and are the README's and the workbook's), and it names a known mistake as
 // the course grader does.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -216,4 +218,68 @@ TEST_CASE("a known mistake graded from the unpacked bundle gets the course grade
     INFO(local);
     CHECK(diagnoses(results_of(local)) == expected);
   }
+}
+
+namespace {
+
+/// make-student-bundle for one student (the statics assignment, no PDF: the workbook's --student
+/// is tested with the workbook), unpacked in a fresh folder.
+struct StudentBundle {
+  std::string dir, archive;
+  StudentBundle(const std::string& id, const std::string& secret_file)
+      : dir("/tmp/dynlab-bundle-test-student-" + id), archive(dir + ".tar.gz") {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string command = std::string(DYNLAB_SOURCE_DIR) + "/autograder/tools/make-student-bundle " +
+                                DYNLAB_SOURCE_DIR + " " + DYNLAB_BINARY_DIR + " " + archive + " --student " + id +
+                                " --course-secret " + secret_file + " --assignment statics --no-workbook >/dev/null";
+    REQUIRE(std::system(command.c_str()) == 0);
+    REQUIRE(std::system(("tar -xzf " + archive + " -C " + dir).c_str()) == 0);
+  }
+  ~StudentBundle() {
+    fs::remove_all(dir);
+    fs::remove(archive);
+  }
+  std::string root() const { return dir + "/dynlab-student"; }
+  std::string cases() const { return slurp(root() + "/build/share/dynlab/cases/statics/visible.xml"); }
+};
+
+}  // namespace
+
+TEST_CASE("a student's bundle holds their own cases and outputs, never the secret, and refuses --student",
+          "[autograder][bundle][student]") {
+  const std::string secret = "the bundle test's course secret, 5f1c9e";
+  const std::string secret_file = "/tmp/dynlab-bundle-secret-" + std::to_string(::getpid());
+  std::ofstream(secret_file) << secret << "\n";
+  {
+    const StudentBundle a("s1111111", secret_file), b("s2222222", secret_file);
+    // Not one file of either bundle, programs included, holds the secret's bytes.
+    for (const StudentBundle* s : {&a, &b})
+      CHECK(capture("grep -rlF '" + secret + "' " + s->dir + " ; grep -rlF 5f1c9e " + s->dir).empty());
+    // Their visible cases are their own: the ones make-cases --student writes, and they differ.
+    CHECK(a.cases() != b.cases());
+    CHECK_THAT(a.cases(), Catch::Contains("student s1111111's"));
+    CHECK_THAT(b.cases(), Catch::Contains("student s2222222's") && !Catch::Contains("s1111111"));
+    const std::string own = a.dir + "/own";
+    REQUIRE(dynlab::test::run("make-cases", "--student s1111111 --course-secret " + secret_file + " --assignment statics --out " + own)
+                .exit_code == 0);
+    CHECK(slurp(own + "/statics/visible.xml") == a.cases());
+    CHECK(!fs::exists(a.root() + "/build/share/dynlab/cases/statics/hidden.xml"));
+    // The known mistakes' outputs are on the student's visible cases.
+    const json outputs_a = json::parse(slurp(a.root() + "/build/share/dynlab/variant-outputs/statics.json"));
+    const json outputs_b = json::parse(slurp(b.root() + "/build/share/dynlab/variant-outputs/statics.json"));
+    CHECK(outputs_a.at("outputs") != outputs_b.at("outputs"));
+    // The bundle's grader grades against the stored cases without the secret ...
+    const std::string out = capture("cd " + a.root() + " && env -u DYNLAB_COURSE_SECRET build/bin/grade --assignment statics --json 2>&1");
+    INFO(out);
+    const json j = results_of(out);
+    CHECK(j["score"].get<double>() == 0);  // the stubs
+    CHECK_THAT(out, Catch::Contains("student-example"));  // the student's worked-example case
+    // ... and refuses to make cases it has no model answer for, saying what to do instead.
+    const std::string refused = capture("cd " + a.root() + " && build/bin/grade --assignment statics --student s1111111 "
+                                        "--course-secret " + secret_file + " 2>&1; echo \"exit=$?\"");
+    INFO(refused);
+    CHECK_THAT(refused, Catch::Contains("grade without --student") && Catch::EndsWith("exit=2\n"));
+  }
+  std::remove(secret_file.c_str());
 }
