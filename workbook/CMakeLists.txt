@@ -24,7 +24,7 @@ add_executable(workbook src/main.cpp)
 target_link_libraries(workbook PRIVATE dynlab_workbook dynlab_cli_student dynlab_warnings)
 
 if(DYNLAB_TESTS)
-  dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp
+  dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp tests/workbook_student_test.cpp
                    LIBS PkgConfig::CAIRO dynlab_workbook dynlab_grader dynlab_examples)
   add_dependencies(workbook_tests workbook)
 endif()

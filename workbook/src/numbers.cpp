@@ -82,7 +82,7 @@ Numbers::Numbers() : puma(load("puma560")), two(load("twolink")) {
   raised_deg = Eigen::Vector2d(degrees(raised(0)), degrees(raised(1)));
   raised_tau = planar_2r_statics(arm.l1, arm.l2, raised(0), raised(1), arm.tip_force());
   body_turn_deg = degrees(body.rpy.z());
-  p2 = planar_2r_parameters(two);
+  p2 = examples::lagrange_arm().parameters;  // mdl_twolink's, or the student's own arm
   lag_theta = config(two, "qn");  // the toolbox's qn of mdl_twolink: (π/6, −π/6)
   lag_thetad = Eigen::Vector2d(1, 0);
   lag_thetadd = Eigen::Vector2d::Zero();

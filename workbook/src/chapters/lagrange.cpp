@@ -37,11 +37,14 @@ void theory(Writer& w, Document& d, const Numbers& /*n*/) {
 }
 
 void worked_example(Writer& w, Document& d, const Numbers& n) {
-  w.section("Worked example: the twolink model");
-  d.paragraph("With m<sub>1</sub> = " + num(n.p2.m1, 1) + ", m<sub>2</sub> = " + num(n.p2.m2, 1) +
-              " kg, l<sub>1</sub> = " + num(n.p2.l1, 1) +
-              " m, l<sub>c1</sub> = l<sub>c2</sub> = " + num(n.p2.lc1, 2) +
-              " m, at θ = q<sub>n</sub> = (" + num(n.lag_theta(0)) + ", " + num(n.lag_theta(1)) +
+  const examples::LagrangeArm& arm = examples::lagrange_arm();
+  const bool own = arm.provenance.source == examples::Source::student;
+  w.section(own ? "Worked example: your own two-link arm" : "Worked example: the twolink model");
+  d.paragraph("With m<sub>1</sub> = " + par(n.p2.m1) + " kg, m<sub>2</sub> = " + par(n.p2.m2) +
+              " kg, l<sub>1</sub> = " + par(n.p2.l1) + " m, l<sub>c1</sub> = " + par(n.p2.lc1) +
+              " m, l<sub>c2</sub> = " + par(n.p2.lc2) + " m, I<sub>1</sub> = " + par(n.p2.I1) +
+              " " + units::inertia + ", I<sub>2</sub> = " + par(n.p2.I2) + " " + units::inertia + " (" + escape_markup(origin(arm.provenance)) +
+              "), at θ = q<sub>n</sub> = (" + num(n.lag_theta(0)) + ", " + num(n.lag_theta(1)) +
               ") rad, θ̇ = (" + par(n.lag_thetad(0)) + ", " + par(n.lag_thetad(1)) +
               ") rad/s, θ̈ = (" + par(n.lag_thetadd(0)) + ", " + par(n.lag_thetadd(1)) +
               ") rad/s², lib's "

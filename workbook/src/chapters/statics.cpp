@@ -2,6 +2,9 @@
 #include "chapters.hpp"
 #include "../units.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include "dynlab/examples/statics_sign.hpp"
 
 namespace dynlab::workbook {
@@ -25,26 +28,40 @@ void theory(Writer& w, Document& d, const Numbers& /*n*/) {
              w.next_eq());
 }
 
+/// The example's τ = Jᵀ F_tip as an equation: the lecture's stretched arm (θ = 0) with J's
+/// entries worked out, else the product with c₁ and c₁₂ left in (true at every pose).
+std::vector<MathItem> torque_equation(const examples::StaticsArm& arm, const std::string& F) {
+  const std::string l1 = "l<sub>1</sub>", l2 = "l<sub>2</sub>";
+  if (arm.theta.isZero(0))
+    return {MathItem::t("τ = "), MathItem::m({{"0", l1 + " + " + l2}, {"0", l2}}), MathItem::m({{"0"}, {"−" + F}}),
+            MathItem::t(" = "), MathItem::m({{"−" + F + "(" + l1 + " + " + l2 + ")"}, {"−" + F + " " + l2}})};
+  return {MathItem::t("τ = J<sup>T</sup>"), MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
+          MathItem::m({{"−" + F + "(" + l1 + "c<sub>1</sub> + " + l2 + "c<sub>12</sub>)"},
+                       {"−" + F + " " + l2 + "c<sub>12</sub>"}})};
+}
+
 void worked_example(Writer& w, Document& d, const Numbers& n) {
   const examples::StaticsArm& arm = n.arm;
+  const bool stretched = arm.theta.isZero(0);  // the lecture's pose
   const std::string F = par(-arm.tip_force()(1));  // the weight m g, printed as the lecture does
+  const std::string pose = stretched ? "θ<sub>1</sub> = θ<sub>2</sub> = 0 (the lecture's stretched arm)"
+                                     : "θ<sub>1</sub> = " + num(arm.theta(0) * 180 / M_PI, 1) + "°, θ<sub>2</sub> = " +
+                                           num(arm.theta(1) * 180 / M_PI, 1) + "° (" +
+                                           escape_markup(examples::to_string(arm.load.source)) + " pose)";
   w.section("Worked example: holding " + par(arm.load_mass) + " kg");
-  d.paragraph("At θ<sub>1</sub> = " + par(arm.theta(0)) + ", θ<sub>2</sub> = " + par(arm.theta(1)) +
-              " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
+  d.paragraph("At " + pose + " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
               par(arm.tip_force()(1)) + ") N with m = " + par(arm.load_mass) +
               " kg and g = " + par(arm.g) + " m/s² (" + escape_markup(origin(arm.load)) + "):");
-  d.math_row(
-      {MathItem::t("τ = "),
-       MathItem::m({{"0", "l<sub>1</sub> + l<sub>2</sub>"}, {"0", "l<sub>2</sub>"}}),
-       MathItem::m({{"0"}, {"−" + F}}), MathItem::t(" = "),
-       MathItem::m({{"−" + F + "(l<sub>1</sub> + l<sub>2</sub>)"}, {"−" + F + " l<sub>2</sub>"}})},
-      w.next_eq());
+  d.math_row(torque_equation(arm, F), w.next_eq());
   const std::string f = w.next_fig();
   d.paragraph("<b>Sign convention.</b> " +
               examples::statics_sign_convention("F<sub>tip</sub>", "J<sup>T</sup>", "τ<sub>hold</sub>"));
-  d.paragraph("Result: τ<sub>1</sub> = −" + F + "(l<sub>1</sub> + l<sub>2</sub>) and τ<sub>2</sub> = −" + F +
-              " l<sub>2</sub>, the weight's moment; the motors supply τ<sub>hold</sub> = (" + F +
-              "(l<sub>1</sub> + l<sub>2</sub>), " + F + " l<sub>2</sub>). With l<sub>1</sub> = " + par(arm.l1) +
+  const std::string lever1 = stretched ? "(l<sub>1</sub> + l<sub>2</sub>)" : "(l<sub>1</sub>c<sub>1</sub> + l<sub>2</sub>c<sub>12</sub>)";
+  const std::string lever2 = stretched ? " l<sub>2</sub>" : " l<sub>2</sub>c<sub>12</sub>";
+  d.paragraph("Result: τ<sub>1</sub> = −" + F + lever1 + " and τ<sub>2</sub> = −" + F + lever2 +
+              ", the weight's moment" +
+              (stretched ? std::string() : " (at θ = 0 both cosines are 1: the lecture's −m g(l<sub>1</sub> + l<sub>2</sub>), −m g l<sub>2</sub>)") +
+              "; the motors supply τ<sub>hold</sub> = (" + F + lever1 + ", " + F + lever2 + "). With l<sub>1</sub> = " + par(arm.l1) +
               " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + escape_markup(origin(arm.arm)) +
               ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
               num(n.statics_tau(1), 0) + ") " + units::torque + " and τ<sub>hold</sub> = (" + num(n.statics_hold(0), 0) + ", " +
