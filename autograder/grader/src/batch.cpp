@@ -14,6 +14,7 @@
 
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/fingerprints.hpp"
+#include "dynlab/grader/render_cache.hpp"
 #include "dynlab/grader/report.hpp"
 #include "dynlab/grader/sandbox.hpp"
 #include "dynlab/html/page.hpp"
@@ -171,6 +172,13 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
     summary.mistakes_seconds = elapsed() - prepare_start;
     run.grade.fingerprints = &shared_fingerprints;
   }
+  // The report pictures, made once for the class (issue 20): each grading process is forked, so
+  // what one renders reaches the others through a private folder, by content (render_cache.hpp).
+  const ScratchDir pictures("dynlab-pictures");
+  set_shared_render_folder(pictures.path);
+  struct Unshare {
+    ~Unshare() { set_shared_render_folder(""); }
+  } const unshare;
   std::map<pid_t, const Student*> running;
   std::size_t next = 0, finished = 0;
   const double grading_start = elapsed();

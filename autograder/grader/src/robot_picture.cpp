@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "dynlab/grader/render_cache.hpp"
 #include "dynlab/grader/wrong_vector.hpp"
 #include "dynlab/html/page.hpp"
 #include "dynlab/kinematics/fkine.hpp"
@@ -20,6 +21,7 @@
 #if DYNLAB_GRADER_HAVE_RENDER3D
 #include "dynlab/render3d/render3d.hpp"
 #endif
+#include "report_renderer.hpp"
 
 namespace dynlab::grader {
 
@@ -139,6 +141,16 @@ void mark_3d(render3d::Scene& scene, const ChainFrames& f, const WrongVector& w)
   }
 }
 
+/// Everything the 3D picture is drawn from: the model, q, the marked vectors and the size.
+std::string picture_key(const Model& model, const VecX& q, const std::optional<WrongVector>& w,
+                        const render3d::RenderOptions& options) {
+  std::string k = "pose|" + robot_to_xml(model.robot()) + "|q " + exact_key({q.data(), q.data() + q.size()});
+  if (w)
+    k += fmt::format("|link {} angular {} ", w->link, w->angular) +
+         exact_key({w->expected.x(), w->expected.y(), w->expected.z(), w->actual.x(), w->actual.y(), w->actual.z()});
+  return k + fmt::format("|{}x{}", options.width, options.height);
+}
+
 std::string rendered(const Model& model, const VecX& q, const std::optional<WrongVector>& w) {
   render3d::Scene scene;
   render3d::RobotStyle style;
@@ -151,12 +163,23 @@ std::string rendered(const Model& model, const VecX& q, const std::optional<Wron
   // Framed on what is drawn (render3d's FitTo::scene framing points: the arm, its frame and the
   // arrows), not on everything the arm could reach: the arm fills the picture.
   options.fit = render3d::FitTo::scene;
-  static render3d::Renderer renderer;
-  return html::image(renderer.render(scene, options).png(), alt_text(w)) + (w ? key(*w, false) : "");
+  // Rendered once per content (render_cache.hpp): most students of a batch failing a case share
+  // its pose, and those with the same mistake its marks too.
+  const std::vector<unsigned char> png = cached_render(picture_key(model, q, w, options), [&] {
+    return report_renderer().render(scene, options).png();
+  });
+  return html::image(png, alt_text(w)) + (w ? key(*w, false) : "");
 }
 #endif
 
 }  // namespace
+
+#if DYNLAB_GRADER_HAVE_RENDER3D
+render3d::Renderer& report_renderer() {
+  static render3d::Renderer renderer;
+  return renderer;
+}
+#endif
 
 bool render3d_available() {
   const char* setting = std::getenv("DYNLAB_RENDER3D");
