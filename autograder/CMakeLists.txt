@@ -84,10 +84,10 @@ target_link_libraries(dynlab_grader PUBLIC dynlab::dynlab nlohmann_json::nlohman
 if(TARGET dynlab_render3d)  # DYNLAB_RENDER3D=OFF (no OSMesa): report pictures are 2D side views
   target_link_libraries(dynlab_grader PRIVATE dynlab_render3d)
   target_compile_definitions(dynlab_grader PRIVATE DYNLAB_GRADER_HAVE_RENDER3D=1)
-  # The picture as a grader built without OSMesa compiles it (its one #if), compiled here too, with
+  # The pictures as a grader built without OSMesa compiles them (their #if), compiled here too, with
   # the same warnings, so that CI, which has OSMesa, keeps the fallback compiling: one file, not a
   # second build with DYNLAB_RENDER3D=OFF.
-  add_library(dynlab_grader_without_render3d OBJECT grader/src/robot_picture.cpp)
+  add_library(dynlab_grader_without_render3d OBJECT grader/src/robot_picture.cpp grader/src/motion_picture.cpp)
   target_include_directories(dynlab_grader_without_render3d PRIVATE grader/include)
   target_link_libraries(dynlab_grader_without_render3d PRIVATE dynlab::dynlab nlohmann_json::nlohmann_json
                         dynlab_plot2d dynlab_html fmt::fmt dynlab_warnings)
@@ -134,6 +134,10 @@ if(autograder_tests AND DYNLAB_TESTS)
   # The pages test compares stylesheets; the worked-example cases test reads the examples.
   # The picture test decodes the report's PNG with Cairo.
   target_link_libraries(autograder_tests PRIVATE dynlab_html dynlab_examples PkgConfig::CAIRO)
+  if(TARGET dynlab_render3d)  # the motion test reads the report's animation back (render3d's read_apng)
+    target_link_libraries(autograder_tests PRIVATE dynlab_render3d)
+    set_source_files_properties(tests/motion_picture_test.cpp PROPERTIES COMPILE_DEFINITIONS DYNLAB_TESTS_HAVE_RENDER3D=1)
+  endif()
   add_dependencies(autograder_tests grade make-cases exercises samples)
 endif()
 

@@ -1,4 +1,6 @@
 #include "dynlab/grader/report.hpp"
+#include "dynlab/grader/motion_picture.hpp"
+#include "dynlab/grader/render_cache.hpp"
 #include "dynlab/grader/robot_picture.hpp"
 
 #include <fmt/format.h>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -82,6 +85,24 @@ std::string comparison_chart(const std::string& assignment, const CaseResult& c)
 }
 
 thread_local double render_seconds = 0;  // the robot pictures' wall time on this thread (write_reports)
+
+/// `draw()`, its wall time added to render_seconds.
+std::string timed_picture(const std::function<std::string()>& draw) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string pic = draw();
+  render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return pic;
+}
+
+/// The case's motion, the first time the report meets it: visible cases only (a hidden case's
+/// inputs stay out of the picture, and its renders out of the report's time).
+std::string motion_once(const CaseResult& c, std::vector<json>& shown) {
+  if (c.set != "visible" || !has_motion(c)) return "";
+  const json motion = {c.inputs["robot"], c.inputs["q0"], c.inputs["q1"], c.inputs["t"]};
+  if (std::find(shown.begin(), shown.end(), motion) != shown.end()) return "";
+  shown.push_back(motion);
+  return timed_picture([&] { return motion_picture(c); });
+}
 
 std::string summary_chart(const GradeResult& g) {
   std::map<std::string, std::pair<double, double>> per_function;
@@ -197,6 +218,7 @@ std::string html_report(const GradeResult& g) {
     page.preformatted(g.build.message);
   }
   bool pictured = false;
+  std::vector<json> motions;  // the motions drawn so far
   for (const CaseResult& c : g.cases) {
     const char* state = c.manual ? "manual" : c.passed ? "passed" : "failed";
     std::string h = "<div class=\"case " + std::string(state) + "\"><b>" + escape_markup(case_name(c)) + "</b> ";
@@ -204,12 +226,11 @@ std::string html_report(const GradeResult& g) {
     if (!c.note.empty()) h += "<div class=\"meta\">" + escape_markup(c.note) + "</div>";
     h += "<div>" + escape_markup(c.passed && !c.manual ? "correct" : c.reason) + "</div>";
     if (!c.details.empty()) h += "<pre>" + escape_markup(c.details) + "</pre>";
+    h += motion_once(c, motions);
     if (!c.passed && !c.actual.is_null()) {
       h += comparison_chart(g.assignment, c);
       if (!pictured) {
-        const auto start = std::chrono::steady_clock::now();
-        const std::string pic = robot_picture(c);
-        render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const std::string pic = timed_picture([&] { return robot_picture(c); });
         if (!pic.empty()) {
           h += pic;
           pictured = true;
@@ -295,15 +316,19 @@ std::string terminal_summary(const GradeResult& g, bool color, HiddenCases hidde
 ReportTimings write_reports(const GradeResult& g, const std::string& out_dir, ResultsFormat format) {
   const auto start = std::chrono::steady_clock::now();
   render_seconds = 0;
+  const RenderCounts before = render_counts();
   fs::create_directories(out_dir);
   const std::string html = html_report(g);
   ReportTimings t;
   t.render_seconds = render_seconds;
+  t.renders = render_counts().renders - before.renders;
+  t.reused = render_counts().reused - before.reused;
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json results = format == ResultsFormat::prairielearn ? prairielearn_results(g) : gradescope_results(g);
   if (format == ResultsFormat::gradescope) {
     results["extra_data"]["timings"]["report"] = t.seconds;
     results["extra_data"]["timings"]["render"] = t.render_seconds;
+    results["extra_data"]["renders"] = {{"made", t.renders}, {"reused", t.reused}};
   }
   write_file_atomically((fs::path(out_dir) / "results.json").string(), results.dump(2) + "\n");
   write_file_atomically((fs::path(out_dir) / "report.html").string(), html);

@@ -33,9 +33,12 @@ enum class HiddenCases { shown, withheld };
 /// A few lines for the terminal: score, build problems, each failing case in one line.
 std::string terminal_summary(const GradeResult& result, bool color, HiddenCases hidden_cases = HiddenCases::shown);
 
-/// Where write_reports' wall time went (issue 20), seconds: all of it, and the 3D render's share.
+/// Where write_reports' wall time went (issue 20), seconds: all of it, and the pictures' share
+/// (the 3D render of a failed case's pose, the motion's animation); and how many pictures this
+/// report rendered rather than found already made (render_cache.hpp).
 struct ReportTimings {
   double seconds = 0, render_seconds = 0;
+  long renders = 0, reused = 0;
 };
 
 /// Which course system reads results.json.
