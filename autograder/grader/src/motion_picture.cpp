@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 
 #include "dynlab/grader/render_cache.hpp"
 #include "dynlab/grader/robot_picture.hpp"
@@ -118,18 +119,37 @@ r3::RenderOptions framed(const Motion& m, const std::vector<Eigen::Index>& rows)
   return o;
 }
 
-std::vector<unsigned char> animation(const Motion& m) {
-  const std::vector<Eigen::Index> rows = motion_samples(m.q.rows());
+/// The frames of the drawn poses, rendered once per sequence of poses in this process: motions
+/// that differ only in duration (the lecture's path over 0.5 s and over 2 s, jtraj's quintic in
+/// t/T) share their frames and differ only in the delays.
+const std::vector<r3::Image>& frames_of(const Motion& m, const std::vector<Eigen::Index>& rows) {
+  constexpr std::size_t kept = 8;  // sequences kept (a report has a few motions)
+  static std::map<std::string, std::vector<r3::Image>> sequences;
+  std::string key = robot_to_xml(m.model.robot()) + "|poses";
+  for (const Eigen::Index r : rows) {
+    const VecX q = m.q.row(r).transpose();  // a row of the column-major q is not contiguous
+    key += " " + exact_key({q.data(), q.data() + q.size()});
+  }
+  if (const auto it = sequences.find(key); it != sequences.end()) return it->second;
   const r3::RenderOptions view = framed(m, rows);
-  r3::ApngWriter apng(view.width, view.height, static_cast<int>(rows.size()));
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const VecX q = m.q.row(rows[k]).transpose();
+  std::vector<r3::Image> frames;
+  for (const Eigen::Index r : rows) {
+    const VecX q = m.q.row(r).transpose();
     r3::Scene scene;
     scene.add_robot(m.model, q);
     scene.add_marker(fkine(m.model, q).p, 0.025, r3::palette::marker, true);  // the tool's point
-    const double shown = k + 1 < rows.size() ? m.t(rows[k + 1]) - m.t(rows[k]) : motion_hold_s;
-    apng.add(report_renderer().render(scene, view), shown);
+    frames.push_back(report_renderer().render(scene, view));
   }
+  if (sequences.size() >= kept) sequences.clear();
+  return sequences[key] = std::move(frames);
+}
+
+std::vector<unsigned char> animation(const Motion& m) {
+  const std::vector<Eigen::Index> rows = motion_samples(m.q.rows());
+  const std::vector<r3::Image>& frames = frames_of(m, rows);
+  r3::ApngWriter apng(motion_width, motion_height, static_cast<int>(rows.size()));
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    apng.add(frames[k], k + 1 < rows.size() ? m.t(rows[k + 1]) - m.t(rows[k]) : motion_hold_s);  // until the next drawn sample
   return apng.finish();
 }
 #endif
