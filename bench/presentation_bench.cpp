@@ -23,7 +23,9 @@
 //                         seconds per student summed over the class's results.json timings
 //                         (extra_data.timings): compile, checks (nm, readelf), link, cases (the
 //                         sandboxed case runs), mistakes (matching known variants), report (of
-//                         which render: the 3D picture); share_* are each stage's part of the sum.
+//                         which render: the 3D picture); share_* are each stage's part of the sum;
+//                         renders_made / renders_reused: the report's pictures per student
+//                         rendered and found already made by another student's grading.
 // After the run, bench_main.cpp prints each goal with met or MISSED and the load average.
 #include <benchmark/benchmark.h>
 
@@ -71,6 +73,9 @@ void stage_counters(benchmark::State& state, const std::map<std::string, double>
     if (std::string(s) != "render" && all > 0) state.counters["share_" + std::string(s)] = v / all;
   }
   if (sums.count("case_runs")) state.counters["case_runs"] = sums.at("case_runs") / per;
+  // The report's pictures per student: rendered, and found already made (issue 20's cache).
+  for (const char* r : {"renders_made", "renders_reused"})
+    if (sums.count(r)) state.counters[r] = sums.at(r) / per;
 }
 
 /// Adds results.json's extra_data.timings to sums.
@@ -78,6 +83,9 @@ void add_timings(const dynlab::grader::json& results, std::map<std::string, doub
   if (!results.contains("extra_data") || !results["extra_data"].contains("timings")) return;
   for (const auto& [stage, seconds] : results["extra_data"]["timings"].items())
     if (seconds.is_number()) sums[stage] += seconds.get<double>();
+  if (results["extra_data"].contains("renders"))
+    for (const char* r : {"made", "reused"})
+      sums[std::string("renders_") + r] += results["extra_data"]["renders"].value(r, 0.0);
 }
 
 /// newton-euler's visible and hidden cases, as an instructor grades them.
