@@ -6,7 +6,8 @@
 # The harness seals itself with seccomp (harness/seal.cpp); the grader unpacks zips with libarchive.
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
-add_library(dynlab_harness_main STATIC harness/harness_main.cpp harness/seal.cpp harness/case_server.cpp)
+add_library(dynlab_harness_main STATIC harness/harness_main.cpp harness/seal.cpp harness/case_server.cpp
+            harness/case_reset.cpp)
 target_include_directories(dynlab_harness_main PUBLIC harness)
 target_link_libraries(dynlab_harness_main PUBLIC dynlab_model nlohmann_json::nlohmann_json dynlab_exercise_common
                       PkgConfig::SECCOMP PRIVATE dynlab_warnings)

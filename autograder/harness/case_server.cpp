@@ -8,19 +8,30 @@
 // harness started for its one case: sealed, then the constructors, then main reading the case from
 // its stdin. Nothing a case does (static state, a crash, a timeout) reaches the next case.
 //
-// Protocol. stdin: "<marker token>\n<wall ms>\n", then per case "<bytes>\n<request JSON>"; the
-// server reads one case at a time, so a child never holds a later case's request or token. After
-// each case the server writes on fd 3 "#case <marker token> <index> <exit|signal|timeout> <value>
-// <microseconds>\n", and "#end <marker token> <cases run>\n" before it exits. It stops after the
-// first case that ran out of time (wall or CPU): the function's later cases would too.
+// Every case starts from the same state (case_reset.cpp): before the next fork the server kills
+// whatever the last case left running and puts its writable folders back as they were before the
+// first case (the scratch folder as staged, a private /tmp empty). A file one case writes is never
+// seen by the next.
+//
+// Protocol. stdin: "<marker token>\n<wall ms>\n<private tmp: 0|1>\n", then per case
+// "<bytes>\n<request JSON>"; the server reads one case at a time, so a child never holds a later
+// case's request or token. After each case the server writes on fd 3 "#case <marker token> <index>
+// <exit|signal|timeout> <value> <microseconds>\n", and "#end <marker token> <cases run>\n" before
+// it exits. It stops after the first case that ran out of time (wall or CPU): the function's later
+// cases would too. When the state cannot be put back (a case changed what the harness was given),
+// it writes "#unclean <marker token> <index of the case that would be next>\n" and stops.
+// "private tmp" = 1: the server has a pid namespace and a /tmp of its own (bubblewrap).
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
+
+#include "case_reset.hpp"
 
 namespace {
 
@@ -126,13 +137,24 @@ namespace dynlab::harness {
 /// runs as a harness for that one case) and ends the server itself when the cases are done.
 bool serve_cases(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--cases") != 0) return false;
-  unsigned long wall_ms = 0, bytes = 0, k = 0;
-  if (!read_token() || !read_number(wall_ms)) _exit(3);
+  unsigned long wall_ms = 0, private_tmp = 0, bytes = 0, k = 0;
+  if (!read_token() || !read_number(wall_ms) || !read_number(private_tmp)) _exit(3);
+  const CaseState start = record_case_state();  // before any case: the state each case starts from
+  char line[96];
   for (; read_number(bytes); ++k) {
+    if (k > 0 && !restore_case_state(start, private_tmp == 1)) {
+      std::snprintf(line, sizeof line, "#unclean %s %lu\n", marker_token, k);
+      say(line);
+      break;
+    }
     const int input = bytes <= (std::size_t(64) << 20) ? case_input(bytes) : -1;
     if (input < 0) break;
+    const pid_t server = ::getpid();
     const pid_t pid = ::fork();
     if (pid == 0) {
+      ::setpgid(0, 0);  // its own process group: whatever it leaves is killed with it
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // and it ends with the server (which the grader may end)
+      if (::getppid() != server) _exit(3);
       explicit_bzero(marker_token, sizeof marker_token);
       ::dup2(input, 0);  // the grader's stdin, with the later cases, is gone from the child
       ::close(input);
@@ -140,12 +162,14 @@ bool serve_cases(int argc, char** argv) {
     }
     ::close(input);
     if (pid < 0) break;
-    if (report_end(k, wait_for(pid, double(wall_ms) / 1000))) {
+    ::setpgid(pid, pid);
+    const CaseEnd end = wait_for(pid, double(wall_ms) / 1000);
+    ::kill(-pid, SIGKILL);  // anything left in the case's process group
+    if (report_end(k, end)) {
       ++k;
       break;
     }
   }
-  char line[64];
   std::snprintf(line, sizeof line, "#end %s %lu\n", marker_token, k);
   say(line);
   _exit(0);

@@ -129,3 +129,71 @@ TEST_CASE("a sleeping submission costs one full timeout per function, and every 
   }
   CHECK(g.timings.case_runs == 3);  // one case run per function: 3 s + 2 x after_timeout_seconds in all
 }
+
+TEST_CASE("a file one case writes is gone in the next, and a thread it leaves is not running", "[case-server]") {
+  // Each call writes a file in its folder, in $TMPDIR, in /tmp and in a folder of its own, reads
+  // the first back (so the writes do land), and leaves a thread rewriting them. A case that found
+  // any of them would answer wrong: with every case served by one process, only the server's reset
+  // between cases keeps them apart.
+  const Built b("leaves-files", "#include <chrono>\n#include <cstdio>\n#include <cstdlib>\n"
+                                "#include <sys/stat.h>\n#include <thread>\n",
+                R"(static char in_tmpdir[4096];  // static, no destructor: the thread outlives the call
+  std::snprintf(in_tmpdir, sizeof in_tmpdir, "%s/left-by-a-case", std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp");
+  static const char* const paths[] = {"left-by-a-case", in_tmpdir, "/tmp/left-by-a-case",
+                                      "its-folder/inner/left-by-a-case"};
+  const auto write_all = [] {
+    ::mkdir("its-folder", 0700);
+    ::mkdir("its-folder/inner", 0700);
+    for (const char* p : paths)
+      if (std::FILE* f = std::fopen(p, "w")) std::fputs("from an earlier case", f), std::fclose(f);
+  };
+  bool seen = false;
+  for (const char* p : paths)
+    if (std::FILE* f = std::fopen(p, "r")) seen = true, std::fclose(f);
+  write_all();
+  std::FILE* back = std::fopen(paths[0], "r");
+  if (!back) return Eigen::Vector2d(999, 999);
+  std::fclose(back);
+  std::thread([write_all] { for (;;) write_all(), std::this_thread::sleep_for(std::chrono::milliseconds(1)); }).detach();
+  return seen ? Eigen::Vector2d(1234, 5678) : right();)");
+  REQUIRE(b.result.ok);
+  const CaseSet visible = statics_cases("visible");
+  const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(cases.size() >= 2);
+  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  REQUIRE(served.size() == cases.size());
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    INFO(cases[k]->id << ": " << served[k].reason);
+    REQUIRE(served[k].has_outputs);
+    CaseResult r;
+    r.max_score = 1;
+    compare_outputs(find_assignment("statics").function("two_link_tip_torques"), cases[k]->expected,
+                    served[k].outputs, r);
+    CHECK(r.passed);
+  }
+}
+
+TEST_CASE("a case that removes what the harness is given stops its function, and the later cases say why",
+          "[case-server]") {
+  // The first call removes every file of its folder (the staged harness among them); the server
+  // cannot put that back, so the next case is not run rather than run from another state.
+  const Built b("removes-staged", "#include <filesystem>\n#include <system_error>\n",
+                R"(std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(".", ec))
+    if (e.is_regular_file(ec)) std::filesystem::remove(e.path(), ec);
+  return right();)");
+  REQUIRE(b.result.ok);
+  const CaseSet visible = statics_cases("visible");
+  const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(cases.size() >= 2);
+  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  REQUIRE(served.size() == cases.size());
+  INFO(served[0].reason);
+  CHECK(served[0].has_outputs);  // the first case itself ran as usual
+  for (std::size_t k = 1; k < cases.size(); ++k) {
+    INFO(cases[k]->id << ": " << served[k].reason);
+    CHECK_FALSE(served[k].has_outputs);
+    CHECK_FALSE(served[k].grader_failed);
+    CHECK_THAT(served[k].reason, Catch::StartsWith("not run: the earlier case " + cases[0]->id + " left its scratch"));
+  }
+}

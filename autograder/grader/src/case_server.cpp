@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "dynlab/grader/grade.hpp"
@@ -27,6 +28,7 @@ struct Marker {
 struct ServerReport {
   std::map<std::size_t, Marker> ends;
   bool finished = false;    ///< the server's "#end" line came
+  std::optional<std::size_t> unclean;  ///< the case the server did not start: the state was not restored
   std::string result_lines;  ///< the channel without the server's markers
 };
 
@@ -39,11 +41,15 @@ ServerReport read_channel(const std::string& channel, const std::string& marker_
     std::istringstream fields(line);
     std::string tag, token;
     fields >> tag >> token;
-    if ((tag == "#case" || tag == "#end") && token == marker_token) {
+    if ((tag == "#case" || tag == "#end" || tag == "#unclean") && token == marker_token) {
       std::size_t k = 0;
       Marker m;
       long micros = 0;
       fields >> k;
+      if (tag == "#unclean") {
+        report.unclean = k;
+        continue;
+      }
       if (tag == "#end") {
         report.finished = true;
         continue;
@@ -77,8 +83,9 @@ RunResult case_run(const Marker& m, const RunResult& server) {
 }
 
 std::string request_frames(const std::vector<const Case*>& cases, const std::vector<std::string>& tokens,
-                           const std::string& marker_token, const Limits& per_case) {
-  std::string in = marker_token + "\n" + std::to_string(static_cast<long>(per_case.wall_seconds * 1000)) + "\n";
+                           const std::string& marker_token, const Limits& per_case, bool private_tmp) {
+  std::string in = marker_token + "\n" + std::to_string(static_cast<long>(per_case.wall_seconds * 1000)) + "\n" +
+                   (private_tmp ? "1\n" : "0\n");
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::string request =
         json{{"token", tokens[k]}, {"function", cases[k]->function}, {"inputs", cases[k]->inputs}}.dump();
@@ -105,8 +112,11 @@ std::vector<CaseOutcome> run_function_cases(const std::string& harness, const st
   server.own_user = true;
   server.wall_seconds = server_wall_seconds(per_case, cases.size());
   server.environment.push_back("DYNLAB_MODELS_DIR=" + (fs::path(scratch.path) / "models").string());
-  const RunResult run = run_sandboxed({staged, "--cases"}, request_frames(cases, tokens, marker_token, per_case),
-                                      scratch.path, server);
+  // Inside bubblewrap the server has a pid namespace and a /tmp of its own, which it empties
+  // between cases; in the plain sandbox TMPDIR is the scratch folder.
+  const bool private_tmp = bubblewrap_usable(server.drop_privileges);
+  const RunResult run = run_sandboxed(
+      {staged, "--cases"}, request_frames(cases, tokens, marker_token, per_case, private_tmp), scratch.path, server);
   const ServerReport report = read_channel(run.channel, marker_token);
   std::vector<CaseOutcome> out(cases.size());
   std::string stopped;  // why the function's later cases are not run
@@ -115,6 +125,14 @@ std::vector<CaseOutcome> run_function_cases(const std::string& harness, const st
     const auto end = report.ends.find(k);
     if (!stopped.empty()) {
       o.reason = stopped;
+      continue;
+    }
+    if (end == report.ends.end() && k > 0 && report.unclean == k) {
+      o.reason = "not run: the earlier case " + cases[k - 1]->id +
+                 " left its scratch folder in a state the case server could not undo (it changed the files the "
+                 "harness is given, or nested folders too deep to remove), so this case could not start as the "
+                 "first did";
+      stopped = o.reason;
       continue;
     }
     if (end == report.ends.end()) {  // the server itself ended before this case did
