@@ -9,6 +9,8 @@
 //   grade/cases-server-vs-process — the model answer's cases, one sandboxed process per case
 //                         against one case server per function (a fresh fork per case), same
 //                         build, interleaved: server_vs_process is their ratio (issue 20)
+//   grade/slowest-model-case — every assignment's model answer on all its cases through the case
+//                         server: the slowest case, the evidence for the default wall limit
 //   sandbox/case-process — one case's process under the sandbox (bubblewrap, own user, limits)
 //                         running /bin/true: what each case run costs before the harness works
 //   render/puma-1024x768 — one 4x-MSAA frame of the Puma 560 after the first (frames per second)
@@ -215,9 +217,9 @@ void grade_runaway(benchmark::State& state, const std::string& name) {
   fs::remove_all(dir);
 }
 
-/// The sample that loops in every function, with the default limits (CPU 5 s, wall 10 s, budget
-/// 60 s) on the visible and hidden cases: the containment rules (2 s after a timeout, a function
-/// not run again after two) must grade it in under 30 s. Its peer: grade/one-of-the-class.
+/// The sample that loops in every function, with the default limits (Limits, GradeOptions) on the
+/// visible and hidden cases: the containment rules (after_timeout_seconds after a timeout, a
+/// function stopped at its first) must grade it in under 30 s. Its peer: grade/one-of-the-class.
 void grade_looping(benchmark::State& state) {
   grade_runaway(state, "loops-forever");
 }
@@ -293,6 +295,50 @@ void cases_server_vs_process(benchmark::State& state) {
   state.counters["server_vs_process"] = served / per_process;
 }
 BENCHMARK(cases_server_vs_process)->Name("grade/cases-server-vs-process")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+
+/// Every assignment's model answer on all its cases (visible and hidden), through the case server
+/// as grading runs them: the slowest case's own run (fork to end) is the evidence for the default
+/// per-case wall limit (issue 20). Counters: that case's seconds, the default wall limit, and
+/// margin = wall limit / slowest case (README: the limit is at least 20 times the slowest case).
+void slowest_model_case(benchmark::State& state) {
+  using namespace dynlab::grader;
+  namespace fs = std::filesystem;
+  double slowest = 0;
+  std::size_t n = 0;
+  std::string which;
+  for (auto _ : state) {
+    for (const Assignment& a : assignments()) {
+      std::map<std::string, std::vector<const Case*>> by_function;
+      std::vector<CaseSet> sets;
+      for (const char* set : {"visible", "hidden"}) {
+        const fs::path file = fs::path(toolchain().cases_dir) / a.name / (std::string(set) + ".xml");
+        if (fs::exists(file)) sets.push_back(read_cases(file.string()));
+      }
+      if (sets.empty()) continue;
+      const ScratchDir work("dynlab-bench-slowest");
+      const BuildResult b = build_submission(a, toolchain().solutions_dir + "/" + a.name, work.path);
+      if (!b.ok) {
+        state.SkipWithError((a.name + ": the model answer did not build").c_str());
+        return;
+      }
+      for (const CaseSet& s : sets)
+        for (const Case& c : s.cases) by_function[c.function].push_back(&c);
+      for (const auto& [function, cases] : by_function) {
+        const std::vector<CaseOutcome> served = run_function_cases(b.binary, cases, Limits{});
+        for (std::size_t k = 0; k < cases.size(); ++k, ++n) {
+          if (!served[k].has_outputs) state.SkipWithError((a.name + ": a model answer's case failed: " + served[k].reason).c_str());
+          if (served[k].seconds > slowest) slowest = served[k].seconds, which = a.name + " " + cases[k]->id;
+        }
+      }
+    }
+  }
+  state.counters["cases"] = static_cast<double>(n) / static_cast<double>(state.iterations());
+  state.counters["slowest_case_s"] = slowest;
+  state.counters["wall_default_s"] = Limits{}.wall_seconds;
+  state.counters["margin"] = Limits{}.wall_seconds / slowest;
+  state.SetLabel("slowest: " + which);
+}
+BENCHMARK(slowest_model_case)->Name("grade/slowest-model-case")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 void render_puma(benchmark::State& state) {
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);

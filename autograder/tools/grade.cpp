@@ -39,7 +39,8 @@ namespace {
 struct Args {
   bool list = false, solution = false, json_out = false, quiet = false;
   std::string assignment, submission, out, cases, batch;
-  double cpu = 5, wall = 10, budget = 60;
+  double cpu = dynlab::grader::Limits{}.cpu_seconds, wall = dynlab::grader::Limits{}.wall_seconds,
+         budget = dynlab::grader::GradeOptions{}.budget_seconds;  // the grader's defaults, defined once
   int jobs = 1;
   bool force = false;
   std::string gradescope, prairielearn;  ///< with the package subcommand: the assignment to package, for which system
@@ -355,7 +356,9 @@ int main(int argc, char** argv) {
   app.add_option("--cases", a.cases, "visible, hidden or all (default: visible for your own work, all for --submission)");
   app.add_option("--out", a.out, "where results.json and report.html go (default grade-out/<assignment>)");
   app.add_option("--cpu", a.cpu, "CPU seconds per case")->capture_default_str()->check(seconds_up_to(600));
-  app.add_option("--wall", a.wall, "wall-clock seconds per case")->capture_default_str()->check(seconds_up_to(600));
+  app.add_option("--wall", a.wall,
+                 "wall-clock seconds per case (the default is far above every model answer's slowest case; a "
+                 "function stops at its first timeout)")->capture_default_str()->check(seconds_up_to(600));
   app.add_option("--budget", a.budget, "seconds for a whole submission (build included); cases after it are not run")
       ->capture_default_str()
       ->check(seconds_up_to(3600));

@@ -11,7 +11,10 @@ namespace dynlab::grader {
 
 struct Limits {
   double cpu_seconds = 5;
-  double wall_seconds = 10;
+  /// Per case. Every model answer's slowest case takes milliseconds (bench row
+  /// grade/slowest-model-case; the rule in autograder/README.md: at least 20 times the slowest
+  /// case); 5 s keeps a sleeping or looping submission's first timeout short on a loaded machine.
+  double wall_seconds = 5;
   std::size_t memory_bytes = std::size_t(1) << 30;   ///< address space
   std::size_t file_bytes = std::size_t(16) << 20;    ///< largest file it may write
   std::size_t output_bytes = std::size_t(64) << 10;  ///< stdout + stderr kept; the rest is cut
