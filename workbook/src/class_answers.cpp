@@ -38,23 +38,22 @@ int drawn(const std::string& example, const std::string& name) {
 }
 
 ClassAnswerTable statics_table() {
-  const Eigen::Vector2d theta = examples::lecture_examples().statics_arm.theta;  // not drawn
   return {"statics",
-          "The two-link arm holding its load at θ = (" + number(degrees(theta(0)), 0) + "°, " +
-              number(degrees(theta(1)), 0) + "°): τ = J<sup>T</sup> F<sub>tip</sub>",
+          "The two-link arm holding its load at the student's pose θ: τ = J<sup>T</sup> F<sub>tip</sub>",
           {{"l<sub>1</sub> (m)", 1, drawn("statics_arm", "l1")},
            {"l<sub>2</sub> (m)", 1, drawn("statics_arm", "l2")},
            {"m (kg)", 1, drawn("statics_arm", "load_mass")},
+           {"θ (°)", 2, drawn("statics_arm", "theta1")},
            {"τ<sub>1</sub> (" + units::torque + ")", 1, answer_digits},
            {"τ<sub>2</sub> (" + units::torque + ")", 1, answer_digits}},
-          {0.14, 0.12, 0.12, 0.12, 0.12, 0.19, 0.19},
+          {0.13, 0.11, 0.09, 0.09, 0.09, 0.15, 0.17, 0.17},
           {}};
 }
 
 std::vector<double> statics_row(const examples::Examples& e) {
   const examples::StaticsArm& arm = e.statics_arm;
-  std::vector<double> v{arm.l1, arm.l2, arm.load_mass};
-  append(v, arm.torques());  // τ = Jᵀ F_tip (lecture: "Static Forces - Example")
+  std::vector<double> v{arm.l1, arm.l2, arm.load_mass, degrees(arm.theta(0)), degrees(arm.theta(1))};
+  append(v, arm.torques());  // τ = Jᵀ F_tip at θ (lecture: "Static Forces - Example")
   return v;
 }
 

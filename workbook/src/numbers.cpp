@@ -19,8 +19,9 @@ namespace dynlab::workbook {
 
 // The workbook prints through the project's one number policy (dynlab/util/number_format.hpp),
 // typeset: a true minus sign (U+2212) in prose, tables and the expected answers alike, and every
-// computed value with the same decimals, an exact zero included ("0.0000", as its neighbours), so a
-// printed row or column reads evenly. (The toolbox's "0" for an exact zero stays on the terminal.)
+// computed value with the same decimals, an exact zero included (four zeros after the point, as its
+// neighbours), so a printed row or column reads evenly. (The toolbox's bare 0 for an exact zero
+// stays on the terminal.)
 std::string number(double x, int digits) { return format_number(x, NumberStyle::decimals(digits).typeset()); }
 
 namespace {

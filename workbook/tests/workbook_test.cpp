@@ -677,7 +677,14 @@ TEST_CASE("a zero among four-decimal numbers prints with four decimals too", "[w
   // pdftotext of both editions: a bare "0" beside a four-decimal number in a row (G(qn), τ(qn),
   // C, W_b, the jtraj table) is the toolbox's exact-zero "0" among "0.0000"s: one rule, not two.
   const std::regex bare_zero(R"((\d\.\d{4}[ \t]+0([ \t\n]|$))|((^|[ \t\n(])0[ \t]+(−)?\d+\.\d{4}))");
-  for (const std::string* text : {&built().student_text, &built().instructor_text}) {
+  // Not the appendix's model tables: they print the toolbox's own digits (%g, issue 15), where
+  // α = 1.5708 is only by chance four decimals beside a d of 0.
+  for (const std::string* edition : {&built().student_text, &built().instructor_text}) {
+    const std::size_t appendix = edition->find("Model parameters and notation");
+    REQUIRE(appendix != std::string::npos);
+    const std::string chapters = edition->substr(0, appendix);
+    CHECK(chapters.size() > edition->size() / 2);  // the cut is the appendix, not the contents page
+    const std::string* text = &chapters;
     std::smatch m;
     const bool found = std::regex_search(*text, m, bare_zero);
     const std::string around =
@@ -851,7 +858,8 @@ std::vector<std::vector<double>> lib_answers(const ex::Examples& e) {
   const Eigen::Vector2d t = dynlab::planar_2r_statics(e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.theta(0),
                                                       e.statics_arm.theta(1),
                                                       Eigen::Vector2d(0, -e.statics_arm.load_mass * e.statics_arm.g));
-  out[3] = {e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.load_mass, t(0), t(1)};
+  out[3] = {e.statics_arm.l1, e.statics_arm.l2, e.statics_arm.load_mass, e.statics_arm.theta(0) * 180 / M_PI,
+            e.statics_arm.theta(1) * 180 / M_PI, t(0), t(1)};
   // The payload: the joints whose gravity torque the lecture's loaded arm needs at qn (2, 3, 5).
   auto loaded_G = [](const ex::ToolboxSession& s) {
     const dynlab::Model puma(dynlab::load_robot("puma560").robot);
