@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -20,7 +21,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path scratch = fs::temp_directory_path() / ("dynlab-forbidden-calls-" + std::to_string(::getpid()));
+/// The tests' folder, removed when the test exits (a passing run leaves nothing in /tmp).
+struct OwnFolder {
+  fs::path path;
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+const OwnFolder own{fs::temp_directory_path() / ("dynlab-forbidden-calls-" + std::to_string(::getpid()))};
+const fs::path& scratch = own.path;
 
 /// The model answer of `assignment` with each `from` replaced by its `to`, built as a submission.
 BuildResult build_changed(const std::string& assignment, const std::string& stem,

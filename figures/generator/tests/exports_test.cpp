@@ -16,6 +16,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <system_error>
 
 #include "dynlab/figures/figures.hpp"
 
@@ -32,13 +34,22 @@ figures::Context& export_context() {
   return *ctx;
 }
 
+/// The test's own folder for what it writes, removed when the test exits (a passing run
+/// leaves nothing in /tmp).
+namespace {
+struct OwnFolder {
+  fs::path path;
+  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+}  // namespace
+
 fs::path export_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("dynlab-exports-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-exports-test-" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 std::pair<int, int> png_size(const fs::path& path) {

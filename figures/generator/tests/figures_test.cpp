@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <utility>
+#include <system_error>
 
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/kinematics/fkine.hpp"
@@ -28,13 +30,22 @@ figures::Context& context() {
   return *ctx;
 }
 
+/// The test's own folder for what it writes, removed when the test exits (a passing run
+/// leaves nothing in /tmp).
+namespace {
+struct OwnFolder {
+  fs::path path;
+  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+}  // namespace
+
 fs::path out_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("dynlab-figures-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-figures-test-" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 struct PixelStats {

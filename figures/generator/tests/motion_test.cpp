@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
+#include <system_error>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -36,13 +38,22 @@ const render3d::Apng& decoded(const std::string& name) {
   return cache.at(name);
 }
 
+/// The test's own folder for what it writes, removed when the test exits (a passing run
+/// leaves nothing in /tmp).
+namespace {
+struct OwnFolder {
+  fs::path path;
+  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+}  // namespace
+
 fs::path out_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("dynlab-motion-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-motion-test-" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 }  // namespace

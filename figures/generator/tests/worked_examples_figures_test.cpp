@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <utility>
+#include <system_error>
 #include <vector>
 
 #include "dynlab/dynamics/force_ellipsoid.hpp"
@@ -28,14 +30,22 @@ using namespace dynlab;
 
 namespace {
 
+/// The test's own folder for what it writes, removed when the test exits (a passing run
+/// leaves nothing in /tmp).
+namespace {
+struct OwnFolder {
+  fs::path path;
+  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+}  // namespace
+
 fs::path folder() {
-  static const fs::path dir = [] {
-    fs::path d =
-        fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 /// The figure's text (pdftotext of its PDF), every space and line break removed.
