@@ -8,6 +8,12 @@ Transform Transform::from_matrix(const Mat4& T) {
   return {T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>()};
 }
 
+Transform Transform::inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+
+Transform Transform::operator*(const Transform& other) const { return {R * other.R, R * other.p + p}; }
+
+Vec3 Transform::operator*(const Vec3& x) const { return R * x + p; }
+
 Mat4 Transform::matrix() const {
   Mat4 T = Mat4::Identity();
   T.topLeftCorner<3, 3>() = R;

@@ -31,9 +31,11 @@ struct Transform {
   static Transform identity() { return {}; }
   static Transform from_matrix(const Mat4& T);
   Mat4 matrix() const;
-  Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
-  Transform operator*(const Transform& other) const { return {R * other.R, R * other.p + p}; }
-  Vec3 operator*(const Vec3& x) const { return R * x + p; }
+  // Defined in types.cpp, not here: inline, their Eigen 3x3 products were instantiated in every
+  // file that includes this header, used or not, which cost each student compile 0.4 s (issue 20).
+  Transform inverse() const;
+  Transform operator*(const Transform& other) const;
+  Vec3 operator*(const Vec3& x) const;
 };
 
 // Elementary transforms (the DH building blocks).
