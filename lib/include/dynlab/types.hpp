@@ -14,6 +14,12 @@ using Mat4 = Eigen::Matrix4d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using VecX = Eigen::VectorXd;  // joint space, size n
 using MatX = Eigen::MatrixXd;  // n x n, 6 x n, or M x n (a trajectory: one row per time step)
+/// Vec3 and Mat3 on another scalar T, for lib's algorithms templated on the scalar (run on the
+/// counting scalar of the operation counts, or on Lagrange's automatic differentiation).
+template <class T>
+using Vec3T = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Mat3T = Eigen::Matrix<T, 3, 3>;
 
 /// The largest number of joints a model may have. Fixed-capacity per-link arrays use it, so the
 /// fast paths never allocate.

@@ -1,9 +1,10 @@
 // Lagrange's own forward kinematics (lecture: "Langangian Formulation of Manipulator Dynamics"
 // needs the position, velocity and Jacobian of every link's centre of mass), templated on the
 // scalar so that forward-mode automatic differentiation (Eigen's AutoDiffScalar) runs through it.
-// lib's kinematics is double-only, and the Lagrangian code must not share code with Newton-Euler
-// or the CRBA, so this is a separate, deliberately plain implementation. Private to
-// lib/src/dynamics/lagrange*.cpp and op_count.cpp; the templates are instantiated in
+// lib's kinematics runs on double (its joint step also on the counting scalar, never on autodiff),
+// and the Lagrangian code must not share code with Newton-Euler or the CRBA, so this is a
+// separate, deliberately plain implementation. Private to lib/src/dynamics/lagrange*.cpp and
+// op_count.cpp; the templates are instantiated in
 // lagrange_kinematics.cpp for double, AdQ, AdQQd and AdCounted (the operation counts) only.
 //
 // AutoDiffScalar and derivative sizes: Eigen adds two derivative vectors only when their sizes
@@ -47,10 +48,6 @@ struct ScalarBinaryOpTraits<double, dynlab::lagrange_detail::AdCounted, BinaryOp
 
 namespace dynlab::lagrange_detail {
 
-template <class T>
-using Vec3T = Eigen::Matrix<T, 3, 1>;
-template <class T>
-using Mat3T = Eigen::Matrix<T, 3, 3>;
 template <class T>
 using JointVecT = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, max_joints, 1>;
 template <class T>

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <type_traits>
 
 #include "dynlab/dynamics/newton_euler.hpp"
 #include "dynlab/kinematics/parent_from_body.hpp"
@@ -14,45 +13,13 @@
 
 namespace dynlab::newton_euler_detail {
 
-template <class T>
-using Vec3T = Eigen::Matrix<T, 3, 1>;
-template <class T>
-using Mat3T = Eigen::Matrix<T, 3, 3>;
-
-/// One step ^{i-1}_{i}T on scalar T (for double, the fields of a Transform).
+/// One step ^{i-1}_{i}T on scalar T, as parent_from_body() (kinematics/parent_from_body.hpp)
+/// composes it in place: the fields of a Transform.
 template <class T>
 struct StepT {
   Mat3T<T> R;
   Vec3T<T> p;
 };
-
-/// θ, cos θ, sin θ of one joint on scalar T (for double, a JointAngle).
-template <class T>
-struct AngleT {
-  T theta, c, s;
-};
-
-/// The joint step ^{i-1}_{i}T on another scalar: the lines of parent_from_body()
-/// (kinematics/parent_from_body.hpp), which lib's kinematics keeps double-only; for double,
-/// rne_passes() calls parent_from_body() itself. Revolute: R = X_tree.R Rz(θ), p = X_tree.p;
-/// prismatic: R = X_tree.R, p = X_tree.p + X_tree.R (0, 0, d).
-template <class T>
-void parent_from_body(const Body& body, const AngleT<T>& angle, StepT<T>& X) {
-  const Mat3& A = body.X_tree.R;
-  if (body.type == JointType::revolute) {
-    X.R.col(0) = angle.c * A.col(0) + angle.s * A.col(1);
-    X.R.col(1) = -angle.s * A.col(0) + angle.c * A.col(1);
-    X.R.col(2) = A.col(2);
-    X.p = body.X_tree.p;
-  } else {
-    X.R = A;
-    X.p = body.X_tree.p + angle.theta * A.col(2);
-  }
-}
-
-/// The step's type: a Transform for double (parent_from_body()'s), else StepT.
-template <class T>
-using StepOf = std::conditional_t<std::is_same_v<T, double>, Transform, StepT<T>>;
 
 /// A model constant as scalar T: for double the constant itself (no copy), else a cast.
 template <class T, class Derived>
@@ -61,8 +28,8 @@ decltype(auto) as(const Eigen::MatrixBase<Derived>& x) {
 }
 
 /// The two passes and the extras of rne(): d receives R, P, ω, ω̇, v̇, v̇_C, F, N, f, n, τ_rigid,
-/// τ and the base wrench. angle(i) gives joint i's θ, cos θ, sin θ; qd, qdd are indexable by
-/// joint; v_dot_0 = ⁰v̇₀ (gravity, frame {0}); f_tip, n_tip the wrench of "link n+1".
+/// τ and the base wrench. angle[i] gives joint i's θ, cos θ, sin θ (a JointAngleT<T>); qd, qdd
+/// are indexable by joint; v_dot_0 = ⁰v̇₀ (gravity, frame {0}); f_tip, n_tip the wrench of "link n+1".
 template <class T, class Angles, class Joints, class Data>
 [[gnu::always_inline]] inline void rne_passes(const Model& model, const Angles& angle,
                                               const Joints& qd, const Joints& qdd,
@@ -72,7 +39,7 @@ template <class T, class Angles, class Joints, class Data>
   const int last = model.n() - 1;
   // Outward iterations i : 0 -> last (the lecture's i : 0 -> 5). Link 1's parent is the base, at
   // rest (ω₀ = ω̇₀ = 0) and accelerating upward at g (⁰v̇₀ = 'gravity': the lecture's trick).
-  StepOf<T> X;  // ^{i-1}_{i}T, this iteration's step (kept in d.R, d.P for the inward pass)
+  StepT<T> X;  // ^{i-1}_{i}T, this iteration's step (kept in d.R, d.P for the inward pass)
   Vec3T<T> omega = Vec3T<T>::Zero(), omega_dot = Vec3T<T>::Zero(), v_dot = v_dot_0;
   for (int i = 0; i <= last; ++i) {
     const Body& b = model.body(i);

@@ -19,8 +19,6 @@ namespace {
 
 using op_count_detail::Counted;
 using op_count_detail::tally;
-template <class T>
-using Vec3T = Eigen::Matrix<T, 3, 1>;
 using CountedJoints = Eigen::Matrix<Counted, Eigen::Dynamic, 1, 0, max_joints, 1>;
 using CountedMat = Eigen::Matrix<Counted, Eigen::Dynamic, Eigen::Dynamic, 0, max_joints, max_joints>;
 
@@ -40,13 +38,11 @@ struct CountedLagrangeTerms {
   CountedJoints G;
 };
 
-/// Joint i's θ, cos θ, sin θ: the lines of joint_angles() (kinematics/parent_from_body.hpp), one
-/// addition and one cos and one sin per joint, on the counting scalar.
+/// Every joint's θ, cos θ, sin θ on the counting scalar: joint_angle() (kinematics/
+/// parent_from_body.hpp), one addition and one cos and one sin per joint.
 struct CountedAngles {
-  std::array<newton_euler_detail::AngleT<Counted>, max_joints> a;
-  newton_euler_detail::AngleT<Counted> operator[](int i) const {
-    return a[static_cast<std::size_t>(i)];
-  }
+  std::array<JointAngleT<Counted>, max_joints> a;
+  JointAngleT<Counted> operator[](int i) const { return a[static_cast<std::size_t>(i)]; }
 };
 
 CountedJoints counted(const VecX& x) {
@@ -89,12 +85,8 @@ OpCount rne_op_count(const Model& model, const VecX& q, const VecX& qd, const Ve
   d.tau_rigid.resize(model.n());
   const OpCount out = count([&] {
     CountedAngles angle;
-    for (int i = 0; i < model.n(); ++i) {
-      auto& a = angle.a[static_cast<std::size_t>(i)];
-      a.theta = Counted(q(i)) + model.body(i).offset;  // θ = q + offset
-      a.c = cos(a.theta);
-      a.s = sin(a.theta);
-    }
+    for (int i = 0; i < model.n(); ++i)
+      angle.a[static_cast<std::size_t>(i)] = joint_angle(model.body(i), Counted(q(i)));
     newton_euler_detail::rne_passes<Counted>(model, angle, qd_c, qdd_c, v_dot_0, zero, zero,
                                              options, d);
   });
