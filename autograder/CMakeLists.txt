@@ -131,7 +131,8 @@ if(autograder_tests AND DYNLAB_TESTS)
   dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} tests/hostile_support.cpp
                    ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
-  target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
+  target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests
+                             ${PROJECT_SOURCE_DIR}/lib/tests/support)  # own_folder.hpp
   # The pages test compares stylesheets; the worked-example cases test reads the examples.
   # The picture test decodes the report's PNG with Cairo.
   target_link_libraries(autograder_tests PRIVATE dynlab_html dynlab_examples PkgConfig::CAIRO)

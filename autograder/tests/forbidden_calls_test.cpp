@@ -2,19 +2,17 @@
 // file:line:column errors, and a submission that calls lib's own version of the function its
 // assignment asks for (with_payload for payload(), jtraj for jtraj_seconds()) is refused before
 // it runs, naming the call; the model answers, which do not, are built as before.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <system_error>
 #include <utility>
 #include <vector>
 
 #include "dynlab/grader/build.hpp"
 #include "dynlab/grader/forbidden_calls.hpp"
 #include "dynlab/util/files.hpp"
+#include "own_folder.hpp"
 
 using namespace dynlab::grader;
 namespace fs = std::filesystem;
@@ -22,14 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The tests' folder, removed when the test exits (a passing run leaves nothing in /tmp).
-struct OwnFolder {
-  fs::path path;
-  ~OwnFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-const OwnFolder own{fs::temp_directory_path() / ("dynlab-forbidden-calls-" + std::to_string(::getpid()))};
+const dynlab::test::OwnFolder own("dynlab-forbidden-calls");
 const fs::path& scratch = own.path;
 
 /// The model answer of `assignment` with each `from` replaced by its `to`, built as a submission.

@@ -13,5 +13,6 @@ target_link_libraries(figures PRIVATE dynlab_figures dynlab_cli fmt::fmt dynlab_
 file(GLOB figures_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(figures_tests AND DYNLAB_TESTS)
   dynlab_add_tests(figures_tests SOURCES ${figures_tests} LIBS dynlab_figures)
+  target_include_directories(figures_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/tests/support)  # own_folder.hpp
   add_dependencies(figures_tests figures)
 endif()

@@ -4,7 +4,6 @@
 // values are a clear error with exit code 2.
 #include <cairo.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <catch2/catch.hpp>
@@ -17,9 +16,9 @@
 #include <sstream>
 #include <string>
 #include <utility>
-#include <system_error>
 
 #include "dynlab/figures/figures.hpp"
+#include "own_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -34,21 +33,9 @@ figures::Context& export_context() {
   return *ctx;
 }
 
-/// The test's own folder for what it writes, removed when the test exits (a passing run
-/// leaves nothing in /tmp).
-namespace {
-struct OwnFolder {
-  fs::path path;
-  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
-  ~OwnFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-}  // namespace
-
+/// The test's own folder for what it writes, removed when the test exits.
 fs::path export_dir() {
-  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-exports-test-" + std::to_string(::getpid())));
+  static const test::OwnFolder dir("dynlab-exports-test");
   return dir.path;
 }
 

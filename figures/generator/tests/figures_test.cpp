@@ -11,11 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-#include <utility>
-#include <system_error>
 
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/kinematics/fkine.hpp"
+#include "own_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -30,21 +29,9 @@ figures::Context& context() {
   return *ctx;
 }
 
-/// The test's own folder for what it writes, removed when the test exits (a passing run
-/// leaves nothing in /tmp).
-namespace {
-struct OwnFolder {
-  fs::path path;
-  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
-  ~OwnFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-}  // namespace
-
+/// The test's own folder for what it writes, removed when the test exits.
 fs::path out_dir() {
-  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-figures-test-" + std::to_string(::getpid())));
+  static const test::OwnFolder dir("dynlab-figures-test");
   return dir.path;
 }
 

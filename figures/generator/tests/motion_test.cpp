@@ -8,8 +8,6 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
-#include <utility>
-#include <system_error>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -18,6 +16,7 @@
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/figures/motion.hpp"
 #include "dynlab/render3d/apng.hpp"
+#include "own_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -38,21 +37,9 @@ const render3d::Apng& decoded(const std::string& name) {
   return cache.at(name);
 }
 
-/// The test's own folder for what it writes, removed when the test exits (a passing run
-/// leaves nothing in /tmp).
-namespace {
-struct OwnFolder {
-  fs::path path;
-  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
-  ~OwnFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-}  // namespace
-
+/// The test's own folder for what it writes, removed when the test exits.
 fs::path out_dir() {
-  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-motion-test-" + std::to_string(::getpid())));
+  static const test::OwnFolder dir("dynlab-motion-test");
   return dir.path;
 }
 

@@ -1,16 +1,12 @@
 // The worked examples' figures draw the one definition of each example (dynlab/examples) by
 // default, and whatever state a lesson puts into the context instead: read back from the text of
 // the figure written as PDF.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
-#include <utility>
-#include <system_error>
 #include <vector>
 
 #include "dynlab/dynamics/force_ellipsoid.hpp"
@@ -24,27 +20,16 @@
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/plot2d/angle_format.hpp"
 #include "dynlab/plot2d/ticks.hpp"
+#include "own_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
 
 namespace {
 
-/// The test's own folder for what it writes, removed when the test exits (a passing run
-/// leaves nothing in /tmp).
-namespace {
-struct OwnFolder {
-  fs::path path;
-  explicit OwnFolder(fs::path p) : path(std::move(p)) { fs::create_directories(path); }
-  ~OwnFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-}  // namespace
-
+/// The test's own folder for what it writes, removed when the test exits.
 fs::path folder() {
-  static const OwnFolder dir(fs::temp_directory_path() / ("dynlab-figures-examples-" + std::to_string(::getpid())));
+  static const test::OwnFolder dir("dynlab-figures-examples");
   return dir.path;
 }
 
