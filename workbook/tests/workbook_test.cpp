@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -33,6 +34,7 @@
 #include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/model/model.hpp"
+#include "fixture_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,23 +60,62 @@ const std::vector<std::string> chapter_titles = {
     "The Lagrangian formulation", "Static forces", "Friction, payload, wrenches and motors",
     "Torques along a trajectory", "Ethics in robotics"};
 
+/// A folder of this test process's own, removed when it exits.
+struct OwnFolder {
+  fs::path dir;
+  explicit OwnFolder(const std::string& name)
+      : dir(fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
+    fs::create_directories(dir);
+  }
+  ~OwnFolder() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  OwnFolder(const OwnFolder&) = delete;
+  OwnFolder& operator=(const OwnFolder&) = delete;
+};
+
+/// Where a test writes what it makes itself (page images, refused outputs): never a fixture's
+/// folder, which the tests running beside it read.
+const fs::path& scratch() {
+  static const OwnFolder f("workbook-test-scratch");
+  return f.dir;
+}
+
+/// The lecture's two editions, as `workbook --json --both DIR` writes them, with the JSON summary
+/// it printed (summary.json) and each edition's text (pdftotext -layout, workbook-*.txt).
+void render_editions(const fs::path& dir) {
+  int rc = -1;
+  const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
+  REQUIRE(rc == 0);
+  REQUIRE_NOTHROW(nlohmann::json::parse(out));  // stdout is the JSON object alone
+  dynlab::test::write_file_atomically(dir / "summary.json", out);
+  for (const char* edition : {"student", "instructor"}) {
+    const fs::path pdf = dir / ("workbook-" + std::string(edition) + ".pdf");
+    dynlab::test::write_file_atomically(fs::path(pdf).replace_extension(".txt"),
+                                        run("pdftotext -layout " + pdf.string() + " -"));
+  }
+}
+
+/// Both editions, rendered once per ctest run by the fixture workbook-editions (the tests tagged
+/// [workbook-editions] read its folder), or, run alone, once per test process.
 struct Built {
   fs::path dir;
   std::string student_text, instructor_text;
   nlohmann::json summary;  ///< what --json printed
+  std::unique_ptr<OwnFolder> own;
   Built() {
-    dir = fs::temp_directory_path() / ("workbook-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    int rc = -1;
-    const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
-    REQUIRE(rc == 0);
-    summary = nlohmann::json::parse(out);  // stdout is the JSON object alone
-    student_text = run("pdftotext -layout " + (dir / "workbook-student.pdf").string() + " -");
-    instructor_text = run("pdftotext -layout " + (dir / "workbook-instructor.pdf").string() + " -");
-  }
-  ~Built() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
+    dir = dynlab::test::fixture_folder("workbook-editions");
+    if (dir.empty()) {
+      own = std::make_unique<OwnFolder>("workbook-test");
+      dir = own->dir;
+      render_editions(dir);
+    }
+    INFO(dir.string() << ": the fixture's setup test writes both editions here");
+    REQUIRE(fs::exists(dir / "summary.json"));
+    summary = nlohmann::json::parse(dynlab::test::file_bytes(dir / "summary.json"));
+    student_text = dynlab::test::file_bytes(dir / "workbook-student.txt");
+    instructor_text = dynlab::test::file_bytes(dir / "workbook-instructor.txt");
   }
   fs::path student() const { return dir / "workbook-student.pdf"; }
   fs::path instructor() const { return dir / "workbook-instructor.pdf"; }
@@ -104,10 +145,17 @@ int page_count(const fs::path& pdf) {
   return at == std::string::npos ? -1 : std::atoi(info.c_str() + at + 6);
 }
 
-/// The text of page `page` (1-based).
-std::string page_text(const fs::path& pdf, int page) {
-  const std::string n = std::to_string(page);
-  return run("pdftotext -layout -f " + n + " -l " + n + " " + pdf.string() + " -");
+/// The text of page `page` (1-based) in an edition's text (pdftotext -layout): what comes before
+/// that page's form feed, the same text as `pdftotext -layout -f N -l N` gives (compared on every
+/// page of both editions), without a pdftotext run per page.
+std::string page_text(const std::string& text, int page) {
+  std::size_t start = 0;
+  for (int p = 1; p < page && start != std::string::npos; ++p) {
+    start = text.find('\f', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start == std::string::npos) return "";
+  return text.substr(start, text.find('\f', start) - start);
 }
 
 struct TocEntry {
@@ -116,9 +164,9 @@ struct TocEntry {
 };
 
 /// The contents page's entries: "<title> ...... <page>" lines of page 2.
-std::vector<TocEntry> toc(const fs::path& pdf) {
+std::vector<TocEntry> toc(const std::string& text) {
   std::vector<TocEntry> out;
-  std::istringstream in(page_text(pdf, 2));
+  std::istringstream in(page_text(text, 2));
   const std::regex line(R"(^\s*((?:[0-9]+\. |Appendix: ).*?)[ .]+([0-9]+)\s*$)");
   std::string l;
   std::smatch m;
@@ -180,7 +228,7 @@ std::vector<ImageRow> images(const fs::path& pdf) {
 
 }  // namespace
 
-TEST_CASE("both editions open and have a sensible page count", "[workbook]") {
+TEST_CASE("both editions open and have a sensible page count", "[workbook][workbook-editions]") {
   for (const auto& pdf : {built().student(), built().instructor()}) {
     int rc = -1;
     const std::string info = run("pdfinfo " + pdf.string(), &rc);
@@ -194,7 +242,8 @@ TEST_CASE("both editions open and have a sensible page count", "[workbook]") {
   CHECK(page_count(built().instructor()) >= page_count(built().student()) - 2);
 }
 
-TEST_CASE("the --json summary: each edition written, its path, pages, chapters and time", "[workbook]") {
+TEST_CASE("the --json summary: each edition written, its path, pages, chapters and time",
+          "[workbook][workbook-editions]") {
   const nlohmann::json& written = built().summary.at("workbooks");
   REQUIRE(written.size() == 2);
   const fs::path pdfs[] = {built().student(), built().instructor()};
@@ -208,7 +257,7 @@ TEST_CASE("the --json summary: each edition written, its path, pages, chapters a
   }
 }
 
-TEST_CASE("text has every chapter and the lecture's numbers", "[workbook]") {
+TEST_CASE("text has every chapter and the lecture's numbers", "[workbook][workbook-editions]") {
   const std::string& t = built().student_text;
   for (const std::string& title : chapter_titles) CHECK(t.find(title) != std::string::npos);
   for (const char* title : {"Contents", "Puma 560", "Notation"}) CHECK(t.find(title) != std::string::npos);
@@ -219,20 +268,23 @@ TEST_CASE("text has every chapter and the lecture's numbers", "[workbook]") {
   CHECK(t.find("build/bin/grade --assignment newton-euler") != std::string::npos);
 }
 
-TEST_CASE("the instructor edition has answers the student edition lacks", "[workbook]") {
+TEST_CASE("the instructor edition has answers the student edition lacks",
+          "[workbook][workbook-editions]") {
   CHECK(built().instructor_text.find("Answer Q3.1") != std::string::npos);
   CHECK(built().instructor_text.find("Expected outputs") != std::string::npos);
   CHECK(built().student_text.find("Answer Q") == std::string::npos);
   CHECK(built().student_text.find("Expected outputs") == std::string::npos);
 }
 
-TEST_CASE("every page renders and none is blank", "[workbook]") {
-  const fs::path prefix = built().dir / "page";
+TEST_CASE("every page renders and none is blank", "[workbook][workbook-editions]") {
+  const fs::path pages = scratch() / "pages";
+  fs::create_directories(pages);
+  const fs::path prefix = pages / "page";
   int rc = -1;
   run("pdftoppm -r 20 -png " + built().student().string() + " " + prefix.string(), &rc);
   REQUIRE(rc == 0);
   int pngs = 0;
-  for (const auto& e : fs::directory_iterator(built().dir)) {
+  for (const auto& e : fs::directory_iterator(pages)) {
     if (e.path().extension() != ".png") continue;
     ++pngs;
     cairo_surface_t* s = cairo_image_surface_create_from_png(e.path().c_str());
@@ -259,7 +311,7 @@ TEST_CASE("bad input gives exit 2 with one line", "[workbook]") {
   const std::string a = run(binary + " --out /nonexistent-folder/x.pdf 2>&1", &rc);
   CHECK(rc == 2);
   CHECK(a.find("error") != std::string::npos);
-  run(binary + " --out " + (built().dir / "x.pdf").string() + " --edition teacher 2>&1", &rc);
+  run(binary + " --out " + (scratch() / "x.pdf").string() + " --edition teacher 2>&1", &rc);
   CHECK(rc == 2);
   run(binary + " 2>&1", &rc);
   CHECK(rc == 2);
@@ -267,15 +319,19 @@ TEST_CASE("bad input gives exit 2 with one line", "[workbook]") {
   CHECK(rc == 0);
 }
 
-TEST_CASE("the contents' page numbers are the pages the chapters start on", "[workbook]") {
-  for (const auto& pdf : {built().student(), built().instructor()}) {
-    const std::vector<TocEntry> entries = toc(pdf);
+TEST_CASE("the contents' page numbers are the pages the chapters start on",
+          "[workbook][workbook-editions]") {
+  for (const auto& [pdf, edition] :
+       {std::pair{built().student(), &built().student_text}, std::pair{built().instructor(), &built().instructor_text}}) {
+    const std::string& text = *edition;
+    const std::vector<TocEntry> entries = toc(text);
     REQUIRE(entries.size() == chapter_titles.size() + 1);  // the chapters and the appendix
     const int pages = page_count(pdf);
+    REQUIRE(std::count(text.begin(), text.end(), '\f') == pages);  // a form feed ends each page
     // Each page's running header (its left part, before the edition's label on the right).
     std::vector<std::string> headers{""};
     for (int p = 1; p <= pages; ++p) {
-      const std::string line = first_line(page_text(pdf, p));
+      const std::string line = first_line(page_text(text, p));
       headers.push_back(line.substr(0, line.find(" dynlab workbook")));
     }
     int previous = 2;
@@ -289,16 +345,17 @@ TEST_CASE("the contents' page numbers are the pages the chapters start on", "[wo
       previous = e.page;
       // The chapter's title is on that page as its heading (which may wrap), not only in the
       // header; the appendix's heading is "Model parameters and notation".
-      const std::string text = lower(squeeze(page_text(pdf, e.page)));
+      const std::string page = lower(squeeze(page_text(text, e.page)));
       const std::string title = lower(squeeze(e.title.substr(e.title.find(' ') + 1)));
-      CHECK(text.find(title, lower(squeeze(header_of(e))).size()) != std::string::npos);
+      CHECK(page.find(title, lower(squeeze(header_of(e))).size()) != std::string::npos);
     }
   }
 }
 
-TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]") {
+TEST_CASE("the contents' entries are links to the chapters' pages",
+          "[workbook][workbook-editions]") {
   const fs::path pdf = built().student();
-  const std::vector<TocEntry> entries = toc(pdf);
+  const std::vector<TocEntry> entries = toc(built().student_text);
   REQUIRE(entries.size() == chapter_titles.size() + 1);
   // pdftohtml resolves every link annotation on the page to the page it goes to.
   const std::string xml = run("pdftohtml -xml -i -stdout -q -f 2 -l 2 " + pdf.string());
@@ -325,7 +382,8 @@ TEST_CASE("the contents' entries are links to the chapters' pages", "[workbook]"
   }
 }
 
-TEST_CASE("2D figures are vectors, only the 3D renders are images, at print resolution", "[workbook]") {
+TEST_CASE("2D figures are vectors, only the 3D renders are images, at print resolution",
+          "[workbook][workbook-editions]") {
   // The 3D figures of the workbook: box-inertia (2), puma-qn (3), the stills of jtraj-motion and
   // fdyn-fall and base-wrench (4).
   const int renders = 5;
@@ -350,7 +408,7 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
   CHECK(t.find("Basewrenchatq") != std::string::npos);
 }
 
-TEST_CASE("no text outside the page's text block", "[workbook]") {
+TEST_CASE("no text outside the page's text block", "[workbook][workbook-editions]") {
   // Every word's box (pdftotext -bbox) lies within the margins (66 pt left and right), except on
   // the title page, which has its own layout.
   const std::string html = run("pdftotext -bbox -f 2 " + built().instructor().string() + " -");
@@ -371,7 +429,7 @@ TEST_CASE("no text outside the page's text block", "[workbook]") {
 }
 
 TEST_CASE("the instructor edition's expected answers are the grader's references",
-          "[workbook][expected]") {
+          "[workbook][expected][workbook-editions]") {
   // The grader's references, read here from the source tree's cases (make-cases wrote them from
   // the model answers), against what expected_answers() hands the workbook and what the printed
   // instructor edition shows.
@@ -452,7 +510,7 @@ std::string g3(const Eigen::Vector3d& v) {
 }  // namespace
 
 TEST_CASE("the workbook's worked examples are the examples' one definition",
-          "[workbook][examples]") {
+          "[workbook][examples][workbook-editions]") {
   // The same struct the lessons' defaults and the figures read (dynlab/examples): if the workbook
   // typed its own numbers, or another copy drifted, these are not on its pages.
   const std::string t = squeeze(built().student_text);
@@ -546,7 +604,7 @@ std::vector<std::string> markup_leaks(const std::string& text) {
 }  // namespace
 
 TEST_CASE("no maths markup leaks onto the pages: no ^, _ or < where maths was meant",
-          "[workbook][math]") {
+          "[workbook][math][workbook-editions]") {
   const Built& b = built();
   CHECK(markup_leaks(b.student_text) == std::vector<std::string>{});
   CHECK(markup_leaks(b.instructor_text) == std::vector<std::string>{});
@@ -559,15 +617,15 @@ TEST_CASE("no maths markup leaks onto the pages: no ^, _ or < where maths was me
   CHECK(b.student_text.find("A_vdot_Q") != std::string::npos);
 }
 
-TEST_CASE("d/dt is set as a fraction, not inline", "[workbook][math]") {
+TEST_CASE("d/dt is set as a fraction, not inline", "[workbook][math][workbook-editions]") {
   const Built& b = built();
   CHECK(b.student_text.find("d/dt") == std::string::npos);
   CHECK(b.instructor_text.find("d/dt") == std::string::npos);
   // the derivative is there (the text layer has its parts)
-  CHECK(squeeze(page_text(b.student(), 3)).find("lim") != std::string::npos);
+  CHECK(squeeze(page_text(b.student_text, 3)).find("lim") != std::string::npos);
 }
 
-TEST_CASE("no text on the pages is smaller than 7 pt", "[workbook][math]") {
+TEST_CASE("no text on the pages is smaller than 7 pt", "[workbook][math][workbook-editions]") {
   const Built& b = built();
   REQUIRE(b.summary["workbooks"].size() == 2);
   for (const auto& w : b.summary["workbooks"]) {
@@ -580,7 +638,7 @@ TEST_CASE("no text on the pages is smaller than 7 pt", "[workbook][math]") {
 }
 
 TEST_CASE("chapter 6 states the statics sign convention once, Q7.1 uses its holding torque",
-          "[workbook][content]") {
+          "[workbook][content][workbook-editions]") {
   const dynlab::examples::StaticsArm& arm = dynlab::examples::statics_arm();
   const Eigen::Vector2d hold = dynlab::examples::holding_torques(arm);
   for (const std::string* text : {&built().student_text, &built().instructor_text}) {
@@ -599,7 +657,8 @@ TEST_CASE("chapter 6 states the statics sign convention once, Q7.1 uses its hold
   CHECK(hold(0) == -arm.torques()(0));
 }
 
-TEST_CASE("Appendix A prints the Puma's parameters with the toolbox's digits", "[workbook][content]") {
+TEST_CASE("Appendix A prints the Puma's parameters with the toolbox's digits",
+          "[workbook][content][workbook-editions]") {
   // Each parameter of the model file, in its shortest form (6 significant digits), on the page:
   // d₃ = 0.15005, not 0.1500; Jm₁ = 0.0002 and Jm₄ = 3.3e−05, not 0.00003; the friction too.
   const dynlab::Robot puma = dynlab::load_robot("puma560").robot;
@@ -624,7 +683,8 @@ TEST_CASE("Appendix A prints the Puma's parameters with the toolbox's digits", "
   CHECK(flat.find("qs=(") != std::string::npos);
 }
 
-TEST_CASE("both editions write one unit style: N·m, kg·m² and rad/s²", "[workbook][content][units]") {
+TEST_CASE("both editions write one unit style: N·m, kg·m² and rad/s²",
+          "[workbook][content][units][workbook-editions]") {
   // pdftotext of the rendered pages: the old spellings are not on any page. (Subscripts lose
   // their level in the text layer, so l₁ cannot be told from l1 here; the lessons' test checks it.)
   const std::regex old_forms("\\bN m\\b|\\bNm\\b|rad/s\\^2|rad/s2\\b|\\bkg m");
@@ -637,7 +697,7 @@ TEST_CASE("both editions write one unit style: N·m, kg·m² and rad/s²", "[wor
 }
 
 TEST_CASE("the figures' text prints legibly: nothing under 7 pt, 3D captions at least 8 pt",
-          "[workbook][figures]") {
+          "[workbook][figures][workbook-editions]") {
   // The sizes as printed: the engine's text and every placed figure's text, from the figures'
   // layout logs and the scale each is printed at (the 3D figures' captions scale with their
   // printed width; Fig. 3.1's boxes are 7 pt at its natural size and must not be shrunk).
@@ -652,7 +712,7 @@ TEST_CASE("the figures' text prints legibly: nothing under 7 pt, 3D captions at 
 }
 
 TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and expected answers",
-          "[workbook][minus]") {
+          "[workbook][minus][workbook-editions]") {
   // pdftotext of both editions: a hyphen-minus right before a digit, where a number starts
   // (after a space, a bracket, a comma, '=' ...), is a number printed with the wrong sign.
   const std::regex hyphen_number(R"((^|[\s(\[,;:=/|])-[0-9.])");
@@ -673,7 +733,8 @@ TEST_CASE("numbers print with a true minus sign (U+2212), in prose, tables and e
   CHECK_FALSE(std::regex_search(std::string("τ = (−196, −98) N·m, build/bin/grade --assignment x"), hyphen_number));
 }
 
-TEST_CASE("a zero among four-decimal numbers prints with four decimals too", "[workbook][zeros]") {
+TEST_CASE("a zero among four-decimal numbers prints with four decimals too",
+          "[workbook][zeros][workbook-editions]") {
   // pdftotext of both editions: a bare "0" beside a four-decimal number in a row (G(qn), τ(qn),
   // C, W_b, the jtraj table) is the toolbox's exact-zero "0" among "0.0000"s: one rule, not two.
   const std::regex bare_zero(R"((\d\.\d{4}[ \t]+0([ \t\n]|$))|((^|[ \t\n(])0[ \t]+(−)?\d+\.\d{4}))");
@@ -700,7 +761,7 @@ TEST_CASE("a zero among four-decimal numbers prints with four decimals too", "[w
 }
 
 TEST_CASE("every figure as printed on its page: no overlapping labels, no label over data, nothing off it",
-          "[workbook][figures][layout]") {
+          "[workbook][figures][layout][workbook-editions]") {
   // The figures' own layout test checks each at its natural size; a page prints a figure at the
   // width it has (Fig. 3.1 was designed 520 pt wide for the 463 pt text block, and its labels
   // crowded its boxes there). This is the same geometry check on the layouts as printed.
@@ -715,7 +776,7 @@ TEST_CASE("every figure as printed on its page: no overlapping labels, no label 
 }
 
 TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a third empty",
-          "[workbook][pages]") {
+          "[workbook][pages][workbook-editions]") {
   // The figure had floated to page 4, leaving about a third of page 3 blank under Eq. 1.3; it is
   // designed for the room it prints in now (a page's text is pdftotext -f N -l N).
   for (const fs::path& pdf : {built().student(), built().instructor()}) {
@@ -735,7 +796,7 @@ TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a 
 }
 
 TEST_CASE("an equation with a relation sign prints whole: Eq. 7.1's 'q̇ < 0, none at rest'",
-          "[workbook][math]") {
+          "[workbook][math][workbook-editions]") {
   // A raw '<' in an equation's markup opened a tag: the maths path dropped the rest of the line,
   // and the page read "Tc⁻ for q̇" (the leak test passed, as nothing was printed).
   for (const std::string* text : {&built().student_text, &built().instructor_text}) {
@@ -744,7 +805,8 @@ TEST_CASE("an equation with a relation sign prints whole: Eq. 7.1's 'q̇ < 0, no
   }
 }
 
-TEST_CASE("every table is numbered in the chapter it is printed in", "[workbook][pages]") {
+TEST_CASE("every table is numbered in the chapter it is printed in",
+          "[workbook][pages][workbook-editions]") {
   // Chapter 8's table was typed "Table 7.1". Each page's running header names its chapter.
   const std::regex header(R"(Chapter ([0-9]+) ·)"), table(R"(Table ([0-9]+)\.[0-9]+)");
   for (const std::string* text : {&built().student_text, &built().instructor_text}) {
@@ -770,17 +832,17 @@ namespace {
 
 namespace ex = dynlab::examples;
 
-/// A course secret file and a roster; made once per test process, and the instructor editions
-/// written with them when a test first asks (each costs a workbook run): one with the roster's
-/// class answers, one with --student (the first roster student's own expected answers) beside
-/// that student's cases as make-cases --student writes them.
+/// A course secret file and a roster, written into a folder of the test process's own; the
+/// instructor editions written with them (each costs a workbook run) are the fixtures
+/// workbook-roster (the roster's class answers) and workbook-student (--student: the first roster
+/// student's own expected answers, beside that student's cases as make-cases --student writes
+/// them), or, run alone, rendered once per test process.
 struct Class {
-  fs::path dir;
+  OwnFolder own{"workbook-class-test"};
+  const fs::path& dir = own.dir;
   std::string secret;                                       ///< the key in dir/secret
   std::vector<std::pair<std::string, std::string>> roster;  ///< folder, ID
   Class() {
-    dir = fs::temp_directory_path() / ("workbook-class-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
     std::ofstream(dir / "secret") << "a test course secret for the workbook's class answers\n";
     secret = ex::course_secret((dir / "secret").string()).key;
     // Long enough to run over several pages: two named students, then s1000 ... s1059.
@@ -790,48 +852,93 @@ struct Class {
     csv << "folder,student_id\n# the test's class\n";
     for (const auto& [folder, id] : roster) csv << folder << "," << id << "\n";
   }
-  ~Class() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  Class(const Class&) = delete;
-  Class& operator=(const Class&) = delete;
   std::string with_secret() const { return " --course-secret " + (dir / "secret").string(); }
-  fs::path pdf() const { return dir / "class.pdf"; }
 
   struct Edition {
     int rc = -1;
-    std::string text;       ///< pdftotext -layout
+    fs::path pdf;            ///< the edition
+    std::string text;        ///< pdftotext -layout
     nlohmann::json summary;  ///< --json (the roster edition)
     int cases_rc = -1;       ///< make-cases --student (the student edition)
+    fs::path cases;          ///< where make-cases wrote them
   };
   /// workbook --edition instructor --roster.
   const Edition& roster_edition() const {
-    static const Edition e = [this] {
-      Edition r;
-      const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
-                                      (dir / "roster.csv").string() + with_secret() + " --out " + pdf().string(),
-                                  &r.rc);
-      if (r.rc == 0) r.summary = nlohmann::json::parse(out);
-      r.text = run("pdftotext -layout " + pdf().string() + " -");
-      return r;
-    }();
+    static const Edition e = edition("workbook-roster", render_roster_edition);
     return e;
   }
-  /// workbook --edition instructor --student s1234567, and make-cases --student s1234567 into dir/cases.
+  /// workbook --edition instructor --student s1234567, and make-cases --student s1234567 into cases/.
   const Edition& student_edition() const {
-    static const Edition e = [this] {
-      Edition r;
-      run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" +
-              with_secret() + " --out " + (dir / "student.pdf").string(),
-          &r.rc);
-      r.text = run("pdftotext -layout " + (dir / "student.pdf").string() + " -");
-      run(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + with_secret() + " --out " +
-              (dir / "cases").string() + " > /dev/null",
-          &r.cases_rc);
-      return r;
-    }();
+    static const Edition e = edition("workbook-student", render_student_edition);
     return e;
+  }
+
+  /// The fixtures' setups: the edition rendered into the fixture's folder.
+  void set_up_roster_edition() const { set_up("workbook-roster", render_roster_edition); }
+  void set_up_student_edition() const { set_up("workbook-student", render_student_edition); }
+
+ private:
+  using Render = void (*)(const fs::path& out);
+  void set_up(const std::string& fixture, Render render) const {
+    const fs::path out = dynlab::test::fresh_fixture_folder(fixture);
+    render_with_inputs(out, render);
+    const Edition e = read_edition(out);
+    REQUIRE(e.rc == 0);
+    if (fs::exists(e.cases)) REQUIRE(e.cases_rc == 0);
+  }
+  /// The class's inputs copied into `out`, then the edition rendered there with them.
+  void render_with_inputs(const fs::path& out, Render render) const {
+    for (const char* input : {"secret", "roster.csv"}) fs::copy_file(dir / input, out / input);
+    render(out);
+  }
+  /// The fixture's edition (its setup rendered it with this class's inputs), or our own.
+  Edition edition(const std::string& fixture, Render render) const {
+    fs::path out = dynlab::test::fixture_folder(fixture);
+    if (out.empty()) {
+      out = dir / fixture;
+      fs::create_directories(out);
+      render_with_inputs(out, render);
+    }
+    for (const char* input : {"secret", "roster.csv"}) {
+      INFO(out.string() << ": the fixture's setup renders with the class's " << input);
+      REQUIRE(dynlab::test::file_bytes(out / input) == dynlab::test::file_bytes(dir / input));
+    }
+    return read_edition(out);
+  }
+  static void render_roster_edition(const fs::path& out) {
+    int rc = -1;
+    const std::string json = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
+                                     (out / "roster.csv").string() + " --course-secret " + (out / "secret").string() +
+                                     " --out " + (out / "edition.pdf").string(),
+                                 &rc);
+    finish(out, rc, -1, json);
+  }
+  static void render_student_edition(const fs::path& out) {
+    int rc = -1, cases_rc = -1;
+    const std::string secret = " --course-secret " + (out / "secret").string();
+    run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" + secret +
+            " --out " + (out / "edition.pdf").string(),
+        &rc);
+    run(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + secret + " --out " +
+            (out / "cases").string() + " > /dev/null",
+        &cases_rc);
+    finish(out, rc, cases_rc, "");
+  }
+  /// The exit codes, the --json summary and the edition's text, beside the edition.
+  static void finish(const fs::path& out, int rc, int cases_rc, const std::string& json) {
+    dynlab::test::write_file_atomically(out / "edition.txt", run("pdftotext -layout " + (out / "edition.pdf").string() + " -"));
+    if (!json.empty()) dynlab::test::write_file_atomically(out / "summary.json", json);
+    dynlab::test::write_file_atomically(out / "exit-codes", std::to_string(rc) + " " + std::to_string(cases_rc) + "\n");
+  }
+  static Edition read_edition(const fs::path& out) {
+    Edition r;
+    r.pdf = out / "edition.pdf";
+    r.cases = out / "cases";
+    std::istringstream(dynlab::test::file_bytes(out / "exit-codes")) >> r.rc >> r.cases_rc;
+    r.text = dynlab::test::file_bytes(out / "edition.txt");
+    if (r.rc == 0 && fs::exists(out / "summary.json"))
+      r.summary = nlohmann::json::parse(dynlab::test::file_bytes(out / "summary.json"));
+    return r;
   }
 };
 
@@ -908,7 +1015,7 @@ TEST_CASE("class answers: each student's row is lib's answer for their own numbe
 }
 
 TEST_CASE("workbook --roster: the class answers appendix prints every student's row, over pages that fit",
-          "[workbook][roster]") {
+          "[workbook][roster][workbook-roster]") {
   const Class& c = a_class();
   const Class::Edition& e = c.roster_edition();
   REQUIRE(e.rc == 0);
@@ -939,7 +1046,7 @@ TEST_CASE("workbook --roster: the class answers appendix prints every student's 
   CHECK(class_pages >= 4);
   CHECK(headed == class_pages);
   // Every word inside the margins; the figures' layout problems still none.
-  const std::string html = run("pdftotext -bbox -f 2 " + c.pdf().string() + " -");
+  const std::string html = run("pdftotext -bbox -f 2 " + e.pdf.string() + " -");
   const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="[0-9.]+" xMax="([0-9.]+)" yMax="[0-9.]+">([^<]*)</word>)re");
   std::vector<std::string> outside;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it)
@@ -951,7 +1058,7 @@ TEST_CASE("workbook --roster: the class answers appendix prints every student's 
 }
 
 TEST_CASE("the lecture's editions are unchanged by the roster: the same pages, then the appendix",
-          "[workbook][roster]") {
+          "[workbook][roster][workbook-editions][workbook-roster]") {
   // Without --roster and --student (built()), no class answers and the lecture's expected answers;
   // with a roster, every page but the contents is the same text until the new appendix.
   const Class& c = a_class();
@@ -1023,7 +1130,7 @@ TEST_CASE("workbook --student: the instructor edition's expected answers are tha
   int outputs = 0;
   std::map<std::string, int> differ;  ///< per assignment, the outputs that are not the lecture's
   for (const dynlab::grader::Assignment& a : dynlab::grader::assignments()) {
-    const fs::path file = c.dir / "cases" / a.name / "visible.xml";
+    const fs::path file = e.cases / a.name / "visible.xml";
     if (a.functions.empty() || !fs::exists(file)) continue;
     const dynlab::grader::CaseSet set = dynlab::grader::read_cases(file.string());
     const dynlab::grader::CaseSet stored = dynlab::grader::read_cases(
@@ -1054,4 +1161,16 @@ TEST_CASE("workbook --student: the instructor edition's expected answers are tha
   }
   CHECK(flat.find(squeeze("student s1234567's own, as make-cases --student s1234567")) != std::string::npos);
   CHECK(flat.find(squeeze("Instructor edition for student s1234567")) != std::string::npos);  // the cover
+}
+
+// --- The suite's fixtures: each render made once per ctest run (cmake/DynlabTestFixtures.cmake;
+// registered in workbook/CMakeLists.txt). Hidden: ctest runs each before the tests tagged with its
+// fixture's name, which read its folder.
+
+TEST_CASE("setup: the lecture's two editions, rendered once for the suite", "[.][setup]") {
+  render_editions(dynlab::test::fresh_fixture_folder("workbook-editions"));
+}
+
+TEST_CASE("setup: the class's roster edition, rendered once for the suite", "[.][setup]") {
+  a_class().set_up_roster_edition();
 }
