@@ -20,9 +20,15 @@ add_custom_target(lessons DEPENDS ${lesson_targets})
 
 file(GLOB lesson_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(lesson_tests AND DYNLAB_TESTS)
-  dynlab_add_tests(lessons_tests SOURCES ${lesson_tests} ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
+  dynlab_add_tests(lessons_tests SOURCES ${lesson_tests} tests/lesson_figures.cpp
+                                         ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS nlohmann_json::nlohmann_json dynlab_examples)
-  target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
+  target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests ${PROJECT_SOURCE_DIR}/tests)
+  # Each lesson's figures as defined, and the generator's, made once per ctest run and read by the
+  # tests tagged [lesson-figures] (tests/lesson_figures.cpp).
+  include(DynlabTestFixtures)
+  dynlab_test_fixture(lessons_tests FIXTURE lesson-figures
+                      SETUP "setup: each lesson's figures and the generator's, made once for the suite")
   add_dependencies(lessons_tests lessons)
   if(TARGET figures)
     add_dependencies(lessons_tests figures)  # the lessons' figures are compared with the generator's

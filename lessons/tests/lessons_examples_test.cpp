@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dynlab/examples/worked_examples.hpp"
+#include "lesson_figures.hpp"
 #include "lesson_runs.hpp"
 
 using dynlab::test::json_of;
@@ -44,9 +45,11 @@ std::vector<double> values(const Eigen::Matrix3d& m) {
   return out;
 }
 
-/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir` (empty if missing).
+/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir`, options given (empty
+/// if missing). Without options: the fixture's run (lesson_default_figures).
 std::string lesson_png(const std::string& lesson, const std::string& args,
                        const std::string& figure) {
+  if (args.empty()) return dynlab::test::png_of(dynlab::test::lesson_default_figures(lesson), figure);
   const std::string dir =
       "/tmp/dynlab-lesson-examples-" + std::to_string(std::hash<std::string>{}(lesson + args));
   const auto r = run(lesson, args + " --figures " + dir);
@@ -60,14 +63,7 @@ std::string lesson_png(const std::string& lesson, const std::string& args,
 
 /// The same figure from the generator (build/bin/figures), which draws the example as defined.
 std::string generator_png(const std::string& figure) {
-  const std::string dir = "/tmp/dynlab-generator-examples-" + figure;
-  const auto r = run("figures", "--out " + dir + " --only " + figure + " --format png");
-  INFO("figures --only " << figure << "\nstderr: " << r.err);
-  CHECK(r.exit_code == 0);
-  std::ifstream in(dir + "/" + figure + ".png", std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::system(("rm -rf " + dir).c_str());
-  return bytes;
+  return dynlab::test::png_of(dynlab::test::generator_figure(figure), figure);
 }
 
 }  // namespace
@@ -100,7 +96,7 @@ TEST_CASE("each lesson's default state is its worked example", "[lessons][exampl
 
 TEST_CASE(
     "a lesson's --figures draws the example as the generator does, and the state its options set",
-    "[lessons][examples][figures]") {
+    "[lessons][examples][figures][lesson-figures]") {
   struct Lesson {
     const char* name;
     const char* figure;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "lesson_figures.hpp"
 #include "lesson_runs.hpp"
 
 using dynlab::test::json_of;
@@ -111,17 +112,17 @@ TEST_CASE("lesson output fits a 100-column terminal", "[lessons]") {
   }
 }
 
-TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder", "[lessons][figures]") {
+TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder",
+          "[lessons][figures][lesson-figures]") {
   const std::vector<std::pair<const char*, const char*>> lessons = {
       {"lesson-newton-euler", "newton-euler-flow"}, {"lesson-statics", "two-link-statics"},
       {"lesson-rigid-body-acceleration", "rigid-body"}, {"lesson-lagrange", "ne-vs-lagrange"}};
   for (const auto& [lesson, figure] : lessons) {
     INFO(lesson);
-    const std::string dir = std::string("/tmp/dynlab-lesson-figures-") + lesson;
-    const auto r = run(lesson, "--figures " + dir);
+    const dynlab::test::FiguresRun& r = dynlab::test::lesson_default_figures(lesson);  // --figures DIR
     CHECK(r.exit_code == 0);
     for (const char* ext : {".png", ".svg"}) {
-      std::FILE* f = std::fopen((dir + "/" + figure + ext).c_str(), "rb");
+      std::FILE* f = std::fopen((r.folder / (std::string(figure) + ext)).c_str(), "rb");
       CHECK(f != nullptr);
       if (f) {
         std::fseek(f, 0, SEEK_END);
@@ -129,7 +130,6 @@ TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder
         std::fclose(f);
       }
     }
-    std::system(("rm -rf " + dir).c_str());
   }
   const auto bad = run("lesson-statics", "--figures /proc/no-such-folder");
   CHECK(bad.exit_code == 2);

@@ -1,5 +1,7 @@
 // lesson-trajectory-torques: the toolbox session's qz -> qr with a clock, τ split by term, the
 // peak named, and the duration sweep. The numbers are compared with lib's, computed here.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/number_format.hpp"
+#include "lesson_figures.hpp"
 #include "lesson_runs.hpp"
 
 using dynlab::test::json_of;
@@ -84,21 +87,25 @@ TEST_CASE("lesson-trajectory-torques: --help, and bad input gives exit code 2",
 
 
 TEST_CASE("lesson-trajectory-torques --figures writes the motion animated, only for the lecture's motion",
-          "[lessons][trajectory][figures]") {
+          "[lessons][trajectory][figures][lesson-figures]") {
   // The one run that proves a lesson writes an animation: 51 frames at 1024 x 768, about 9 s of
-  // CPU (the animation's own checks run small, in figures/generator/tests/motion_test.cpp).
-  const std::string dir = "/tmp/dynlab-lesson-trajectory-figures";
-  std::system(("rm -rf " + dir).c_str());
-  REQUIRE(run("lesson-trajectory-torques", "--figures " + dir).exit_code == 0);
-  std::ifstream in(dir + "/jtraj-motion.png", std::ios::binary);
-  const std::string png{std::istreambuf_iterator<char>(in), {}};
+  // CPU (the animation's own checks run small, in figures/generator/tests/motion_test.cpp); the
+  // fixture lesson-figures makes it once per ctest run.
+  const dynlab::test::FiguresRun& r = dynlab::test::lesson_default_figures("lesson-trajectory-torques");
+  REQUIRE(r.exit_code == 0);
+  const std::string png = dynlab::test::png_of(r, "jtraj-motion");  // exit code 0
   CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
   CHECK(png.find("acTL") != std::string::npos);  // animated: the frame count chunk and frames
   CHECK(png.find("fdAT") != std::string::npos);
-  for (const char* file : {"/jtraj-motion.svg", "/torque-terms.png", "/torque-terms.svg"})
-    CHECK(std::ifstream(dir + file).good());
+  for (const char* file : {"jtraj-motion.svg", "torque-terms.png", "torque-terms.svg"})
+    CHECK(std::ifstream(r.folder / file).good());
+  const std::string dir = "/tmp/dynlab-lesson-trajectory-figures-" + std::to_string(::getpid());
   const auto other = run("lesson-trajectory-torques", "--duration 1 --figures " + dir);
   CHECK(other.exit_code == 2);
   CHECK_THAT(other.err, Catch::Contains("--figures"));
   std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("setup: each lesson's figures and the generator's, made once for the suite", "[.][setup]") {
+  dynlab::test::set_up_lesson_figures();
 }
