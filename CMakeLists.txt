@@ -23,8 +23,12 @@ if(CCACHE_PROGRAM)
   # Precompiled headers and ccache get along only when ccache ignores the PCH's timestamp. The
   # setting must reach every compiler call, so it travels in the launcher: set(ENV{...}) here would
   # hold only while CMake configures, and every call was "could not use precompiled header".
+  # CCACHE_BASEDIR makes every path under the source tree relative in what ccache hashes, so a
+  # build of the same sources in another folder (the package test's lib build, the Gradescope
+  # image's build in its unpacked zip, another clone) hits this build's entries.
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
-      "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime" ${CCACHE_PROGRAM})
+      "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" ${CCACHE_PROGRAM})
 endif()
 
 # Each room adds itself when it has a CMakeLists.txt; the order follows the layers.
