@@ -8,11 +8,12 @@
 # 22.04's 3.22 is refused before anything is built). Where the distribution no longer ships OSMesa
 # (Mesa 25.1 and later) the grader is built without the 3D renderer and draws the robot in 2D.
 # DYNLAB_AUTOGRADER_ROOT stands for /autograder when this is tried out elsewhere (dynlab's own
-# test does).
+# test does). Arguments, if any, go to CMake's configure: dynlab's test passes its own build's
+# -DDYNLAB_WERROR, so that the image's compiler calls are that build's and ccache answers them
+# (CMakeLists.txt's ccache launcher hashes paths relative to the sources).
 set -euo pipefail
 root=${DYNLAB_AUTOGRADER_ROOT:-/autograder}
 src="$root/source"
-export CCACHE_BASEDIR="$src"  # paths relative to the sources: a rebuilt image reuses the cache
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libpugixml-dev libfmt-dev libcli11-dev
           nlohmann-json3-dev libboost-dev libcairo2-dev libpango1.0-dev libosmesa6-dev fonts-dejavu-core
@@ -53,7 +54,7 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$src" -B "$src/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDYNLAB_TESTS=OFF \
-      -DDYNLAB_RENDER3D="$render3d" -DDYNLAB_ROOMS="@ROOMS@" >/dev/null
+      -DDYNLAB_RENDER3D="$render3d" -DDYNLAB_ROOMS="@ROOMS@" "$@" >/dev/null
 cmake --build "$src/build" --target grade -- -j "$(nproc)"
 # The known mistakes, built and run on every case now: a failing submission is then diagnosed
 # from their stored outputs in a second, not after building each variant (26 s against 1.8 s).

@@ -38,6 +38,16 @@ int shell(const std::string& command, const fs::path& root, std::string* out = n
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// The -DDYNLAB_WERROR this build was configured with (from its CMakeCache.txt), for setup.sh:
+/// with it the image's compiler calls are this build's, so ccache answers every one whose sources
+/// are this build's, and a changed header costs one compile, not two.
+std::string this_builds_werror() {
+  std::ifstream cache(fs::path(DYNLAB_BINARY_DIR) / "CMakeCache.txt");
+  for (std::string line; std::getline(cache, line);)
+    if (line.rfind("DYNLAB_WERROR:BOOL=", 0) == 0) return "-DDYNLAB_WERROR=" + line.substr(19);
+  return "";
+}
+
 /// The package for statics, unpacked and set up once for the whole test binary.
 struct Image {
   fs::path dir, zip, root;
@@ -60,7 +70,7 @@ struct Image {
     // What Gradescope does: unzip into source/, copy run_autograder up, run setup.sh as root.
     REQUIRE(shell("unzip -q " + zip.string() + " -d " + (root / "source").string(), root) == 0);
     fs::copy_file(root / "source" / "run_autograder", root / "run_autograder");
-    setup_status = shell("bash " + (root / "source" / "setup.sh").string(), root, &setup_log);
+    setup_status = shell("bash " + (root / "source" / "setup.sh").string() + " " + this_builds_werror(), root, &setup_log);
   }
   ~Image() {
     std::error_code ec;
