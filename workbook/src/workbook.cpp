@@ -90,6 +90,11 @@ void check_folder(const fs::path& out) {
 
 Result write_workbook(const Options& options, Figures& figures, const fs::path& out) {
   check_folder(out);
+  try {  // before the work (the class answers, both passes): a refusal costs nothing
+    check_writable_target(out.string());
+  } catch (const WriteError& e) {
+    throw OutputError(e.what());
+  }
   const std::vector<ClassAnswerTable> class_tables =
       options.edition == Edition::instructor && !options.roster.empty()
           ? class_answers(options.roster, options.course_secret)
@@ -102,9 +107,8 @@ Result write_workbook(const Options& options, Figures& figures, const fs::path& 
   }
   Result result;
   try {
-    check_writable_target(
-        out.string());  // before the work: never onto a device, FIFO, link or read-only file
-    // The support layer's one atomic write; Cairo writes the PDF by name into its temporary file.
+    // The support layer's one atomic write (it checks the target again: never onto a device, FIFO,
+    // link or read-only file); Cairo writes the PDF by name into its temporary file.
     write_file_atomically_with(out.string(), [&](const std::string& tmp) {
       const std::string label = edition_label(options.edition);
       document::PdfOutput pdf = [&] {
