@@ -69,9 +69,12 @@ void check_score_is_the_tests_share(const json& r) {
   CHECK(std::abs(r["score"].get<double>() - expected) <= 1e-9 + 1e-12 * expected);
 }
 
-/// The package for statics, unpacked once, and a /grade tree beside it.
+/// The package for statics, unpacked once, and a /grade tree beside it. The grader's build folder
+/// as the image has it: this build's programs (bin/), and known-mistakes.json, here the known
+/// mistakes' outputs on the visible cases as this build wrote them, so that a failing submission
+/// is diagnosed from them (run.sh's --variant-outputs) instead of building every variant first.
 struct Tree {
-  fs::path dir, zip, package, grade;
+  fs::path dir, zip, package, grade, image_build;
   std::vector<std::string> listing;
   Tree() {
     dir = fs::temp_directory_path() / ("dynlab-prairielearn-test-" + std::to_string(::getpid()));
@@ -87,6 +90,11 @@ struct Tree {
     std::istringstream lines(read(dir / "listing"));
     for (std::string line; std::getline(lines, line);) listing.push_back(line);
     REQUIRE(shell("unzip -q " + zip.string() + " -d " + package.string()) == 0);
+    image_build = dir / "image-build";
+    fs::create_directories(image_build);
+    fs::create_directory_symlink(fs::path(DYNLAB_BINARY_DIR) / "bin", image_build / "bin");
+    fs::copy_file(fs::path(DYNLAB_BINARY_DIR) / "variant-outputs" / "statics.visible.json",
+                  image_build / "known-mistakes.json");
   }
   ~Tree() {
     std::error_code ec;
@@ -98,7 +106,8 @@ struct Tree {
   }
   bool listed(const std::string& name) const { return std::find(listing.begin(), listing.end(), name) != listing.end(); }
   /// PrairieLearn's run: the files in /grade/student, run.sh, /grade/results/results.json.
-  json grade_files(const fs::path& files, const std::string& build = DYNLAB_BINARY_DIR) const {
+  json grade_files(const fs::path& files) const { return grade_files(files, image_build.string()); }
+  json grade_files(const fs::path& files, const std::string& build) const {
     fs::remove_all(grade);
     fs::create_directories(grade / "student");
     for (const auto& e : fs::directory_iterator(files)) fs::copy(e.path(), grade / "student");
