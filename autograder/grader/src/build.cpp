@@ -65,11 +65,19 @@ std::optional<Toolchain> bundled_toolchain() {
 
 }  // namespace
 
+/// The linker's flags: gold where binutils ships it (Debian and Ubuntu do), found where the
+/// compiler driver finds it, else the default linker.
+std::vector<std::string> gold_if_there() {
+  if (::access("/usr/bin/ld.gold", X_OK) == 0) return {"-fuse-ld=gold"};
+  return {};
+}
+
 const Toolchain& toolchain() {
   static const Toolchain t = [] {
     if (auto bundled = bundled_toolchain()) {
       bundled->compile_flags = {"-std=c++17", "-O1", "-fPIE", "-Wall", "-Wno-unused-parameter",
                                 "-fdiagnostics-color=never", "-fmax-errors=20"};
+      bundled->link_flags = gold_if_there();
       return *bundled;
     }
     Toolchain c;
@@ -92,6 +100,7 @@ const Toolchain& toolchain() {
     std::istringstream libs(DYNLAB_GRADER_LINK_LIBRARIES);
     for (std::string l; std::getline(libs, l, ';');)
       if (!l.empty()) c.link_libraries.push_back(l);
+    c.link_flags = gold_if_there();
     return c;
   }();
   return t;
@@ -166,9 +175,7 @@ std::vector<std::string> foreign_includes(const std::string& deps_file, const st
     allowed.push_back(canonical.string() + (fs::is_directory(canonical, ec) ? "/" : ""));
   }
   std::vector<std::string> foreign;
-  std::istringstream in(read_file(deps_file));
-  for (std::string token; in >> token;) {
-    if (token == "\\" || token.back() == ':') continue;
+  for (const std::string& token : compile_dependencies(deps_file)) {
     std::error_code ec;
     const fs::path p = fs::weakly_canonical(fs::path(work_dir) / token, ec);
     const std::string path = p.string();
@@ -260,8 +267,38 @@ std::set<std::string> defined_symbols(const std::string& archive) {
 
 }  // namespace
 
-std::vector<std::string> forbidden_symbols(const std::string& object_file,
-                                           const std::vector<ForbiddenCall>& assignment_calls) {
+namespace {
+
+/// One line of readelf -sW's symbol tables: Num: Value Size Type Bind Vis Ndx Name.
+struct ElfSymbol {
+  std::string type, bind, ndx, name;
+};
+
+/// The symbols in readelf -SsW's output (its section header lines are not symbols).
+std::vector<ElfSymbol> elf_symbols(const std::string& elf_text) {
+  std::vector<ElfSymbol> out;
+  std::istringstream in(elf_text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string num, value, size, vis;
+    ElfSymbol s;
+    fields >> num >> value >> size >> s.type >> s.bind >> vis >> s.ndx >> s.name;
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    if (num.size() < 2 || num.back() != ':' || !std::all_of(num.begin(), num.end() - 1, digit)) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+/// readelf -SsW of an object the grader made (its section headers and symbols): the one tool
+/// run for both checks. nm would load binutils' plugins (LLVM's among them) on every start.
+RunResult read_elf(const std::string& object_file) {
+  return run_tool({which("readelf"), "-SsW", object_file}, fs::path(object_file).parent_path().string());
+}
+
+/// forbidden_symbols on readelf's output for the object: its undefined symbols (index UND,
+/// global or weak, named: what nm --undefined-only lists), mangled, checked as the header says.
+std::vector<std::string> forbidden_undefined(const RunResult& elf, const std::vector<ForbiddenCall>& assignment_calls) {
   static const std::map<std::string, std::string> never_needed = {
       {"system", "runs a shell command"}, {"popen", "runs a shell command"}, {"fork", "starts processes"},
       {"vfork", "starts processes"}, {"clone", "starts processes"}, {"execve", "runs programs"},
@@ -276,16 +313,13 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file,
       {"execvpe", "runs programs"}, {"fexecve", "runs programs"}, {"unlinkat", "deletes files"},
       {"renameat", "moves files"}, {"renameat2", "moves files"}, {"socketpair", "opens network connections"},
       {"_Fork", "starts processes"}};
-  const RunResult r = run_tool({which("nm"), "--undefined-only", "--format=posix", object_file},
-                               fs::path(object_file).parent_path().string());
+  if (elf.exit_code != 0 || elf.output_truncated) return {"the object file has more symbols than the grader inspects"};  // never a cut list
   const std::set<std::string> dynamics = defined_symbols(toolchain().dynamics_library);
-  if (r.output_truncated) return {"the object file has more symbols than the grader inspects"};  // never a cut list
-  std::vector<std::string> raw, pretty;  // pretty: demangled here, not by a second nm run
-  for (std::istringstream in(r.output); !in.eof();) {
-    std::string line;
-    std::getline(in, line);
-    if (line.empty()) continue;
-    raw.push_back(line.substr(0, line.find(' ')));
+  std::vector<std::string> raw, pretty;  // pretty: demangled here, not by a second tool run
+  for (const ElfSymbol& sym : elf_symbols(elf.output)) {
+    if (sym.ndx != "UND" || sym.name.empty() || (sym.bind != "GLOBAL" && sym.bind != "WEAK")) continue;
+    if (std::find(raw.begin(), raw.end(), sym.name) != raw.end()) continue;
+    raw.push_back(sym.name);
     int status = 0;
     char* name = abi::__cxa_demangle(raw.back().c_str(), nullptr, nullptr, &status);
     pretty.push_back(status == 0 && name ? name : raw.back());
@@ -309,6 +343,27 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file,
   }
   return found;
 }
+
+/// forbidden_sections on readelf's output for the object.
+std::vector<std::string> forbidden_in_sections(const RunResult& elf) {
+  if (elf.exit_code != 0 || elf.output_truncated) return {"the object file could not be inspected (or is too large)"};
+  std::vector<std::string> found;
+  if (elf.output.find(".preinit_array") != std::string::npos)
+    found.push_back(".preinit_array: code that runs before main is set up; an exercise never needs it");
+  for (const ElfSymbol& sym : elf_symbols(elf.output))
+    if (sym.type == "IFUNC" && sym.ndx != "UND")
+      found.push_back(sym.name + " is an ifunc: code that runs while the program is loaded; an exercise never needs it");
+  return found;
+}
+
+}  // namespace
+
+std::vector<std::string> forbidden_symbols(const std::string& object_file,
+                                           const std::vector<ForbiddenCall>& assignment_calls) {
+  return forbidden_undefined(read_elf(object_file), assignment_calls);
+}
+
+void read_symbol_checks() { defined_symbols(toolchain().dynamics_library); }
 
 std::string own_assembly(const std::string& assembly_file) {
   // gcc brackets every asm statement with #APP / #NO_APP; an empty one (Eigen's optimisation
@@ -343,21 +398,56 @@ std::vector<std::string> forbidden_sections(const std::string& object_file) {
   // .preinit_array entries, and ifunc resolvers (run by the loader while it relocates).
   // One readelf for both: the section headers (-S) and the symbol table (-s), whose type column
   // says IFUNC for an ifunc.
-  const std::string dir = fs::path(object_file).parent_path().string();
-  const RunResult elf = run_tool({which("readelf"), "-SsW", object_file}, dir);
-  if (elf.exit_code != 0 || elf.output_truncated) return {"the object file could not be inspected (or is too large)"};
-  std::vector<std::string> found;
-  if (elf.output.find(".preinit_array") != std::string::npos)
-    found.push_back(".preinit_array: code that runs before main is set up; an exercise never needs it");
-  std::istringstream in(elf.output);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);  // Num: Value Size Type Bind Vis Ndx Name
-    std::string num, value, size, type, bind, vis, ndx, name;
-    fields >> num >> value >> size >> type >> bind >> vis >> ndx >> name;
-    if (type == "IFUNC" && ndx != "UND")
-      found.push_back(name + " is an ifunc: code that runs while the program is loaded; an exercise never needs it");
+  return forbidden_in_sections(read_elf(object_file));
+}
+
+std::vector<std::string> compile_dependencies(const std::string& deps_file) {
+  // gcc's make rule: "target: source header ... \\" over lines, a space in a name escaped as "\\ ".
+  const std::string text = read_file(deps_file);
+  std::vector<std::string> files;
+  std::string token;
+  bool target_seen = false;
+  const auto finish = [&] {
+    if (token.empty()) return;
+    if (!target_seen && token.back() == ':') target_seen = true;
+    else if (target_seen) files.push_back(token);
+    token.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\\' && i + 1 < text.size() && text[i + 1] == ' ') {
+      token += ' ';
+      ++i;
+    } else if (c == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
+      ++i;  // a continued line
+      finish();
+    } else if (c == ' ' || c == '\t' || c == '\n') {
+      finish();
+    } else {
+      token += c;
+    }
   }
-  return found;
+  finish();
+  return files;
+}
+
+std::vector<std::string> compile_command(const Assignment& a, const std::string& source, const std::string& output,
+                                         const std::string& deps_file, bool to_assembly) {
+  const Toolchain& t = toolchain();
+  std::vector<std::string> cmd = {t.compiler};
+  cmd.insert(cmd.end(), t.compile_flags.begin(), t.compile_flags.end());
+  cmd.push_back("-iquote");
+  cmd.push_back(t.exercises_dir + "/" + a.name);  // the official header, never a copy
+  for (const std::string& dir : t.include_dirs) {
+    cmd.push_back("-isystem");
+    cmd.push_back(dir);
+  }
+  if (!t.precompiled_header.empty()) {  // used when valid for these flags, else ignored by gcc
+    cmd.push_back("-include");
+    cmd.push_back(t.precompiled_header);
+  }
+  cmd.insert(cmd.end(), {"-MD", "-MF", deps_file, to_assembly ? "-S" : "-c", source, "-o", output});
+  return cmd;
 }
 
 namespace {
@@ -406,25 +496,12 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     const std::string copy = (fs::path(work_dir) / file).string();
     write_new_file(work_dir, file, text, 0600);  // the work folder is 0700: no other user reads it
     share_with_compiler(copy, compiling);
-    std::vector<std::string> cmd = {t.compiler};
-    cmd.insert(cmd.end(), t.compile_flags.begin(), t.compile_flags.end());
-    cmd.push_back("-iquote");
-    cmd.push_back(t.exercises_dir + "/" + a.name);  // the official header, never a copy
-    for (const std::string& dir : t.include_dirs) {
-      cmd.push_back("-isystem");
-      cmd.push_back(dir);
-    }
-    if (!t.precompiled_header.empty()) {  // used when valid for these flags, else ignored by gcc
-      cmd.push_back("-include");
-      cmd.push_back(t.precompiled_header);
-    }
     // Where the compiler's reads are confined, the assembler cannot pull a secret in (.incbin,
     // .include) and the harness's seccomp seal stops any system call an asm statement makes, so
     // the object is built in one step. Elsewhere the assembly is looked at before it is assembled.
     const bool via_assembly = !reads_confined(compiling);
     const std::string object = copy + ".o", assembly = copy + ".s";
-    cmd.insert(cmd.end(), {"-MD", "-MF", copy + ".d", via_assembly ? "-S" : "-c", copy, "-o",
-                           via_assembly ? assembly : object});
+    const std::vector<std::string> cmd = compile_command(a, copy, via_assembly ? assembly : object, copy + ".d", via_assembly);
     auto stage_start = std::chrono::steady_clock::now();
     const RunResult r = run_sandboxed(cmd, "", work_dir, compiling);
     b.compile_seconds += since(stage_start);
@@ -465,8 +542,10 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       }
     }
     stage_start = std::chrono::steady_clock::now();
-    std::vector<std::string> bad = forbidden_symbols(object, forbidden_calls(a.name));
-    const std::vector<std::string> sections = forbidden_sections(object);
+    const RunResult elf = read_elf(object);  // one readelf for both checks
+    const bool inspected = elf.exit_code == 0 && !elf.output_truncated;  // else the sections' check says so, once
+    std::vector<std::string> bad = inspected ? forbidden_undefined(elf, forbidden_calls(a.name)) : std::vector<std::string>();
+    const std::vector<std::string> sections = forbidden_in_sections(elf);
     b.check_seconds += since(stage_start);
     bad.insert(bad.end(), sections.begin(), sections.end());
     if (!bad.empty()) {
@@ -477,7 +556,9 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     }
     objects.push_back(object);
   }
-  std::vector<std::string> cmd = {t.compiler, "-o", (fs::path(work_dir) / "harness").string()};
+  std::vector<std::string> cmd = {t.compiler};
+  cmd.insert(cmd.end(), t.link_flags.begin(), t.link_flags.end());
+  cmd.insert(cmd.end(), {"-o", (fs::path(work_dir) / "harness").string()});
   cmd.insert(cmd.end(), objects.begin(), objects.end());
   cmd.push_back(t.harness_main_library);  // main first: it pulls in the adapters
   cmd.push_back(t.harness_library(a.stem));

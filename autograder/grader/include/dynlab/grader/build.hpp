@@ -22,6 +22,9 @@ struct Toolchain {
   std::string harness_library(const std::string& stem) const;  ///< libdynlab_harness_<stem>.a
   std::string library_dir;                        ///< where the harness and lib archives are
   std::vector<std::string> link_libraries;        ///< lib's archives and third-party libraries
+  /// -fuse-ld=gold where binutils' gold linker is installed: it links a harness with a third of the
+  /// default linker's CPU time (issue 20); empty, the compiler's default linker.
+  std::vector<std::string> link_flags;
   std::string dynamics_library;                   ///< whose symbols a submission may not use
   std::string exercises_dir;                      ///< the official exercises/ folder
   std::string cases_dir;                          ///< autograder/cases
@@ -47,11 +50,28 @@ struct BuildResult {
 BuildResult build_submission(const Assignment& assignment, const std::string& submission_dir,
                              const std::string& work_dir);
 
+/// The compiler's command for one of a submission's files, as build_submission runs it inside its
+/// sandbox: the fixed flags, the official header first (-iquote), the toolchain's headers, the
+/// precompiled header, gcc's dependency list (-MD) into deps_file, and -c (-S with to_assembly)
+/// of source into output. The grade bench runs it bare, as its peer that the machine's speed
+/// moves alike.
+std::vector<std::string> compile_command(const Assignment& assignment, const std::string& source,
+                                         const std::string& output, const std::string& deps_file, bool to_assembly);
+
+/// The files gcc's -MD list (deps_file) says a compile read, its source first; the rule's target
+/// is left out, escaped spaces are kept.
+std::vector<std::string> compile_dependencies(const std::string& deps_file);
+
 /// Undefined symbols of an object file that a submission may not use, with the reason for each:
 /// lib's dynamics, calls no exercise needs (system, fork, ...), and the assignment's own
-/// forbidden calls (forbidden_calls.hpp; every overload of each function named).
+/// forbidden calls (forbidden_calls.hpp; every overload of each function named). The object's
+/// symbols are read with readelf (build_submission runs it once for this and forbidden_sections).
 std::vector<std::string> forbidden_symbols(const std::string& object_file,
                                            const std::vector<ForbiddenCall>& assignment_calls = {});
+
+/// Reads what the symbol checks compare against (lib's dynamics archive, by nm) into this
+/// process: a batch calls it before it forks, so that no grading process runs nm on it again.
+void read_symbol_checks();
 
 /// The submission's own assembly in gcc's output for it (asm statements, file-reading or
 /// text-building directives), described; empty when there is none.
