@@ -80,7 +80,8 @@ if(TARGET grade AND TARGET lessons)
                        COMMAND ${CMAKE_COMMAND} -E rm -rf ${builds}
                        COMMAND grade --assignment ${name} --cases visible --quiet --write-variant-outputs ${file}
                                --keep-variant-builds ${builds}
-                       DEPENDS grade ${changes} ${model_answer} ${PROJECT_SOURCE_DIR}/autograder/cases/${name}/visible.xml
+                       DEPENDS grade ${DYNLAB_HARNESS_TARGETS} ${CMAKE_BINARY_DIR}/autograder/pch/grader_pch.hpp.gch
+                               ${changes} ${model_answer} ${PROJECT_SOURCE_DIR}/autograder/cases/${name}/visible.xml
                        COMMENT "The known mistakes' outputs on ${name}'s visible cases" VERBATIM)
     list(APPEND variant_outputs ${file})
   endforeach()

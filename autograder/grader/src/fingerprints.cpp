@@ -2,6 +2,7 @@
 
 #include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/confinement.hpp"
+#include "dynlab/grader/variant_build_stamp.hpp"
 #include "dynlab/grader/variant_change.hpp"
 #include "dynlab/util/files.hpp"
 
@@ -48,18 +49,28 @@ void write_variant(const Assignment& a, const Fingerprint& f, const std::string&
   write_changed_solution(a, f.change, dir);
 }
 
-void write_changed_solution(const Assignment& a, const std::string& change_path, const std::string& dir) {
+std::map<std::string, std::string> changed_solution(const Assignment& a, const std::string& change_path) {
   const VariantChange change = read_variant_change(change_path);
   for (const auto& [file, hunks] : change.files)
     if (std::find(a.files().begin(), a.files().end(), file) == a.files().end())
       throw std::runtime_error(change_path + ": changes " + file + ", which is not a file of " + a.name);
-  fs::create_directories(dir);
+  std::map<std::string, std::string> out;
   for (const std::string& file : a.files()) {
     const std::string model = read_file((fs::path(toolchain().solutions_dir) / a.name / file).string());
     const auto it = change.files.find(file);
-    const std::string text = it == change.files.end() ? model : apply_hunks(model, it->second, change_path);
-    write_file_atomically((fs::path(dir) / file).string(), text);
+    out[file] = it == change.files.end() ? model : apply_hunks(model, it->second, change_path);
   }
+  return out;
+}
+
+void write_changed_solution(const Assignment& a, const std::string& change_path, const std::string& dir) {
+  const std::map<std::string, std::string> files = changed_solution(a, change_path);
+  fs::create_directories(dir);
+  for (const auto& [file, text] : files) write_file_atomically((fs::path(dir) / file).string(), text);
+}
+
+std::string kept_variant_builds(const Assignment& a) {
+  return (fs::path(toolchain().bin_dir).parent_path() / "variant-builds" / a.name).string();
 }
 
 struct FingerprintCache::State {
@@ -69,33 +80,90 @@ struct FingerprintCache::State {
   bool built = false;
   bool loaded = false;  // the outputs came from a file (load): nothing is built or run
   std::vector<BuildResult> builds;  // parallel to variants
-  std::vector<std::string> work_dirs;
+  std::vector<std::string> scratch;  // the folders this object made and removes
   std::string kept;  // keep_builds: the builds stay in kept/<variant>, not removed with the object
+  // prefer_builds (by default the build's own, kept_variant_builds): each variant's build is taken
+  // from preferred/<variant> while its stamp is current, else built as without it.
+  std::string preferred;
+  std::size_t taken = 0;  // of builds: taken from preferred, not compiled
   // (variant, function, case id) -> outputs or null: an assignment's functions share case ids
   // ("puma560-qn" is an outward_pass, an inward_pass and an rne case).
   std::map<std::tuple<std::size_t, std::string, std::string>, json> outputs;
 
-  State(const Assignment& a, const Limits& l) : assignment(a), limits(l), variants(fingerprints(a)) {}
+  State(const Assignment& a, const Limits& l) : assignment(a), limits(l), variants(fingerprints(a)) {
+    std::error_code ec;
+    if (!variants.empty() && fs::is_directory(kept_variant_builds(a), ec)) preferred = kept_variant_builds(a);
+  }
+
+  /// Variant k's build kept in dir/<variant>, when its stamp is that of the current model answer,
+  /// change and toolchain; else a result that is not ok, saying why.
+  BuildResult kept_build(std::size_t k, const std::string& dir) const {
+    BuildResult b;
+    const fs::path folder = fs::path(dir) / variants[k].name;
+    b.binary = (folder / "harness").string();
+    const std::string stamp_file = (folder / variant_build_stamp_file).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(b.binary, ec) || !fs::is_regular_file(stamp_file, ec)) {
+      b.message = b.binary + ": not built (grade --write-variant-outputs --keep-variant-builds)";
+      return b;
+    }
+    const std::string now =
+        variant_build_stamp(assignment, changed_solution(assignment, variants[k].change), folder.string());
+    if (read_file(stamp_file) != now) {
+      b.message = folder.string() + ": built from another model answer, change or toolchain than the current one";
+      return b;
+    }
+    b.ok = true;
+    return b;
+  }
+
+  /// Builds variant k in work_dir (its stamp written beside it when the build is kept).
+  void build_one(std::size_t k, const std::string& work_dir) {
+    const std::string source = work_dir + "/source";  // inside the 0700 folder
+    write_variant(assignment, variants[k], source);
+    builds[k] = build_submission(assignment, source, work_dir);
+    if (!kept.empty() && builds[k].ok)
+      write_file_atomically(work_dir + "/" + variant_build_stamp_file,
+                            variant_build_stamp(assignment, changed_solution(assignment, variants[k].change), work_dir));
+  }
 
   void build_all() {
     if (built || loaded) return;
     built = true;
     builds.resize(variants.size());
+    std::vector<std::size_t> todo;  // the variants to compile
+    std::vector<std::string> work_dirs(variants.size());
     for (std::size_t k = 0; k < variants.size(); ++k) {
-      work_dirs.push_back(kept.empty() ? make_scratch_dir("dynlab-fingerprint", false) : kept + "/" + variants[k].name);
-      if (!kept.empty()) fs::create_directory(work_dirs.back());
+      if (!preferred.empty()) {
+        try {
+          builds[k] = kept_build(k, preferred);
+        } catch (const std::exception&) {
+          builds[k] = BuildResult();  // an unreadable kept build is built again
+        }
+        if (builds[k].ok) {
+          ++taken;
+          continue;
+        }
+      }
+      todo.push_back(k);
+      if (kept.empty()) {
+        work_dirs[k] = make_scratch_dir("dynlab-fingerprint", false);
+        scratch.push_back(work_dirs[k]);
+      } else {
+        work_dirs[k] = kept + "/" + variants[k].name;
+        fs::create_directory(work_dirs[k]);
+      }
     }
     // Two builders: the variants are independent, and the machine is usually shared.
     std::atomic<std::size_t> next{0};
     const auto worker = [&] {
-      for (std::size_t k; (k = next++) < variants.size();) {
+      for (std::size_t i; (i = next++) < todo.size();) {
+        const std::size_t k = todo[i];
         try {
-          const std::string source = work_dirs[k] + "/source";  // inside the 0700 folder
-          write_variant(assignment, variants[k], source);
-          builds[k] = build_submission(assignment, source, work_dirs[k]);
+          build_one(k, work_dirs[k]);
         } catch (const Interrupted&) {
           builds[k].ok = false;
-          next = variants.size();  // stop both builders; prepare() rethrows
+          next = todo.size();  // stop both builders; prepare() rethrows
         } catch (const std::exception&) {
           builds[k].ok = false;
         }
@@ -165,7 +233,8 @@ void FingerprintCache::keep_builds(const std::string& dir) {
   if (!fs::create_directory(dir))  // not ours to replace: refused as bad input (exit code 2)
     throw std::invalid_argument(dir + ": already there (the variants' builds go into a new folder)");
   fs::permissions(dir, fs::perms::owner_all);  // a variant is the model answer with one change
-  state_->kept = dir;
+  state_->kept = fs::absolute(dir).string();  // the sandboxed compiler runs in each build folder
+  state_->preferred.clear();  // every variant is built here
 }
 
 void FingerprintCache::use_builds(const std::string& dir) {
@@ -173,12 +242,19 @@ void FingerprintCache::use_builds(const std::string& dir) {
   s.built = true;
   s.builds.assign(s.variants.size(), BuildResult());
   for (std::size_t k = 0; k < s.variants.size(); ++k) {
-    BuildResult& b = s.builds[k];
-    b.binary = (fs::path(dir) / s.variants[k].name / "harness").string();
-    b.ok = fs::is_regular_file(b.binary);
-    if (!b.ok) b.message = b.binary + ": not built (grade --write-variant-outputs --keep-variant-builds)";
+    try {
+      s.builds[k] = s.kept_build(k, dir);
+    } catch (const std::exception& e) {  // unreadable: no build
+      s.builds[k] = BuildResult();
+      s.builds[k].message = e.what();
+    }
+    s.taken += s.builds[k].ok ? 1 : 0;
   }
 }
+
+void FingerprintCache::prefer_builds(const std::string& dir) { state_->preferred = dir; }
+
+std::size_t FingerprintCache::builds_taken() const { return state_->taken; }
 
 void FingerprintCache::save(const std::vector<CaseSet>& sets, const std::string& path) {
   prepare(sets);
@@ -236,8 +312,7 @@ FingerprintCache::FingerprintCache(const Assignment& a, const Limits& limits)
     : state_(std::make_unique<State>(a, limits)) {}
 
 FingerprintCache::~FingerprintCache() {
-  if (state_->kept.empty())
-    for (const std::string& dir : state_->work_dirs) remove_tree(dir);
+  for (const std::string& dir : state_->scratch) remove_tree(dir);
 }
 
 std::vector<const Fingerprint*> FingerprintCache::matches(const Case& c, const json& actual) {

@@ -5,6 +5,7 @@
 // (within the function's tolerances) names the likely mistake in the case's feedback.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,9 +27,17 @@ std::vector<Fingerprint> fingerprints(const Assignment& assignment);
 /// Throws std::runtime_error when the change no longer applies to the model answer.
 void write_variant(const Assignment& assignment, const Fingerprint& variant, const std::string& dir);
 
+/// The assignment's model answer with the .change file at change_path applied: file name -> text.
+/// Throws std::runtime_error when the change no longer applies to the model answer.
+std::map<std::string, std::string> changed_solution(const Assignment& assignment, const std::string& change_path);
+
 /// Writes the assignment's model answer with the .change file at change_path applied into dir
 /// (created): a fingerprint's variant, or a sample submission (autograder/samples).
 void write_changed_solution(const Assignment& assignment, const std::string& change_path, const std::string& dir);
+
+/// Where the build keeps the variants' builds (build/variant-builds/<assignment>, written by
+/// grade --write-variant-outputs --keep-variant-builds); a cache takes them from there by default.
+std::string kept_variant_builds(const Assignment& assignment);
 
 /// Where the variants live: autograder/fingerprints beside the cases folder.
 std::string fingerprints_dir();
@@ -38,7 +47,9 @@ std::string fingerprints_dir();
 std::string bundled_variant_outputs(const Assignment& assignment);
 
 /// The variants' builds and outputs for one grading run: nothing is built until a failing case
-/// needs it; the build folders are removed with the object.
+/// needs it; the build folders are removed with the object. A variant's build that the build kept
+/// (kept_variant_builds) is taken instead of compiled while its stamp (variant_build_stamp.hpp) is
+/// that of the current model answer, change and toolchain; a stale or missing one is built.
 class FingerprintCache {
  public:
   FingerprintCache(const Assignment& assignment, const Limits& limits);
@@ -69,7 +80,16 @@ class FingerprintCache {
   void keep_builds(const std::string& dir);
 
   /// Takes the variants' builds from a folder keep_builds filled: nothing is compiled afterwards.
+  /// A build that is missing there or stale (its stamp not that of the current model answer,
+  /// change and toolchain) is no build: not ok, its message says which.
   void use_builds(const std::string& dir);
+
+  /// Takes each variant's build from dir/<variant> while it is current, and builds the others
+  /// as without it (a new cache prefers kept_variant_builds when that folder is there).
+  void prefer_builds(const std::string& dir);
+
+  /// How many of the variants' builds were taken from a kept folder rather than compiled.
+  std::size_t builds_taken() const;
 
   /// Takes the variants' outputs from a file save() wrote: nothing is built or run afterwards.
   /// Throws std::runtime_error naming the file when it is not for this assignment's variants.
