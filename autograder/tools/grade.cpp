@@ -211,6 +211,10 @@ int run_batch(const Args& args, const Assignment& a) {
                              s.students, s.graded, s.skipped, s.errors, format_number(s.seconds, NumberStyle::decimals(1)),
                              (fs::path(args.out) / "gradebook.csv").string(),
                              (fs::path(args.out) / "class-report.html").string());
+  if (!args.quiet && s.mistakes_seconds > 0)
+    std::cout << fmt::format("  the known mistakes: {} of {} builds taken from the build's own, run once in {} s\n",
+                             s.mistakes_builds_taken, fingerprints(a).size(),
+                             format_number(s.mistakes_seconds, NumberStyle::decimals(1)));
   return s.errors ? 1 : 0;
 }
 

@@ -1,5 +1,6 @@
 #include "dynlab/grader/batch.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "dynlab/grader/build.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/render_cache.hpp"
@@ -70,6 +72,58 @@ int grade_one(const Assignment& a, const std::vector<CaseSet>& sets, const Stude
   if (!scratch.empty()) remove_tree(scratch);
   return 0;
 }
+
+/// A private scratch folder that is removed however the batch ends: by this object when it goes
+/// out of scope (also when an exception or an interrupt passes), and, should the batch be killed
+/// (SIGKILL, which no handler sees), by a small process of its own session (a kill of the batch's
+/// process group does not reach it) that waits for the end of a pipe only the batch and its
+/// grading processes hold open, then removes the folder. The path reaches it through the pipe.
+class FolderRemovedAtEnd {
+ public:
+  explicit FolderRemovedAtEnd(const std::string& prefix) : path(make_scratch_dir(prefix, false)) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) return;  // no guard: the destructor still removes the folder
+    const pid_t pid = ::fork();
+    if (pid == 0) {  // only async-signal-safe calls until the exec
+      ::setsid();
+      ::dup2(fds[0], 0);  // the copy is not closed by the exec
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::close_range(3, ~0U, 0);
+      ::execl("/bin/sh", "sh", "-c", "read -r d; cat >/dev/null; exec rm -rf -- \"$d\"", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[0]);
+    if (pid < 0) {
+      ::close(fds[1]);
+      return;
+    }
+    guard_ = pid;
+    write_end_ = fds[1];
+    const std::string line = path + "\n";
+    for (std::size_t at = 0; at < line.size();) {
+      const ssize_t n = ::write(write_end_, line.data() + at, line.size() - at);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+  }
+  ~FolderRemovedAtEnd() {
+    remove_tree(path);
+    if (write_end_ >= 0) ::close(write_end_);
+    if (guard_ > 0)
+      while (::waitpid(guard_, nullptr, 0) < 0 && errno == EINTR) {
+      }
+  }
+  FolderRemovedAtEnd(const FolderRemovedAtEnd&) = delete;
+  FolderRemovedAtEnd& operator=(const FolderRemovedAtEnd&) = delete;
+  const std::string path;
+
+ private:
+  pid_t guard_ = -1;
+  int write_end_ = -1;
+};
 
 }  // namespace
 
@@ -166,15 +220,20 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
   FingerprintCache shared_fingerprints(a, o.grade.limits);
   BatchOptions run = o;
   if (todo.size() > 1 && !o.grade.fingerprints) {
-    if (o.message) o.message("building the known mistakes to compare against, once for the class");
+    if (o.message)
+      o.message("building the known mistakes to compare against, once for the class (taking the builds the build "
+                "kept, where current)");
     const double prepare_start = elapsed();
     shared_fingerprints.prepare(sets);
     summary.mistakes_seconds = elapsed() - prepare_start;
+    summary.mistakes_builds_taken = shared_fingerprints.builds_taken();
     run.grade.fingerprints = &shared_fingerprints;
   }
+  read_symbol_checks();  // lib's dynamics' symbols, read once here rather than by nm in every grading process
   // The report pictures, made once for the class (issue 20): each grading process is forked, so
-  // what one renders reaches the others through a private folder, by content (render_cache.hpp).
-  const ScratchDir pictures("dynlab-pictures");
+  // what one renders reaches the others through a private folder, by content (render_cache.hpp),
+  // removed however the batch ends, even killed.
+  const FolderRemovedAtEnd pictures("dynlab-pictures");
   set_shared_render_folder(pictures.path);
   struct Unshare {
     ~Unshare() { set_shared_render_folder(""); }

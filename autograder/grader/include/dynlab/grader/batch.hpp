@@ -64,6 +64,7 @@ struct BatchSummary {
   std::size_t students = 0, graded = 0, skipped = 0, errors = 0;
   double seconds = 0;
   double mistakes_seconds = 0;  ///< of seconds: building and running the known wrong variants once, before grading
+  std::size_t mistakes_builds_taken = 0;  ///< the variants' builds taken from the build's kept ones, not compiled
 };
 
 /// Grades every student; throws std::runtime_error when the folders cannot be read or written.
