@@ -27,14 +27,26 @@
 //                         sandboxed case runs), mistakes (matching known variants), report (of
 //                         which render: the 3D picture); share_* are each stage's part of the sum;
 //                         renders_made / renders_reused: the report's pictures per student
-//                         rendered and found already made by another student's grading.
+//                         rendered and found already made by another student's grading. Its
+//                         second peer, in the same process just before and after the class: the
+//                         bare compile of the model answer (the grader's compile command, no
+//                         sandbox; bare_compile_s, the median of six), so per_student_in_bare_compiles
+//                         (wall seconds per student over one bare compile) compares runs on a
+//                         faster or slower, busier or quieter machine; variants_kept: the known
+//                         mistakes' builds taken from the build (build/variant-builds), not compiled.
 // After the run, bench_main.cpp prints each goal with met or MISSED and the load average.
 #include <benchmark/benchmark.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/batch.hpp"
@@ -43,6 +55,7 @@
 #include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/report.hpp"
+#include "dynlab/grader/sandbox.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/render3d/render3d.hpp"
 #ifdef DYNLAB_BENCH_HAVE_FIGURES
@@ -144,6 +157,42 @@ std::size_t make_class(const std::filesystem::path& dir) {
   return 30;
 }
 
+/// Seconds of one bare compile of the assignment's model answer: the grader's own compile command
+/// (compile_command: its flags, headers and precompiled header), run directly, with no sandbox,
+/// objects into dir. A grading's peer that the machine's speed and load move as they move it.
+double bare_compile_seconds(const dynlab::grader::Assignment& a, const std::string& dir) {
+  using namespace dynlab::grader;
+  const std::string source = toolchain().solutions_dir + "/" + a.name + "/" + a.files().front();
+  const std::vector<std::string> cmd = compile_command(a, source, dir + "/bare.o", dir + "/bare.d", false);
+  std::vector<char*> argv;
+  for (const std::string& arg : cmd) argv.push_back(const_cast<char*>(arg.c_str()));
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  int status = 0;
+  if (::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0 || ::waitpid(pid, &status, 0) != pid ||
+      !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// The median of `runs` bare compiles (bare_compile_seconds), appended to `all`; false if one failed.
+bool bare_compiles(const dynlab::grader::Assignment& a, int runs, std::vector<double>& all) {
+  const dynlab::grader::ScratchDir dir("dynlab-bench-bare");
+  for (int k = 0; k < runs; ++k) {
+    const double s = bare_compile_seconds(a, dir.path);
+    if (s < 0) return false;
+    all.push_back(s);
+  }
+  return true;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 void grade_class(benchmark::State& state) {
   using namespace dynlab::grader;
   namespace fs = std::filesystem;
@@ -151,8 +200,13 @@ void grade_class(benchmark::State& state) {
   const std::vector<CaseSet> sets = all_newton_euler_cases();
   const fs::path root = fs::temp_directory_path() / "dynlab-bench-class";
   const std::size_t students = make_class(root / "submissions");
-  double seconds = 0, once = 0;
+  double seconds = 0, once = 0, taken = 0;
   std::map<std::string, double> sums;
+  // The peer: bare compiles of the model answer just before and just after the class, in the
+  // same process and conditions; the class's time per student is reported in these units too.
+  constexpr int bare_runs = 3;
+  std::vector<double> bare;
+  if (!bare_compiles(a, bare_runs, bare)) state.SkipWithError("the bare compile of the model answer failed");
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     BatchOptions o;
@@ -164,19 +218,32 @@ void grade_class(benchmark::State& state) {
     if (s.graded != students) state.SkipWithError("not every student was graded");
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     once += s.mistakes_seconds;
+    taken += static_cast<double>(s.mistakes_builds_taken);
     for (const auto& e : fs::directory_iterator(o.out_dir))
       if (fs::exists(e.path() / "results.json"))
         add_timings(json::parse(dynlab::read_file((e.path() / "results.json").string())), sums);
   }
+  if (!bare_compiles(a, bare_runs, bare)) state.SkipWithError("the bare compile of the model answer failed");
   const double graded = static_cast<double>(students * state.iterations());
   const double per_minute = graded * 60.0 / seconds;
   state.counters["per_minute"] = per_minute;
-  // Before the students: the known wrong variants, built and run once for the class.
+  // Before the students: the known wrong variants, built (those the build has not kept) and run
+  // once for the class; variants_kept: how many of their builds were the build's own.
   state.counters["variants_once_s"] = once / static_cast<double>(state.iterations());
+  state.counters["variants_kept"] = taken / static_cast<double>(state.iterations());
   stage_counters(state, sums, graded);
-  char measured[32];
+  // The class in bare compiles: wall seconds per student (two at a time) over one bare compile.
+  const double bare_s = median(bare), per_student_s = seconds / graded, in_bare = per_student_s / bare_s;
+  const double goal_in_bare = 60.0 / 40.0 / bare_s;  // 40 per minute, in this run's bare compiles
+  state.counters["bare_compile_s"] = bare_s;
+  state.counters["per_student_s"] = per_student_s;
+  state.counters["per_student_in_bare_compiles"] = in_bare;
+  char measured[32], ratio[32], goal[40];
   std::snprintf(measured, sizeof measured, "%.1f /min", per_minute);
   dynlab::bench::record_goal("grade/class-of-30 --jobs 2", measured, ">= 40 /min", per_minute >= 40);
+  std::snprintf(ratio, sizeof ratio, "%.2f", in_bare);
+  std::snprintf(goal, sizeof goal, "<= %.2f (40/min)", goal_in_bare);
+  dynlab::bench::record_goal("  per student / bare compile", ratio, goal, in_bare <= goal_in_bare);
   fs::remove_all(root);
 }
 BENCHMARK(grade_class)->Name("grade/class-of-30")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
