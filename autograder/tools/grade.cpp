@@ -47,6 +47,7 @@ struct Args {
   std::string results_format = "gradescope";  ///< results.json for Gradescope or PrairieLearn
   std::string write_variant_outputs, variant_outputs;  ///< the known mistakes' outputs: written once, then read
   std::string keep_variant_builds;  ///< with --write-variant-outputs: where the variants' builds stay
+  std::string variant_builds;       ///< with --write-variant-outputs: the builds a --keep-variant-builds kept
   std::string roster;         ///< with --batch: folder -> student ID (implies own_variants)
   bool own_variants = false;  ///< with --batch: each student against their own variant
 };
@@ -115,6 +116,17 @@ int run_package(const Args& args) {
                              "  info.json (the zip's info.json has the externalGradingOptions).\n",
                              out, files, assignment);
   return 0;
+}
+
+/// --variant-builds DIR: the known mistakes' builds a --keep-variant-builds kept, every one of them, or
+/// a usage error naming the first missing one (a missing build would silently diagnose nothing).
+void use_kept_builds(const Assignment& a, const std::string& dir, FingerprintCache& variants) {
+  variants.use_builds(dir);
+  for (const Fingerprint& f : fingerprints(a))
+    if (const BuildResult* b = variants.build_of(f.name); !b || !b->ok)
+      throw cli::UsageError(fmt::format("--variant-builds {}: no build of the known mistake {} there (grade "
+                                        "--write-variant-outputs --keep-variant-builds DIR makes them)",
+                                        dir, f.name));
 }
 
 std::vector<CaseSet> load_sets(const Assignment& a, const std::string& which) {
@@ -257,6 +269,8 @@ int run(const Args& args) {
     throw cli::UsageError("--batch grades a class: --own-variants or --roster give each student their ID, not --student");
   if (args.batch.empty() && (args.own_variants || !args.roster.empty()))
     throw cli::UsageError("--own-variants and --roster go with --batch");
+  if (!args.variant_builds.empty() && args.write_variant_outputs.empty())
+    throw cli::UsageError("--variant-builds goes with --write-variant-outputs");
   if (!args.batch.empty()) {
     if (args.solution || !args.submission.empty()) throw cli::UsageError("--batch grades a folder of submissions: no --submission/--solution");
     return run_batch(args, *a);
@@ -282,7 +296,10 @@ int run(const Args& args) {
   options.budget_seconds = args.budget;
   FingerprintCache variants(*a, options.limits);
   if (!args.write_variant_outputs.empty()) {  // an image's setup: build and run the known mistakes once
+    if (!args.keep_variant_builds.empty() && !args.variant_builds.empty())
+      throw cli::UsageError("--keep-variant-builds makes the builds that --variant-builds takes: give one");
     if (!args.keep_variant_builds.empty()) variants.keep_builds(args.keep_variant_builds);
+    if (!args.variant_builds.empty()) use_kept_builds(*a, args.variant_builds, variants);
     variants.save(sets, args.write_variant_outputs);
     if (!args.quiet)
       std::cout << fmt::format("{}: the outputs of {} known mistakes on the cases ({}) are in {}\n", a->name,
@@ -383,6 +400,10 @@ int main(int argc, char** argv) {
                  "build the known mistakes, run them on the cases and write their outputs to FILE (no grading)");
   app.add_option("--keep-variant-builds", a.keep_variant_builds,
                  "with --write-variant-outputs: keep the known mistakes' builds in DIR (a new folder), for the tests");
+  app.add_option("--variant-builds", a.variant_builds,
+                 "with --write-variant-outputs: run the known mistakes' builds that --keep-variant-builds kept in "
+                 "DIR instead of building them (a student's bundle: their own cases, no compile)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--variant-outputs", a.variant_outputs,
                  "the known mistakes' outputs from --write-variant-outputs: a failing submission is diagnosed "
                  "without building them")
