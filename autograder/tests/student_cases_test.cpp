@@ -7,11 +7,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 
 #include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
+#include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/roster.hpp"
 #include "dynlab/grader/sandbox.hpp"
@@ -80,11 +83,25 @@ const CaseResult& result_of(const GradeResult& g, const std::string& id, const s
   throw std::logic_error("unreachable");
 }
 
+/// The assignment's known mistakes with the builds the build kept (build/variant-builds, grade
+/// --keep-variant-builds): a failed case is diagnosed as a grading does, by running the variants on
+/// it, without compiling them again (4 compiles for statics, 8 for Lagrange). One per test process.
+FingerprintCache& kept_variants(const std::string& assignment) {
+  static std::map<std::string, std::unique_ptr<FingerprintCache>> caches;
+  std::unique_ptr<FingerprintCache>& cache = caches[assignment];
+  if (!cache) {
+    cache = std::make_unique<FingerprintCache>(find_assignment(assignment), GradeOptions{}.limits);
+    cache->use_builds(std::string(DYNLAB_BINARY_DIR) + "/variant-builds/" + assignment);
+  }
+  return *cache;
+}
+
 GradeResult graded(const std::string& submission, const std::vector<CaseSet>& sets, const BuildResult& build,
                    const std::string& assignment = "statics") {
   GradeOptions options;
   options.quiet = true;
   options.prebuilt = &build;
+  options.fingerprints = &kept_variants(assignment);
   return grade_submission(find_assignment(assignment), submission, sets, options);
 }
 
