@@ -13,7 +13,11 @@
 #include <sstream>
 
 #include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/build.hpp"
+#include "dynlab/grader/cases.hpp"
 #include "dynlab/grader/fingerprints.hpp"
+#include "dynlab/grader/grade.hpp"
+#include "dynlab/grader/report.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -189,24 +193,30 @@ TEST_CASE("the bundled grader grades the unpacked stubs as not done yet", "[auto
 // build, in fingerprints_test.cpp.
 TEST_CASE("a known mistake graded from the unpacked bundle gets the course grader's diagnosis",
           "[autograder][bundle]") {
+  using namespace dynlab::grader;
   const Unpacked u("mistakes");
   const std::string name = "statics";
-  const dynlab::grader::Assignment& a = dynlab::grader::find_assignment(name);
-  // The course grader's own outputs of the variants, on every case, written here afresh.
-  const std::string all = u.dir + "/all-cases.json";
-  REQUIRE(dynlab::test::run("grade", "--assignment " + name + " --cases all --quiet --write-variant-outputs " + all)
-              .exit_code == 0);
-  const auto variants = dynlab::grader::fingerprints(a);
+  const Assignment& a = find_assignment(name);
+  // The course grader, as `grade --submission` grades (its default limits, its results.json): each
+  // variant on its build from build/variant-builds (grade --keep-variant-builds), the known
+  // mistakes run afresh here on each failed case from those builds, never from the outputs the
+  // bundle ships. The bundle's grader below compiles each variant itself.
+  FingerprintCache course_mistakes(a, GradeOptions{}.limits);
+  course_mistakes.use_builds(std::string(DYNLAB_BINARY_DIR) + "/variant-builds/" + name);
+  const CaseSet visible = read_cases(toolchain().cases_dir + "/" + name + "/visible.xml");
+  const auto variants = fingerprints(a);
   REQUIRE(variants.size() >= 2);
   for (const auto& f : variants) {
     INFO(f.name);
     const std::string submission = u.dir + "/" + f.name;
-    dynlab::grader::write_changed_solution(a, f.change, submission);
-    const auto course = dynlab::test::run("grade", "--assignment " + name + " --submission " + submission +
-                                                       " --cases visible --json --variant-outputs " + all +
-                                                       " --out " + u.dir + "/course-" + f.name);
-    INFO(course.err);
-    const std::set<std::string> expected = diagnoses(results_of(course.out));
+    write_changed_solution(a, f.change, submission);
+    GradeOptions course;
+    course.quiet = true;
+    course.fingerprints = &course_mistakes;
+    course.prebuilt = course_mistakes.build_of(f.name);
+    REQUIRE(course.prebuilt);
+    REQUIRE(course.prebuilt->ok);
+    const std::set<std::string> expected = diagnoses(gradescope_results(grade_submission(a, submission, {visible}, course)));
     REQUIRE(!expected.empty());
     CHECK(expected.count("mistake:" + f.name) == 1);
     // The student's copy: the mistake in the bundle's exercises/, graded with the README's command.
