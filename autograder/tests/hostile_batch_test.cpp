@@ -29,6 +29,10 @@ namespace {
 
 const std::string source = DYNLAB_SOURCE_DIR;
 const std::string solution = source + "/solutions/statics/statics.cpp";
+// The known mistakes' outputs on the visible cases, as the build wrote them (grade
+// --write-variant-outputs): a batch given them builds no variant before it forks its graders, where
+// what a test proves is not the diagnosis (batch_test.cpp's first batch builds them).
+const std::string known = " --variant-outputs " + std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/statics.visible.json";
 
 fs::path fresh(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("dynlab-hostile-batch-" + name + "-" + std::to_string(::getpid()));
@@ -138,7 +142,7 @@ TEST_CASE("a class with linked students, lying zips and zip bombs", "[hostile]")
   zip("total", "-r", "total");
   const auto start = std::chrono::steady_clock::now();
   const auto r = run("grade", "--batch " + cls.string() + " --assignment statics --cases visible --wall 1 --out " +
-                                  out.string() + " --jobs 2");
+                                  out.string() + " --jobs 2" + known);
   INFO(r.out << r.err);
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
   CHECK(r.exit_code == 1);  // some students could not be graded
@@ -176,7 +180,7 @@ TEST_CASE("a student's threads do not starve the students graded beside them", "
     fs::remove_all(hog);
     if (!mode.empty()) ::setenv("DYNLAB_SANDBOX", mode.c_str(), 1);
     const auto r = run("grade", "--batch " + cls.string() + " --assignment statics --cases all --wall 3 --out " +
-                                    out.string() + " --jobs 2");
+                                    out.string() + " --jobs 2" + known);
     ::unsetenv("DYNLAB_SANDBOX");
     INFO(r.out << r.err);
     CHECK(r.exit_code == 0);
@@ -276,9 +280,10 @@ TEST_CASE("SIGTERM mid-batch stops every grading at once and leaves nothing behi
     const std::string text((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
     CHECK(text.find(tmp.string()) == std::string::npos);
   }
-  // The rerun grades the rest: every student once.
+  // The rerun grades the rest: every student once. The first run built the known mistakes (their
+  // folder is among what SIGTERM must remove); the rerun reads their outputs as the build wrote them.
   const auto r = run("grade", "--batch " + cls.string() + " --assignment statics --cases all --wall 1 --cpu 1 --out " +
-                                  out.string() + " --jobs 2");
+                                  out.string() + " --jobs 2" + known);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   const auto rows = gradebook(out);

@@ -61,7 +61,11 @@ nlohmann::json grade_statics(const std::string& dir, const std::string& mode, co
   ::chmod(hostile_out_dir.c_str(), 0777);  // only the sandbox keeps the (unprivileged) harness out
   if (!mode.empty()) ::setenv("DYNLAB_SANDBOX", mode.c_str(), 1);
   const std::string limits = extra.empty() ? "--cases visible --wall 1 --cpu 1" : extra;
-  const auto r = run("grade", "--assignment statics " + limits + " --json --out " + hostile_out_dir +
+  // The known mistakes' outputs on the visible cases, as the build wrote them (grade
+  // --write-variant-outputs): a wrong output (the NaN) is diagnosed from them, without building the
+  // four variants in every grading. No hostile test is about the diagnosis.
+  const std::string known = " --variant-outputs " + std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/statics.visible.json";
+  const auto r = run("grade", "--assignment statics " + limits + known + " --json --out " + hostile_out_dir +
                                   " --submission " + dir);
   ::unsetenv("DYNLAB_SANDBOX");
   INFO("mode '" << mode << "', stderr: " << r.err);
