@@ -2,7 +2,8 @@
 // submission is recognised by its own sentence, once, and by no other variant's; the model
 // answer's outputs never match a variant; a sample with several mistakes at once gets no wrong
 // single-mistake claim. Each assignment's variants are built once for the whole test binary, and
-// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time. On the
+// graded as submissions with those builds (GradeOptions::prebuilt), not built a second time, and
+// each grading's cases run once, diagnosed by the course's and the bundle's known mistakes. On the
 // visible cases the variants' outputs are the ones the build stored (grade --write-variant-outputs,
 // the file the student bundle ships), so they are not run a second time either; on the hidden cases
 // this test runs them itself. The same builds, graded with the unpacked student bundle's cases and
@@ -92,6 +93,38 @@ GradeResult graded(const Assignment& a, const std::string& submission, const Cas
   return g;
 }
 
+/// A known variant graded on the visible cases with its build from shared_cache, before any
+/// diagnosis: the cases run once per variant for the test binary. The diagnosis is added to copies
+/// of it (add_likely_mistakes, the last step of grade_submission) with each grader's known mistakes.
+const GradeResult& undiagnosed_grading(const Assignment& a, const Fingerprint& f) {
+  static std::map<std::string, GradeResult> gradings;
+  static std::map<std::string, std::unique_ptr<FingerprintCache>> no_outputs;  // variants listed, no outputs: no match
+  const std::string key = a.name + "/" + f.name;
+  if (const auto it = gradings.find(key); it != gradings.end()) return it->second;
+  std::unique_ptr<FingerprintCache>& none = no_outputs[a.name];
+  if (!none) {
+    json names = json::array();
+    for (const Fingerprint& v : fingerprints(a)) names.push_back(v.name);
+    const ScratchDir dir("dynlab-no-outputs");
+    const std::string file = dir.path + "/none.json";
+    dynlab::write_file_atomically(file, json({{"assignment", a.name}, {"variants", names}, {"outputs", json::array()}}).dump());
+    none = std::make_unique<FingerprintCache>(a, test_limits());
+    none->load(file);
+  }
+  const BuildResult* built = shared_cache(a).build_of(f.name);
+  REQUIRE(built);
+  REQUIRE(built->ok);
+  return gradings[key] = graded(a, f.name, case_set(a, "visible"), *none, built);
+}
+
+/// The grading of a known variant diagnosed with `known`'s outputs on `cases` (the cases it ran on,
+/// or identical ones), as grade_submission diagnoses.
+GradeResult diagnosed(const Assignment& a, const Fingerprint& f, const CaseSet& cases, FingerprintCache& known) {
+  GradeResult g = undiagnosed_grading(a, f);
+  add_likely_mistakes(a, {cases}, test_limits(), g, &known);
+  return g;
+}
+
 /// The course grader's grading of a known variant on the visible cases, with the outputs the build
 /// stored and the variant's build from shared_cache: made once per variant for the test binary, and
 /// asked of by two sections (its sentence; the bundle's grader agreeing with it).
@@ -99,10 +132,7 @@ const GradeResult& course_grading(const Assignment& a, const Fingerprint& f) {
   static std::map<std::string, GradeResult> gradings;
   const std::string key = a.name + "/" + f.name;
   if (const auto it = gradings.find(key); it != gradings.end()) return it->second;
-  const BuildResult* built = shared_cache(a).build_of(f.name);
-  REQUIRE(built);
-  REQUIRE(built->ok);
-  return gradings[key] = graded(a, f.name, case_set(a, "visible"), stored_visible(a), built);
+  return gradings[key] = diagnosed(a, f, case_set(a, "visible"), stored_visible(a));
 }
 
 /// The outputs of harness on each of cases (one case server per function, as a grading runs
@@ -218,12 +248,12 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
     }
   }
   SECTION("each variant graded with the unpacked student bundle's data gets the course grader's diagnosis") {
-    // The same build of each variant graded twice: by the course grader (with the outputs its
-    // setup stored: the variants built and run by grade --write-variant-outputs) and as the
-    // bundle's grader does, from the bundle's visible cases and the
-    // known mistakes' outputs it ships (no change, no solution). Both must name the same mistakes
-    // on the same cases with the same sentences. The bundle's grader binary itself is tried on
-    // statics' mistakes in student_bundle_test.cpp.
+    // The same build of each variant graded on the same visible cases, diagnosed twice: by the
+    // course grader (with the outputs its setup stored: the variants built and run by grade
+    // --write-variant-outputs) and as the bundle's grader does, from the bundle's visible cases and
+    // the known mistakes' outputs it ships (no change, no solution). Both must name the same
+    // mistakes on the same cases with the same sentences. The bundle's grader binary itself is
+    // tried on statics' mistakes in student_bundle_test.cpp.
     const std::string share = unpacked_bundle_share();
     std::size_t graded_variants = 0;
     for (const auto& [a, variants] : with_variants()) {
@@ -234,11 +264,25 @@ TEST_CASE("the fingerprints recognise each variant and never the model answer", 
       FingerprintCache bundle(*a, test_limits());
       bundle.load(file);
       const CaseSet bundle_visible = read_cases(share + "/cases/" + a->name + "/visible.xml");
+      // The bundle's visible cases are the course's, case for case: graded with them, the same
+      // build gives the same outputs, so the course's run of them is diagnosed with the bundle's
+      // known mistakes rather than run a second time.
+      const CaseSet course_visible = case_set(*a, "visible");
+      REQUIRE(bundle_visible.cases.size() == course_visible.cases.size());
+      for (std::size_t k = 0; k < course_visible.cases.size(); ++k) {
+        const Case &ours = course_visible.cases[k], &shipped_case = bundle_visible.cases[k];
+        INFO(ours.function << ": " << ours.id);
+        CHECK(shipped_case.id == ours.id);
+        CHECK(shipped_case.function == ours.function);
+        CHECK(shipped_case.weight == ours.weight);
+        CHECK(shipped_case.note == ours.note);
+        CHECK(shipped_case.inputs == ours.inputs);
+        CHECK(shipped_case.expected == ours.expected);
+      }
       for (const Fingerprint& f : variants) {
         INFO(f.name);
         const std::vector<std::string> course = diagnosis(course_grading(*a, f));
-        const std::vector<std::string> local =
-            diagnosis(graded(*a, f.name, bundle_visible, bundle, shared_cache(*a).build_of(f.name)));
+        const std::vector<std::string> local = diagnosis(diagnosed(*a, f, bundle_visible, bundle));
         CHECK(local == course);
         CHECK(std::count_if(course.begin(), course.end(), [&](const std::string& line) {
                 return line.find("mistake:" + f.name) != std::string::npos;
