@@ -255,11 +255,16 @@ TEST_CASE("a misspelt function is named, with the header that declares it", "[au
   fs::remove_all(dir);
 }
 
-TEST_CASE("results.json has Gradescope's fields and values", "[autograder]") {
-  const json r = grade_json("--assignment statics --solution");
-  CHECK(r.contains("score"));
-  CHECK(r["output"].is_string());
-  for (const json& t : r["tests"]) {
+// One grading of statics' model answer for both: what --json prints, and the results.json it writes.
+TEST_CASE("results.json has Gradescope's fields and values, and says where the grading's time went", "[autograder]") {
+  const std::string out = "/tmp/dynlab-grade-test-results-" + std::to_string(::getpid());
+  const auto run_result = run("grade", "--assignment statics --solution --json --out " + out);
+  INFO(run_result.err);
+  REQUIRE(run_result.exit_code == 0);
+  const json printed = json::parse(run_result.out);
+  CHECK(printed.contains("score"));
+  CHECK(printed["output"].is_string());
+  for (const json& t : printed["tests"]) {
     for (const char* field : {"name", "number", "score", "max_score", "status", "output", "visibility"}) {
       INFO(field);
       CHECK(t.contains(field));
@@ -267,14 +272,8 @@ TEST_CASE("results.json has Gradescope's fields and values", "[autograder]") {
     CHECK((t["visibility"] == "visible" || t["visibility"] == "after_due_date"));
     CHECK((t["status"] == "passed" || t["status"] == "failed"));
   }
-}
-
-TEST_CASE("results.json says where the grading's time went", "[autograder]") {
   // Issue 20, in Gradescope's extra_data: every stage a non-negative number of seconds, the
   // build's stages within the build, the build and the cases within the grading.
-  const std::string out = "/tmp/dynlab-grade-test-timings";
-  const auto run_result = run("grade", "--assignment statics --solution --out " + out);
-  REQUIRE(run_result.exit_code == 0);
   const json r = json::parse(dynlab::read_file(out + "/results.json"));
   fs::remove_all(out);
   REQUIRE(r.contains("extra_data"));
@@ -305,6 +304,33 @@ TEST_CASE("the grader's exit codes and listings", "[autograder][errors]") {
   const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   CHECK_THAT(page, Catch::Contains("<img") && Catch::Contains("data:image/png;base64,"));
   fs::remove_all("/tmp/dynlab-grade-text");
+}
+
+TEST_CASE("grade --write-variant-outputs --variant-builds runs the kept builds of every known mistake, and only those",
+          "[autograder][errors]") {
+  const std::string kept = std::string(DYNLAB_BINARY_DIR) + "/variant-builds/statics";
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-variant-builds-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "empty");
+  // The build's own file came from compiling each variant; from the kept builds, not one is compiled.
+  const auto r = run("grade", "--assignment statics --cases visible --quiet --variant-builds " + kept +
+                                  " --write-variant-outputs " + (dir / "outputs.json").string());
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(json::parse(dynlab::read_file((dir / "outputs.json").string())) ==
+        json::parse(dynlab::read_file(std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/statics.visible.json")));
+  const auto refused = [](const std::string& args, const std::string& reason) {
+    const auto bad = run("grade", "--assignment statics --cases visible --quiet " + args);
+    INFO("grade " << args << "\nstderr: " << bad.err);
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.err, Catch::Contains(reason));
+  };
+  const std::string write = " --write-variant-outputs " + (dir / "refused.json").string();
+  refused("--variant-builds " + (dir / "empty").string() + write, "no build of the known mistake");
+  refused("--variant-builds " + kept, "goes with --write-variant-outputs");
+  refused("--variant-builds " + kept + " --keep-variant-builds " + (dir / "new").string() + write, "give one");
+  CHECK_FALSE(fs::exists(dir / "refused.json"));
+  CHECK_FALSE(fs::exists(dir / "new"));
+  fs::remove_all(dir);
 }
 
 TEST_CASE("grade --out refuses a file that is not the grader's, before grading, in one line", "[autograder][errors]") {
