@@ -8,7 +8,7 @@ endif()
 
 add_library(dynlab_document STATIC src/document.cpp src/blocks.cpp src/figure.cpp src/markup.cpp
                                    src/accents.cpp src/font_size.cpp src/math.cpp src/matrix.cpp
-                                   src/plain_math.cpp src/pre_scripts.cpp
+                                   src/plain_math.cpp src/plain_math_text.cpp src/pre_scripts.cpp
                                    src/pdf_output.cpp)
 target_include_directories(dynlab_document PUBLIC include)
 # Cairo and Pango appear in the public header (cairo_t*, PangoLayout*).

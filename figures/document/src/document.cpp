@@ -8,6 +8,7 @@
 #include "dynlab/document/accents.hpp"
 #include "dynlab/document/font_size.hpp"
 #include "dynlab/document/markup.hpp"
+#include "dynlab/document/plain_math.hpp"
 #include "dynlab/document/pre_scripts.hpp"
 #include "dynlab/util/escape.hpp"
 
@@ -219,7 +220,7 @@ void Document::chapter_heading(const std::string& number, const std::string& tit
   LayoutPtr n = layout(escape_markup(number), "DejaVu Sans Bold 13", 0);
   show(n.get(), left(), y_);
   y_ += height_of(n.get()) + 4;
-  LayoutPtr t = layout(escape_markup(title), "DejaVu Sans Bold 22", width());
+  LayoutPtr t = layout(plain_math_markup(title), "DejaVu Sans Bold 22", width());
   show(t.get(), left(), y_);
   y_ += height_of(t.get()) + 6;
   if (!dry_) cairo_tag_end(cr_, CAIRO_TAG_DEST);
@@ -232,7 +233,7 @@ void Document::chapter_heading(const std::string& number, const std::string& tit
 }
 
 void Document::section(const std::string& title, const std::string& dest) {
-  place_leads(0);
+  flush_floats();  // a figure stays in the section that refers to it
   leads_.push_back({true, title, dest, {}});  // drawn with the block that follows it
 }
 
@@ -240,7 +241,7 @@ double Document::leads_height() {
   double h = 0;
   for (const auto& l : leads_) {
     if (l.heading) {
-      LayoutPtr t = layout(escape_markup(l.text), "DejaVu Sans Bold 12.5", width());
+      LayoutPtr t = layout(plain_math_markup(l.text), "DejaVu Sans Bold 12.5", width());
       h += 8 + height_of(t.get()) + 6;
     } else {
       h += paragraph_height(l.text, l.style);
@@ -265,7 +266,7 @@ void Document::place_leads(double following) {
 }
 
 void Document::draw_heading(const std::string& title, const std::string& dest) {
-  LayoutPtr t = layout(escape_markup(title), "DejaVu Sans Bold 12.5", width());
+  LayoutPtr t = layout(plain_math_markup(title), "DejaVu Sans Bold 12.5", width());
   y_ += 8;
   cairo_save(cr_);
   if (!dest.empty() && !dry_) cairo_tag_begin(cr_, CAIRO_TAG_DEST, ("name='" + dest + "'").c_str());
@@ -355,7 +356,7 @@ void Document::end_link() {
 int Document::outline(int parent, const std::string& title, const std::string& dest, bool open) {
   if (dry_) return 0;
   return cairo_pdf_surface_add_outline(
-      surface_, parent, title.c_str(), ("dest='" + dest + "'").c_str(),
+      surface_, parent, plain_math_text(title).c_str(), ("dest='" + dest + "'").c_str(),
       open ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0));
 }
 

@@ -395,7 +395,10 @@ struct Typesetter {
     if (k == 0 || k + 1 >= nodes.size()) return false;
     const Node& a = nodes[k - 1];
     const Node& b = nodes[k + 1];
-    return !(a.kind == Node::chars && ends_operand(base_of(a.text))) &&
+    // After a script (∂M<sub>kj</sub>/∂θ) the numerator is not a run of characters: the slash
+    // stays inline rather than stand over an empty numerator.
+    if (a.kind != Node::chars) return false;
+    return !ends_operand(base_of(a.text)) &&
            !(b.kind == Node::chars && ends_operand(base_of(b.text)));
   }
 };

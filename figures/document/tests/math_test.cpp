@@ -282,3 +282,14 @@ TEST_CASE("the plain notation's underscores become subscripts", "[document][math
   CHECK(plain_math_markup("q̈ = d²q/ds² · 1/T² (rad/s²)") == "q̈ = d²q/ds² · 1/T² (rad/s²)");
   CHECK(plain_math_markup("x⁻² + y³ᵀ") == "x<sup>−2</sup> + y<sup>3T</sup>");
 }
+
+TEST_CASE("the plain notation as bookmark text: Unicode subscripts where Unicode has them",
+          "[document][math]") {
+  using dynlab::document::plain_math_text;
+  CHECK(plain_math_text("Worked example: the Puma 560 at q_n") == "Worked example: the Puma 560 at qₙ");
+  CHECK(plain_math_text("q_r, q_s, τ_2, x_10") == "qᵣ, qₛ, τ₂, x₁₀");
+  // no subscript z, no capital subscripts: as written, never half converted
+  CHECK(plain_math_text("q_z to q_r") == "q_z to qᵣ");
+  CHECK(plain_math_text("V_BORG, F_tip, _, a_") == "V_BORG, Fₜᵢₚ, _, a_");
+  CHECK(plain_math_text("Theory") == "Theory");
+}

@@ -147,6 +147,8 @@ class Document {
   double measure(const std::string& markup, const TextStyle& style);
 
   // --- blocks ---
+  /// Headings' titles are in the plain maths notation (plain_math.hpp): "at q_n" prints qₙ. A
+  /// heading first places the figures still floating: they stay in the section that refers to them.
   void chapter_heading(const std::string& number, const std::string& title,
                        const std::string& dest);
   void section(const std::string& title, const std::string& dest = "");
@@ -185,7 +187,8 @@ class Document {
   /// The drawing between begin_link and end_link is a link to the destination `dest`.
   void begin_link(const std::string& dest);
   void end_link();
-  /// A bookmark to `dest` below `parent` (0: the top level); returns its id (0 when dry).
+  /// A bookmark to `dest` below `parent` (0: the top level); returns its id (0 when dry). The
+  /// title is in the plain maths notation, written as plain text ("q_n" as "qₙ").
   int outline(int parent, const std::string& title, const std::string& dest, bool open = false);
 
   static constexpr double answer_line_step = 19;

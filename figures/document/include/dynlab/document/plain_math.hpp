@@ -15,4 +15,9 @@ namespace dynlab::document {
 
 std::string plain_math_markup(const std::string& plain);
 
+/// The same notation as plain text, for what takes no markup (a PDF bookmark): "q_n" becomes
+/// "qₙ"; a subscript with a character Unicode has no subscript for stays as written ("q_z").
+///   plain_math_text("at q_n, from q_z")  // "at qₙ, from q_z"
+std::string plain_math_text(const std::string& plain);
+
 }  // namespace dynlab::document
