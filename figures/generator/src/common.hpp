@@ -94,9 +94,6 @@ std::string robot_title(const Model& model);
 const std::string& lecture_robot_title();
 /// The lecture robot's named configurations, in its model file's order: qz, qr, qs, qn.
 const std::vector<std::string>& puma_pose_names();
-/// A named configuration in a caption's plain maths: "q_n" (set as qₙ by the workbook, as the
-/// figures write it); a name that is not q plus a suffix stays as it is.
-std::string pose_plain(const std::string& configuration);
 /// The same name as markup: "q<sub>n</sub>".
 std::string pose_name_markup(const std::string& configuration);
 /// A configuration as markup: "[0 π/4 π 0 π/4 0]", revolute joints through the one angle

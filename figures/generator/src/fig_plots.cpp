@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "common.hpp"
@@ -14,6 +15,7 @@
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/lagrange.hpp"
 #include "dynlab/dynamics/newton_euler.hpp"
+#include "dynlab/dynamics/planar_2r.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/joint_range.hpp"
 
@@ -229,10 +231,24 @@ FigurePtr fig_friction(Context& ctx) {
   return std::make_shared<LinePlot>(std::move(plot));
 }
 
+namespace {
+
+/// The arm of chapter 5's worked example when the worked examples are a student's (their own
+/// two-link arm, the one their workbook's text points to); none for the lecture's.
+std::optional<Model> students_lagrange_arm() {
+  const examples::LagrangeArm& arm = examples::lagrange_arm();
+  if (arm.provenance.source != examples::Source::student) return std::nullopt;
+  return Model(planar_2r_robot(arm.parameters));
+}
+
+}  // namespace
+
 FigurePtr fig_ne_vs_lagrange(Context& ctx) {
-  // The motion drawn: the one a lesson computed (on its robot), or a random jtraj on the Puma.
+  // The motion drawn: the one a lesson computed (on its robot), else a random jtraj on the
+  // student's own two-link arm (a student's workbook), else on the Puma (the generator's audit).
   const bool given = ctx.state().motion.has_value();
-  const Model& puma = given ? session_robot(ctx) : ctx.puma();
+  const std::optional<Model> own = given ? std::nullopt : students_lagrange_arm();
+  const Model& puma = given ? session_robot(ctx) : own ? *own : ctx.puma();
   const int n = puma.n();
   FigureState::Motion motion;
   if (given) {
@@ -294,7 +310,7 @@ FigurePtr fig_ne_vs_lagrange(Context& ctx) {
       }
   LinePlot plot;
   plot.title = "Newton–Euler vs Lagrange along " + motion.label + ", " +
-               (given ? robot_title(ctx) : robot_title(ctx.puma()));
+               (given ? robot_title(ctx) : own ? std::string("your own two-link arm") : robot_title(ctx.puma()));
   plot.x.label = fmt::format("t [s]   (differences below {} N·m, {} of them, drawn at it)",
                              format_power_of_ten(floor_exponent), clipped);
   plot.y = AxisOptions{"|τ<sub>NE</sub> − τ<sub>L</sub>| [N·m]", {}, {}, Scale::log};

@@ -331,10 +331,6 @@ const std::vector<std::string>& puma_pose_names() {
   return names;
 }
 
-std::string pose_plain(const std::string& configuration) {
-  return configuration.size() > 1 && configuration[0] == 'q' ? "q_" + configuration.substr(1) : configuration;
-}
-
 std::string pose_name_markup(const std::string& configuration) {
   return configuration.size() > 1 && configuration[0] == 'q' ? "q<sub>" + configuration.substr(1) + "</sub>"
                                                              : configuration;
@@ -480,4 +476,9 @@ std::string markup_colour(const render3d::Colour& colour) {
 }
 
 }  // namespace detail
+
+std::string pose_plain(const std::string& configuration) {
+  return configuration.size() > 1 && configuration[0] == 'q' ? "q_" + configuration.substr(1) : configuration;
+}
+
 }  // namespace dynlab::figures

@@ -155,6 +155,11 @@ std::filesystem::path generate(Context& ctx, const std::string& name,
                                const std::filesystem::path& out_dir, plot2d::Format format,
                                const ExportOptions& options);
 
+/// A named configuration in the plain maths of captions and headings: "q_n" (set as qₙ by the
+/// workbook's document engine, as the figures write it); a name that is not q plus a suffix
+/// stays as it is.
+std::string pose_plain(const std::string& configuration);
+
 // The 3D scenes, exposed for tests that check the projection against fkine.
 /// The Puma at a named configuration (qz, qr, qn, qs), a magenta marker on the tool point.
 render3d::Image render_puma_pose(Context& ctx, const std::string& configuration, int width,
