@@ -29,7 +29,7 @@ FigurePtr fig_ne_lagrange_cost(Context&) {
                 ? fmt::format("Lagrange needs fewer operations from n = {}", crossover)
                 : fmt::format("No crossover in n = {}..{}; at n = {} Lagrange needs {}× as many",
                               n.front(), n.back(), n.back(),
-                              num(lagrange_y.back() / ne_y.back(), "%.0f"));
+                              num(lagrange_y.back() / ne_y.back(), "%.1f"));  // the table's digits
   p.x.label = "n (links of a generated chain)";
   p.y = AxisOptions{"operations per τ(q, q̇, q̈): ×, +, ÷, cos, sin", {}, {}, Scale::log};
   // Each named with the growth it shows: the exact degree where one polynomial fits all points

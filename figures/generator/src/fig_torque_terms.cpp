@@ -35,7 +35,7 @@ LinePlot joint_panel(const TorqueTerms& terms, int joint, const PeakTorque& peak
   LinePlot plot;
   plot.title = peak.joint == joint
                    ? fmt::format("joint {}: the peak, {} N·m at t = {} s, mostly {}", joint + 1,
-                                 num(peak.tau, "%.1f"), num(peak.t, "%.2f"), torque_term_symbol(peak.term))
+                                 num(peak.tau, "%.2f"), num(peak.t, "%.2f"), torque_term_symbol(peak.term))  // the text's digits
                    : fmt::format("joint {}", joint + 1);
   plot.x.label = "t [s]";
   plot.y.label = fmt::format("τ<sub>{}</sub> [N·m]", joint + 1);

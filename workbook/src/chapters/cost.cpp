@@ -91,7 +91,7 @@ void cost_section(Writer& w, Document& d, const Numbers& /*n*/) {
                                static_cast<double>(first.newton_euler.total()), 1) +
                        " times fewer at n = " + std::to_string(first.n) + " and " +
                        num(static_cast<double>(last.lagrange.total()) /
-                               static_cast<double>(last.newton_euler.total()), 0) +
+                               static_cast<double>(last.newton_euler.total()), 1) +  // the table's digits
                        " times fewer at n = " + std::to_string(last.n) + ".") +
       " " + f + " draws the counts on a log axis. Times follow the counts: "
       "<tt>dynlab-bench-cost</tt> measures both in Google Benchmark, and <tt>--plot</tt> draws them.");
