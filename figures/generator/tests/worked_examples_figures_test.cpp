@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <utility>
@@ -17,7 +19,9 @@
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
 #include "dynlab/dynamics/torque_terms.hpp"
+#include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/force_ellipse.hpp"
+#include "dynlab/examples/student_variant.hpp"
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
@@ -185,6 +189,21 @@ TEST_CASE("ne-vs-lagrange draws the motion put into its context", "[figures][exa
   CHECK(text.find("joint3") == std::string::npos);  // a two-joint arm
 }
 
+TEST_CASE("ne-vs-lagrange draws a student's own two-link arm when the examples are the student's",
+          "[figures][examples][student]") {
+  const examples::Examples own = examples::student_examples(examples::development_secret, "s1234567");
+  examples::select_examples(own);
+  const std::string text = figure_text(fresh_context(), "ne-vs-lagrange");
+  examples::select_examples(examples::lecture_examples());
+  INFO(text);
+  CHECK(text.find("alongarandomjtraj(2s),yourowntwo-linkarm") != std::string::npos);
+  CHECK(text.find("Puma") == std::string::npos);
+  CHECK(text.find("joint2") != std::string::npos);
+  CHECK(text.find("joint3") == std::string::npos);  // two joints
+  // The lecture's examples: the generator's audit on the Puma, as before.
+  CHECK(figure_text(fresh_context(), "ne-vs-lagrange").find("alongarandomjtraj(2s),Puma560") != std::string::npos);
+}
+
 // The figures of the timed trajectory and of the force ellipse name what lib computes for them.
 TEST_CASE("torque-terms names lib's peak, its joint and its term", "[figures][torque-terms]") {
   const examples::TimedTrajectory& e = examples::timed_trajectory();
@@ -195,7 +214,7 @@ TEST_CASE("torque-terms names lib's peak, its joint and its term", "[figures][to
   const std::string text = figure_text(fresh_context(), "torque-terms");
   INFO(text);
   CHECK(text.find("joint" + std::to_string(peak.joint + 1) + ":thepeak," +
-                  plot2d::format_number(peak.tau, "%.1f")) != std::string::npos);
+                  plot2d::format_number(peak.tau, "%.2f")) != std::string::npos);
   REQUIRE(peak.term == TorqueTerm::gravity);  // the default motion's (lib's torque_terms_test)
   CHECK(text.find("mostlyG(q)") != std::string::npos);
   CHECK(text.find(plot2d::format_number(e.duration, "%g") + "s") != std::string::npos);
