@@ -9,7 +9,9 @@
 #include "dynlab/dynamics/gravity.hpp"
 #include "dynlab/dynamics/inertia_matrix.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
+#include "dynlab/document/plain_math.hpp"
 #include "dynlab/dynamics/statics.hpp"
+#include "dynlab/figures/figures.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/number_format.hpp"
@@ -151,11 +153,20 @@ std::vector<std::vector<std::string>> matrix_cells(const MatX& m, int digits) {
 }
 
 std::string origin(const examples::Provenance& p) {
-  return std::string(examples::to_string(p.source)) + ": " + p.note;
+  const std::string source = examples::to_string(p.source);
+  // "the Robotics Toolbox's mdl_twolink, ..." names its source already: not "the Robotics
+  // Toolbox's: the Robotics Toolbox's mdl_twolink".
+  if (p.note.rfind(source + " ", 0) == 0) return p.note;
+  return source + ": " + p.note;
 }
 
 std::string jtraj_call(const examples::ToolboxSession& s) {
   return "jtraj(" + s.jtraj_from + ", " + s.jtraj_to + ", " + std::to_string(s.jtraj_steps) + ")";
+}
+
+std::string jtraj_maths(const examples::ToolboxSession& s) {
+  return document::plain_math_markup("jtraj(" + figures::pose_plain(s.jtraj_from) + ", " +
+                                     figures::pose_plain(s.jtraj_to) + ", " + std::to_string(s.jtraj_steps) + ")");
 }
 
 }  // namespace dynlab::workbook

@@ -74,5 +74,7 @@ std::vector<std::vector<std::string>> matrix_cells(const MatX& m, int digits = 4
 std::string origin(const examples::Provenance& p);
 /// "jtraj(qz, qr, 10)" of the toolbox session.
 std::string jtraj_call(const examples::ToolboxSession& s);
+/// The same call as captions set it, markup with the poses' subscripts: "jtraj(q<sub>z</sub>, …)".
+std::string jtraj_maths(const examples::ToolboxSession& s);
 
 }  // namespace dynlab::workbook

@@ -44,7 +44,7 @@ void toolbox_session(Writer& w, Document& d, const Numbers& n) {
   d.table(
       {"step", "q<sub>2</sub>", "q<sub>3</sub>", "τ<sub>2</sub> (" + units::torque + ")", "τ<sub>3</sub> (" + units::torque + ")"},
       rows, {0.12, 0.22, 0.22, 0.22, 0.22},
-      "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_call(n.session));
+      "Table " + std::to_string(w.chapter) + ".1  rne(q, 0·q, 0·q) along " + jtraj_maths(n.session));
   d.paragraph("Coriolis matrix for q̇ = (" + row_text_commas(n.qd_coriolis) +
               ") (<tt>p560.coriolis(qn, qd)</tt>):");
   d.math_row({MathItem::t("C = "), MathItem::m(matrix_cells(n.C_qn))});

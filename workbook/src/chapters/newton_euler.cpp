@@ -1,6 +1,7 @@
 // The workbook's chapter on the iterative Newton-Euler formulation (Lecture 14).
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/figures/figures.hpp"
 
 namespace dynlab::workbook {
 
@@ -52,7 +53,7 @@ void theory(Writer& w, Document& d, const Numbers& n) {
 }
 
 void worked_example(Writer& w, Document& d, const Numbers& n) {
-  w.section("Worked example: the " + n.puma.robot().display_name() + " at " + n.session.configuration);
+  w.section("Worked example: the " + n.puma.robot().display_name() + " at " + figures::pose_plain(n.session.configuration));
   d.paragraph(
       "At rest (q̇ = q̈ = 0) only gravity loads the joints. lib's <tt>rne</tt> gives, as the "
       "toolbox's <tt>p560.rne(qn, qz, qz)</tt>:");

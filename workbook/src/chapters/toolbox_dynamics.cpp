@@ -2,6 +2,8 @@
 // payload, the base wrench before and after it, the JᵀW term and the motors' inertia.
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/document/plain_math.hpp"
+#include "dynlab/figures/figures.hpp"
 
 namespace dynlab::workbook {
 
@@ -37,7 +39,7 @@ void payload_part(Writer& w, Document& d, const Numbers& n) {
               "[f; n] needs no dynamics:");
   d.equations({"f\t = Σ<sub>i</sub> m<sub>i</sub> g,   n = Σ<sub>i</sub> p<sub>Ci</sub> × m<sub>i</sub> g"}, w.next_eq());
   const std::string& pose = n.session.configuration;  // the session's named configuration
-  d.table({"At " + pose.substr(0, 1) + "<sub>" + pose.substr(1) + "</sub>", "f (N)", "n (" + units::torque + ")"},
+  d.table({"At " + document::plain_math_markup(figures::pose_plain(pose)), "f (N)", "n (" + units::torque + ")"},
           {{"before the payload", vec3(n.base_wrench_unloaded.head<3>()), vec3(n.base_wrench_unloaded.tail<3>())},
            {"after it (the lecture's W<sub>b</sub>)", vec3(n.base_wrench.head<3>()), vec3(n.base_wrench.tail<3>())}},
           {0.34, 0.33, 0.33});

@@ -4,6 +4,7 @@
 // peak_torque on the examples' timed trajectory.
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/figures/figures.hpp"
 #include "dynlab/dynamics/torque_terms.hpp"
 #include "dynlab/examples/timed_trajectory.hpp"
 
@@ -22,9 +23,9 @@ PeakTorque peak_over(const Numbers& n, double seconds) {
 
 std::string seconds_text(double seconds) { return par(seconds) + " s"; }
 
-void theory(Writer& w, Document& d, const Numbers& /*n*/) {
+void theory(Writer& w, Document& d, const Numbers& n) {
   d.paragraph(
-      "The toolbox session's <tt>jtraj(qz, qr, 10)</tt> has no clock: its q̇ and q̈ are per unit of "
+      "The toolbox session's <tt>" + jtraj_call(n.session) + "</tt> has no clock: its q̇ and q̈ are per unit of "
       "the whole motion. Given a time vector t in seconds, from 0 to T, the same quintic is a "
       "function of s = t/T, and each derivative by t brings one factor 1/T:");
   d.equations({"q(t)\t = q<sub>0</sub> + (q<sub>1</sub> − q<sub>0</sub>)(10 s³ − 15 s⁴ + 6 s⁵),   s = t/T",
@@ -42,11 +43,11 @@ void theory(Writer& w, Document& d, const Numbers& /*n*/) {
 
 void worked_example(Writer& w, Document& d, const Numbers& n) {
   const examples::TimedTrajectory& e = timed();
-  w.section("Worked example: " + e.from + " to " + e.to + " in " + seconds_text(e.duration));
+  w.section("Worked example: " + figures::pose_plain(e.from) + " to " + figures::pose_plain(e.to) + " in " + seconds_text(e.duration));
   const PeakTorque p = peak_over(n, e.duration);
   const std::string f = w.next_fig();
-  d.paragraph("Over " + seconds_text(e.duration) + " (" + std::to_string(e.samples) + " samples, " + origin(e.timing) +
-              ") the largest torque is τ<sub>" + std::to_string(p.joint + 1) + "</sub> = " + num(p.tau, 2) + " " +
+  d.paragraph("Over " + seconds_text(e.duration) + " (" + std::to_string(e.samples) + " samples; the lecture's jtraj has no clock, so the durations are " +
+              examples::to_string(e.timing.source) + ") the largest torque is τ<sub>" + std::to_string(p.joint + 1) + "</sub> = " + num(p.tau, 2) + " " +
               units::torque + " at t = " + num(p.t, 2) + " s, mostly " + torque_term_name(p.term) + " (" +
               torque_term_symbol(p.term) + " = " + num(p.term_value, 2) + " " + units::torque + "). " + f +
               " stacks the four terms of every joint that carries a share of it.");
