@@ -100,8 +100,8 @@ void rp_arm(Writer& w, Document& d, const Numbers& n) {
               "from joint 1's axis to link 2's centre of mass. Only M<sub>11</sub> depends on q, through d, "
               "and the Christoffel sums of ∂M<sub>11</sub>/∂d = 2m<sub>2</sub>d give C:");
   d.equations({"k	 = ½ (m<sub>1</sub>l<sub>c1</sub>² + I<sub>1</sub> + I<sub>2</sub> + m<sub>2</sub>d²) θ̇² + "
-               "½ m<sub>2</sub>ḋ²,   u = (m<sub>1</sub>l<sub>c1</sub> + m<sub>2</sub>d) g sin θ",
-               "C	 = [m<sub>2</sub>dḋ, m<sub>2</sub>dθ̇; −m<sub>2</sub>dθ̇, 0],   "
+               "½ m<sub>2</sub>ḋ²,   u = (m<sub>1</sub>l<sub>c1</sub> + m<sub>2</sub>d) g sin θ",
+               "C	 = [m<sub>2</sub>dḋ, m<sub>2</sub>dθ̇; −m<sub>2</sub>dθ̇, 0],   "
                "τ<sub>2</sub> = m<sub>2</sub>d̈ − m<sub>2</sub>dθ̇² + m<sub>2</sub>g sin θ"},
               w.next_eq());
   d.paragraph("With m<sub>1</sub> = " + par(p.m1) + ", m<sub>2</sub> = " + par(p.m2) + " kg, l<sub>c1</sub> = " +

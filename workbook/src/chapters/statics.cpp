@@ -49,9 +49,13 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
                                            num(arm.theta(1) * 180 / M_PI, 1) + "° (" +
                                            escape_markup(examples::to_string(arm.load.source)) + " pose)";
   w.section("Worked example: holding " + par(arm.load_mass) + " kg");
+  // The lecture's load says so in words; a drawn one names where it was drawn.
+  const std::string whence = arm.load.source == examples::Source::lecture
+                                 ? ", the lecture's load and tip force"
+                                 : " (" + escape_markup(origin(arm.load)) + ")";
   d.paragraph("At " + pose + " the tip force is the weight, F<sub>tip</sub> = (0, −m g) = (0, " +
               par(arm.tip_force()(1)) + ") N with m = " + par(arm.load_mass) +
-              " kg and g = " + par(arm.g) + " m/s² (" + escape_markup(origin(arm.load)) + "):");
+              " kg and g = " + par(arm.g) + " m/s²" + whence + ":");
   d.math_row(torque_equation(arm, F), w.next_eq());
   const std::string f = w.next_fig();
   d.paragraph("<b>Sign convention.</b> " +
@@ -63,7 +67,7 @@ void worked_example(Writer& w, Document& d, const Numbers& n) {
               (stretched ? std::string() : " (at θ = 0 both cosines are 1: the lecture's −m g(l<sub>1</sub> + l<sub>2</sub>), −m g l<sub>2</sub>)") +
               "; the motors supply τ<sub>hold</sub> = (" + F + lever1 + ", " + F + lever2 + "). With l<sub>1</sub> = " + par(arm.l1) +
               " m, l<sub>2</sub> = " + par(arm.l2) + " m (" + escape_markup(origin(arm.arm)) +
-              ") lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
+              "), lib's <tt>planar_2r_statics</tt> gives τ = (" + num(n.statics_tau(0), 0) + ", " +
               num(n.statics_tau(1), 0) + ") " + units::torque + " and τ<sub>hold</sub> = (" + num(n.statics_hold(0), 0) + ", " +
               num(n.statics_hold(1), 0) + ") " + units::torque + " (" + f + "; the lesson and the figure use the same arm).");
   w.figure(f, "two-link-statics", 0.65);
