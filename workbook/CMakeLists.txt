@@ -33,7 +33,7 @@ foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
 endforeach()
 
 if(DYNLAB_TESTS)
-  dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp tests/workbook_student_test.cpp
+  dynlab_add_tests(workbook_tests SOURCES tests/workbook_test.cpp tests/workbook_student_test.cpp tests/polish_test.cpp
                    LIBS PkgConfig::CAIRO dynlab_workbook dynlab_grader dynlab_examples)
   # make-cases --student is the independent check of the instructor edition's --student answers,
   # which need the model answers' harnesses (as make-cases and grade do).
