@@ -47,8 +47,8 @@
       <inertia Ixx="0.15e-3" Iyy="0.15e-3" Izz="0.04e-3" Ixy="0" Iyz="0" Ixz="0"/>
     </dynamics>
   </link>
-  <configuration name="qz" q="0 0 0 0 0 0"/>
-  <configuration name="qr" q="0 pi/2 -pi/2 0 0 0"/>
-  <configuration name="qs" q="0 0 -pi/2 0 0 0"/>
-  <configuration name="qn" q="0 pi/4 pi 0 pi/4 0"/>
+  <configuration name="qz" q="0 0 0 0 0 0" title="zero angles"/>
+  <configuration name="qr" q="0 pi/2 -pi/2 0 0 0" title="ready, arm up"/>
+  <configuration name="qs" q="0 0 -pi/2 0 0 0" title="stretched"/>
+  <configuration name="qn" q="0 pi/4 pi 0 pi/4 0" title="nominal"/>
 </robot>

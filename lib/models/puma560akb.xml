@@ -40,7 +40,7 @@
       <inertia Ixx="0.15e-3" Iyy="0.15e-3" Izz="0.04e-3"/>
     </dynamics>
   </link>
-  <configuration name="qz" q="0 0 0 0 0 0"/>
-  <configuration name="qr" q="0 -pi/2 pi/2 0 0 0"/>
-  <configuration name="qstretch" q="0 0 pi/2 0 0 0"/>
+  <configuration name="qz" q="0 0 0 0 0 0" title="zero angles"/>
+  <configuration name="qr" q="0 -pi/2 pi/2 0 0 0" title="ready, arm up"/>
+  <configuration name="qstretch" q="0 0 pi/2 0 0 0" title="stretched"/>
 </robot>

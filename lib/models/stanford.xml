@@ -47,5 +47,5 @@
       <inertia Ixx="0.013" Iyy="0.013" Izz="0.0003"/>
     </dynamics>
   </link>
-  <configuration name="qz" q="0 0 0 0 0 0"/>
+  <configuration name="qz" q="0 0 0 0 0 0" title="zero angles"/>
 </robot>

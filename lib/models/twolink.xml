@@ -13,6 +13,6 @@
     <dh convention="standard" theta="0" d="0" a="1" alpha="0"/>
     <dynamics m="1" r="-0.5 0 0"/>
   </link>
-  <configuration name="qz" q="0 0"/>
-  <configuration name="qn" q="pi/6 -pi/6"/>
+  <configuration name="qz" q="0 0" title="zero angles"/>
+  <configuration name="qn" q="pi/6 -pi/6" title="nominal"/>
 </robot>

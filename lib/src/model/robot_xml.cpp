@@ -5,6 +5,7 @@
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
@@ -124,19 +125,21 @@ class XmlReader {
     return {rpy_to_matrix(vec3(node, "rpy", Vec3::Zero())), vec3(node, "xyz", Vec3::Zero())};
   }
 
-  /// The display name: plain text of one line that every room can print as it stands.
-  std::string title(const pugi::xml_node& root) const {
-    const std::string t = root.attribute("title").value();
-    if (t.empty()) fail(root, "title=\"\": give the robot's display name, or leave title out");
+  /// A `title`: plain text of one line that every room can print as it stands (the robot's
+  /// display name, or a configuration's words).
+  /// `what` names it in the message: "the robot's display name", "the pose in words".
+  std::string title(const pugi::xml_node& node, std::string_view what) const {
+    const std::string t = node.attribute("title").value();
+    if (t.empty()) fail(node, fmt::format("title=\"\": give {}, or leave title out", what));
     if (t.front() == ' ' || t.back() == ' ')
-      fail(root, fmt::format("title=\"{}\" starts or ends with a space", t));
+      fail(node, fmt::format("title=\"{}\" starts or ends with a space", t));
     if (t.size() > max_title_bytes)
-      fail(root, fmt::format("title=\"{}\" is longer than {} bytes", t, max_title_bytes));
+      fail(node, fmt::format("title=\"{}\" is longer than {} bytes", t, max_title_bytes));
     for (char c : t) {
       if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        fail(root, "title holds a control character: a display name is one line of printable text");
+        fail(node, "title holds a control character: a title is one line of printable text");
       if (c == '<' || c == '>' || c == '&')
-        fail(root, fmt::format("title=\"{}\" holds '{}': a display name is plain text, not markup", t, c));
+        fail(node, fmt::format("title=\"{}\" holds '{}': a title is plain text, not markup", t, c));
     }
     return t;
   }
@@ -150,7 +153,7 @@ class XmlReader {
     r.where = SourceLocation{origin_, 0, 0};
     r.name = root.attribute("name").value();
     if (r.name.empty()) fail(root, "<robot> needs a name");
-    if (root.attribute("title")) r.title = title(root);
+    if (root.attribute("title")) r.title = title(root, "the robot's display name");
     r.manufacturer = root.attribute("manufacturer").value();
     r.comment = root.child_value("comment");
     if (auto n = root.child("base")) r.base = pose(n);
@@ -167,10 +170,11 @@ class XmlReader {
     }
     if (r.links.empty()) fail(root, "<robot> has no <link>");
     for (const pugi::xml_node& n : root.children("configuration")) {
-      allow(n, {"name", "q"}, {});
+      allow(n, {"name", "q", "title"}, {});
       NamedConfiguration c;
       c.name = n.attribute("name").value();
       if (c.name.empty()) fail(n, "<configuration> needs a name");
+      if (n.attribute("title")) c.title = title(n, "the pose in words");
       const auto q = numbers(n, "q", static_cast<std::size_t>(r.n()));
       c.q = Eigen::Map<const VecX>(q.data(), static_cast<Eigen::Index>(q.size()));
       r.configurations.push_back(std::move(c));
@@ -342,6 +346,7 @@ std::string robot_to_xml(const Robot& robot) {
     std::string q;
     for (Eigen::Index i = 0; i < c.q.size(); ++i) q += (i ? " " : "") + num(c.q(i));
     n.append_attribute("q") = q.c_str();
+    if (!c.title.empty()) n.append_attribute("title") = c.title.c_str();
   }
   std::ostringstream out;
   doc.save(out, "  ");

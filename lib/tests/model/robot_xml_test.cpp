@@ -88,7 +88,9 @@ TEST_CASE("load -> save -> load gives the identical robot", "[robot_xml]") {
       CHECK(la.dyn.G == lb.dyn.G);
       CHECK(la.qlim.has_value() == lb.qlim.has_value());
     }
-    CHECK(b.configurations.size() == a.configurations.size());
+    REQUIRE(b.configurations.size() == a.configurations.size());
+    for (std::size_t k = 0; k < a.configurations.size(); ++k)
+      CHECK(b.configurations[k].title == a.configurations[k].title);
     CHECK(b.title == a.title);
   }
 }
@@ -117,6 +119,44 @@ TEST_CASE("a malformed display name is refused with file:line:column", "[robot_x
   CHECK_THAT(error_of(with_title("&lt;b&gt;Puma")), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("markup"));
   CHECK_THAT(error_of(with_title(std::string(61, 'x'))), Catch::StartsWith("test.xml:2:4:") && Catch::Contains("60 bytes"));
   CHECK_THAT(error_of(with_title(std::string(60, 'x'))), Catch::Equals("(no error)"));
+}
+
+TEST_CASE("a named configuration's words are its title, read and written", "[robot_xml][title]") {
+  // The shipped models' poses carry their words in the model file, beside their angles.
+  for (const std::string& name : shipped_models())
+    for (const NamedConfiguration& c : load_robot(name).robot.configurations) {
+      INFO(name << " " << c.name);
+      CHECK_FALSE(c.title.empty());
+    }
+  CHECK(test::robot("puma560").configurations.at(1).title == "ready, arm up");
+  const std::string text = "<robot name=\"t\">\n  <link name=\"l1\" joint=\"revolute\">\n" + std::string(dh) +
+                           "\n  </link>\n  <configuration name=\"qa\" q=\"0\" title=\"up, Ω\"/>\n"
+                           "  <configuration name=\"qb\" q=\"1\"/>\n</robot>\n";
+  const Robot r = parse_robot_xml(text, "test.xml").robot;
+  REQUIRE(r.configurations.size() == 2);
+  CHECK(r.configurations[0].title == "up, Ω");
+  CHECK(r.configurations[1].title.empty());
+  const Robot back = parse_robot_xml(robot_to_xml(r), "saved.xml").robot;
+  CHECK(back.configurations[0].title == "up, Ω");
+  CHECK(back.configurations[1].title.empty());
+  CHECK(robot_to_xml(r).find("title=\"\"") == std::string::npos);
+}
+
+TEST_CASE("a malformed configuration title is refused with file:line:column", "[robot_xml][title][errors]") {
+  const auto with_title = [](const std::string& title) {
+    return "<robot name=\"t\">\n  <link name=\"l1\" joint=\"revolute\">\n" + std::string(dh) +
+           "\n  </link>\n    <configuration name=\"qa\" q=\"0\" title=\"" + title + "\"/>\n</robot>\n";
+  };
+  // <configuration> opens on line 5, column 6.
+  CHECK_THAT(error_of(with_title("")), Catch::StartsWith("test.xml:5:6:") && Catch::Contains("pose in words"));
+  CHECK_THAT(error_of(with_title("up ")), Catch::StartsWith("test.xml:5:6:") && Catch::Contains("space"));
+  CHECK_THAT(error_of(with_title("up&#10;down")), Catch::StartsWith("test.xml:5:6:") && Catch::Contains("control"));
+  CHECK_THAT(error_of(with_title("&lt;i&gt;up")), Catch::StartsWith("test.xml:5:6:") && Catch::Contains("markup"));
+  CHECK_THAT(error_of(with_title(std::string(61, 'x'))), Catch::StartsWith("test.xml:5:6:") && Catch::Contains("60 bytes"));
+  CHECK_THAT(error_of(with_title(std::string(60, 'x'))), Catch::Equals("(no error)"));
+  CHECK_THAT(error_of("<robot name=\"t\">\n  <link name=\"l1\" joint=\"revolute\">\n" + std::string(dh) +
+                      "\n  </link>\n  <configuration name=\"qa\" q=\"0\" words=\"up\"/>\n</robot>\n"),
+             Catch::StartsWith("test.xml:5:4:"));
 }
 
 TEST_CASE("every valid number format is read", "[robot_xml]") {

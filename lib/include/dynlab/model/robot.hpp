@@ -64,8 +64,9 @@ struct Link {
 };
 
 struct NamedConfiguration {
-  std::string name;
+  std::string name;   ///< the name in commands and the lecture: "qr"
   VecX q;
+  std::string title{};  ///< what the pose is, in words a student reads: "ready, arm up" (may be empty)
 };
 
 struct Robot {
