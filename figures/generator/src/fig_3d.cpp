@@ -20,18 +20,16 @@ namespace r3 = render3d;
 
 namespace {
 
-/// What each of the lecture robot's named poses is, in words (its angles are the model file's).
-std::string pose_words(const std::string& configuration) {
-  if (configuration == "qz") return "zero angles";
-  if (configuration == "qr") return "ready, arm up";
-  if (configuration == "qs") return "stretched";
-  if (configuration == "qn") return "nominal";
+/// What the lecture robot's named pose is, in words: its model file's `title` ("" if none).
+std::string pose_words(const Context& ctx, const std::string& configuration) {
+  for (const NamedConfiguration& c : ctx.puma().robot().configurations)
+    if (c.name == configuration) return c.title;
   return "";
 }
 
-/// "q<sub>r</sub> = [0 π/2 −π/2 0 0 0]  (ready, arm up)": the name, the model's angles, the words.
+/// "q<sub>r</sub> = [0 π/2 −π/2 0 0 0]  (ready, arm up)": the name, the model's angles, its words.
 std::string pose_markup(const Context& ctx, const std::string& configuration) {
-  const std::string words = pose_words(configuration);
+  const std::string words = pose_words(ctx, configuration);
   return pose_name_markup(configuration) + " = " + q_markup(ctx.puma(), puma_config(ctx, configuration)) +
          (words.empty() ? "" : "  (" + words + ")");
 }

@@ -248,6 +248,9 @@ TEST_CASE("the 3D pose captions print the model's named configurations, multiple
     while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
     pclose(p);
     CHECK(text.find(puma.display_name() + " at") != std::string::npos);
+    // The pose in words is the model file's title of that configuration.
+    REQUIRE_FALSE(c.title.empty());
+    CHECK(text.find("(" + c.title + ")") != std::string::npos);
     // The bracket after "=": each entry parses back to the model file's angle.
     const std::size_t open = text.find("= ["), close = text.find(']', open);
     REQUIRE(open != std::string::npos);
@@ -271,6 +274,31 @@ TEST_CASE("the 3D pose captions print the model's named configurations, multiple
       CHECK(entries[k].find("1.5708") == std::string::npos);
     }
   }
+}
+
+TEST_CASE("no room types a pose's words: the captions print the model file's configuration titles",
+          "[figures][captions]") {
+  std::vector<std::string> words;
+  for (const std::string& name : shipped_models())
+    for (const NamedConfiguration& c : load_robot(name).robot.configurations)
+      if (!c.title.empty()) words.push_back(c.title);
+  REQUIRE(words.size() >= 4);
+  const fs::path root(DYNLAB_SOURCE_DIR);
+  std::string report;
+  int files = 0;
+  for (const char* dir : {"figures/generator/src", "workbook/src", "workbook/src/chapters", "lessons"})
+    for (const auto& entry : fs::directory_iterator(root / dir)) {
+      if (entry.path().extension() != ".cpp" && entry.path().extension() != ".hpp") continue;
+      ++files;
+      std::ifstream in(entry.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      for (const std::string& w : words)
+        if (text.find("\"" + w + "\"") != std::string::npos)
+          report += entry.path().lexically_relative(root).string() + ": \"" + w + "\"\n";
+    }
+  REQUIRE(files >= 30);
+  INFO("a pose's words typed into a room (read the model's NamedConfiguration::title):\n" << report);
+  CHECK(report.empty());
 }
 
 TEST_CASE("captions write the poses as q_n (set as qₙ, as the figures do) and the robot by its title",

@@ -1,6 +1,8 @@
 // The workbook's appendix: the models' parameters and the notation.
 #include "chapters.hpp"
 #include "../units.hpp"
+#include "dynlab/document/plain_math.hpp"
+#include "dynlab/figures/figures.hpp"
 
 namespace dynlab::workbook {
 
@@ -43,7 +45,8 @@ void write_appendix(Writer& w) {
     std::string s = "Named configurations (rad): ";
     const auto& named = m.robot().configurations;
     for (std::size_t k = 0; k < named.size(); ++k)
-      s += (k ? "; " : "") + named[k].name.substr(0, 1) + "<sub>" + named[k].name.substr(1) + "</sub> = (" +
+      s += (k ? "; " : "") + document::plain_math_markup(figures::pose_plain(named[k].name)) +
+           (named[k].title.empty() ? "" : " (" + escape_markup(named[k].title) + ")") + " = (" +
            row_text_commas(named[k].q) + ")";
     d.paragraph(s + ".");
   };
