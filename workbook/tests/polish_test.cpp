@@ -207,7 +207,7 @@ TEST_CASE("headings, Table 4.1's caption and the bookmarks set the poses as q wi
   CHECK(std::regex_search(std::string("Worked example: the Puma 560 at qn"), bare_pose));
 }
 
-TEST_CASE("a figure stays in the section that refers to it; chapter 6 names the lecture's load plainly",
+TEST_CASE("a figure stays in the section that refers to it, and chapter 6 names the lecture's load plainly",
           "[workbook][polish][pages]") {
   const Rendered& r = student_edition();
   // The section headings are the bookmarks below the chapters ("Theory", "Worked example", ...).
