@@ -45,9 +45,10 @@ void write_appendix(Writer& w) {
     std::string s = "Named configurations (rad): ";
     const auto& named = m.robot().configurations;
     for (std::size_t k = 0; k < named.size(); ++k)
-      s += (k ? "; " : "") + document::plain_math_markup(figures::pose_plain(named[k].name)) +
-           (named[k].title.empty() ? "" : " (" + escape_markup(named[k].title) + ")") + " = (" +
-           row_text_commas(named[k].q) + ")";
+      // As the pose captions write it: "q_r = (…) (ready, arm up)", the words from the model.
+      s += (k ? "; " : "") + document::plain_math_markup(figures::pose_plain(named[k].name)) + " = (" +
+           row_text_commas(named[k].q) + ")" +
+           (named[k].title.empty() ? "" : " (" + escape_markup(named[k].title) + ")");
     d.paragraph(s + ".");
   };
   const std::string& puma = n.puma.robot().display_name();
