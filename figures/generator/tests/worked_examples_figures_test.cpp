@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -13,7 +15,9 @@
 #include "dynlab/dynamics/rigid_body.hpp"
 #include "dynlab/dynamics/statics.hpp"
 #include "dynlab/dynamics/torque_terms.hpp"
+#include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/force_ellipse.hpp"
+#include "dynlab/examples/student_variant.hpp"
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/figures/figures.hpp"
@@ -170,6 +174,21 @@ TEST_CASE("ne-vs-lagrange draws the motion put into its context", "[figures][exa
   CHECK(text.find("joint3") == std::string::npos);  // a two-joint arm
 }
 
+TEST_CASE("ne-vs-lagrange draws a student's own two-link arm when the examples are the student's",
+          "[figures][examples][student]") {
+  const examples::Examples own = examples::student_examples(examples::development_secret, "s1234567");
+  examples::select_examples(own);
+  const std::string text = figure_text(fresh_context(), "ne-vs-lagrange");
+  examples::select_examples(examples::lecture_examples());
+  INFO(text);
+  CHECK(text.find("alongarandomjtraj(2s),yourowntwo-linkarm") != std::string::npos);
+  CHECK(text.find("Puma") == std::string::npos);
+  CHECK(text.find("joint2") != std::string::npos);
+  CHECK(text.find("joint3") == std::string::npos);  // two joints
+  // The lecture's examples: the generator's audit on the Puma, as before.
+  CHECK(figure_text(fresh_context(), "ne-vs-lagrange").find("alongarandomjtraj(2s),Puma560") != std::string::npos);
+}
+
 // The figures of the timed trajectory and of the force ellipse name what lib computes for them.
 TEST_CASE("torque-terms names lib's peak, its joint and its term", "[figures][torque-terms]") {
   const examples::TimedTrajectory& e = examples::timed_trajectory();
@@ -180,7 +199,7 @@ TEST_CASE("torque-terms names lib's peak, its joint and its term", "[figures][to
   const std::string text = figure_text(fresh_context(), "torque-terms");
   INFO(text);
   CHECK(text.find("joint" + std::to_string(peak.joint + 1) + ":thepeak," +
-                  plot2d::format_number(peak.tau, "%.1f")) != std::string::npos);
+                  plot2d::format_number(peak.tau, "%.2f")) != std::string::npos);
   REQUIRE(peak.term == TorqueTerm::gravity);  // the default motion's (lib's torque_terms_test)
   CHECK(text.find("mostlyG(q)") != std::string::npos);
   CHECK(text.find(plot2d::format_number(e.duration, "%g") + "s") != std::string::npos);
@@ -214,6 +233,9 @@ TEST_CASE("the 3D pose captions print the model's named configurations, multiple
     while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
     pclose(p);
     CHECK(text.find(puma.display_name() + " at") != std::string::npos);
+    // The pose in words is the model file's title of that configuration.
+    REQUIRE_FALSE(c.title.empty());
+    CHECK(text.find("(" + c.title + ")") != std::string::npos);
     // The bracket after "=": each entry parses back to the model file's angle.
     const std::size_t open = text.find("= ["), close = text.find(']', open);
     REQUIRE(open != std::string::npos);
@@ -237,6 +259,31 @@ TEST_CASE("the 3D pose captions print the model's named configurations, multiple
       CHECK(entries[k].find("1.5708") == std::string::npos);
     }
   }
+}
+
+TEST_CASE("no room types a pose's words: the captions print the model file's configuration titles",
+          "[figures][captions]") {
+  std::vector<std::string> words;
+  for (const std::string& name : shipped_models())
+    for (const NamedConfiguration& c : load_robot(name).robot.configurations)
+      if (!c.title.empty()) words.push_back(c.title);
+  REQUIRE(words.size() >= 4);
+  const fs::path root(DYNLAB_SOURCE_DIR);
+  std::string report;
+  int files = 0;
+  for (const char* dir : {"figures/generator/src", "workbook/src", "workbook/src/chapters", "lessons"})
+    for (const auto& entry : fs::directory_iterator(root / dir)) {
+      if (entry.path().extension() != ".cpp" && entry.path().extension() != ".hpp") continue;
+      ++files;
+      std::ifstream in(entry.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      for (const std::string& w : words)
+        if (text.find("\"" + w + "\"") != std::string::npos)
+          report += entry.path().lexically_relative(root).string() + ": \"" + w + "\"\n";
+    }
+  REQUIRE(files >= 30);
+  INFO("a pose's words typed into a room (read the model's NamedConfiguration::title):\n" << report);
+  CHECK(report.empty());
 }
 
 TEST_CASE("captions write the poses as q_n (set as qₙ, as the figures do) and the robot by its title",
