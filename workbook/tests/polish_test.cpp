@@ -20,6 +20,7 @@
 
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "fixture_folder.hpp"
 
 namespace fs = std::filesystem;
 namespace examples = dynlab::examples;
@@ -60,9 +61,13 @@ struct Rendered {
   Rendered& operator=(const Rendered&) = delete;
 };
 
-const Rendered& student_edition() {
+/// The student edition: under ctest, the suite's one render (fixture workbook-editions, tests
+/// tagged [workbook-editions]); run alone, one of this process's own.
+fs::path student_edition() {
+  const fs::path shared = dynlab::test::fixture_folder("workbook-editions");
+  if (!shared.empty()) return shared / "workbook-student.pdf";
   static const Rendered r("--edition student");
-  return r;
+  return r.pdf;
 }
 
 /// A word of the page as pdftotext -bbox boxes it (poppler starts a new word where the size or
@@ -170,9 +175,9 @@ const std::regex bare_pose(R"((^|[^A-Za-z_])q[zrns]([^A-Za-z_]|$))");
 }  // namespace
 
 TEST_CASE("headings, Table 4.1's caption and the bookmarks set the poses as q with a subscript",
-          "[workbook][polish][poses]") {
-  const Rendered& r = student_edition();
-  const std::vector<Word> ws = words(r.pdf);
+          "[workbook][polish][poses][workbook-editions]") {
+  const fs::path pdf = student_edition();
+  const std::vector<Word> ws = words(pdf);
   REQUIRE(ws.size() > 1000);
   const examples::ToolboxSession& session = dynlab::examples::toolbox_session();
   REQUIRE(session.configuration == "qn");
@@ -191,7 +196,7 @@ TEST_CASE("headings, Table 4.1's caption and the bookmarks set the poses as q wi
     if (w.text == "qn" || w.text == "qz" || w.text == "qr") CHECK(w.text.empty());
   }
 
-  const std::vector<std::string> titles = bookmark_titles(r.pdf);
+  const std::vector<std::string> titles = bookmark_titles(pdf);
   REQUIRE(titles.size() > 40);
   const std::string puma = dynlab::load_robot(session.robot).robot.display_name();
   std::string all;
@@ -208,15 +213,15 @@ TEST_CASE("headings, Table 4.1's caption and the bookmarks set the poses as q wi
 }
 
 TEST_CASE("a figure stays in the section that refers to it, and chapter 6 names the lecture's load plainly",
-          "[workbook][polish][pages]") {
-  const Rendered& r = student_edition();
+          "[workbook][polish][pages][workbook-editions]") {
+  const fs::path pdf = student_edition();
   // The section headings are the bookmarks below the chapters ("Theory", "Worked example", ...).
-  const std::vector<std::string> titles = bookmark_titles(r.pdf);
+  const std::vector<std::string> titles = bookmark_titles(pdf);
   // The text in reading order, page after page: no heading lies between a figure's first
   // mention and its caption (the caption is the centred line that starts with its label).
   std::vector<std::string> lines;
   {
-    std::istringstream in(run("pdftotext -layout " + r.pdf.string() + " -"));
+    std::istringstream in(run("pdftotext -layout " + pdf.string() + " -"));
     for (std::string l; std::getline(in, l);) lines.push_back(l);
   }
   REQUIRE(lines.size() > 1000);
