@@ -212,17 +212,21 @@ std::string trim_diagnostics(const std::string& text, const std::string& work_di
   return out;
 }
 
-/// The linker's "undefined reference to `dynlab::exercise::rne(...)'" lines, each symbol once, as
-/// a student reads them: which function is missing or misspelt, where it is declared, and the exact
-/// signature the harness calls. Other lines of the linker (collect2, offsets) are left out.
+/// The linker's "undefined reference to `dynlab::exercise::rne(...)'" lines (GNU ld's quotes;
+/// gold writes 'dynlab::exercise::rne(...)'), each symbol once, as a student reads them: which
+/// function is missing or misspelt, where it is declared, and the exact signature the harness
+/// calls. Other lines of the linker (collect2, offsets) are left out.
 std::string explain_undefined(const std::string& message, const std::string& header) {
   std::vector<std::string> seen;
   std::string out;
   std::istringstream in(message);
+  const std::string reference = "undefined reference to ";
   for (std::string line; std::getline(in, line);) {
-    const std::size_t at = line.find("undefined reference to `");
-    if (at == std::string::npos) continue;
-    const std::size_t from = at + std::string("undefined reference to `").size();
+    const std::size_t at = line.find(reference);
+    if (at == std::string::npos || at + reference.size() >= line.size()) continue;
+    const char quote = line[at + reference.size()];
+    if (quote != '`' && quote != '\'') continue;
+    const std::size_t from = at + reference.size() + 1;
     const std::string symbol = line.substr(from, line.find('\'', from) - from);
     if (std::find(seen.begin(), seen.end(), symbol) != seen.end()) continue;
     seen.push_back(symbol);
