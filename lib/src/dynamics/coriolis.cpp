@@ -16,6 +16,7 @@
 
 #include "dynlab/kinematics/fkine.hpp"
 #include "dynlab/kinematics/parent_from_body.hpp"
+#include "../kinematics/compose.hpp"
 
 namespace dynlab {
 
@@ -79,7 +80,7 @@ struct Inertia {
 
 /// Body b at pose T ({0} <- {i}) as an Inertia about the origin of {0}.
 Inertia inertia_in_base(const Body& b, const Transform& T) {
-  const Vec3 c = T * b.P_c;
+  const Vec3 c = apply(T, b.P_c);
   const Mat3 I_c = T.R * b.I_c * T.R.transpose();
   return {b.m, b.m * c, I_c + b.m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose())};
 }
@@ -117,7 +118,7 @@ void coriolis(const Model& model, const VecX& q, const VecX& qd, JointMat& C) {
     const Body& b = model.body(i);
     Transform X;  // ^{i-1}_{i}T
     parent_from_body(b, angle[i], X);
-    T = T * X;
+    T = compose(T, X);
     const Vec3 z = T.R.col(2), o = T.p;
     S[i] = b.type == JointType::revolute ? Motion{z, o.cross(z)} : Motion{Vec3::Zero(), z};
     v = v + S[i] * qd(i);       // v_i = v_{i-1} + S_i q̇_i

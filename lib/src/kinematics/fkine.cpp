@@ -1,5 +1,6 @@
 // Forward kinematics: compose the link transforms outward from the base (the toolbox's fkine).
 #include "dynlab/kinematics/fkine.hpp"
+#include "compose.hpp"
 
 #include <fmt/format.h>
 
@@ -25,11 +26,11 @@ void chain_frames(const Model& model, const VecX& q, ChainFrames& out) {
   for (int i = 0; i < model.n(); ++i) {
     Transform X;  // ^{i-1}_{i}T
     parent_from_body(model.body(i), angle[i], X);
-    T = T * X;
+    T = compose(T, X);
     out.body[static_cast<std::size_t>(i)] = T;
-    out.link[static_cast<std::size_t>(i)] = T * model.body(i).X_link;
+    out.link[static_cast<std::size_t>(i)] = compose(T, model.body(i).X_link);
   }
-  out.tool = T * model.tool_from_last_body();
+  out.tool = compose(T, model.tool_from_last_body());
 }
 
 ChainFrames chain_frames(const Model& model, const VecX& q) {

@@ -1,6 +1,7 @@
 // Geometric Jacobians (lecture: "Manipulator Jacobian"): column i is [z_i x (p - o_i); z_i] for a
 // revolute joint and [z_i; 0] for a prismatic one, with z_i, o_i the axis and origin of joint i.
 #include "dynlab/kinematics/jacobian.hpp"
+#include "compose.hpp"
 
 namespace dynlab {
 
@@ -30,12 +31,12 @@ Mat3 jacob0_and_tool_rotation(const Model& model, const VecX& q, JointJacobian& 
   for (int i = 0; i < n; ++i) {
     Transform X;  // ^{i-1}_{i}T
     parent_from_body(model.body(i), angle[i], X);
-    T = T * X;
+    T = compose(T, X);
     z[i] = T.R.col(2);
     o[i] = T.p;
   }
   const Transform& tool = model.tool_from_last_body();
-  const Vec3 p = T * tool.p;  // the tool point
+  const Vec3 p = apply(T, tool.p);  // the tool point
   J.resize(6, n);
   for (int i = 0; i < n; ++i) jacobian_column(model.body(i).type, z[i], o[i], p, J.col(i));
   return T.R * tool.R;
