@@ -128,9 +128,17 @@ endforeach()
 
 file(GLOB autograder_tests CONFIGURE_DEPENDS tests/*_test.cpp)
 if(autograder_tests AND DYNLAB_TESTS)
-  dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} tests/hostile_support.cpp
+  # Every grading of these tests shares one build cache (tests/suite_build_cache.cpp): the suite
+  # grades the model answers many times and compiles each distinct submission once. Each ctest run
+  # starts it empty, so that it holds one run's builds, not every run's.
+  set(suite_build_cache ${CMAKE_BINARY_DIR}/tests/grader-build-cache)
+  add_test(NAME "setup: an empty grader build cache for the suite" COMMAND ${CMAKE_COMMAND} -E rm -rf ${suite_build_cache})
+  set_tests_properties("setup: an empty grader build cache for the suite" PROPERTIES FIXTURES_SETUP grader-build-cache)
+  dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} tests/hostile_support.cpp tests/suite_build_cache.cpp
                    ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
-                   LIBS dynlab_grader TIMEOUT 1500)  # the Gradescope test builds the grader anew
+                   LIBS dynlab_grader TIMEOUT 1500  # the Gradescope test builds the grader anew
+                   PROPERTIES FIXTURES_REQUIRED grader-build-cache)
+  target_compile_definitions(autograder_tests PRIVATE DYNLAB_SUITE_BUILD_CACHE="${suite_build_cache}")
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests
                              ${PROJECT_SOURCE_DIR}/lib/tests/support)  # own_folder.hpp
   # The pages test compares stylesheets; the worked-example cases test reads the examples.

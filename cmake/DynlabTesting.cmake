@@ -1,5 +1,6 @@
-# dynlab_add_tests(NAME SOURCES ... LIBS ... [TIMEOUT seconds]): one Catch2 test binary per component, registered with
-# ctest through catch_discover_tests. Catch2's main is Debian's precompiled Catch2WithMain, and the
+# dynlab_add_tests(NAME SOURCES ... LIBS ... [TIMEOUT seconds] [PROPERTIES name value ...]): one
+# Catch2 test binary per component, registered with ctest through catch_discover_tests, each of its
+# tests with the PROPERTIES given (single values: a list would be split). Catch2's main is Debian's precompiled Catch2WithMain, and the
 # heavy headers (Eigen, Catch2) are precompiled per test binary (a PCH cannot be shared between a
 # -fPIC library and -fPIE executables).
 if(DYNLAB_TESTS)
@@ -8,7 +9,7 @@ endif()
 
 
 function(dynlab_add_tests name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
@@ -24,5 +25,6 @@ function(dynlab_add_tests name)
   # --warn NoTests: a ctest test whose name Catch2 matches no test case (a name with ";", which
   # CMake splits) fails, instead of passing with "No tests ran".
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
-                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT ${ARG_TIMEOUT})
+                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT ${ARG_TIMEOUT}
+                                  ${ARG_PROPERTIES})
 endfunction()

@@ -283,7 +283,8 @@ TEST_CASE("results.json has Gradescope's fields and values, and says where the g
     REQUIRE(t.contains(stage));
     CHECK(t[stage].get<double>() >= 0);
   }
-  CHECK(t["compile"].get<double>() > 0);
+  // Built, the compile took time; taken from the build cache (build_cache.hpp), none.
+  CHECK((t["compile"].get<double>() > 0) != r["extra_data"]["build_from_cache"].get<bool>());
   CHECK(t["compile"].get<double>() + t["checks"].get<double>() + t["link"].get<double>() <= t["build"].get<double>());
   CHECK(t["build"].get<double>() + t["cases"].get<double>() <= t["grading"].get<double>());
   CHECK(t["render"].get<double>() <= t["report"].get<double>());

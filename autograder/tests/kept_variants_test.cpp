@@ -17,10 +17,10 @@
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/build.hpp"
+#include "dynlab/grader/build_stamp.hpp"
 #include "dynlab/grader/cases.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/sandbox.hpp"
-#include "dynlab/grader/variant_build_stamp.hpp"
 #include "dynlab/util/files.hpp"
 
 using namespace dynlab::grader;
@@ -61,23 +61,23 @@ TEST_CASE("a variant build's stamp changes with its source, its compile's inputs
   dynlab::write_file_atomically(build.path + "/" + file + ".d", build.path + "/" + file + ".o: " + build.path + "/" +
                                                                     file + " \\\n " + header + "\n");
   const std::map<std::string, std::string> sources = {{file, "int answer() { return 42; }\n"}};
-  const std::string stamp = variant_build_stamp(a, sources, build.path);
-  CHECK(variant_build_stamp(a, sources, build.path) == stamp);
+  const std::string stamp = build_stamp(a, sources, build.path);
+  CHECK(build_stamp(a, sources, build.path) == stamp);
   CHECK(stamp.find(header) != std::string::npos);
   SECTION("another source") {
-    CHECK(variant_build_stamp(a, {{file, "int answer() { return 43; }\n"}}, build.path) != stamp);
+    CHECK(build_stamp(a, {{file, "int answer() { return 43; }\n"}}, build.path) != stamp);
   }
   SECTION("a header it read, changed") {
     dynlab::write_file_atomically(header, "// a header the compile read, changed\n");
-    CHECK(variant_build_stamp(a, sources, build.path) != stamp);
+    CHECK(build_stamp(a, sources, build.path) != stamp);
   }
   SECTION("a header it read, touched only") {
     fs::last_write_time(header, fs::last_write_time(header) + std::chrono::seconds(1));
-    CHECK(variant_build_stamp(a, sources, build.path) != stamp);
+    CHECK(build_stamp(a, sources, build.path) != stamp);
   }
   SECTION("no dependency list") {
     fs::remove(build.path + "/" + file + ".d");
-    CHECK(variant_build_stamp(a, sources, build.path) != stamp);
+    CHECK(build_stamp(a, sources, build.path) != stamp);
   }
 }
 
@@ -108,7 +108,7 @@ TEST_CASE("a stale or missing kept variant build is never used: it is built agai
   fs::rename(copy.path + "/" + first, copy.path + "/swap");
   fs::rename(copy.path + "/" + second, copy.path + "/" + first);
   fs::rename(copy.path + "/swap", copy.path + "/" + second);
-  REQUIRE(fs::remove(copy.path + "/" + third + "/" + variant_build_stamp_file));
+  REQUIRE(fs::remove(copy.path + "/" + third + "/" + build_stamp_file));
 
   SECTION("use_builds: the stale and the unstamped builds are no builds") {
     FingerprintCache strict(a, test_limits());

@@ -19,6 +19,7 @@
 #include "dynlab/cli/student.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/grader/batch.hpp"
+#include "dynlab/grader/build_cache.hpp"
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/grader/ethics_assignment.hpp"
 #include "dynlab/grader/fingerprints.hpp"
@@ -50,6 +51,7 @@ struct Args {
   std::string variant_builds;       ///< with --write-variant-outputs: the builds a --keep-variant-builds kept
   std::string roster;         ///< with --batch: folder -> student ID (implies own_variants)
   bool own_variants = false;  ///< with --batch: each student against their own variant
+  std::string build_cache;    ///< where builds are kept and taken again for the same files
 };
 
 /// --out of a grading run, before any work: a new path or a folder, whose results.json and
@@ -261,6 +263,12 @@ int run(const Args& args) {
     return 0;
   }
   if (args.assignment.empty()) throw cli::UsageError("give --assignment NAME (grade --list shows them)");
+  try {  // --build-cache, else DYNLAB_GRADER_BUILD_CACHE: refused before any work when not a folder of ours
+    if (!args.build_cache.empty()) set_build_cache_dir(args.build_cache);
+    build_cache_dir();
+  } catch (const std::runtime_error& e) {
+    throw cli::UsageError(e.what());
+  }
   if (args.assignment == "ethics" && ethics_available()) return run_ethics(args);
   const Assignment* a;
   try {
@@ -412,6 +420,9 @@ int main(int argc, char** argv) {
                  "the known mistakes' outputs from --write-variant-outputs: a failing submission is diagnosed "
                  "without building them")
       ->check(CLI::ExistingFile);
+  app.add_option("--build-cache", a.build_cache,
+                 "keep each submission's build in DIR and take it again for the very same files (a regrade with "
+                 "--force compiles nothing twice); also DYNLAB_GRADER_BUILD_CACHE");
   CLI::App* package = app.add_subcommand(
       "package", "write a course system's grader: for Gradescope the zip its autograder takes (setup.sh, "
                  "run_autograder), for PrairieLearn an external grader (Dockerfile, run.sh, info.json), each with "

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "dynlab/grader/build_cache.hpp"
 #include "dynlab/grader/sandbox.hpp"
 #include "dynlab/grader/submission_files.hpp"
 #include "dynlab/model/robot_file.hpp"
@@ -471,6 +472,18 @@ void copy_models_beside_harness(const std::string& work_dir) {
   ::chmod(dest.c_str(), 0755);
 }
 
+/// A built work_dir/harness made ready to run: the models beside it, owned by the grader.
+BuildResult& finish_build(const std::string& work_dir, BuildResult& b) {
+  b.ok = true;
+  b.binary = (fs::path(work_dir) / "harness").string();
+  copy_models_beside_harness(work_dir);
+  // Each case gets its own link to the harness in its scratch folder (run_case); the work folder
+  // itself stays closed (0700) to every other user, the source copies with it.
+  if (::geteuid() == 0 && ::chown(b.binary.c_str(), 0, 0) != 0) throw std::runtime_error("cannot take the harness back");
+  ::chmod(b.binary.c_str(), 0755);
+  return b;
+}
+
 }  // namespace
 
 BuildResult build_submission(const Assignment& a, const std::string& submission_dir, const std::string& work_dir) {
@@ -487,23 +500,32 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
   const std::vector<std::string> folders = toolchain_folders(t, a);
   const Limits compiling = compiler_limits(folders);
   share_with_compiler(work_dir, compiling);
-  std::vector<std::string> objects;
+  std::map<std::string, std::string> sources;
   for (const std::string& file : a.files()) {
-    std::string text;
     try {
-      text = read_submission_file(submission_dir, file);  // no link followed, regular files only
+      sources[file] = read_submission_file(submission_dir, file);  // no link followed, regular files only
     } catch (const RefusedFile& e) {
       b.stage = "files";
       b.message = e.what();
       return done(b);
     }
+  }
+  // Where reads are not confined the object's assembly is checked too: a build made without that
+  // check is never taken for one that needs it.
+  const std::string conditions = reads_confined(compiling) ? "reads confined" : "reads not confined";
+  if (take_cached_build(a, sources, conditions, work_dir)) {  // built before from these very files (build_cache.hpp)
+    b.from_cache = true;
+    return done(finish_build(work_dir, b));
+  }
+  std::vector<std::string> objects;
+  for (const std::string& file : a.files()) {
     const std::string copy = (fs::path(work_dir) / file).string();
-    write_new_file(work_dir, file, text, 0600);  // the work folder is 0700: no other user reads it
+    write_new_file(work_dir, file, sources[file], 0600);  // the work folder is 0700: no other user reads it
     share_with_compiler(copy, compiling);
     // Where the compiler's reads are confined, the assembler cannot pull a secret in (.incbin,
     // .include) and the harness's seccomp seal stops any system call an asm statement makes, so
     // the object is built in one step. Elsewhere the assembly is looked at before it is assembled.
-    const bool via_assembly = !reads_confined(compiling);
+    const bool via_assembly = !reads_confined(compiling);  // as in conditions
     const std::string object = copy + ".o", assembly = copy + ".s";
     const std::vector<std::string> cmd = compile_command(a, copy, via_assembly ? assembly : object, copy + ".d", via_assembly);
     auto stage_start = std::chrono::steady_clock::now();
@@ -577,14 +599,8 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
       b.message = explain_undefined(b.message, a.stem + ".hpp");
     return done(b);
   }
-  b.ok = true;
-  b.binary = (fs::path(work_dir) / "harness").string();
-  copy_models_beside_harness(work_dir);
-  // Each case gets its own link to the harness in its scratch folder (run_case); the work folder
-  // itself stays closed (0700) to every other user, the source copies with it.
-  if (::geteuid() == 0 && ::chown(b.binary.c_str(), 0, 0) != 0) throw std::runtime_error("cannot take the harness back");
-  ::chmod(b.binary.c_str(), 0755);
-  return done(b);
+  keep_build(a, sources, conditions, work_dir);  // before any case has run it
+  return done(finish_build(work_dir, b));
 }
 
 }  // namespace dynlab::grader

@@ -2,7 +2,7 @@
 
 #include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/confinement.hpp"
-#include "dynlab/grader/variant_build_stamp.hpp"
+#include "dynlab/grader/build_stamp.hpp"
 #include "dynlab/grader/variant_change.hpp"
 #include "dynlab/util/files.hpp"
 
@@ -101,14 +101,14 @@ struct FingerprintCache::State {
     BuildResult b;
     const fs::path folder = fs::path(dir) / variants[k].name;
     b.binary = (folder / "harness").string();
-    const std::string stamp_file = (folder / variant_build_stamp_file).string();
+    const std::string stamp_file = (folder / build_stamp_file).string();
     std::error_code ec;
     if (!fs::is_regular_file(b.binary, ec) || !fs::is_regular_file(stamp_file, ec)) {
       b.message = b.binary + ": not built (grade --write-variant-outputs --keep-variant-builds)";
       return b;
     }
     const std::string now =
-        variant_build_stamp(assignment, changed_solution(assignment, variants[k].change), folder.string());
+        build_stamp(assignment, changed_solution(assignment, variants[k].change), folder.string());
     if (read_file(stamp_file) != now) {
       b.message = folder.string() + ": built from another model answer, change or toolchain than the current one";
       return b;
@@ -123,8 +123,8 @@ struct FingerprintCache::State {
     write_variant(assignment, variants[k], source);
     builds[k] = build_submission(assignment, source, work_dir);
     if (!kept.empty() && builds[k].ok)
-      write_file_atomically(work_dir + "/" + variant_build_stamp_file,
-                            variant_build_stamp(assignment, changed_solution(assignment, variants[k].change), work_dir));
+      write_file_atomically(work_dir + "/" + build_stamp_file,
+                            build_stamp(assignment, changed_solution(assignment, variants[k].change), work_dir));
   }
 
   void build_all() {

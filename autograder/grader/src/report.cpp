@@ -165,7 +165,7 @@ json gradescope_results(const GradeResult& g) {
                         {"cases", g.timings.cases},           {"case_runs", g.timings.case_runs},
                         {"mistakes", g.timings.mistakes},     {"grading", g.timings.total}};
   return {{"score", g.score},    {"output", markdown_summary(g)}, {"output_format", "md"},
-          {"tests", tests},      {"visibility", "visible"},       {"extra_data", {{"timings", timings}}}};
+          {"tests", tests},      {"visibility", "visible"},       {"extra_data", {{"timings", timings}, {"build_from_cache", g.build.from_cache}}}};
 }
 
 namespace {

@@ -44,9 +44,12 @@ struct BuildResult {
   /// Of seconds (wall, each tool a sandboxed process): the compiler and assembler, the checks of
   /// the objects (nm, readelf, the assembly scan), the link.
   double compile_seconds = 0, check_seconds = 0, link_seconds = 0;
+  /// Taken from the build cache (build_cache.hpp): built before from the very same files.
+  bool from_cache = false;
 };
 
-/// Builds submission_dir's files for the assignment in work_dir (created by the caller).
+/// Builds submission_dir's files for the assignment in work_dir (created by the caller), or takes
+/// the harness of an earlier build of the same files from the build cache when it is on.
 BuildResult build_submission(const Assignment& assignment, const std::string& submission_dir,
                              const std::string& work_dir);
 

@@ -48,7 +48,7 @@ std::string bundled_variant_outputs(const Assignment& assignment);
 
 /// The variants' builds and outputs for one grading run: nothing is built until a failing case
 /// needs it; the build folders are removed with the object. A variant's build that the build kept
-/// (kept_variant_builds) is taken instead of compiled while its stamp (variant_build_stamp.hpp) is
+/// (kept_variant_builds) is taken instead of compiled while its stamp (build_stamp.hpp) is
 /// that of the current model answer, change and toolchain; a stale or missing one is built.
 class FingerprintCache {
  public:

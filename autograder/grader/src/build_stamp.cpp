@@ -1,4 +1,4 @@
-#include "dynlab/grader/variant_build_stamp.hpp"
+#include "dynlab/grader/build_stamp.hpp"
 
 #include <fmt/format.h>
 
@@ -59,17 +59,22 @@ std::set<std::string> inputs(const Assignment& a, const std::string& build_dir) 
 
 }  // namespace
 
-std::string variant_build_stamp(const Assignment& a, const std::map<std::string, std::string>& sources,
-                                const std::string& build_dir) {
+std::string build_recipe(const Assignment& a, const std::map<std::string, std::string>& sources) {
   const Toolchain& t = toolchain();
-  std::string stamp = "dynlab kept variant build, stamp 1\nassignment " + a.name + "\ncompiler " + t.compiler + "\n";
-  for (const std::string& f : t.compile_flags) stamp += "flag " + f + "\n";
-  for (const std::string& d : t.include_dirs) stamp += "include " + d + "\n";
-  stamp += "precompiled " + t.precompiled_header + "\n";
-  for (const std::string& l : t.link_libraries) stamp += "link " + l + "\n";
-  for (const std::string& f : t.link_flags) stamp += "link flag " + f + "\n";
+  std::string recipe = "dynlab kept build, stamp 2\nassignment " + a.name + "\ncompiler " + t.compiler + "\n";
+  for (const std::string& f : t.compile_flags) recipe += "flag " + f + "\n";
+  for (const std::string& d : t.include_dirs) recipe += "include " + d + "\n";
+  recipe += "precompiled " + t.precompiled_header + "\n";
+  for (const std::string& l : t.link_libraries) recipe += "link " + l + "\n";
+  for (const std::string& f : t.link_flags) recipe += "link flag " + f + "\n";
+  for (const auto& [file, text] : sources) recipe += fmt::format("source {} {} bytes\n{}\n", file, text.size(), text);
+  return recipe;
+}
+
+std::string build_stamp(const Assignment& a, const std::map<std::string, std::string>& sources,
+                        const std::string& build_dir) {
+  std::string stamp = build_recipe(a, sources);
   for (const std::string& file : inputs(a, build_dir)) stamp += "input " + file_line(file) + "\n";
-  for (const auto& [file, text] : sources) stamp += fmt::format("source {} {} bytes\n{}\n", file, text.size(), text);
   return stamp;
 }
 
