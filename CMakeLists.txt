@@ -26,9 +26,12 @@ if(CCACHE_PROGRAM)
   # CCACHE_BASEDIR makes every path under the source tree relative in what ccache hashes, so a
   # build of the same sources in another folder (the package test's lib build, the Gradescope
   # image's build in its unpacked zip, another clone) hits this build's entries.
+  # CCACHE_INODECACHE: a precompiled header is about 100 MB, and ccache hashed all of it again for
+  # every compile that includes it, 0.5 s of each cache hit that otherwise takes 0.1 s (issue 20);
+  # the inode cache keeps a file's hash while its inode, size and times stay, and changes no key.
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
       "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
-      "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" ${CCACHE_PROGRAM})
+      "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" "CCACHE_INODECACHE=true" ${CCACHE_PROGRAM})
 endif()
 
 # Each room adds itself when it has a CMakeLists.txt; the order follows the layers.
