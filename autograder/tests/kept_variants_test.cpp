@@ -175,28 +175,30 @@ TEST_CASE("a batch killed with SIGKILL leaves no pictures folder behind", "[kept
   const std::string cmd = "exec " + std::string(DYNLAB_BINARY_DIR) + "/bin/grade --batch " + cls.string() +
                           " --assignment statics --cases visible --quiet --out " + out.string() + " --variant-outputs " +
                           DYNLAB_BINARY_DIR + "/variant-outputs/statics.visible.json";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::setenv("TMPDIR", tmp.c_str(), 1);
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
+  // Killed the moment its folder appears (the guard is told the name before the folder is made:
+  // issue 20's window, hit by this kill in 1 of 2 runs before, is closed), and when under way.
+  for (const int delay_ms : {0, 500}) {
+    INFO("killed " << delay_ms << " ms after the folder appeared");
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      ::setpgid(0, 0);
+      ::setenv("TMPDIR", tmp.c_str(), 1);
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    while (pictures_folders() == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(-pid, SIGKILL);  // the batch and its grading processes, as a crash or the OOM killer would
+    ::waitpid(pid, nullptr, 0);
+    REQUIRE(pictures_folders() <= 1);
+    const auto killed = std::chrono::steady_clock::now();
+    while (pictures_folders() > 0 && std::chrono::steady_clock::now() - killed < std::chrono::seconds(30))
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CHECK(pictures_folders() == 0);
   }
-  const auto start = std::chrono::steady_clock::now();
-  while (pictures_folders() == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  REQUIRE(pictures_folders() == 1);  // the batch is grading
-  // The folder exists a moment before its guard has its path (mkdir, then fork and write): a kill
-  // in that window, which this loop's polling hit about once in five runs, leaves it behind. Kill
-  // when the batch is under way, as a crash or the OOM killer would.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ::kill(-pid, SIGKILL);  // the batch and its grading processes, as a crash or the OOM killer would
-  ::waitpid(pid, nullptr, 0);
-  const auto killed = std::chrono::steady_clock::now();
-  while (pictures_folders() > 0 && std::chrono::steady_clock::now() - killed < std::chrono::seconds(30))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  CHECK(pictures_folders() == 0);
   for (const fs::path& p : {cls, out, tmp}) fs::remove_all(p);
 }
 

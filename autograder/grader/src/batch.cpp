@@ -3,11 +3,14 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -77,38 +80,11 @@ int grade_one(const Assignment& a, const std::vector<CaseSet>& sets, const Stude
 /// out of scope (also when an exception or an interrupt passes), and, should the batch be killed
 /// (SIGKILL, which no handler sees), by a small process of its own session (a kill of the batch's
 /// process group does not reach it) that waits for the end of a pipe only the batch and its
-/// grading processes hold open, then removes the folder. The path reaches it through the pipe.
+/// grading processes hold open, then removes every path it was sent. The guard is started first
+/// and each name is sent before the folder is made, so no kill finds a folder it does not know.
 class FolderRemovedAtEnd {
  public:
-  explicit FolderRemovedAtEnd(const std::string& prefix) : path(make_scratch_dir(prefix, false)) {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) return;  // no guard: the destructor still removes the folder
-    const pid_t pid = ::fork();
-    if (pid == 0) {  // only async-signal-safe calls until the exec
-      ::setsid();
-      ::dup2(fds[0], 0);  // the copy is not closed by the exec
-      const int null = ::open("/dev/null", O_WRONLY);
-      ::dup2(null, 1);
-      ::dup2(null, 2);
-      ::close_range(3, ~0U, 0);
-      ::execl("/bin/sh", "sh", "-c", "read -r d; cat >/dev/null; exec rm -rf -- \"$d\"", static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[0]);
-    if (pid < 0) {
-      ::close(fds[1]);
-      return;
-    }
-    guard_ = pid;
-    write_end_ = fds[1];
-    const std::string line = path + "\n";
-    for (std::size_t at = 0; at < line.size();) {
-      const ssize_t n = ::write(write_end_, line.data() + at, line.size() - at);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-  }
+  explicit FolderRemovedAtEnd(const std::string& prefix) : path(guarded_folder(prefix)) {}
   ~FolderRemovedAtEnd() {
     remove_tree(path);
     if (write_end_ >= 0) ::close(write_end_);
@@ -118,11 +94,77 @@ class FolderRemovedAtEnd {
   }
   FolderRemovedAtEnd(const FolderRemovedAtEnd&) = delete;
   FolderRemovedAtEnd& operator=(const FolderRemovedAtEnd&) = delete;
-  const std::string path;
 
  private:
   pid_t guard_ = -1;
   int write_end_ = -1;
+
+  /// Starts the guard (none if a pipe or the fork fails: the destructor still removes the folder),
+  /// and returns once it has left the batch's process group and session: a kill of the group
+  /// that came before its setsid() would take the guard with it.
+  void start_guard() {
+    int fds[2], ready[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) return;
+    if (::pipe2(ready, O_CLOEXEC) != 0) return (void)(::close(fds[0]), ::close(fds[1]));
+    const pid_t pid = ::fork();
+    if (pid == 0) {  // only async-signal-safe calls until the exec
+      ::setsid();  // then close_range closes ready[1]: the batch reads the end of that pipe
+      ::dup2(fds[0], 0);  // the copy is not closed by the exec
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::close_range(3, ~0U, 0);
+      // "+path" adds a path, "-path" takes it back (a name that was another's); at the end of the
+      // pipe the paths still added are removed.
+      ::execl("/bin/sh", "sh", "-c",
+              "awk '/^[+]/ { p[substr($0, 2)] = 1 } /^-/ { delete p[substr($0, 2)] } END { for (d in p) print d }'"
+              " | xargs -r -d '\\n' rm -rf --",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[0]);
+    ::close(ready[1]);
+    if (pid < 0) return (void)(::close(fds[1]), ::close(ready[0]));
+    char byte;
+    while (::read(ready[0], &byte, 1) < 0 && errno == EINTR) {
+    }
+    ::close(ready[0]);
+    guard_ = pid;
+    write_end_ = fds[1];
+  }
+
+  /// Sends a line to the guard: '+' or '-' and a path.
+  void tell_guard(char op, const std::string& folder) const {
+    if (write_end_ < 0) return;
+    const std::string line = op + folder + "\n";
+    for (std::size_t at = 0; at < line.size();) {
+      const ssize_t n = ::write(write_end_, line.data() + at, line.size() - at);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+  }
+
+  /// A new 0700 folder <temp>/<prefix>-<random>, its name sent to the guard before it exists.
+  std::string guarded_folder(const std::string& prefix) {
+    const std::string temp = fs::temp_directory_path().string();
+    if (temp.find('\n') != std::string::npos) throw std::runtime_error("the temporary folder's name holds a line break");
+    start_guard();
+    int error = EEXIST;
+    for (int attempt = 0; attempt < 16 && error == EEXIST; ++attempt) {
+      const std::string folder = (fs::path(temp) / (prefix + "-" + random_token().substr(0, 12))).string();
+      tell_guard('+', folder);
+      if (::mkdir(folder.c_str(), 0700) == 0) return folder;
+      error = errno;
+      tell_guard('-', folder);  // not made by us: the guard must leave it
+    }
+    if (write_end_ >= 0) ::close(write_end_);  // the guard ends, removing nothing
+    if (guard_ > 0) ::waitpid(guard_, nullptr, 0);
+    throw std::runtime_error("cannot create a scratch folder for the batch: " + std::string(std::strerror(error)));
+  }
+
+ public:
+  const std::string path;
 };
 
 }  // namespace
