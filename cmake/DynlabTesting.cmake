@@ -15,6 +15,8 @@ function(dynlab_add_tests name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain Eigen3::Eigen dynlab_warnings)
+  # tests/ holds the headers every test binary may share (fixture_folder.hpp, shell_output.hpp).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              DYNLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense> <string> <vector>)

@@ -23,7 +23,7 @@ if(lesson_tests AND DYNLAB_TESTS)
   dynlab_add_tests(lessons_tests SOURCES ${lesson_tests} tests/lesson_figures.cpp
                                          ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS nlohmann_json::nlohmann_json dynlab_examples)
-  target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(lessons_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests)
   # Each lesson's figures as defined, and the generator's, made once per ctest run and read by the
   # tests tagged [lesson-figures] (tests/lesson_figures.cpp).
   include(DynlabTestFixtures)

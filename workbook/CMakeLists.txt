@@ -43,7 +43,6 @@ if(DYNLAB_TESTS)
   endforeach()
   # The lecture's editions and the class's roster edition are each rendered once per ctest run,
   # and read by every test tagged with the fixture's name (tests/fixture_folder.hpp).
-  target_include_directories(workbook_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   include(DynlabTestFixtures)
   dynlab_test_fixture(workbook_tests FIXTURE workbook-editions
                       SETUP "setup: the lecture's two editions, rendered once for the suite")

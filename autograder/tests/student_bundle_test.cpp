@@ -19,24 +19,17 @@
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/report.hpp"
 #include "run_support.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+using dynlab::test::shell_output;
 
 namespace {
 
 const std::string archive = std::string(DYNLAB_BINARY_DIR) + "/dynlab-student.tar.gz";
 
-std::string capture(const std::string& command) {
-  std::string out;
-  if (FILE* p = ::popen(command.c_str(), "r")) {
-    char buf[4096];
-    std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, got);
-    ::pclose(p);
-  }
-  return out;
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -92,7 +85,7 @@ std::set<std::string> diagnoses(const json& results) {
 TEST_CASE("the student bundle has exercises, visible cases, the grader and the scenarios, never answers",
           "[autograder][bundle]") {
   REQUIRE(fs::exists(archive));
-  const std::string listing = capture("tar -tzf " + archive);
+  const std::string listing = shell_output("tar -tzf " + archive);
   for (const char* must : {"dynlab-student/build/bin/grade", "dynlab-student/build/bin/lesson-newton-euler",
                            "dynlab-student/build/bin/ethics-reflection",
                            "dynlab-student/build/share/dynlab/ethics/scenarios/handover.xml",
@@ -114,10 +107,10 @@ TEST_CASE("the student bundle has exercises, visible cases, the grader and the s
   CHECK_THAT(listing, !Catch::Contains("fingerprints"));
   CHECK_THAT(listing, !Catch::Contains("harness-newton-euler-solution"));
   // No model answer hides inside an exercise file.
-  const std::string stub = capture("tar -xzOf " + archive + " dynlab-student/exercises/newton-euler/newton_euler.cpp");
+  const std::string stub = shell_output("tar -xzOf " + archive + " dynlab-student/exercises/newton-euler/newton_euler.cpp");
   CHECK_THAT(stub, Catch::Contains("NotDoneYet") && !Catch::Contains("Model answer"));
   // The workbook in it is the student edition: no answers.
-  const std::string text = capture("tar -xzOf " + archive + " dynlab-student/workbook-student.pdf | pdftotext - -");
+  const std::string text = shell_output("tar -xzOf " + archive + " dynlab-student/workbook-student.pdf | pdftotext - -");
   CHECK_THAT(text, Catch::Contains("Newton-Euler") && !Catch::Contains("Expected outputs"));
 }
 
@@ -160,14 +153,14 @@ TEST_CASE("the bundle's README commands work there literally, and are README.md'
   const std::string readme = slurp(std::string(DYNLAB_SOURCE_DIR) + "/README.md");
   const std::vector<std::string> ours = commands_of(readme.substr(readme.find("## Students")));
   CHECK(ours == commands);  // one set of commands
-  const std::string workbook = capture("pdftotext " + u.root() + "/workbook-student.pdf -");
+  const std::string workbook = shell_output("pdftotext " + u.root() + "/workbook-student.pdf -");
   CHECK_THAT(workbook, Catch::Contains("build/bin/grade --assignment newton-euler"));
   CHECK_THAT(workbook, !Catch::Contains("--target grade") && !Catch::Contains("--target exercises"));
   CHECK_THAT(readme, !Catch::Contains("--target grade") && !Catch::Contains("--target exercises"));
   bool graded = false, scenarios = false;
   for (const std::string& command : commands) {
     INFO(command);
-    const std::string out = capture("cd " + u.root() + " && " + command + " </dev/null 2>&1; echo \"exit=$?\"");
+    const std::string out = shell_output("cd " + u.root() + " && " + command + " </dev/null 2>&1; echo \"exit=$?\"");
     INFO(out);
     CHECK_THAT(out, Catch::EndsWith("exit=0\n"));
     graded = graded || out.find("not done yet") != std::string::npos;
@@ -180,7 +173,7 @@ TEST_CASE("the bundle's README commands work there literally, and are README.md'
 
 TEST_CASE("the bundled grader grades the unpacked stubs as not done yet", "[autograder][bundle]") {
   const Unpacked u("stubs");
-  const std::string out = capture("cd " + u.root() + " && build/bin/grade --assignment statics --json 2>&1");
+  const std::string out = shell_output("cd " + u.root() + " && build/bin/grade --assignment statics --json 2>&1");
   INFO(out);
   const json j = results_of(out);
   CHECK(j["score"].get<double>() == 0);
@@ -224,7 +217,7 @@ TEST_CASE("a known mistake graded from the unpacked bundle gets the course grade
       fs::copy_file(submission + "/" + file, u.root() + "/exercises/" + name + "/" + file,
                     fs::copy_options::overwrite_existing);
     const std::string local =
-        capture("cd " + u.root() + " && build/bin/grade --assignment " + name + " --json 2>&1");
+        shell_output("cd " + u.root() + " && build/bin/grade --assignment " + name + " --json 2>&1");
     INFO(local);
     CHECK(diagnoses(results_of(local)) == expected);
   }
@@ -265,7 +258,7 @@ TEST_CASE("a student's bundle holds their own cases and outputs, never the secre
     const StudentBundle a("s1111111", secret_file), b("s2222222", secret_file);
     // Not one file of either bundle, programs included, holds the secret's bytes.
     for (const StudentBundle* s : {&a, &b})
-      CHECK(capture("grep -rlF '" + secret + "' " + s->dir + " ; grep -rlF 5f1c9e " + s->dir).empty());
+      CHECK(shell_output("grep -rlF '" + secret + "' " + s->dir + " ; grep -rlF 5f1c9e " + s->dir).empty());
     // Their visible cases are their own: the ones make-cases --student writes, and they differ.
     CHECK(a.cases() != b.cases());
     CHECK_THAT(a.cases(), Catch::Contains("student s1111111's"));
@@ -280,13 +273,13 @@ TEST_CASE("a student's bundle holds their own cases and outputs, never the secre
     const json outputs_b = json::parse(slurp(b.root() + "/build/share/dynlab/variant-outputs/statics.json"));
     CHECK(outputs_a.at("outputs") != outputs_b.at("outputs"));
     // The bundle's grader grades against the stored cases without the secret ...
-    const std::string out = capture("cd " + a.root() + " && env -u DYNLAB_COURSE_SECRET build/bin/grade --assignment statics --json 2>&1");
+    const std::string out = shell_output("cd " + a.root() + " && env -u DYNLAB_COURSE_SECRET build/bin/grade --assignment statics --json 2>&1");
     INFO(out);
     const json j = results_of(out);
     CHECK(j["score"].get<double>() == 0);  // the stubs
     CHECK_THAT(out, Catch::Contains("student-example"));  // the student's worked-example case
     // ... and refuses to make cases it has no model answer for, saying what to do instead.
-    const std::string refused = capture("cd " + a.root() + " && build/bin/grade --assignment statics --student s1111111 "
+    const std::string refused = shell_output("cd " + a.root() + " && build/bin/grade --assignment statics --student s1111111 "
                                         "--course-secret " + secret_file + " 2>&1; echo \"exit=$?\"");
     INFO(refused);
     CHECK_THAT(refused, Catch::Contains("grade without --student") && Catch::EndsWith("exit=2\n"));

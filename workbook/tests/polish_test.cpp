@@ -21,24 +21,17 @@
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "fixture_folder.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 namespace examples = dynlab::examples;
+
+using dynlab::test::shell_output;
 
 namespace {
 
 const std::string binary = std::string(DYNLAB_BINARY_DIR) + "/bin/workbook";
 
-std::string run(const std::string& command) {
-  std::string out;
-  if (FILE* p = ::popen(command.c_str(), "r")) {
-    char buf[4096];
-    std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, got);
-    ::pclose(p);
-  }
-  return out;
-}
 
 /// One edition written into a folder of its own, removed at the end of the test run.
 struct Rendered {
@@ -88,7 +81,7 @@ std::string unescape_html(std::string s) {
 }
 
 std::vector<Word> words(const fs::path& pdf) {
-  std::istringstream in(run("pdftotext -bbox " + pdf.string() + " -"));
+  std::istringstream in(shell_output("pdftotext -bbox " + pdf.string() + " -"));
   const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">(.*)</word>)re");
   std::vector<Word> out;
   int page = 0;
@@ -221,7 +214,7 @@ TEST_CASE("a figure stays in the section that refers to it, and chapter 6 names 
   // mention and its caption (the caption is the centred line that starts with its label).
   std::vector<std::string> lines;
   {
-    std::istringstream in(run("pdftotext -layout " + pdf.string() + " -"));
+    std::istringstream in(shell_output("pdftotext -layout " + pdf.string() + " -"));
     for (std::string l; std::getline(in, l);) lines.push_back(l);
   }
   REQUIRE(lines.size() > 1000);
@@ -272,7 +265,7 @@ TEST_CASE("a figure stays in the section that refers to it, and chapter 6 names 
 TEST_CASE("workbook --student: Figure 5.1 compares Newton-Euler and Lagrange on the student's own arm",
           "[workbook][polish][student]") {
   const Rendered r("--student s1234567 --edition student");
-  const std::string t = squeeze(run("pdftotext -layout " + r.pdf.string() + " -"));
+  const std::string t = squeeze(shell_output("pdftotext -layout " + r.pdf.string() + " -"));
   const std::size_t chapter = t.find("Workedexample:yourowntwo-linkarm");
   REQUIRE(chapter != std::string::npos);
   const std::size_t figure = t.find("Newton–EulervsLagrangealong", chapter);

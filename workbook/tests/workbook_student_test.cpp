@@ -10,22 +10,15 @@
 #include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/util/number_format.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 namespace examples = dynlab::examples;
 
+using dynlab::test::shell_output;
+
 namespace {
 
-std::string run(const std::string& command) {
-  std::string out;
-  if (FILE* p = ::popen(command.c_str(), "r")) {
-    char buf[4096];
-    std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, got);
-    ::pclose(p);
-  }
-  return out;
-}
 
 /// Text without white space: pdftotext breaks lines where the layout does.
 std::string squeeze(const std::string& text) {
@@ -46,7 +39,7 @@ TEST_CASE("workbook --student works chapter 6 at the student's own pose and chap
   const std::string binary = std::string(DYNLAB_BINARY_DIR) + "/bin/workbook";
   REQUIRE(std::system(("MESA_SHADER_CACHE_DISABLE=true " + binary + " --student s1234567 --edition student --quiet --out " +
                        pdf.string() + " 2>/dev/null").c_str()) == 0);
-  const std::string t = squeeze(run("pdftotext -layout " + pdf.string() + " -"));
+  const std::string t = squeeze(shell_output("pdftotext -layout " + pdf.string() + " -"));
   fs::remove(pdf);
   const examples::Examples own = examples::student_examples(examples::development_secret, "s1234567");
   const examples::StaticsArm& arm = own.statics_arm;

@@ -35,24 +35,16 @@
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/model/model.hpp"
 #include "fixture_folder.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
+
+using dynlab::test::shell_output;
 
 namespace {
 
 const std::string binary = std::string(DYNLAB_BINARY_DIR) + "/bin/workbook";
 
-std::string run(const std::string& command, int* status = nullptr) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int rc = pclose(p);
-  if (status) *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return out;
-}
 
 /// The numbered chapters, in order.
 const std::vector<std::string> chapter_titles = {
@@ -86,14 +78,14 @@ const fs::path& scratch() {
 /// it printed (summary.json) and each edition's text (pdftotext -layout, workbook-*.txt).
 void render_editions(const fs::path& dir) {
   int rc = -1;
-  const std::string out = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
+  const std::string out = shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
   REQUIRE(rc == 0);
   REQUIRE_NOTHROW(nlohmann::json::parse(out));  // stdout is the JSON object alone
   dynlab::test::write_file_atomically(dir / "summary.json", out);
   for (const char* edition : {"student", "instructor"}) {
     const fs::path pdf = dir / ("workbook-" + std::string(edition) + ".pdf");
     dynlab::test::write_file_atomically(fs::path(pdf).replace_extension(".txt"),
-                                        run("pdftotext -layout " + pdf.string() + " -"));
+                                        shell_output("pdftotext -layout " + pdf.string() + " -"));
   }
 }
 
@@ -140,7 +132,7 @@ std::string lower(std::string s) {
 }
 
 int page_count(const fs::path& pdf) {
-  const std::string info = run("pdfinfo " + pdf.string());
+  const std::string info = shell_output("pdfinfo " + pdf.string());
   const auto at = info.find("Pages:");
   return at == std::string::npos ? -1 : std::atoi(info.c_str() + at + 6);
 }
@@ -210,7 +202,7 @@ struct ImageRow {
 };
 std::vector<ImageRow> images(const fs::path& pdf) {
   std::vector<ImageRow> rows;
-  std::istringstream in(run("pdfimages -list " + pdf.string()));
+  std::istringstream in(shell_output("pdfimages -list " + pdf.string()));
   std::string l;
   while (std::getline(in, l)) {
     std::istringstream f(l);
@@ -231,7 +223,7 @@ std::vector<ImageRow> images(const fs::path& pdf) {
 TEST_CASE("both editions open and have a sensible page count", "[workbook][workbook-editions]") {
   for (const auto& pdf : {built().student(), built().instructor()}) {
     int rc = -1;
-    const std::string info = run("pdfinfo " + pdf.string(), &rc);
+    const std::string info = shell_output("pdfinfo " + pdf.string(), &rc);
     CHECK(rc == 0);
     CHECK(info.find("dynlab") != std::string::npos);  // author
     CHECK(info.find("A4") != std::string::npos);
@@ -281,7 +273,7 @@ TEST_CASE("every page renders and none is blank", "[workbook][workbook-editions]
   fs::create_directories(pages);
   const fs::path prefix = pages / "page";
   int rc = -1;
-  run("pdftoppm -r 20 -png " + built().student().string() + " " + prefix.string(), &rc);
+  shell_output("pdftoppm -r 20 -png " + built().student().string() + " " + prefix.string(), &rc);
   REQUIRE(rc == 0);
   int pngs = 0;
   for (const auto& e : fs::directory_iterator(pages)) {
@@ -308,14 +300,14 @@ TEST_CASE("every page renders and none is blank", "[workbook][workbook-editions]
 
 TEST_CASE("bad input gives exit 2 with one line", "[workbook]") {
   int rc = -1;
-  const std::string a = run(binary + " --out /nonexistent-folder/x.pdf 2>&1", &rc);
+  const std::string a = shell_output(binary + " --out /nonexistent-folder/x.pdf 2>&1", &rc);
   CHECK(rc == 2);
   CHECK(a.find("error") != std::string::npos);
-  run(binary + " --out " + (scratch() / "x.pdf").string() + " --edition teacher 2>&1", &rc);
+  shell_output(binary + " --out " + (scratch() / "x.pdf").string() + " --edition teacher 2>&1", &rc);
   CHECK(rc == 2);
-  run(binary + " 2>&1", &rc);
+  shell_output(binary + " 2>&1", &rc);
   CHECK(rc == 2);
-  run(binary + " --help 2>&1", &rc);
+  shell_output(binary + " --help 2>&1", &rc);
   CHECK(rc == 0);
 }
 
@@ -358,7 +350,7 @@ TEST_CASE("the contents' entries are links to the chapters' pages",
   const std::vector<TocEntry> entries = toc(built().student_text);
   REQUIRE(entries.size() == chapter_titles.size() + 1);
   // pdftohtml resolves every link annotation on the page to the page it goes to.
-  const std::string xml = run("pdftohtml -xml -i -stdout -q -f 2 -l 2 " + pdf.string());
+  const std::string xml = shell_output("pdftohtml -xml -i -stdout -q -f 2 -l 2 " + pdf.string());
   const std::regex link(R"re(<a href="[^"#]*#([0-9]+)">([^<]*)</a>)re");
   std::map<std::string, int> targets;
   for (auto it = std::sregex_iterator(xml.begin(), xml.end(), link); it != std::sregex_iterator(); ++it)
@@ -370,7 +362,7 @@ TEST_CASE("the contents' entries are links to the chapters' pages",
     CHECK(t->second == e.page);
   }
   // The named destinations exist on those pages too (pdfinfo -dests: "page [ XYZ ...] name").
-  const std::string dests = run("pdfinfo -dests " + pdf.string());
+  const std::string dests = shell_output("pdfinfo -dests " + pdf.string());
   std::vector<std::string> names;
   for (std::size_t i = 1; i <= chapter_titles.size(); ++i) names.push_back("ch" + std::to_string(i));
   names.push_back("appendix");
@@ -411,7 +403,7 @@ TEST_CASE("2D figures are vectors, only the 3D renders are images, at print reso
 TEST_CASE("no text outside the page's text block", "[workbook][workbook-editions]") {
   // Every word's box (pdftotext -bbox) lies within the margins (66 pt left and right), except on
   // the title page, which has its own layout.
-  const std::string html = run("pdftotext -bbox -f 2 " + built().instructor().string() + " -");
+  const std::string html = shell_output("pdftotext -bbox -f 2 " + built().instructor().string() + " -");
   const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">([^<]*)</word>)re");
   int words = 0;
   std::vector<std::string> outside;
@@ -783,7 +775,7 @@ TEST_CASE("Figure 1.1 is on the page of the equations it draws: page 3 is not a 
     INFO(pdf.string());
     int equation_page = 0, figure_page = 0;
     for (int p = 1; p <= 8 && (!equation_page || !figure_page); ++p) {
-      const std::string text = run("pdftotext -f " + std::to_string(p) + " -l " + std::to_string(p) + " " +
+      const std::string text = shell_output("pdftotext -f " + std::to_string(p) + " -l " + std::to_string(p) + " " +
                                    pdf.string() + " -");
       if (!equation_page && text.find("(1.3)") != std::string::npos) equation_page = p;
       if (!figure_page && text.find("Figure 1.1") != std::string::npos &&
@@ -907,7 +899,7 @@ struct Class {
   }
   static void render_roster_edition(const fs::path& out) {
     int rc = -1;
-    const std::string json = run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
+    const std::string json = shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
                                      (out / "roster.csv").string() + " --course-secret " + (out / "secret").string() +
                                      " --out " + (out / "edition.pdf").string(),
                                  &rc);
@@ -916,17 +908,17 @@ struct Class {
   static void render_student_edition(const fs::path& out) {
     int rc = -1, cases_rc = -1;
     const std::string secret = " --course-secret " + (out / "secret").string();
-    run("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" + secret +
+    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" + secret +
             " --out " + (out / "edition.pdf").string(),
         &rc);
-    run(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + secret + " --out " +
+    shell_output(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + secret + " --out " +
             (out / "cases").string() + " > /dev/null",
         &cases_rc);
     finish(out, rc, cases_rc, "");
   }
   /// The exit codes, the --json summary and the edition's text, beside the edition.
   static void finish(const fs::path& out, int rc, int cases_rc, const std::string& json) {
-    dynlab::test::write_file_atomically(out / "edition.txt", run("pdftotext -layout " + (out / "edition.pdf").string() + " -"));
+    dynlab::test::write_file_atomically(out / "edition.txt", shell_output("pdftotext -layout " + (out / "edition.pdf").string() + " -"));
     if (!json.empty()) dynlab::test::write_file_atomically(out / "summary.json", json);
     dynlab::test::write_file_atomically(out / "exit-codes", std::to_string(rc) + " " + std::to_string(cases_rc) + "\n");
   }
@@ -1046,7 +1038,7 @@ TEST_CASE("workbook --roster: the class answers appendix prints every student's 
   CHECK(class_pages >= 4);
   CHECK(headed == class_pages);
   // Every word inside the margins; the figures' layout problems still none.
-  const std::string html = run("pdftotext -bbox -f 2 " + e.pdf.string() + " -");
+  const std::string html = shell_output("pdftotext -bbox -f 2 " + e.pdf.string() + " -");
   const std::regex word(R"re(<word xMin="([0-9.]+)" yMin="[0-9.]+" xMax="([0-9.]+)" yMax="[0-9.]+">([^<]*)</word>)re");
   std::vector<std::string> outside;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), word); it != std::sregex_iterator(); ++it)
@@ -1080,7 +1072,7 @@ TEST_CASE("the lecture's editions are unchanged by the roster: the same pages, t
   }
   // A roster on the student edition is refused: it has no answers.
   int rc = -1;
-  run(binary + " --roster " + (c.dir / "roster.csv").string() + " --out " + (c.dir / "x.pdf").string() + " 2>&1", &rc);
+  shell_output(binary + " --roster " + (c.dir / "roster.csv").string() + " --out " + (c.dir / "x.pdf").string() + " 2>&1", &rc);
   CHECK(rc == 2);
 }
 
@@ -1089,7 +1081,7 @@ TEST_CASE("workbook --roster names a bad row by file:line:column and exits 2", "
   const fs::path bad = c.dir / "bad.csv";
   std::ofstream(bad) << "folder,student_id\nalice,s1234567\nbob,../s7\n";
   int rc = -1;
-  const std::string out = run(binary + " --edition instructor --roster " + bad.string() + " --course-secret " +
+  const std::string out = shell_output(binary + " --edition instructor --roster " + bad.string() + " --course-secret " +
                                   (c.dir / "secret").string() + " --out " + (c.dir / "bad.pdf").string() + " 2>&1",
                               &rc);
   CHECK(rc == 2);
@@ -1097,7 +1089,7 @@ TEST_CASE("workbook --roster names a bad row by file:line:column and exits 2", "
   CHECK(std::count(out.begin(), out.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(c.dir / "bad.pdf"));
   std::ofstream(bad) << "folder,student_id\n";
-  run(binary + " --edition instructor --roster " + bad.string() + " --out " + (c.dir / "bad.pdf").string() + " 2>&1",
+  shell_output(binary + " --edition instructor --roster " + bad.string() + " --out " + (c.dir / "bad.pdf").string() + " 2>&1",
       &rc);
   CHECK(rc == 2);  // no students
 }

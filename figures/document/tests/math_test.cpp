@@ -17,6 +17,7 @@
 #include "dynlab/document/math.hpp"
 #include "dynlab/document/pdf_output.hpp"
 #include "dynlab/document/plain_math.hpp"
+#include "shell_output.hpp"
 
 using dynlab::document::Document;
 using dynlab::document::MathBox;
@@ -24,6 +25,8 @@ using dynlab::document::MathItem;
 using dynlab::document::PageStyle;
 using dynlab::document::TextStyle;
 using dynlab::document::typeset_math;
+
+using dynlab::test::shell_output;
 
 namespace {
 
@@ -214,21 +217,11 @@ TEST_CASE("no text is set below 7 pt, nested scripts included", "[document][math
 
 namespace {
 
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  pclose(p);
-  return out;
-}
 
 /// pdftotext -bbox's words: text and right edge.
 std::vector<std::pair<std::string, double>> words(const std::string& pdf) {
   std::vector<std::pair<std::string, double>> out;
-  std::istringstream in(run("pdftotext -bbox " + pdf + " -"));
+  std::istringstream in(shell_output("pdftotext -bbox " + pdf + " -"));
   std::string l;
   while (std::getline(in, l)) {
     const auto xmax = l.find("xMax=\"");

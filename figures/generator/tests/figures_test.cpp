@@ -15,6 +15,7 @@
 #include "dynlab/figures/figures.hpp"
 #include "dynlab/kinematics/fkine.hpp"
 #include "own_folder.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -173,14 +174,9 @@ TEST_CASE("the figures executable: --list, exit code 2 on bad input") {
 TEST_CASE("figures --list --json names every figure of the registry, in order") {
   const fs::path exe = fs::path(DYNLAB_BINARY_DIR) / "bin" / "figures";
   REQUIRE(fs::exists(exe));
-  std::string out;
-  FILE* p = popen((exe.string() + " --list --json").c_str(), "r");
-  REQUIRE(p);
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = pclose(p);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  int status = -1;
+  const std::string out = dynlab::test::shell_output(exe.string() + " --list --json", &status);
+  CHECK(status == 0);
   const nlohmann::json list = nlohmann::json::parse(out).at("figures");
   const auto& registry = figures::registry();
   REQUIRE(list.size() == registry.size());
