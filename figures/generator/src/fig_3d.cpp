@@ -174,14 +174,15 @@ FigurePtr fig_base_wrench(Context& ctx) {
   const int w = scaled(ctx, 1024), h = scaled(ctx, 768);
   const double mass = loaded.total_mass();
   const double g = loaded.robot().gravity.norm();
+  const char* digits = "%.4f";  // as the lecture prints Wb and the masses (253.6866, 25.8600)
   const std::string text = fmt::format(
         "Base wrench at {}, {}:\n"
         "<span foreground='{}'>f</span> (single arrow) = [{} {} {}] N\n"
         "<span foreground='{}'>n</span> (double arrow: the moment vector, right-hand rule) = [{} {} {}] N·m\n"
         "Σm<sub>i</sub> = {} kg,  Σm<sub>i</sub>·g = {} N",
-        pose, payload, markup_colour(ws.force_colour), num(f.x()), num(f.y()), num(f.z()),
-        markup_colour(ws.moment_colour), num(m.x()), num(m.y()), num(m.z()),
-        num(mass), num(mass * g));
+        pose, payload, markup_colour(ws.force_colour), num(f.x(), digits), num(f.y(), digits), num(f.z(), digits),
+        markup_colour(ws.moment_colour), num(m.x(), digits), num(m.y(), digits), num(m.z(), digits),
+        num(mass, digits), num(mass * g, digits));
   return view_page(ctx, w, h, text, scene);
 }
 

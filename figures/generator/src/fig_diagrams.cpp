@@ -2,7 +2,9 @@
 // the two-link arm holding 10 kg.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "common.hpp"
 #include "dynlab/dynamics/inertia_solids.hpp"
@@ -186,6 +188,35 @@ FigurePtr fig_newton_euler_flow(Context&) {
   return std::make_shared<Diagram>(std::move(d));
 }
 
+namespace {
+
+/// Where the base frame's axes stand clear of a planar arm (its joints and tip, from the base):
+/// the first of a few spots beside the base whose axes keep a distance from every link and its
+/// dimension line, else the clearest. `scale` is half the arm's reach.
+V2 clear_of_arm(const std::vector<V2>& points, double scale) {
+  const auto distance_to_segment = [](const V2& x, const V2& a, const V2& b) {
+    const double t = std::clamp((x - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-12), 0.0, 1.0);
+    return (x - (a + t * (b - a))).norm();
+  };
+  const auto clearance = [&](const V2& origin) {
+    double nearest = 1e300;  // from the frame's middle and its two arrows' ends
+    for (const V2& x : {V2(origin + V2(0.15, 0.15) * scale), V2(origin + V2(0.3, 0) * scale),
+                        V2(origin + V2(0, 0.3) * scale)})
+      for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        nearest = std::min(nearest, distance_to_segment(x, points[i], points[i + 1]));
+    return nearest / scale;
+  };
+  V2 best = V2(-0.45, 0.25) * scale;
+  for (const V2& spot : {V2(-0.45, 0.25), V2(-0.55, -0.5), V2(0.25, -0.5), V2(-0.9, 0.6), V2(0.6, 0.25)}) {
+    const V2 origin = points.front() + spot * scale;
+    if (clearance(origin) > 0.45) return origin;
+    if (clearance(origin) > clearance(best)) best = origin;
+  }
+  return best;
+}
+
+}  // namespace
+
 FigurePtr fig_two_link_statics(Context& ctx) {
   // The state drawn: the worked example (dynlab/examples), or the lesson's arm, load and pose.
   const examples::StaticsArm& arm = ctx.state().statics;
@@ -194,33 +225,50 @@ FigurePtr fig_two_link_statics(Context& ctx) {
   const Eigen::Vector2d tau = arm.torques();
   const Planar2rPoints joints = planar_2r_fkine(l1, l2, arm.theta);
   const V2 p0 = joints.base, p1 = joints.elbow, p2 = joints.tip;
+  // The angles in degrees to a tenth, as the workbook's text gives them (the lesson takes radians).
+  const auto degrees = [](double rad) { return num(std::round(rad * 1800 / M_PI) / 10, "%g") + "°"; };
   Diagram d;
   d.title = fmt::format(
       "Two-link arm holding {} kg at θ<sub>1</sub> = {}, θ<sub>2</sub> = {}: τ = J<sup>T</sup>F",
-      num(arm.load_mass, "%g"), num(t1, "%g"), num(t2, "%g"));
+      num(arm.load_mass, "%g"), degrees(t1), degrees(t2));
   d.pivot(p0).link(p0, p1).link(p1, p2).joint(p1);
   d.center_of_mass(p2, 4);
-  d.arrow(p2, p2 + V2(0, -0.6) * (l1 + l2) / 2,
-          fmt::format("F = {} N  ({} kg · g, g = {} m/s²)", num(force.norm(), "%.1f"),
-                      num(arm.load_mass, "%g"), num(arm.g, "%g")),
-          arrow_style(okabe_ito::vermillion, 2));
+  // The load's arrow hangs from the tip; its label stands beside the head, on the side away from
+  // link 2 (which comes into the tip from the elbow), so that neither crosses the other.
+  const V2 head = p2 + V2(0, -0.6) * (l1 + l2) / 2;
+  ArrowStyle load = arrow_style(okabe_ito::vermillion, 2);
+  d.arrow(p2, head, "", load);
+  const bool elbow_left = p1.x() <= p2.x();
+  d.text(head + V2(elbow_left ? 0.04 : -0.04, 0) * (l1 + l2) / 2,
+         fmt::format("F = {} N\n({} kg · g, g = {} m/s²)", num(force.norm(), "%.1f"), num(arm.load_mass, "%g"),
+                     num(arm.g, "%g")),
+         elbow_left ? Anchor::left : Anchor::right);
   ArcStyle arc;
   arc.radius = 22;
   arc.color = okabe_ito::blue;
-  auto arc_for = [&](const V2& at, double value, const std::string& label) {
+  // Each torque's arc, its label at its middle, centred in the wedge below the joint that no link
+  // enters: at the base between the ground (straight down) and link 1, at the elbow between link 1
+  // (back to the base) and link 2, below.
+  auto arc_for = [&](const V2& at, double centre, double value, const std::string& label) {
     // Counter-clockwise for a positive torque, clockwise for a negative one.
     if (value >= 0)
-      d.angle_arc(at, -2.2, 0.9, label, arc);
+      d.angle_arc(at, centre - 1.55, centre + 1.55, label, arc);
     else
-      d.angle_arc(at, 0.9, -2.2, label, arc);
+      d.angle_arc(at, centre + 1.55, centre - 1.55, label, arc);
   };
-  arc_for(p0, tau(0), fmt::format("τ<sub>1</sub> = {} N·m", num(tau(0), "%.1f")));
-  arc_for(p1, tau(1), fmt::format("τ<sub>2</sub> = {} N·m", num(tau(1), "%.1f")));
+  // The arcs carry the names only (short enough for any wedge); the values stand below the arm.
+  arc_for(p0, (t1 - M_PI / 2) / 2, tau(0), "τ<sub>1</sub>");
+  arc_for(p1, t1 + (t2 - M_PI) / 2, tau(1), "τ<sub>2</sub>");
+  const double lowest = std::min({p0.y(), p1.y(), p2.y(), head.y()});
+  const double leftmost = std::min({p0.x(), p1.x(), p2.x()});
+  d.text(V2(leftmost, lowest - 0.3 * (l1 + l2) / 2),
+         fmt::format("τ<sub>1</sub> = {} N·m,  τ<sub>2</sub> = {} N·m", num(tau(0), "%.1f"), num(tau(1), "%.1f")),
+         Anchor::top_left);
   DimensionStyle dim;
   dim.offset = 30;
   d.dimension(p0, p1, fmt::format("l<sub>1</sub> = {} m", num(l1, "%g")), dim);
   d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%g")), dim);
-  d.frame(V2(-0.45, 0.25) * (l1 + l2) / 2, 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
+  d.frame(clear_of_arm({p0, p1, p2}, (l1 + l2) / 2), 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
   return std::make_shared<Diagram>(std::move(d));
 }
 

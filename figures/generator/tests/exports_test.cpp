@@ -19,9 +19,12 @@
 
 #include "dynlab/figures/figures.hpp"
 #include "own_folder.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
+
+using dynlab::test::shell_output;
 
 namespace {
 
@@ -45,16 +48,6 @@ std::pair<int, int> png_size(const fs::path& path) {
   std::pair<int, int> size{cairo_image_surface_get_width(s), cairo_image_surface_get_height(s)};
   cairo_surface_destroy(s);
   return size;
-}
-
-/// The standard output of a shell command.
-std::string output_of(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  REQUIRE(pipe);
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
-  return out;
 }
 
 std::string read_all(const fs::path& path) {
@@ -126,16 +119,22 @@ TEST_CASE("SVG and PDF keep their text as text, a 3D page is its print size", "[
     return;
   }
   const fs::path pdf = figures::generate(ctx, "friction-joint1", export_dir(), plot2d::Format::pdf);
-  CHECK(output_of("pdftotext '" + pdf.string() + "' -").find("viscous") != std::string::npos);
+  CHECK(shell_output("pdftotext '" + pdf.string() + "' -").find("viscous") != std::string::npos);
   figures::ExportOptions at200;
   at200.dpi = 200;
   const fs::path wrench = figures::generate(ctx, "base-wrench", export_dir(), plot2d::Format::pdf, at200);
-  CHECK(output_of("pdftotext '" + wrench.string() + "' -").find("Base wrench") != std::string::npos);
-  const std::string info = output_of("pdfinfo '" + wrench.string() + "'");
+  const std::string wrench_text = shell_output("pdftotext '" + wrench.string() + "' -");
+  CHECK(wrench_text.find("Base wrench") != std::string::npos);
+  // Wb's digits as the lecture prints them (Wb' = -0.0000 0.0000 253.6866 -51.9499 -48.1620 -0.0000).
+  for (const char* digits : {"253.6866", "51.9499", "48.1620"}) {
+    INFO(digits << " in: " << wrench_text);
+    CHECK(wrench_text.find(digits) != std::string::npos);
+  }
+  const std::string info = shell_output("pdfinfo '" + wrench.string() + "'");
   const std::string page = "Page size:       " + std::to_string(static_cast<int>(figures::render_print_width_pt)) + " x 324 pts";
   CHECK(info.find(page) != std::string::npos);
   // The embedded render's resolution on that page: 200 pixels per inch.
-  const std::string images = output_of("pdfimages -list '" + wrench.string() + "' | tail -n +3");
+  const std::string images = shell_output("pdfimages -list '" + wrench.string() + "' | tail -n +3");
   std::istringstream row(images);
   std::string field;
   std::vector<std::string> fields;

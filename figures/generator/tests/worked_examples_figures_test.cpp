@@ -25,6 +25,7 @@
 #include "dynlab/plot2d/angle_format.hpp"
 #include "dynlab/plot2d/ticks.hpp"
 #include "own_folder.hpp"
+#include "shell_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;
@@ -40,13 +41,7 @@ fs::path folder() {
 /// The figure's text (pdftotext of its PDF), every space and line break removed.
 std::string figure_text(figures::Context& ctx, const std::string& name) {
   const fs::path pdf = figures::generate(ctx, name, folder(), plot2d::Format::pdf);
-  std::string out;
-  FILE* p = popen(("pdftotext " + pdf.string() + " -").c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  pclose(p);
+  const std::string out = dynlab::test::shell_output("pdftotext " + pdf.string() + " -");
   std::string squeezed;
   for (char c : out)
     if (c != ' ' && c != '\n' && c != '\f') squeezed += c;
@@ -116,7 +111,7 @@ TEST_CASE("a figure draws the state put into its context", "[figures][examples]"
   const Eigen::Vector2d tau = planar_2r_statics(1, 1, 0.5, 0.5, Eigen::Vector2d(0, -4 * 9.8));
   const std::string statics = figure_text(ctx, "two-link-statics");
   INFO(statics);
-  CHECK(statics.find("holding4kgatθ1=0.5,θ2=0.5") != std::string::npos);
+  CHECK(statics.find("holding4kgatθ1=28.6°,θ2=28.6°") != std::string::npos);  // 0.5 rad, in degrees as the workbook's text
   CHECK(statics.find("τ1=" + num(tau(0), "%.1f") + "N·m") != std::string::npos);
   CHECK(statics.find("τ2=" + num(tau(1), "%.1f") + "N·m") != std::string::npos);
   CHECK(statics.find("−196.0") == std::string::npos);
