@@ -167,9 +167,8 @@ def main(argv):
     with open(os.path.join(out, 'browser.log'), 'wb') as log:
         browser = Browser(browser_path, log)
         try:
-            target = next(t for t in browser.send('Target.getTargets')['targetInfos'] if t['type'] == 'page')
-            browser.session = browser.send('Target.attachToTarget', targetId=target['targetId'],
-                                           flatten=True)['sessionId']
+            target = browser.send('Target.createTarget', url='about:blank')['targetId']
+            browser.session = browser.send('Target.attachToTarget', targetId=target, flatten=True)['sessionId']
             for domain in ('Page', 'Runtime', 'Log'):
                 browser.send(f'{domain}.enable')
             load(browser, 'about:blank')
@@ -178,7 +177,7 @@ def main(argv):
                 for width in WIDTHS:
                     failures += check(browser, name, path, width, out)
                 print('looked at: ' + ' '.join(os.path.join(out, f'{name}-{w}.png') for w in WIDTHS))
-        except (RuntimeError, StopIteration, KeyError) as error:
+        except (RuntimeError, KeyError) as error:
             print(f'FAIL: could not drive the browser: {error!r} (its log: {log.name})', file=sys.stderr)
             return 2
         finally:
