@@ -153,7 +153,7 @@ TEST_CASE("a stale or missing kept variant build is never used: it is built agai
   }
 }
 
-TEST_CASE("a batch killed with SIGKILL leaves no pictures folder behind", "[kept-variants]") {
+TEST_CASE("a batch killed with SIGKILL leaves no pictures folder and no scratch behind", "[kept-variants]") {
   const std::string tag = std::to_string(::getpid());
   const fs::path cls = fs::temp_directory_path() / ("dynlab-kept-test-class-" + tag),
                  out = fs::temp_directory_path() / ("dynlab-kept-test-out-" + tag),
@@ -166,12 +166,15 @@ TEST_CASE("a batch killed with SIGKILL leaves no pictures folder behind", "[kept
     fs::create_directories(cls / student);
     fs::copy_file(toolchain().solutions_dir + "/statics/statics.cpp", cls / student / "statics.cpp");
   }
-  const auto pictures_folders = [&] {
+  // The batch's folders in its TMPDIR: its pictures folder, and its grading processes' scratch
+  // (dynlab-build-*, dynlab-case-*, ...), all announced to the batch's guard.
+  const auto folders = [&](const char* prefix) {
     int n = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(tmp, ec)) n += e.path().filename().string().rfind("dynlab-pictures", 0) == 0;
+    for (const auto& e : fs::directory_iterator(tmp, ec)) n += e.path().filename().string().rfind(prefix, 0) == 0;
     return n;
   };
+  const auto pictures_folders = [&] { return folders("dynlab-pictures"); };
   const std::string cmd = "exec " + std::string(DYNLAB_BINARY_DIR) + "/bin/grade --batch " + cls.string() +
                           " --assignment statics --cases visible --quiet --out " + out.string() + " --variant-outputs " +
                           DYNLAB_BINARY_DIR + "/variant-outputs/statics.visible.json";
@@ -195,9 +198,10 @@ TEST_CASE("a batch killed with SIGKILL leaves no pictures folder behind", "[kept
     ::waitpid(pid, nullptr, 0);
     REQUIRE(pictures_folders() <= 1);
     const auto killed = std::chrono::steady_clock::now();
-    while (pictures_folders() > 0 && std::chrono::steady_clock::now() - killed < std::chrono::seconds(30))
+    while (folders("dynlab-") > 0 && std::chrono::steady_clock::now() - killed < std::chrono::seconds(30))
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     CHECK(pictures_folders() == 0);
+    CHECK(folders("dynlab-") == 0);  // nor any grading process's scratch
   }
   for (const fs::path& p : {cls, out, tmp}) fs::remove_all(p);
 }

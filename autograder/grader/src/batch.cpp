@@ -80,8 +80,9 @@ int grade_one(const Assignment& a, const std::vector<CaseSet>& sets, const Stude
 /// out of scope (also when an exception or an interrupt passes), and, should the batch be killed
 /// (SIGKILL, which no handler sees), by a small process of its own session (a kill of the batch's
 /// process group does not reach it) that waits for the end of a pipe only the batch and its
-/// grading processes hold open, then removes every path it was sent. The guard is started first
-/// and each name is sent before the folder is made, so no kill finds a folder it does not know.
+/// grading processes hold open, then removes every folder still announced to it: this one, and
+/// each grading process's scratch (announce_scratch_dirs_to). The guard is started first and each
+/// name is announced before the folder is made, so no kill finds a folder it does not know.
 class FolderRemovedAtEnd {
  public:
   explicit FolderRemovedAtEnd(const std::string& prefix) : path(guarded_folder(prefix)) {}
@@ -94,6 +95,9 @@ class FolderRemovedAtEnd {
   }
   FolderRemovedAtEnd(const FolderRemovedAtEnd&) = delete;
   FolderRemovedAtEnd& operator=(const FolderRemovedAtEnd&) = delete;
+  /// The guard's pipe: a forked grading process announces its own scratch folders on it
+  /// (announce_scratch_dirs_to); -1 without a guard.
+  int guard_pipe() const { return write_end_; }
 
  private:
   pid_t guard_ = -1;
@@ -133,34 +137,20 @@ class FolderRemovedAtEnd {
     write_end_ = fds[1];
   }
 
-  /// Sends a line to the guard: '+' or '-' and a path.
-  void tell_guard(char op, const std::string& folder) const {
-    if (write_end_ < 0) return;
-    const std::string line = op + folder + "\n";
-    for (std::size_t at = 0; at < line.size();) {
-      const ssize_t n = ::write(write_end_, line.data() + at, line.size() - at);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-  }
-
-  /// A new 0700 folder <temp>/<prefix>-<random>, its name sent to the guard before it exists.
+  /// A new 0700 folder, announced to the guard before it exists (make_scratch_dir's "+path").
   std::string guarded_folder(const std::string& prefix) {
-    const std::string temp = fs::temp_directory_path().string();
-    if (temp.find('\n') != std::string::npos) throw std::runtime_error("the temporary folder's name holds a line break");
     start_guard();
-    int error = EEXIST;
-    for (int attempt = 0; attempt < 16 && error == EEXIST; ++attempt) {
-      const std::string folder = (fs::path(temp) / (prefix + "-" + random_token().substr(0, 12))).string();
-      tell_guard('+', folder);
-      if (::mkdir(folder.c_str(), 0700) == 0) return folder;
-      error = errno;
-      tell_guard('-', folder);  // not made by us: the guard must leave it
+    announce_scratch_dirs_to(write_end_);
+    try {
+      const std::string folder = make_scratch_dir(prefix, false);
+      announce_scratch_dirs_to(-1);  // the batch's own folders after this one are its business
+      return folder;
+    } catch (...) {
+      announce_scratch_dirs_to(-1);
+      if (write_end_ >= 0) ::close(write_end_);  // the guard ends, removing nothing
+      if (guard_ > 0) ::waitpid(guard_, nullptr, 0);
+      throw;
     }
-    if (write_end_ >= 0) ::close(write_end_);  // the guard ends, removing nothing
-    if (guard_ > 0) ::waitpid(guard_, nullptr, 0);
-    throw std::runtime_error("cannot create a scratch folder for the batch: " + std::string(std::strerror(error)));
   }
 
  public:
@@ -289,6 +279,7 @@ BatchSummary grade_batch(const Assignment& a, const std::vector<CaseSet>& sets, 
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a grading process");
       if (pid == 0) {
+        announce_scratch_dirs_to(pictures.guard_pipe());  // a kill of this process leaves no scratch either
         int code = 2;
         try {
           code = grade_one(a, sets, *s, run);

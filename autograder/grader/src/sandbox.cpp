@@ -436,9 +436,48 @@ void hand_to_nobody(const std::string& path) {
     throw std::runtime_error("cannot hand " + path + " to the unprivileged user nobody");
 }
 
+namespace {
+
+int announce_fd = -1;  // announce_scratch_dirs_to's pipe
+
+/// One line to the guard, in one write (shorter than PIPE_BUF: lines of processes sharing the
+/// pipe never interleave). A guard that is gone is no reason to stop: SIGPIPE is ignored.
+void announce(char op, const std::string& path) {
+  if (announce_fd < 0 || path.find('\n') != std::string::npos) return;
+  const std::string line = op + path + "\n";
+  while (::write(announce_fd, line.data(), line.size()) < 0 && errno == EINTR) {
+  }
+}
+
+/// A new 0700 folder <temp>/<prefix>-<random>, announced before it exists.
+std::string announced_scratch_dir(const std::string& prefix) {
+  const std::filesystem::path temp = std::filesystem::temp_directory_path();
+  int error = EEXIST;
+  for (int attempt = 0; attempt < 16 && error == EEXIST; ++attempt) {
+    const std::string folder = (temp / (prefix + "-" + random_token().substr(0, 12))).string();
+    announce('+', folder);
+    if (::mkdir(folder.c_str(), 0700) == 0) return folder;
+    error = errno;
+    announce('-', folder);  // not made by us: the guard must leave it
+  }
+  throw std::runtime_error("cannot create a scratch folder: " + std::string(std::strerror(error)));
+}
+
+}  // namespace
+
+void announce_scratch_dirs_to(int fd) {
+  if (fd >= 0) ::signal(SIGPIPE, SIG_IGN);
+  announce_fd = fd;
+}
+
 std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_child) {
-  std::string tmpl = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
-  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a scratch folder: " + std::string(std::strerror(errno)));
+  std::string tmpl;
+  if (announce_fd >= 0) {
+    tmpl = announced_scratch_dir(prefix);
+  } else {
+    tmpl = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a scratch folder: " + std::string(std::strerror(errno)));
+  }
   if (for_unprivileged_child && ::geteuid() == 0) {
     hand_to_nobody(tmpl);
   }
@@ -448,6 +487,7 @@ std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_ch
 void remove_tree(const std::string& path) {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+  announce('-', path);
 }
 
 std::string random_token() {

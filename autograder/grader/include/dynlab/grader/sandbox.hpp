@@ -68,6 +68,13 @@ RunResult run_sandboxed(const std::vector<std::string>& argv, const std::string&
 std::string make_scratch_dir(const std::string& prefix, bool for_unprivileged_child);
 void remove_tree(const std::string& path);
 
+/// From now on this process announces its scratch folders on the pipe fd, of a batch's guard
+/// (batch.cpp): "+path" before a folder is made (so no kill finds one the guard does not know),
+/// "-path" once remove_tree removed it or when the name turned out to be another's. The guard
+/// removes what is still announced when the pipe ends: a SIGKILL of a grading process leaves no
+/// scratch. A forked grading process calls it; -1 stops.
+void announce_scratch_dirs_to(int fd);
+
 /// A private scratch folder (0700, the grader's), removed when it goes out of scope, also when
 /// an exception or an interrupt passes.
 struct ScratchDir {
