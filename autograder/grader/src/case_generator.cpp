@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "dynlab/dynamics/inertia_matrix.hpp"
@@ -12,6 +13,7 @@
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/examples/worked_examples.hpp"
 #include "dynlab/grader/assignment.hpp"
+#include "dynlab/grader/case_server.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
@@ -496,11 +498,26 @@ std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigne
 void fill_references(CaseSet& set, const std::string& solution_harness) {
   Limits limits;
   limits.drop_privileges = false;  // the solution is trusted
+  // One case server per function (case_server.hpp), as a grading runs a submission: the sandbox
+  // and the loader are paid once per function, not once per case (a student's own case sets, for
+  // make-cases --student, grade --student and the workbook's editions, are made this way), and
+  // each case is still a fresh fork of the pristine harness.
+  std::vector<std::string> functions;
+  std::map<std::string, std::vector<Case*>> by_function;
   for (Case& c : set.cases) {
-    try {
-      c.expected = run_case(solution_harness, c, limits);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error("case " + c.function + ":" + c.id + ": the solution failed: " + e.what());
+    if (!by_function.count(c.function)) functions.push_back(c.function);
+    by_function[c.function].push_back(&c);
+  }
+  for (const std::string& function : functions) {
+    const std::vector<Case*>& cases = by_function[function];
+    const std::vector<CaseOutcome> outcomes =
+        run_function_cases(solution_harness, std::vector<const Case*>(cases.begin(), cases.end()), limits);
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const CaseOutcome& o = outcomes[k];
+      if (!o.has_outputs || !o.reason.empty())
+        throw std::runtime_error("case " + function + ":" + cases[k]->id + ": the solution failed: " +
+                                 (o.reason.empty() ? "no outputs" : o.reason));
+      cases[k]->expected = o.outputs;
     }
   }
 }
