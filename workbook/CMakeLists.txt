@@ -41,11 +41,14 @@ if(DYNLAB_TESTS)
   foreach(name ${DYNLAB_SOLVED_ASSIGNMENTS})
     add_dependencies(workbook_tests harness-${name}-solution)
   endforeach()
-  # The lecture's editions and the class's roster edition are each rendered once per ctest run,
-  # and read by every test tagged with the fixture's name (tests/fixture_folder.hpp).
+  # The lecture's editions, the class's roster edition and one student's two editions (--both
+  # --student) are each rendered once per ctest run, and read by every test tagged with the
+  # fixture's name (tests/fixture_folder.hpp).
   include(DynlabTestFixtures)
   dynlab_test_fixture(workbook_tests FIXTURE workbook-editions
                       SETUP "setup: the lecture's two editions, rendered once for the suite")
   dynlab_test_fixture(workbook_tests FIXTURE workbook-roster
                       SETUP "setup: the class's roster edition, rendered once for the suite")
+  dynlab_test_fixture(workbook_tests FIXTURE workbook-student
+                      SETUP "setup: student s1234567's two editions and cases, made once for the suite")
 endif()

@@ -1,8 +1,9 @@
 // What a lecturer's red pen found in the workbook (session 9): the poses in headings, captions
 // and bookmarks set as q with a subscript; a figure kept in the section that refers to it;
 // chapter 6's load named plainly; chapter 5's comparison drawn on the student's own arm.
-// Each test renders the one edition it reads (the student edition, or one --student), then reads
-// the PDF's text (pdftotext), its words' boxes (pdftotext -bbox) and its bookmarks (the file).
+// Each test reads one edition (the suite's student edition, or student s1234567's of
+// student_edition.hpp), then the PDF's text (pdftotext), its words' boxes (pdftotext -bbox) and its
+// bookmarks (the file).
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -22,6 +23,7 @@
 #include "dynlab/model/robot_file.hpp"
 #include "fixture_folder.hpp"
 #include "shell_output.hpp"
+#include "student_edition.hpp"
 
 namespace fs = std::filesystem;
 namespace examples = dynlab::examples;
@@ -263,9 +265,10 @@ TEST_CASE("a figure stays in the section that refers to it, and chapter 6 names 
 }
 
 TEST_CASE("workbook --student: Figure 5.1 compares Newton-Euler and Lagrange on the student's own arm",
-          "[workbook][polish][student]") {
-  const Rendered r("--student s1234567 --edition student");
-  const std::string t = squeeze(shell_output("pdftotext -layout " + r.pdf.string() + " -"));
+          "[workbook][polish][student][workbook-student]") {
+  const dynlab::workbook_test::StudentEdition edition = dynlab::workbook_test::student_edition_of_s1234567();
+  REQUIRE(edition.rc == 0);
+  const std::string t = squeeze(edition.text);
   const std::size_t chapter = t.find("Workedexample:yourowntwo-linkarm");
   REQUIRE(chapter != std::string::npos);
   const std::size_t figure = t.find("Newton–EulervsLagrangealong", chapter);

@@ -1,21 +1,14 @@
 // workbook --student ID: the student edition works that student's own examples, chapter 6 at
 // their own pose and chapter 5 on their own two-link arm, with text that is true there.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "dynlab/examples/course_secret.hpp"
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/util/number_format.hpp"
-#include "shell_output.hpp"
+#include "student_edition.hpp"
 
-namespace fs = std::filesystem;
 namespace examples = dynlab::examples;
-
-using dynlab::test::shell_output;
 
 namespace {
 
@@ -34,14 +27,13 @@ std::string par(double x) { return dynlab::format_number(x, dynlab::NumberStyle:
 }  // namespace
 
 TEST_CASE("workbook --student works chapter 6 at the student's own pose and chapter 5 on their arm",
-          "[workbook][student]") {
-  const fs::path pdf = fs::temp_directory_path() / ("workbook-student-test-" + std::to_string(::getpid()) + ".pdf");
-  const std::string binary = std::string(DYNLAB_BINARY_DIR) + "/bin/workbook";
-  REQUIRE(std::system(("MESA_SHADER_CACHE_DISABLE=true " + binary + " --student s1234567 --edition student --quiet --out " +
-                       pdf.string() + " 2>/dev/null").c_str()) == 0);
-  const std::string t = squeeze(shell_output("pdftotext -layout " + pdf.string() + " -"));
-  fs::remove(pdf);
-  const examples::Examples own = examples::student_examples(examples::development_secret, "s1234567");
+          "[workbook][student][workbook-student]") {
+  // The student edition of `workbook --both --student s1234567` with the test class's secret
+  // (student_edition.hpp): that student's numbers are examples::student_examples(secret, id).
+  const dynlab::workbook_test::StudentEdition edition = dynlab::workbook_test::student_edition_of_s1234567();
+  REQUIRE(edition.rc == 0);
+  const std::string t = squeeze(edition.text);
+  const examples::Examples own = examples::student_examples(edition.course_secret, "s1234567");
   const examples::StaticsArm& arm = own.statics_arm;
   REQUIRE(!arm.theta.isZero(0));
   // Chapter 6: the student's load and pose, the product with the cosines left in, and the lecture's

@@ -35,6 +35,7 @@
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/model/model.hpp"
 #include "fixture_folder.hpp"
+#include "student_edition.hpp"
 #include "shell_output.hpp"
 
 namespace fs = std::filesystem;
@@ -826,9 +827,10 @@ namespace ex = dynlab::examples;
 
 /// A course secret file and a roster, written into a folder of the test process's own; the
 /// instructor editions written with them (each costs a workbook run) are the fixtures
-/// workbook-roster (the roster's class answers) and workbook-student (--student: the first roster
-/// student's own expected answers, beside that student's cases as make-cases --student writes
-/// them), or, run alone, rendered once per test process.
+/// workbook-roster (the roster's class answers) and workbook-student (--both --student: the first
+/// roster student's own expected answers, beside that student's cases as make-cases --student
+/// writes them, and the student edition of the same run, whose worked examples are that
+/// student's), or, run alone, rendered once per test process.
 struct Class {
   OwnFolder own{"workbook-class-test"};
   const fs::path& dir = own.dir;
@@ -853,13 +855,15 @@ struct Class {
     nlohmann::json summary;  ///< --json (the roster edition)
     int cases_rc = -1;       ///< make-cases --student (the student edition)
     fs::path cases;          ///< where make-cases wrote them
+    std::string student_text;  ///< --student: the student edition's text (pdftotext -layout)
   };
   /// workbook --edition instructor --roster.
   const Edition& roster_edition() const {
     static const Edition e = edition("workbook-roster", render_roster_edition);
     return e;
   }
-  /// workbook --edition instructor --student s1234567, and make-cases --student s1234567 into cases/.
+  /// workbook --both --student s1234567 (the instructor edition is `pdf`, the student edition's text
+  /// `student_text`), and make-cases --student s1234567 into cases/.
   const Edition& student_edition() const {
     static const Edition e = edition("workbook-student", render_student_edition);
     return e;
@@ -908,9 +912,13 @@ struct Class {
   static void render_student_edition(const fs::path& out) {
     int rc = -1, cases_rc = -1;
     const std::string secret = " --course-secret " + (out / "secret").string();
-    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --edition instructor --student s1234567" + secret +
-            " --out " + (out / "edition.pdf").string(),
-        &rc);
+    // Both editions in one run: they share its figures (workbook::Figures), drawn once.
+    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --both " + out.string() + " --student s1234567" +
+                     secret,
+                 &rc);
+    if (rc == 0) fs::rename(out / "workbook-instructor.pdf", out / "edition.pdf");
+    dynlab::test::write_file_atomically(
+        out / "student-edition.txt", shell_output("pdftotext -layout " + (out / "workbook-student.pdf").string() + " -"));
     shell_output(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + secret + " --out " +
             (out / "cases").string() + " > /dev/null",
         &cases_rc);
@@ -928,6 +936,7 @@ struct Class {
     r.cases = out / "cases";
     std::istringstream(dynlab::test::file_bytes(out / "exit-codes")) >> r.rc >> r.cases_rc;
     r.text = dynlab::test::file_bytes(out / "edition.txt");
+    r.student_text = dynlab::test::file_bytes(out / "student-edition.txt");
     if (r.rc == 0 && fs::exists(out / "summary.json"))
       r.summary = nlohmann::json::parse(dynlab::test::file_bytes(out / "summary.json"));
     return r;
@@ -1113,7 +1122,7 @@ std::string printed(const nlohmann::json& v) {
 }  // namespace
 
 TEST_CASE("workbook --student: the instructor edition's expected answers are that student's generated cases",
-          "[workbook][roster]") {
+          "[workbook][roster][workbook-student]") {
   const Class& c = a_class();
   const Class::Edition& e = c.student_edition();
   REQUIRE(e.rc == 0);
@@ -1165,4 +1174,13 @@ TEST_CASE("setup: the lecture's two editions, rendered once for the suite", "[.]
 
 TEST_CASE("setup: the class's roster edition, rendered once for the suite", "[.][setup]") {
   a_class().set_up_roster_edition();
+}
+
+TEST_CASE("setup: student s1234567's two editions and cases, made once for the suite", "[.][setup]") {
+  a_class().set_up_student_edition();
+}
+
+dynlab::workbook_test::StudentEdition dynlab::workbook_test::student_edition_of_s1234567() {
+  const Class::Edition& e = a_class().student_edition();
+  return {e.rc, e.student_text, a_class().secret};
 }
