@@ -1,8 +1,10 @@
-// figures: writes the lecture's figures. `figures --out DIR [--only NAME] [--format png|svg|pdf]
+// figures: writes the lecture's figures. `figures --out DIR [--only NAME[,NAME...]] [--format png|svg|pdf]
 // [--dpi N] [--width W[px|mm]]`, `figures --list [--json]`.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "dynlab/cli/cli.hpp"
@@ -32,10 +34,11 @@ void print_list(bool json) {
 int main(int argc, char** argv) {
   using namespace dynlab;
   CLI::App app{"Writes the figures of the lecture on manipulator dynamics (every number from lib)."};
-  std::string out = "figures-out", only, format = "png";
+  std::string out = "figures-out", format = "png";
+  std::vector<std::string> only;
   bool list = false;
   app.add_option("--out", out, "output folder (created if missing)")->capture_default_str();
-  app.add_option("--only", only, "draw only this figure (see --list)");
+  app.add_option("--only", only, "draw only these figures, NAME[,NAME...] (see --list), in one run")->delimiter(',');
   app.add_option("--format", format, "png, svg or pdf (3D figures: image inside an SVG/PDF page)")
       ->capture_default_str();
   std::string dpi_text, width_text;
@@ -70,10 +73,12 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> names;
     if (!only.empty()) {
-      try {
-        names.push_back(figures::find(only).name);
-      } catch (const figures::FigureError& e) {
-        throw cli::UsageError(e.what());
+      for (const std::string& name : only) {
+        try {
+          names.push_back(figures::find(name).name);
+        } catch (const figures::FigureError& e) {
+          throw cli::UsageError(e.what());
+        }
       }
     } else {
       for (const auto& spec : figures::registry()) names.push_back(spec.name);
