@@ -35,8 +35,11 @@ struct Command {
 Command lesson_command(const std::string& lesson) {
   return {lesson, "--figures", ""};
 }
-Command generator_command(const std::string& figure) {
-  return {"figures", "--out", "--only " + figure + " --format png"};
+/// Every generator figure the tests read, in one run (one process, one figures::Context).
+Command generator_command() {
+  std::string only;
+  for (const std::string& figure : generator_figures) only += (only.empty() ? "" : ",") + figure;
+  return {"figures", "--out", "--only " + only + " --format png"};
 }
 
 /// Runs the command with its figures into root/key, its exit code and stderr beside them.
@@ -97,20 +100,19 @@ const FiguresRun& lesson_default_figures(const std::string& lesson) {
 }
 
 const FiguresRun& generator_figure(const std::string& figure) {
-  return figures_run("generator/" + figure, generator_figures, generator_command(figure));
+  INFO(figure << " is not among the generator's figures the fixture " << fixture << " draws (lesson_figures.cpp)");
+  REQUIRE(std::find(generator_figures.begin(), generator_figures.end(), figure) != generator_figures.end());
+  return figures_run("generator", {"generator"}, generator_command());
 }
 
 void set_up_lesson_figures() {
   const fs::path root = fresh_fixture_folder(fixture);
   fs::create_directories(root / "lessons");
-  fs::create_directories(root / "generator");
   for (const std::string& lesson : lessons) make(root, "lessons/" + lesson, lesson_command(lesson));
-  for (const std::string& figure : generator_figures)
-    make(root, "generator/" + figure, generator_command(figure));
+  make(root, "generator", generator_command());
   // Each ran cleanly (the tests check it again, where they read it).
   for (const std::string& lesson : lessons) CHECK(png_exit_code(root, "lessons/" + lesson) == 0);
-  for (const std::string& figure : generator_figures)
-    CHECK(png_exit_code(root, "generator/" + figure) == 0);
+  CHECK(png_exit_code(root, "generator") == 0);
 }
 
 std::string png_of(const FiguresRun& r, const std::string& figure) {

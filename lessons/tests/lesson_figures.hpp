@@ -18,8 +18,8 @@ struct FiguresRun {
 /// `build/bin/<lesson> --figures DIR`: the lesson's worked example drawn, as defined.
 const FiguresRun& lesson_default_figures(const std::string& lesson);
 
-/// `build/bin/figures --out DIR --only <figure> --format png`: the example as the generator draws
-/// it.
+/// The run of `build/bin/figures --out DIR --only <every figure the tests read> --format png` (one
+/// process draws them all) that holds <figure>.png: the example as the generator draws it.
 const FiguresRun& generator_figure(const std::string& figure);
 
 /// The fixture's setup: every lesson's default figures and every generator figure the tests read.
