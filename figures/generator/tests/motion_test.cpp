@@ -2,7 +2,9 @@
 // the clip's size and delays equal to its time steps; its frames move, and the first and last are
 // the renders of the poses the motion starts and ends at (a round trip through the encoder); the
 // figures tool writes the animation as PNG and the still as PDF, and refuses bad options with 2.
-// Small renders (scale 0.2): about 3 s for everything.
+// Small renders (scale 0.2): about 3 s for everything. The animations the first two tests decode
+// are drawn once per ctest run by the fixture figures-animations (cmake/DynlabTestFixtures.cmake)
+// and read from its folder by the tests tagged with its name; run alone, a test draws its own.
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
@@ -11,11 +13,14 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "dynlab/examples/falling_arm.hpp"
 #include "dynlab/examples/timed_trajectory.hpp"
 #include "dynlab/figures/motion.hpp"
 #include "dynlab/render3d/apng.hpp"
+#include "fixture_folder.hpp"
 #include "own_folder.hpp"
 
 namespace fs = std::filesystem;
@@ -31,9 +36,21 @@ figures::Context& context() {
   return *ctx;
 }
 
+const char* const animations_fixture = "figures-animations";
+
+/// The APNG figures::animate writes for `name` on context(): the fixture's file, or drawn here.
+std::vector<unsigned char> animation(const std::string& name) {
+  const fs::path shared = test::fixture_folder(animations_fixture);
+  if (shared.empty()) return figures::animate(context(), name);
+  const std::string bytes = test::file_bytes(shared / (name + ".png"));
+  INFO(shared.string() << ": the fixture's setup writes " << name << ".png here");
+  REQUIRE(!bytes.empty());
+  return {bytes.begin(), bytes.end()};
+}
+
 const render3d::Apng& decoded(const std::string& name) {
   static std::map<std::string, render3d::Apng> cache;
-  if (!cache.count(name)) cache[name] = render3d::read_apng(figures::animate(context(), name));
+  if (!cache.count(name)) cache[name] = render3d::read_apng(animation(name));
   return cache.at(name);
 }
 
@@ -46,7 +63,7 @@ fs::path out_dir() {
 }  // namespace
 
 TEST_CASE("an animation parses back: a frame per sample, its size, delays of its time steps",
-          "[figures][motion]") {
+          "[figures][motion][figures-animations]") {
   for (const std::string& name : figures::animated_figures()) {
     INFO(name);
     const figures::MotionClip clip = figures::motion_clip(context(), name);
@@ -70,7 +87,7 @@ TEST_CASE("an animation parses back: a frame per sample, its size, delays of its
 }
 
 TEST_CASE("the frames move, and the first and last are the poses the motion starts and ends at",
-          "[figures][motion]") {
+          "[figures][motion][figures-animations]") {
   for (const std::string& name : figures::animated_figures()) {
     INFO(name);
     const figures::MotionClip clip = figures::motion_clip(context(), name);
@@ -149,4 +166,14 @@ TEST_CASE("fdyn-fall keeps full friction and ends on or above the floor it draws
   CHECK(clip.t(clip.t.size() - 1) <= e.duration);
   CHECK(clip.title.find("Coulomb") != std::string::npos);
   CHECK(clip.title.find("floor") != std::string::npos);
+}
+
+// The suite's fixture (registered in figures/generator/CMakeLists.txt): hidden, ctest runs it before
+// the tests tagged [figures-animations].
+TEST_CASE("setup: each animation at the tests' scale, drawn once for the suite", "[.][setup]") {
+  const fs::path dir = test::fresh_fixture_folder(animations_fixture);
+  for (const std::string& name : figures::animated_figures()) {
+    const std::vector<unsigned char> bytes = figures::animate(context(), name);
+    test::write_file_atomically(dir / (name + ".png"), std::string(bytes.begin(), bytes.end()));
+  }
 }
