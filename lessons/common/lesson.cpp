@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
+#include <vector>
 
 #include "dynlab/cli/format.hpp"
 #include "dynlab/cli/input_policy.hpp"
@@ -18,6 +20,30 @@
 namespace dynlab::lesson {
 
 namespace {
+
+#ifdef DYNLAB_HAVE_FIGURES
+/// --figure NAME (repeatable): the only diagrams --figures writes, when given.
+std::vector<std::string>& chosen_figures() {
+  static std::vector<std::string> names;
+  return names;
+}
+
+/// The lesson's diagrams that --figures writes: all of `names`, or those --figure chose (each one
+/// of them; another is refused, naming the lesson's).
+std::vector<std::string> figures_to_write(const std::vector<std::string>& names) {
+  if (chosen_figures().empty()) return names;
+  std::string all;
+  for (const std::string& name : names) all += (all.empty() ? "" : ", ") + name;
+  for (const std::string& chosen : chosen_figures())
+    if (std::find(names.begin(), names.end(), chosen) == names.end())
+      throw cli::UsageError("--figure " + chosen + ": this run draws " + all);
+  std::vector<std::string> out;
+  for (const std::string& name : names)
+    if (std::find(chosen_figures().begin(), chosen_figures().end(), name) != chosen_figures().end())
+      out.push_back(name);
+  return out;
+}
+#endif
 
 std::string map_chars(const std::string& text, const std::map<char, const char*>& table) {
   std::string out;
@@ -81,7 +107,8 @@ std::string pad(const std::string& text, std::size_t width) {
 
 void add_figures_option(CLI::App& app, std::string& dir) {
 #ifdef DYNLAB_HAVE_FIGURES
-  app.add_option("--figures", dir, "also write this lesson's diagrams (PNG and SVG) into DIR");
+  CLI::Option* figures = app.add_option("--figures", dir, "also write this lesson's diagrams (PNG and SVG) into DIR");
+  app.add_option("--figure", chosen_figures(), "with --figures: write only this diagram (repeatable)")->needs(figures);
 #else
   (void)app;
   (void)dir;
@@ -92,10 +119,11 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
                    const FigureState& state) {
   if (dir.empty()) return;
 #ifdef DYNLAB_HAVE_FIGURES
+  const std::vector<std::string> written = figures_to_write(names);
   try {
     figures::prepare_output_folder(dir);
     // Every file is checked before the first is drawn: a refusal leaves nothing half-written.
-    for (const std::string& name : names)
+    for (const std::string& name : written)
       for (const char* format : {"png", "svg"})
         check_writable_target((std::filesystem::path(dir) / (name + "." + format)).string());
     figures::Context context;
@@ -111,7 +139,7 @@ void write_figures(const std::string& dir, const std::vector<std::string>& names
       context.state().motion =
           figures::FigureState::Motion{state.motion->t, state.motion->q, state.motion->qd,
                                        state.motion->qdd, state.motion->label};
-    for (const std::string& name : names)
+    for (const std::string& name : written)
       for (const char* format : {"png", "svg"})
         std::cerr << "  wrote " << figures::generate(context, name, dir, figures::parse_format(format)).string() << "\n";
   } catch (const figures::FigureError& e) {

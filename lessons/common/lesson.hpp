@@ -59,7 +59,7 @@ class Page {
 };
 
 /// Adds --figures DIR to a lesson when the figures library is built (the option is absent
-/// otherwise, never a stub).
+/// otherwise, never a stub), and --figure NAME (repeatable, with --figures): only these diagrams.
 void add_figures_option(CLI::App& app, std::string& dir);
 /// The state a lesson computed, for the figures that draw a worked example: each one set is drawn
 /// instead of the example's own definition (its options changed it), each one unset as defined.
@@ -84,8 +84,8 @@ struct FigureState {
 };
 
 /// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing
-/// `state` where it is set. Throws cli::UsageError for a folder that cannot be written. Does
-/// nothing when dir is empty.
+/// `state` where it is set; with --figure, only the chosen ones. Throws cli::UsageError for a
+/// folder that cannot be written or a chosen name not among `names`. Does nothing when dir is empty.
 void write_figures(const std::string& dir, const std::vector<std::string>& names,
                    const FigureState& state = {});
 

@@ -45,14 +45,15 @@ std::vector<double> values(const Eigen::Matrix3d& m) {
   return out;
 }
 
-/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir`, options given (empty
-/// if missing). Without options: the fixture's run (lesson_default_figures).
+/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir --figure <figure>`, options
+/// given (empty if missing): the one diagram read, not the lesson's others (a 3D one costs about a
+/// second). Without options: the fixture's run of all of them (lesson_default_figures).
 std::string lesson_png(const std::string& lesson, const std::string& args,
                        const std::string& figure) {
   if (args.empty()) return dynlab::test::png_of(dynlab::test::lesson_default_figures(lesson), figure);
   const std::string dir =
       "/tmp/dynlab-lesson-examples-" + std::to_string(std::hash<std::string>{}(lesson + args));
-  const auto r = run(lesson, args + " --figures " + dir);
+  const auto r = run(lesson, args + " --figures " + dir + " --figure " + figure);
   INFO(lesson << " " << args << "\nstderr: " << r.err);
   CHECK(r.exit_code == 0);
   std::ifstream in(dir + "/" + figure + ".png", std::ios::binary);

@@ -1,7 +1,13 @@
 // Every lesson runs with no arguments and prints the lecture's numbers to the digits the lecture
 // shows, in its --json output and in its text; bad input gives one line and exit code 2.
+#include <unistd.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "lesson_figures.hpp"
 #include "lesson_runs.hpp"
@@ -134,6 +140,22 @@ TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder
   const auto bad = run("lesson-statics", "--figures /proc/no-such-folder");
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("--figures"));
+  // --figure NAME: only that diagram of the lesson's, in both formats; a name the run does not
+  // draw, or --figure without --figures, is refused with 2.
+  const std::string dir = "/tmp/dynlab-lessons-figure-" + std::to_string(::getpid());
+  const auto one = run("lesson-equations-of-motion", "--figures " + dir + " --figure coriolis-qn");
+  CHECK(one.exit_code == 0);
+  std::vector<std::string> written;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) written.push_back(entry.path().filename().string());
+  std::sort(written.begin(), written.end());
+  CHECK(written == std::vector<std::string>{"coriolis-qn.png", "coriolis-qn.svg"});
+  std::filesystem::remove_all(dir);
+  const auto foreign = run("lesson-equations-of-motion", "--figures " + dir + " --figure rigid-body");
+  CHECK(foreign.exit_code == 2);
+  CHECK_THAT(foreign.err, Catch::Contains("--figure rigid-body"));
+  CHECK_FALSE(std::filesystem::exists(dir / std::filesystem::path("rigid-body.png")));
+  CHECK(run("lesson-statics", "--figure two-link-statics").exit_code == 2);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("every lesson refuses a finite but huge input with one line and exit code 2, naming it", "[lessons][errors]") {
