@@ -1,11 +1,11 @@
-// figures: writes the lecture's figures. `figures --out DIR [--only NAME[,NAME...]] [--format png|svg|pdf]
-// [--dpi N] [--width W[px|mm]]`, `figures --list [--json]`.
+// figures: writes the lecture's figures. `figures --out DIR [--only NAME[,NAME...]]
+// [--format png|svg|pdf] [--dpi N] [--width W[px|mm]]`, `figures --list [--json]`.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "dynlab/cli/cli.hpp"
 #include "dynlab/figures/figures.hpp"
@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   bool list = false;
   app.add_option("--out", out, "output folder (created if missing)")->capture_default_str();
-  app.add_option("--only", only, "draw only these figures, NAME[,NAME...] (see --list), in one run")->delimiter(',');
+  app.add_option("--only", only, "draw only these figures, NAME[,NAME...] (see --list), in one run")
+      ->delimiter(',');
   app.add_option("--format", format, "png, svg or pdf (3D figures: image inside an SVG/PDF page)")
       ->capture_default_str();
   std::string dpi_text, width_text;

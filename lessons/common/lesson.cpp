@@ -107,8 +107,11 @@ std::string pad(const std::string& text, std::size_t width) {
 
 void add_figures_option(CLI::App& app, std::string& dir) {
 #ifdef DYNLAB_HAVE_FIGURES
-  CLI::Option* figures = app.add_option("--figures", dir, "also write this lesson's diagrams (PNG and SVG) into DIR");
-  app.add_option("--figure", chosen_figures(), "with --figures: write only this diagram (repeatable)")->needs(figures);
+  CLI::Option* figures =
+      app.add_option("--figures", dir, "also write this lesson's diagrams (PNG and SVG) into DIR");
+  app.add_option("--figure", chosen_figures(),
+                 "with --figures: write only this diagram (repeatable)")
+      ->needs(figures);
 #else
   (void)app;
   (void)dir;

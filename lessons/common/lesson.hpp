@@ -85,7 +85,8 @@ struct FigureState {
 
 /// Writes the named lecture figures into dir as PNG and SVG (a line per file on stderr), drawing
 /// `state` where it is set; with --figure, only the chosen ones. Throws cli::UsageError for a
-/// folder that cannot be written or a chosen name not among `names`. Does nothing when dir is empty.
+/// folder that cannot be written or a chosen name not among `names`. Does nothing when dir is
+/// empty.
 void write_figures(const std::string& dir, const std::vector<std::string>& names,
                    const FigureState& state = {});
 

@@ -100,8 +100,10 @@ const FiguresRun& lesson_default_figures(const std::string& lesson) {
 }
 
 const FiguresRun& generator_figure(const std::string& figure) {
-  INFO(figure << " is not among the generator's figures the fixture " << fixture << " draws (lesson_figures.cpp)");
-  REQUIRE(std::find(generator_figures.begin(), generator_figures.end(), figure) != generator_figures.end());
+  INFO(figure << " is not among the generator's figures the fixture " << fixture
+              << " draws (lesson_figures.cpp)");
+  REQUIRE(std::find(generator_figures.begin(), generator_figures.end(), figure) !=
+          generator_figures.end());
   return figures_run("generator", {"generator"}, generator_command());
 }
 

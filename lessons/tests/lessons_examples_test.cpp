@@ -45,9 +45,9 @@ std::vector<double> values(const Eigen::Matrix3d& m) {
   return out;
 }
 
-/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir --figure <figure>`, options
-/// given (empty if missing): the one diagram read, not the lesson's others (a 3D one costs about a
-/// second). Without options: the fixture's run of all of them (lesson_default_figures).
+/// The bytes of <dir>/<figure>.png written by `lesson args --figures dir --figure <figure>`,
+/// options given (empty if missing): the one diagram read, not the lesson's others (a 3D one costs
+/// about a second). Without options: the fixture's run of all of them (lesson_default_figures).
 std::string lesson_png(const std::string& lesson, const std::string& args,
                        const std::string& figure) {
   if (args.empty()) return dynlab::test::png_of(dynlab::test::lesson_default_figures(lesson), figure);

@@ -146,11 +146,13 @@ TEST_CASE("lessons write their diagrams as PNG and SVG into the --figures folder
   const auto one = run("lesson-equations-of-motion", "--figures " + dir + " --figure coriolis-qn");
   CHECK(one.exit_code == 0);
   std::vector<std::string> written;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) written.push_back(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    written.push_back(entry.path().filename().string());
   std::sort(written.begin(), written.end());
   CHECK(written == std::vector<std::string>{"coriolis-qn.png", "coriolis-qn.svg"});
   std::filesystem::remove_all(dir);
-  const auto foreign = run("lesson-equations-of-motion", "--figures " + dir + " --figure rigid-body");
+  const auto foreign =
+      run("lesson-equations-of-motion", "--figures " + dir + " --figure rigid-body");
   CHECK(foreign.exit_code == 2);
   CHECK_THAT(foreign.err, Catch::Contains("--figure rigid-body"));
   CHECK_FALSE(std::filesystem::exists(dir / std::filesystem::path("rigid-body.png")));

@@ -10,9 +10,10 @@
 namespace dynlab::workbook_test {
 
 struct StudentEdition {
-  int rc = -1;                ///< the workbook's exit code
-  std::string text;           ///< the student edition's text (pdftotext -layout)
-  std::string course_secret;  ///< the key it was rendered with: examples::student_examples(key, "s1234567")
+  int rc = -1;       ///< the workbook's exit code
+  std::string text;  ///< the student edition's text (pdftotext -layout)
+  /// The key it was rendered with: its numbers are examples::student_examples(key, "s1234567").
+  std::string course_secret;
 };
 
 /// The student edition of student s1234567, worked with the class's course secret.

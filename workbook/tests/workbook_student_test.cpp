@@ -30,7 +30,8 @@ TEST_CASE("workbook --student works chapter 6 at the student's own pose and chap
           "[workbook][student][workbook-student]") {
   // The student edition of `workbook --both --student s1234567` with the test class's secret
   // (student_edition.hpp): that student's numbers are examples::student_examples(secret, id).
-  const dynlab::workbook_test::StudentEdition edition = dynlab::workbook_test::student_edition_of_s1234567();
+  const dynlab::workbook_test::StudentEdition edition =
+      dynlab::workbook_test::student_edition_of_s1234567();
   REQUIRE(edition.rc == 0);
   const std::string t = squeeze(edition.text);
   const examples::Examples own = examples::student_examples(edition.course_secret, "s1234567");

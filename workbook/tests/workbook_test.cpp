@@ -35,8 +35,8 @@
 #include "dynlab/examples/student_variant.hpp"
 #include "dynlab/model/model.hpp"
 #include "fixture_folder.hpp"
-#include "student_edition.hpp"
 #include "shell_output.hpp"
+#include "student_edition.hpp"
 
 namespace fs = std::filesystem;
 
@@ -862,8 +862,8 @@ struct Class {
     static const Edition e = edition("workbook-roster", render_roster_edition);
     return e;
   }
-  /// workbook --both --student s1234567 (the instructor edition is `pdf`, the student edition's text
-  /// `student_text`), and make-cases --student s1234567 into cases/.
+  /// workbook --both --student s1234567 (the instructor edition is `pdf`, the student edition's
+  /// text `student_text`), and make-cases --student s1234567 into cases/.
   const Edition& student_edition() const {
     static const Edition e = edition("workbook-student", render_student_edition);
     return e;
@@ -913,12 +913,13 @@ struct Class {
     int rc = -1, cases_rc = -1;
     const std::string secret = " --course-secret " + (out / "secret").string();
     // Both editions in one run: they share its figures (workbook::Figures), drawn once.
-    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --both " + out.string() + " --student s1234567" +
-                     secret,
+    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --both " + out.string() +
+                     " --student s1234567" + secret,
                  &rc);
     if (rc == 0) fs::rename(out / "workbook-instructor.pdf", out / "edition.pdf");
     dynlab::test::write_file_atomically(
-        out / "student-edition.txt", shell_output("pdftotext -layout " + (out / "workbook-student.pdf").string() + " -"));
+        out / "student-edition.txt",
+        shell_output("pdftotext -layout " + (out / "workbook-student.pdf").string() + " -"));
     shell_output(std::string(DYNLAB_BINARY_DIR) + "/bin/make-cases --student s1234567" + secret + " --out " +
             (out / "cases").string() + " > /dev/null",
         &cases_rc);

@@ -167,7 +167,8 @@ TEST_CASE("the figures executable: --list, exit code 2 on bad input") {
   CHECK(run("--out " + out_dir().string() + " --format gif") == 2);
   std::ofstream(out_dir() / "not-a-folder") << "x";  // each ctest entry is its own process
   CHECK(run("--out " + (out_dir() / "not-a-folder" / "x").string()) == 2);
-  // --only takes a list, drawn in one run; one unknown name in it refuses the run before any is drawn.
+  // --only takes a list, drawn in one run; one unknown name in it refuses the run before any is
+  // drawn.
   const fs::path listed = out_dir() / "only-list";  // a folder no other test writes into
   CHECK(run("--out " + listed.string() + " --only friction-joint1,nope --format svg") == 2);
   CHECK_FALSE(fs::exists(listed / "friction-joint1.svg"));

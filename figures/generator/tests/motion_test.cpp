@@ -168,8 +168,8 @@ TEST_CASE("fdyn-fall keeps full friction and ends on or above the floor it draws
   CHECK(clip.title.find("floor") != std::string::npos);
 }
 
-// The suite's fixture (registered in figures/generator/CMakeLists.txt): hidden, ctest runs it before
-// the tests tagged [figures-animations].
+// The suite's fixture (registered in figures/generator/CMakeLists.txt): hidden, ctest runs it
+// before the tests tagged [figures-animations].
 TEST_CASE("setup: each animation at the tests' scale, drawn once for the suite", "[.][setup]") {
   const fs::path dir = test::fresh_fixture_folder(animations_fixture);
   for (const std::string& name : figures::animated_figures()) {
