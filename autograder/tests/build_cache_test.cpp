@@ -54,14 +54,18 @@ std::vector<fs::path> entries(const std::string& cache) {
   return out;
 }
 
+/// statics' model answer and an empty build cache of this test's own, named for the process.
+struct FreshCache {
+  const Assignment& a = find_assignment("statics");
+  const ScratchDir cache{"dynlab-build-cache"};
+  const std::map<std::string, std::string> sources = model_answer(a);
+  FreshCache() { set_build_cache_dir(cache.path); }
+};
+
 }  // namespace
 
-TEST_CASE("the same files are built once: a second grading takes the cached harness, a changed byte is built anew",
+TEST_CASE_METHOD(FreshCache, "the same files are built once: a second grading takes the cached harness, a changed byte is built anew",
           "[build-cache]") {
-  const Assignment& a = find_assignment("statics");
-  const ScratchDir cache("dynlab-build-cache");
-  set_build_cache_dir(cache.path);
-  const auto sources = model_answer(a);
   const BuildResult first = build(a, sources);
   REQUIRE(first.ok);
   CHECK_FALSE(first.from_cache);
@@ -89,12 +93,8 @@ TEST_CASE("the same files are built once: a second grading takes the cached harn
   CHECK(entries(cache.path).size() == 2);
 }
 
-TEST_CASE("a cached build whose stamp is not current, or made under other check conditions, is never taken",
+TEST_CASE_METHOD(FreshCache, "a cached build whose stamp is not current, or made under other check conditions, is never taken",
           "[build-cache]") {
-  const Assignment& a = find_assignment("statics");
-  const ScratchDir cache("dynlab-build-cache");
-  set_build_cache_dir(cache.path);
-  const auto sources = model_answer(a);
   REQUIRE(build(a, sources).ok);
   REQUIRE(entries(cache.path).size() == 1);
   const fs::path entry = entries(cache.path).front();
