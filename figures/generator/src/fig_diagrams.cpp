@@ -267,7 +267,13 @@ FigurePtr fig_two_link_statics(Context& ctx) {
   DimensionStyle dim;
   dim.offset = 30;
   d.dimension(p0, p1, fmt::format("l<sub>1</sub> = {} m", num(l1, "%g")), dim);
-  d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%g")), dim);
+  // l₂'s dimension stands to the left of elbow → tip; where link 2 is nearly upright that is the
+  // side the load's label may take, and then the dimension goes to the other side.
+  const V2 along = (p2 - p1).normalized();
+  const bool dimension_left = -along.y() < 0, label_left = !elbow_left;
+  DimensionStyle dim2 = dim;
+  if (std::abs(along.y()) > 0.7 && dimension_left == label_left) dim2.offset = -dim.offset;
+  d.dimension(p1, p2, fmt::format("l<sub>2</sub> = {} m", num(l2, "%g")), dim2);
   d.frame(clear_of_arm({p0, p1, p2}, (l1 + l2) / 2), 0, "x̂<sub>0</sub>", "ŷ<sub>0</sub>");
   return std::make_shared<Diagram>(std::move(d));
 }
