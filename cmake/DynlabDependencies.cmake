@@ -55,4 +55,37 @@ endif()
 option(DYNLAB_RENDER3D "Build figures/render3d on OSMesa; OFF for a grader image without OSMesa" ON)
 if(dynlab_need_3d AND DYNLAB_RENDER3D)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+  # render3d does not link libOSMesa: it dlopens it by its soname the first time it draws (libOSMesa
+  # pulls in libLLVM, ~70 ms of CPU at every start of a process that never draws). The soname is
+  # read from the library pkg-config found (its ELF dynamic section, objdump -p), not typed here.
+  set(osmesa_library "")
+  foreach(candidate ${OSMESA_LINK_LIBRARIES})
+    if(candidate MATCHES "/libOSMesa[^/]*$")
+      set(osmesa_library ${candidate})
+    endif()
+  endforeach()
+  # Read again at every configure (a Mesa upgrade may change it); -DDYNLAB_OSMESA_SONAME=... sets it.
+  if(NOT DEFINED CACHE{DYNLAB_OSMESA_SONAME})
+    if(NOT osmesa_library OR NOT CMAKE_OBJDUMP)
+      message(FATAL_ERROR "render3d loads libOSMesa by its soname, and CMake cannot read it (pkg-config's "
+              "osmesa library: '${osmesa_library}', objdump: '${CMAKE_OBJDUMP}'): install binutils, or "
+              "pass -DDYNLAB_OSMESA_SONAME=<soname>")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C ${CMAKE_OBJDUMP} -p ${osmesa_library}
+                    OUTPUT_VARIABLE osmesa_dynamic RESULT_VARIABLE osmesa_objdump ERROR_QUIET)
+    if(NOT osmesa_objdump EQUAL 0 OR NOT osmesa_dynamic MATCHES "\n[ \t]*SONAME[ \t]+([^ \t\n]+)")
+      message(FATAL_ERROR "render3d: objdump -p ${osmesa_library} shows no SONAME: pass -DDYNLAB_OSMESA_SONAME=<soname>")
+    endif()
+    set(DYNLAB_OSMESA_SONAME ${CMAKE_MATCH_1})
+  endif()
+  # GL comes from libOSMesa only, never libGL (see figures/render3d/CMakeLists.txt).
+  if(NOT DYNLAB_OSMESA_SONAME MATCHES "^libOSMesa[.]so")
+    message(FATAL_ERROR "render3d: DYNLAB_OSMESA_SONAME is '${DYNLAB_OSMESA_SONAME}', not a libOSMesa.so*: GL comes from libOSMesa only")
+  endif()
+  # The run-time library by that name, for the .deb's dependency (cmake/DynlabInstall.cmake).
+  set(DYNLAB_OSMESA_RUNTIME "")
+  if(osmesa_library)
+    get_filename_component(osmesa_dir ${osmesa_library} DIRECTORY)
+    set(DYNLAB_OSMESA_RUNTIME ${osmesa_dir}/${DYNLAB_OSMESA_SONAME})
+  endif()
 endif()

@@ -163,16 +163,16 @@ void main() {}
 )";
 
 GLuint compile(GLenum kind, const std::string& source, const char* what) {
-  const GLuint s = glCreateShader(kind);
+  const GLuint s = gl::CreateShader(kind);
   const char* src = source.c_str();
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
+  gl::ShaderSource(s, 1, &src, nullptr);
+  gl::CompileShader(s);
   GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  gl::GetShaderiv(s, GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[4096] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
+    gl::GetShaderInfoLog(s, sizeof log, nullptr, log);
+    gl::DeleteShader(s);
     throw RenderError(fmt::format("render3d: the {} shader does not compile: {}", what, log));
   }
   return s;
@@ -180,18 +180,18 @@ GLuint compile(GLenum kind, const std::string& source, const char* what) {
 
 GLuint link_program(const std::string& vs, const std::string& fs, const char* what) {
   const GLuint v = compile(GL_VERTEX_SHADER, vs, what), f = compile(GL_FRAGMENT_SHADER, fs, what);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
+  const GLuint p = gl::CreateProgram();
+  gl::AttachShader(p, v);
+  gl::AttachShader(p, f);
+  gl::LinkProgram(p);
+  gl::DeleteShader(v);
+  gl::DeleteShader(f);
   GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  gl::GetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[4096] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
+    gl::GetProgramInfoLog(p, sizeof log, nullptr, log);
+    gl::DeleteProgram(p);
     throw RenderError(fmt::format("render3d: the {} program does not link: {}", what, log));
   }
   return p;
@@ -206,14 +206,14 @@ std::array<float, 16> to_gl(const Mat4& m) {
 
 void set_mat4(GLuint program, const char* name, const Mat4& m) {
   const auto a = to_gl(m);
-  glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, a.data());
+  gl::UniformMatrix4fv(gl::GetUniformLocation(program, name), 1, GL_FALSE, a.data());
 }
 void set_vec3(GLuint program, const char* name, const Vec3& v) {
-  glUniform3f(glGetUniformLocation(program, name), static_cast<float>(v.x()),
+  gl::Uniform3f(gl::GetUniformLocation(program, name), static_cast<float>(v.x()),
               static_cast<float>(v.y()), static_cast<float>(v.z()));
 }
 void set_float(GLuint program, const char* name, double v) {
-  glUniform1f(glGetUniformLocation(program, name), static_cast<float>(v));
+  gl::Uniform1f(gl::GetUniformLocation(program, name), static_cast<float>(v));
 }
 
 /// The explicit camera, checked, or the preset framed to the scene.
@@ -284,98 +284,98 @@ struct Renderer::Impl {
     background_program = link_program(background_vs, background_fs, "background");
     depth_program = link_program(depth_vs, depth_fs, "depth");
 
-    glGenVertexArrays(1, &vao);
-    glGenVertexArrays(1, &empty_vao);
-    glGenBuffers(1, &vbo);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+    gl::GenVertexArrays(1, &vao);
+    gl::GenVertexArrays(1, &empty_vao);
+    gl::GenBuffers(1, &vbo);
+    gl::BindVertexArray(vao);
+    gl::BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl::EnableVertexAttribArray(0);
+    gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void*>(offsetof(Vertex, p)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+    gl::EnableVertexAttribArray(1);
+    gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void*>(offsetof(Vertex, n)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
+    gl::EnableVertexAttribArray(2);
+    gl::VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
                           reinterpret_cast<void*>(offsetof(Vertex, c)));
-    glBindVertexArray(0);
+    gl::BindVertexArray(0);
 
-    glGenTextures(1, &shadow_tex);
-    glBindTexture(GL_TEXTURE_2D, shadow_tex);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size, 0,
+    gl::GenTextures(1, &shadow_tex);
+    gl::BindTexture(GL_TEXTURE_2D, shadow_tex);
+    gl::TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size, 0,
                  GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glGenFramebuffers(1, &shadow_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    gl::GenFramebuffers(1, &shadow_fbo);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    gl::FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
+    gl::DrawBuffer(GL_NONE);
+    gl::ReadBuffer(GL_NONE);
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError("render3d: the shadow framebuffer is incomplete");
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
 
     GLint dims[2] = {0, 0};
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    gl::GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    gl::GetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
     max_size = std::min({max_size, dims[0], dims[1]});
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    gl::GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     check_gl("setting up");
   }
 
   ~Impl() {
     context.make_current();
     const GLuint programs[] = {mesh_program, ground_program, background_program, depth_program};
-    for (GLuint p : programs) glDeleteProgram(p);
-    glDeleteVertexArrays(1, &vao);
-    glDeleteVertexArrays(1, &empty_vao);
-    glDeleteBuffers(1, &vbo);
+    for (GLuint p : programs) gl::DeleteProgram(p);
+    gl::DeleteVertexArrays(1, &vao);
+    gl::DeleteVertexArrays(1, &empty_vao);
+    gl::DeleteBuffers(1, &vbo);
     release_framebuffers();
-    glDeleteFramebuffers(1, &shadow_fbo);
-    glDeleteTextures(1, &shadow_tex);
+    gl::DeleteFramebuffers(1, &shadow_fbo);
+    gl::DeleteTextures(1, &shadow_tex);
   }
 
   static void check_gl(const char* when) {
-    const GLenum e = glGetError();
+    const GLenum e = gl::GetError();
     if (e != GL_NO_ERROR) throw RenderError(fmt::format("render3d: GL error 0x{:04x} while {}", e, when));
   }
 
   void release_framebuffers() {
-    glDeleteFramebuffers(1, &msaa_fbo);
-    glDeleteFramebuffers(1, &resolve_fbo);
-    glDeleteRenderbuffers(1, &msaa_colour);
-    glDeleteRenderbuffers(1, &msaa_depth);
-    glDeleteRenderbuffers(1, &resolve_colour);
+    gl::DeleteFramebuffers(1, &msaa_fbo);
+    gl::DeleteFramebuffers(1, &resolve_fbo);
+    gl::DeleteRenderbuffers(1, &msaa_colour);
+    gl::DeleteRenderbuffers(1, &msaa_depth);
+    gl::DeleteRenderbuffers(1, &resolve_colour);
     msaa_fbo = resolve_fbo = msaa_colour = msaa_depth = resolve_colour = 0;
   }
 
   void ensure_framebuffers(int w, int h, int samples) {
     if (w == fb_width && h == fb_height && samples == fb_samples && msaa_fbo) return;
     release_framebuffers();
-    glGenRenderbuffers(1, &msaa_colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    glGenRenderbuffers(1, &msaa_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
-    glGenFramebuffers(1, &msaa_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    gl::GenRenderbuffers(1, &msaa_colour);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    gl::GenRenderbuffers(1, &msaa_depth);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    gl::GenFramebuffers(1, &msaa_fbo);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError(fmt::format("render3d: a {}x{} framebuffer with {} samples is incomplete", w,
                                     h, samples));
-    glGenRenderbuffers(1, &resolve_colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glGenFramebuffers(1, &resolve_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    gl::GenRenderbuffers(1, &resolve_colour);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, resolve_colour);
+    gl::RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl::GenFramebuffers(1, &resolve_fbo);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_colour);
+    if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError(fmt::format("render3d: a {}x{} resolve framebuffer is incomplete", w, h));
     fb_width = w;
     fb_height = h;
@@ -448,9 +448,9 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
       vertices.push_back(v);
     }
   }
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+  gl::BindVertexArray(vao);
+  gl::BindBuffer(GL_ARRAY_BUFFER, vbo);
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
                vertices.data(), GL_STREAM_DRAW);
 
   // Shadow pass: opaque casters into an orthographic depth map along -key.
@@ -495,24 +495,24 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
     P(3, 3) = 1;
     light_vp = P * LV;
 
-    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-    glViewport(0, 0, shadow_size, shadow_size);
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.5f, 2.0f);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT);  // back faces into the map: lit front faces do not shadow themselves
-    glUseProgram(depth_program);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    gl::Viewport(0, 0, shadow_size, shadow_size);
+    gl::Disable(GL_BLEND);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::DepthFunc(GL_LESS);
+    gl::DepthMask(GL_TRUE);
+    gl::Clear(GL_DEPTH_BUFFER_BIT);
+    gl::Enable(GL_POLYGON_OFFSET_FILL);
+    gl::PolygonOffset(1.5f, 2.0f);
+    gl::Enable(GL_CULL_FACE);
+    gl::CullFace(GL_FRONT);  // back faces into the map: lit front faces do not shadow themselves
+    gl::UseProgram(depth_program);
     set_mat4(depth_program, "u_view_proj", light_vp);
     for (std::size_t g = 0; g < built.groups.size(); ++g)
       if (built.groups[g].casts_shadow && !built.groups[g].translucent && ranges[g].second > 0)
-        glDrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glCullFace(GL_BACK);
+        gl::DrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
+    gl::Disable(GL_POLYGON_OFFSET_FILL);
+    gl::CullFace(GL_BACK);
     check_gl("drawing the shadow map");
   }
   const double texel_world = 2.0 * built.bounds.radius() / shadow_size;
@@ -520,11 +520,11 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
   // Main pass.
   const int samples = std::clamp(o.samples, 1, std::max(1, static_cast<int>(max_samples)));
   ensure_framebuffers(w, h, samples);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-  glViewport(0, 0, w, h);
-  glDepthMask(GL_TRUE);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  gl::Viewport(0, 0, w, h);
+  gl::DepthMask(GL_TRUE);
+  gl::ClearColor(1, 1, 1, 1);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   Vec3 bg_top(1, 1, 1), bg_bottom(1, 1, 1), ground_col(0.955, 0.958, 0.962), line_col(0.80, 0.81, 0.83);
   if (o.background == Background::light_gradient) {
     bg_top = Vec3(1.0, 1.0, 1.0);
@@ -532,21 +532,21 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
     ground_col = Vec3(0.90, 0.91, 0.925);
     line_col = Vec3(0.74, 0.76, 0.79);
   }
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(background_program);
+  gl::Disable(GL_DEPTH_TEST);
+  gl::UseProgram(background_program);
   set_vec3(background_program, "u_top", bg_top);
   set_vec3(background_program, "u_bottom", bg_bottom);
-  glBindVertexArray(empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(vao);
+  gl::BindVertexArray(empty_vao);
+  gl::DrawArrays(GL_TRIANGLES, 0, 3);
+  gl::BindVertexArray(vao);
 
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadow_tex);
+  gl::ActiveTexture(GL_TEXTURE0);
+  gl::BindTexture(GL_TEXTURE_2D, shadow_tex);
   auto setup_lit = [&](GLuint p) {
-    glUseProgram(p);
+    gl::UseProgram(p);
     set_mat4(p, "u_view_proj", VP);
     set_mat4(p, "u_light_vp", light_vp);
-    glUniform1i(glGetUniformLocation(p, "u_shadow"), 0);
+    gl::Uniform1i(gl::GetUniformLocation(p, "u_shadow"), 0);
     set_float(p, "u_shadows_on", shadows ? 1.0 : 0.0);
     set_float(p, "u_texel", 1.0 / shadow_size);
     set_float(p, "u_bias", 0.0015);
@@ -559,17 +559,17 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
   set_float(mesh_program, "u_alpha_scale", 1.0);
 
   // Every mesh is closed and wound counter-clockwise seen from outside.
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_BLEND);
+  gl::Enable(GL_CULL_FACE);
+  gl::CullFace(GL_BACK);
+  gl::FrontFace(GL_CCW);
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::Disable(GL_BLEND);
   for (std::size_t g : {std::size_t{0}, std::size_t{2}})
-    if (ranges[g].second > 0) glDrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
+    if (ranges[g].second > 0) gl::DrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
 
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl::Enable(GL_BLEND);
+  gl::BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   if (ground) {
     setup_lit(ground_program);
     set_vec3(ground_program, "u_centre", built.ground_centre);
@@ -578,21 +578,21 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
     set_float(ground_program, "u_grid_on", o.grid ? 1.0 : 0.0);
     set_vec3(ground_program, "u_ground", ground_col);
     set_vec3(ground_program, "u_line", line_col);
-    glDepthMask(GL_FALSE);
-    glDepthFunc(GL_LEQUAL);
-    glDrawArrays(GL_TRIANGLES, ground_first, 6);
-    glDepthMask(GL_TRUE);
+    gl::DepthMask(GL_FALSE);
+    gl::DepthFunc(GL_LEQUAL);
+    gl::DrawArrays(GL_TRIANGLES, ground_first, 6);
+    gl::DepthMask(GL_TRUE);
   }
 
   // X-ray: the hidden parts of overlays (arrows inside housings, frames on joint axes), faintly.
-  glUseProgram(mesh_program);
+  gl::UseProgram(mesh_program);
   if (ranges[2].second > 0) {
     set_float(mesh_program, "u_alpha_scale", 0.3);
-    glDepthMask(GL_FALSE);
-    glDepthFunc(GL_GREATER);
-    glDrawArrays(GL_TRIANGLES, ranges[2].first, ranges[2].second);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    gl::DepthMask(GL_FALSE);
+    gl::DepthFunc(GL_GREATER);
+    gl::DrawArrays(GL_TRIANGLES, ranges[2].first, ranges[2].second);
+    gl::DepthMask(GL_TRUE);
+    gl::DepthFunc(GL_LESS);
     set_float(mesh_program, "u_alpha_scale", 1.0);
   }
 
@@ -610,34 +610,34 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return dist[a] > dist[b]; });
   for (std::size_t g : order) {
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDepthFunc(GL_LESS);
-    glDrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthFunc(GL_LEQUAL);
-    glDrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
+    gl::ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl::DepthFunc(GL_LESS);
+    gl::DrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
+    gl::ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::DepthFunc(GL_LEQUAL);
+    gl::DrawArrays(GL_TRIANGLES, ranges[g].first, ranges[g].second);
   }
-  glDepthFunc(GL_LESS);
+  gl::DepthFunc(GL_LESS);
 
   // On top.
   if (ranges[1].second > 0) {
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_BLEND);
-    glDrawArrays(GL_TRIANGLES, ranges[1].first, ranges[1].second);
+    gl::Clear(GL_DEPTH_BUFFER_BIT);
+    gl::Disable(GL_BLEND);
+    gl::DrawArrays(GL_TRIANGLES, ranges[1].first, ranges[1].second);
   }
-  glDisable(GL_CULL_FACE);
+  gl::Disable(GL_CULL_FACE);
   check_gl("drawing the scene");
 
   // Resolve and read back (GL rows are bottom first).
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+  gl::BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
   std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(w) * h * 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  gl::ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   check_gl("reading the image back");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
   std::vector<std::uint8_t> top_down(bottom_up.size());
   const std::size_t row = static_cast<std::size_t>(w) * 4;
   for (int y = 0; y < h; ++y)

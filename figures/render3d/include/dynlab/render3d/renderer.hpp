@@ -30,16 +30,18 @@
 
 namespace dynlab::render3d {
 
-/// Context creation, GL or framebuffer failures.
+/// Loading libOSMesa, context creation, GL or framebuffer failures.
 class RenderError : public std::runtime_error {
  public:
   explicit RenderError(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// An OSMesa OpenGL 3.3 core context, current on the creating thread while it lives (RAII).
-/// Rendering goes to framebuffer objects, so the context's own buffer is tiny.
+/// Rendering goes to framebuffer objects, so the context's own buffer is tiny. The first context
+/// of a process loads libOSMesa (dlopen; nothing links it, so a process that never draws never
+/// maps it).
 /// Example:
-///   OffscreenContext gl;            // throws RenderError if OSMesa cannot make a context
+///   OffscreenContext gl;            // throws RenderError if libOSMesa cannot be loaded or make a context
 ///   std::string who = gl.renderer();  // "llvmpipe (LLVM 15.0.6, 256 bits)"
 class OffscreenContext {
  public:
