@@ -147,6 +147,9 @@ if(autograder_tests AND DYNLAB_TESTS)
   if(TARGET dynlab_render3d)  # the motion test reads the report's animation back (render3d's read_apng)
     target_link_libraries(autograder_tests PRIVATE dynlab_render3d)
     set_source_files_properties(tests/motion_picture_test.cpp PROPERTIES COMPILE_DEFINITIONS DYNLAB_TESTS_HAVE_RENDER3D=1)
+    # The picture test hides libOSMesa, which render3d dlopens, behind a file by its soname.
+    set_source_files_properties(tests/robot_picture_test.cpp PROPERTIES COMPILE_DEFINITIONS
+                                DYNLAB_OSMESA_SONAME="${DYNLAB_OSMESA_SONAME}")
   endif()
   add_dependencies(autograder_tests grade make-cases exercises samples)
 endif()

@@ -8,19 +8,26 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <set>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include <unistd.h>
+
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/grader/robot_picture.hpp"
 #include "dynlab/grader/wrong_vector.hpp"
+#include "fresh_process.hpp"
 
 using namespace dynlab;
 using namespace dynlab::grader;
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -96,6 +103,33 @@ TEST_CASE("the robot picture marks the first wrong link and keys both vectors", 
     CHECK_THAT(html, !Catch::Contains("class=\"key\""));
   }
 }
+
+#ifdef DYNLAB_OSMESA_SONAME  // the grader draws in 3D with render3d, which dlopens libOSMesa
+TEST_CASE("where libOSMesa cannot be loaded, the picture is the side view, with the sentence why", "[report][picture]") {
+  // render3d's RenderError (figures/render3d/tests/gl_loading_test.cpp) is caught: a grader whose
+  // libOSMesa is missing or broken still draws the robot. The loader reads LD_LIBRARY_PATH at
+  // process start only: this test runs itself again in a fresh copy of this program, where a file
+  // by libOSMesa's soname that is no library comes first.
+  if (test::in_fresh_process()) {
+    const std::string html = robot_picture(rne_case_wrong_at_link_2());
+    labelled(html);
+    CHECK_THAT(html, Catch::Contains("projected on the x–z plane"));
+    CHECK_THAT(html, Catch::Contains("the 3D renderer (OSMesa) is not available where this was graded"));
+    std::cout << "the side view: " << (html.find("projected on the x–z plane") != std::string::npos ? "yes" : "no") << "\n";
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / ("dynlab-broken-osmesa-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / DYNLAB_OSMESA_SONAME) << "not a library\n";
+  int status = -1;
+  const std::string out = test::run_in_fresh_process("LD_LIBRARY_PATH=" + test::shell_quoted(dir.string()), &status);
+  fs::remove_all(dir);
+  INFO(out);
+  CHECK(status == 0);
+  CHECK_THAT(out, Catch::Contains("the side view: yes\n") && Catch::Contains("in 1 test case"));
+}
+#endif
 
 TEST_CASE("the picture's first wrong link is the feedback's, with the assignment's units", "[report][picture]") {
   // One source: the picture finds the link with the grader's own tolerance test and takes the

@@ -4,9 +4,9 @@
 // mapped. Where libOSMesa cannot be loaded, making a context is a RenderError that names the
 // library and gives dlerror()'s reason, every time, and loads nothing.
 //
-// Each check needs a process that has drawn nothing yet, whatever ran before it: the test starts
-// a fresh copy of this program on itself (DYNLAB_GL_LOADING_CHILD set), which reads its own
-// /proc/self/maps and prints what it found; the test reads those lines.
+// Each check needs a process that has drawn nothing yet, whatever ran before it: the test runs
+// itself again in a fresh copy of this program (tests/fresh_process.hpp), which checks and prints
+// what it found in its own /proc/self/maps; the test reads those lines.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 #include "dynlab/render3d/render3d.hpp"
-#include "shell_output.hpp"
+#include "fresh_process.hpp"
 
 using namespace dynlab;
 using namespace dynlab::render3d;
@@ -42,24 +42,6 @@ std::string libraries_mapped() {
          (mapped("libLLVM") ? "yes" : "no");
 }
 
-bool in_child() { return std::getenv("DYNLAB_GL_LOADING_CHILD") != nullptr; }
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-/// This test case, run alone in a fresh copy of this program, with `environment` (VAR=value ...)
-/// added; its output (stdout and stderr) and its exit code.
-std::string run_in_child(const std::string& environment, int& status) {
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  const std::string name = Catch::getResultCapture().getCurrentTestName();
-  return test::shell_output("env DYNLAB_GL_LOADING_CHILD=1 " + environment + " " + quoted(self) + " " +
-                                quoted(name) + " 2>&1",
-                            &status);
-}
-
 Image tiny_picture(Renderer& renderer) {
   Scene scene;
   scene.add_marker(Vec3(0, 0, 0.5), 0.1);
@@ -73,7 +55,7 @@ Image tiny_picture(Renderer& renderer) {
 }  // namespace
 
 TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendered", "[render3d][loading]") {
-  if (in_child()) {
+  if (test::in_fresh_process()) {
     const std::string at_start = libraries_mapped();
     std::cout << "at start: " << at_start << "\n";
     Renderer renderer;
@@ -85,7 +67,7 @@ TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendere
     return;
   }
   int status = -1;
-  const std::string out = run_in_child("", status);
+  const std::string out = test::run_in_fresh_process("", &status);
   INFO(out);
   REQUIRE(status == 0);
   CHECK_THAT(out, Catch::Contains("at start: libOSMesa no, libLLVM no\n"));
@@ -93,7 +75,7 @@ TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendere
 }
 
 TEST_CASE("without a loadable libOSMesa a context is a RenderError naming it and dlerror's reason", "[render3d][loading]") {
-  if (in_child()) {
+  if (test::in_fresh_process()) {
     for (int attempt = 1; attempt <= 2; ++attempt) {  // the failure is kept, not forgotten
       try {
         Renderer renderer;
@@ -113,7 +95,7 @@ TEST_CASE("without a loadable libOSMesa a context is a RenderError naming it and
   const fs::path fake = dir / DYNLAB_OSMESA_SONAME;
   std::ofstream(fake) << "not a library\n";
   int status = -1;
-  const std::string out = run_in_child("LD_LIBRARY_PATH=" + quoted(dir.string()), status);
+  const std::string out = test::run_in_fresh_process("LD_LIBRARY_PATH=" + test::shell_quoted(dir.string()), &status);
   fs::remove_all(dir);
   INFO(out);
   REQUIRE(status == 0);
