@@ -17,7 +17,9 @@
 namespace dynlab::test {
 
 /// True in the copy run_in_fresh_process started.
-inline bool in_fresh_process() { return std::getenv("DYNLAB_FRESH_PROCESS") != nullptr; }
+inline bool in_fresh_process() {
+  return std::getenv("DYNLAB_FRESH_PROCESS") != nullptr;
+}
 
 /// `s` as one shell word.
 inline std::string shell_quoted(const std::string& s) {
@@ -31,7 +33,8 @@ inline std::string shell_quoted(const std::string& s) {
 inline std::string exact_test_spec(const std::string& name) {
   std::string spec;
   for (char c : name) {
-    if (c == '\\' || c == ',' || c == '[' || c == ']' || c == '*' || c == '"' || c == '~') spec += '\\';
+    if (c == '\\' || c == ',' || c == '[' || c == ']' || c == '*' || c == '"' || c == '~')
+      spec += '\\';
     spec += c;
   }
   return spec;

@@ -38,7 +38,7 @@ OffscreenContext::~OffscreenContext() {
 
 void OffscreenContext::make_current() {
   if (!osmesa::MakeCurrent(static_cast<OSMesaContext>(context_), buffer_.get(), GL_UNSIGNED_BYTE,
-                         buffer_side, buffer_side))
+                           buffer_side, buffer_side))
     throw RenderError("OSMesaMakeCurrent failed");
 }
 

@@ -11,7 +11,8 @@
 #include "dynlab/render3d/renderer.hpp"
 
 #ifndef DYNLAB_OSMESA_SONAME
-#error "DYNLAB_OSMESA_SONAME (libOSMesa's soname) comes from CMake: see cmake/DynlabDependencies.cmake"
+#error \
+    "DYNLAB_OSMESA_SONAME (libOSMesa's soname) comes from CMake: see cmake/DynlabDependencies.cmake"
 #endif
 
 namespace dynlab::render3d {
@@ -66,8 +67,9 @@ std::string load_from(const char* soname) {
   }
   EntryPoints e;
   std::string missing;
-#define DYNLAB_LOOK_UP(prefix, name)                                                              \
-  if (!look_up(handle, #prefix #name, e.prefix##_##name)) missing += std::string(missing.empty() ? "" : ", ") + #prefix #name;
+#define DYNLAB_LOOK_UP(prefix, name)                      \
+  if (!look_up(handle, #prefix #name, e.prefix##_##name)) \
+    missing += std::string(missing.empty() ? "" : ", ") + #prefix #name;
 #define DYNLAB_GL_LOOK_UP(name) DYNLAB_LOOK_UP(gl, name)
 #define DYNLAB_OSMESA_LOOK_UP(name) DYNLAB_LOOK_UP(OSMesa, name)
   DYNLAB_GL_ENTRY_POINTS(DYNLAB_GL_LOOK_UP)

@@ -210,7 +210,7 @@ void set_mat4(GLuint program, const char* name, const Mat4& m) {
 }
 void set_vec3(GLuint program, const char* name, const Vec3& v) {
   gl::Uniform3f(gl::GetUniformLocation(program, name), static_cast<float>(v.x()),
-              static_cast<float>(v.y()), static_cast<float>(v.z()));
+                static_cast<float>(v.y()), static_cast<float>(v.z()));
 }
 void set_float(GLuint program, const char* name, double v) {
   gl::Uniform1f(gl::GetUniformLocation(program, name), static_cast<float>(v));
@@ -291,19 +291,19 @@ struct Renderer::Impl {
     gl::BindBuffer(GL_ARRAY_BUFFER, vbo);
     gl::EnableVertexAttribArray(0);
     gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, p)));
+                            reinterpret_cast<void*>(offsetof(Vertex, p)));
     gl::EnableVertexAttribArray(1);
     gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, n)));
+                            reinterpret_cast<void*>(offsetof(Vertex, n)));
     gl::EnableVertexAttribArray(2);
     gl::VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, c)));
+                            reinterpret_cast<void*>(offsetof(Vertex, c)));
     gl::BindVertexArray(0);
 
     gl::GenTextures(1, &shadow_tex);
     gl::BindTexture(GL_TEXTURE_2D, shadow_tex);
     gl::TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size, 0,
-                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+                   GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -451,7 +451,7 @@ Image Renderer::Impl::render(const Scene& scene, const RenderOptions& o) {
   gl::BindVertexArray(vao);
   gl::BindBuffer(GL_ARRAY_BUFFER, vbo);
   gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
-               vertices.data(), GL_STREAM_DRAW);
+                 vertices.data(), GL_STREAM_DRAW);
 
   // Shadow pass: opaque casters into an orthographic depth map along -key.
   Mat4 light_vp = Mat4::Identity();

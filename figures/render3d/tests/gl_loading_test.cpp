@@ -7,15 +7,14 @@
 // Each check needs a process that has drawn nothing yet, whatever ran before it: the test runs
 // itself again in a fresh copy of this program (tests/fresh_process.hpp), which checks and prints
 // what it found in its own /proc/self/maps; the test reads those lines.
-#include <catch2/catch.hpp>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
-
-#include <unistd.h>
 
 #include "dynlab/render3d/render3d.hpp"
 #include "fresh_process.hpp"
@@ -54,7 +53,8 @@ Image tiny_picture(Renderer& renderer) {
 
 }  // namespace
 
-TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendered", "[render3d][loading]") {
+TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendered",
+          "[render3d][loading]") {
   if (test::in_fresh_process()) {
     const std::string at_start = libraries_mapped();
     std::cout << "at start: " << at_start << "\n";
@@ -74,7 +74,8 @@ TEST_CASE("libOSMesa and its libLLVM are mapped only once a Renderer has rendere
   CHECK_THAT(out, Catch::Contains("after a render: libOSMesa yes, libLLVM yes (32x32)\n"));
 }
 
-TEST_CASE("without a loadable libOSMesa a context is a RenderError naming it and dlerror's reason", "[render3d][loading]") {
+TEST_CASE("without a loadable libOSMesa a context is a RenderError naming it and dlerror's reason",
+          "[render3d][loading]") {
   if (test::in_fresh_process()) {
     for (int attempt = 1; attempt <= 2; ++attempt) {  // the failure is kept, not forgotten
       try {
@@ -89,19 +90,23 @@ TEST_CASE("without a loadable libOSMesa a context is a RenderError naming it and
     return;
   }
   // A file by libOSMesa's soname that is no library, first on the loader's search path.
-  const fs::path dir = fs::temp_directory_path() / ("dynlab-no-osmesa-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("dynlab-no-osmesa-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path fake = dir / DYNLAB_OSMESA_SONAME;
   std::ofstream(fake) << "not a library\n";
   int status = -1;
-  const std::string out = test::run_in_fresh_process("LD_LIBRARY_PATH=" + test::shell_quoted(dir.string()), &status);
+  const std::string out =
+      test::run_in_fresh_process("LD_LIBRARY_PATH=" + test::shell_quoted(dir.string()), &status);
   fs::remove_all(dir);
   INFO(out);
   REQUIRE(status == 0);
-  const std::string sentence = std::string("RenderError: render3d: cannot load libOSMesa (Mesa's offscreen OpenGL, "
-                                           "which the 3D pictures are drawn with) by its soname ") +
-                               DYNLAB_OSMESA_SONAME + ": " + fake.string() + ": ";  // then dlerror's reason
+  const std::string sentence =
+      std::string(
+          "RenderError: render3d: cannot load libOSMesa (Mesa's offscreen OpenGL, "
+          "which the 3D pictures are drawn with) by its soname ") +
+      DYNLAB_OSMESA_SONAME + ": " + fake.string() + ": ";  // then dlerror's reason
   CHECK_THAT(out, Catch::Contains("attempt 1: " + sentence));
   CHECK_THAT(out, Catch::Contains("attempt 2: " + sentence));
   CHECK_THAT(out, Catch::Contains("then: libOSMesa no, libLLVM no\n"));
