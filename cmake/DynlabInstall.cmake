@@ -63,8 +63,9 @@ if(TARGET dynlab_ethics)
 endif()
 
 # The .deb for lab machines: `cpack -G DEB` in a tree configured with -DCMAKE_INSTALL_PREFIX=/usr
-# (scripts/check-deb builds and inspects one). Run-time dependencies come from dpkg-shlibdeps; the
-# development packages a find_package(dynlab) user needs are recommended.
+# (scripts/check-deb builds and inspects one). Run-time dependencies come from dpkg-shlibdeps, and
+# libOSMesa's package, which it cannot see, from below; the development packages a
+# find_package(dynlab) user needs are recommended.
 set(CPACK_PACKAGE_NAME dynlab)
 set(CPACK_PACKAGE_VENDOR "dynlab")
 set(CPACK_PACKAGE_CONTACT "dynlab maintainers <dynlab@localhost>")
@@ -77,6 +78,43 @@ set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# render3d dlopens libOSMesa (figures/render3d/src/gl.hpp), which dpkg-shlibdeps cannot see in the
+# binaries: the package that holds the library by its soname is named here, with the version bound
+# of that package's own shlibs file (what dpkg-shlibdeps would have written), else bare.
+if(TARGET dynlab_render3d)
+  set(osmesa_depends "")
+  find_program(DYNLAB_DPKG_QUERY dpkg-query)
+  if(DYNLAB_DPKG_QUERY AND DYNLAB_OSMESA_RUNTIME)
+    get_filename_component(osmesa_real ${DYNLAB_OSMESA_RUNTIME} REALPATH)
+    foreach(path ${DYNLAB_OSMESA_RUNTIME} ${osmesa_real})
+      execute_process(COMMAND ${DYNLAB_DPKG_QUERY} -S ${path} OUTPUT_VARIABLE owner RESULT_VARIABLE owner_rc ERROR_QUIET)
+      if(owner_rc EQUAL 0 AND owner MATCHES "^([^:, ]+)")  # "libosmesa6:amd64: /usr/lib/.../libOSMesa.so.8"
+        set(osmesa_depends ${CMAKE_MATCH_1})
+        break()
+      endif()
+    endforeach()
+  endif()
+  if(osmesa_depends AND DYNLAB_OSMESA_SONAME MATCHES "^(.+)[.]so[.](.+)$")
+    set(shlibs_key "${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ")  # shlibs lines: "libOSMesa 8 libosmesa6 (>= 10.2~)"
+    execute_process(COMMAND ${DYNLAB_DPKG_QUERY} --control-show ${osmesa_depends} shlibs
+                    OUTPUT_VARIABLE shlibs RESULT_VARIABLE shlibs_rc ERROR_QUIET)
+    string(REPLACE "\n" ";" shlibs "${shlibs}")
+    foreach(line ${shlibs})
+      string(FIND "${line}" "${shlibs_key}" at)
+      if(shlibs_rc EQUAL 0 AND at EQUAL 0)
+        string(LENGTH "${shlibs_key}" key_length)
+        string(SUBSTRING "${line}" ${key_length} -1 osmesa_depends)
+        break()
+      endif()
+    endforeach()
+  endif()
+  if(osmesa_depends)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "${osmesa_depends}")  # dpkg-shlibdeps' findings are added to it
+  else()
+    message(WARNING "the .deb will not depend on ${DYNLAB_OSMESA_SONAME}, which render3d dlopens: dpkg-query "
+            "knows no package holding ${DYNLAB_OSMESA_RUNTIME}")
+  endif()
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libpugixml-dev, libfmt-dev, nlohmann-json3-dev")
 set(CPACK_GENERATOR DEB)
 include(CPack)
