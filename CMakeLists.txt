@@ -117,6 +117,8 @@ if(DYNLAB_TESTS)
     add_test(NAME "pages in a browser" COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-pages-in-browser
                                                ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
     set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
+    set_tests_properties("fuzz inputs" "writers refuse what is not theirs" "pages in a browser"
+                         PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}")
   endif()
 endif()
 

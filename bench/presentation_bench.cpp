@@ -416,7 +416,6 @@ void slowest_model_case(benchmark::State& state) {
 BENCHMARK(slowest_model_case)->Name("grade/slowest-model-case")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 void render_puma(benchmark::State& state) {
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   const dynlab::Model puma(dynlab::load_robot("puma560").robot);
   dynlab::render3d::Scene scene;
   scene.add_robot(puma, *puma.robot().configuration("qn"));
@@ -435,7 +434,6 @@ BENCHMARK(render_puma)->Name("render/puma-1024x768")->Unit(benchmark::kMilliseco
 /// at 12 fps leaves the animation at >= 9.6 fps); reported as the frame rate that ratio gives at
 /// the still's measured rate.
 void motion_frame(benchmark::State& state) {
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   dynlab::figures::Context ctx;
   const dynlab::figures::MotionClip clip = dynlab::figures::motion_clip(ctx, "jtraj-motion");
   const dynlab::render3d::RenderOptions view = dynlab::figures::motion_view(ctx, clip);

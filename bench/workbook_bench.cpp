@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 namespace wb = dynlab::workbook;
 
 void both_editions(benchmark::State& state) {
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   const fs::path dir = fs::temp_directory_path() / ("dynlab-bench-workbook-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   int pages_student = 0, pages_instructor = 0, figures = 0;

@@ -24,7 +24,7 @@ function(dynlab_test_fixture target)
   string(REGEX REPLACE "([],[])" "\\\\\\1" spec "${ARG_SETUP}")
   add_test(NAME "${target}:${ARG_SETUP}" COMMAND ${target} "${spec}" --warn NoTests)
   set_tests_properties("${target}:${ARG_SETUP}" PROPERTIES FIXTURES_SETUP ${ARG_FIXTURE} TIMEOUT 300
-                       ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;DYNLAB_TEST_FIXTURES=${folder}")
+                       ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE};DYNLAB_TEST_FIXTURES=${folder}")
   set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}-fixture-${ARG_FIXTURE}.cmake)
   file(GENERATE OUTPUT ${script} CONTENT
 "# The tests of ${target} tagged [${ARG_FIXTURE}] require the fixture ${ARG_FIXTURE}

@@ -6,6 +6,11 @@
 if(DYNLAB_TESTS)
   include(Catch)
 endif()
+# Mesa's shader cache: off for users (render3d's settle_shader_cache leaves no trace in ~/.cache),
+# but the suite's rendering processes share one folder in the build tree, so that the shaders one
+# test process compiled are taken by every later one (about 0.4 s of CPU each) instead of compiled
+# again. Every test gets MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}.
+set(DYNLAB_TEST_SHADER_CACHE ${CMAKE_BINARY_DIR}/tests/mesa-shader-cache)
 
 
 function(dynlab_add_tests name)
@@ -27,6 +32,6 @@ function(dynlab_add_tests name)
   # --warn NoTests: a ctest test whose name Catch2 matches no test case (a name with ";", which
   # CMake splits) fails, instead of passing with "No tests ran".
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
-                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" TIMEOUT ${ARG_TIMEOUT}
+                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}" TIMEOUT ${ARG_TIMEOUT}
                                   ${ARG_PROPERTIES})
 endfunction()

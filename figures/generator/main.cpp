@@ -88,7 +88,6 @@ int main(int argc, char** argv) {
     // read-only file among them refuses the run, rather than half of it being written.
     for (const std::string& name : names)
       check_writable_target((std::filesystem::path(out) / (name + "." + figures::extension(fmt))).string());
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     figures::Context ctx;
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < names.size(); ++i) {

@@ -81,9 +81,7 @@ struct Figures::Impl {
   std::vector<std::string> problems;  ///< of the figures drawn since take_layout_problems
 };
 
-Figures::Figures() : impl_(std::make_unique<Impl>()) {
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-}
+Figures::Figures() : impl_(std::make_unique<Impl>()) {}
 
 Figures::~Figures() = default;
 

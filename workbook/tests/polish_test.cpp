@@ -43,7 +43,7 @@ struct Rendered {
                                        std::to_string(std::hash<std::string>{}(options) % 100000));
     fs::create_directories(dir);
     pdf = dir / "workbook.pdf";
-    const int rc = std::system(("MESA_SHADER_CACHE_DISABLE=true " + binary + " " + options + " --quiet --out " +
+    const int rc = std::system((binary + " " + options + " --quiet --out " +
                                 pdf.string() + " 2>/dev/null")
                                    .c_str());
     REQUIRE(rc == 0);

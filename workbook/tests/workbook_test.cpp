@@ -79,7 +79,7 @@ const fs::path& scratch() {
 /// it printed (summary.json) and each edition's text (pdftotext -layout, workbook-*.txt).
 void render_editions(const fs::path& dir) {
   int rc = -1;
-  const std::string out = shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --both " + dir.string(), &rc);
+  const std::string out = shell_output(binary + " --json --both " + dir.string(), &rc);
   REQUIRE(rc == 0);
   REQUIRE_NOTHROW(nlohmann::json::parse(out));  // stdout is the JSON object alone
   dynlab::test::write_file_atomically(dir / "summary.json", out);
@@ -903,7 +903,7 @@ struct Class {
   }
   static void render_roster_edition(const fs::path& out) {
     int rc = -1;
-    const std::string json = shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --json --edition instructor --roster " +
+    const std::string json = shell_output(binary + " --json --edition instructor --roster " +
                                      (out / "roster.csv").string() + " --course-secret " + (out / "secret").string() +
                                      " --out " + (out / "edition.pdf").string(),
                                  &rc);
@@ -913,7 +913,7 @@ struct Class {
     int rc = -1, cases_rc = -1;
     const std::string secret = " --course-secret " + (out / "secret").string();
     // Both editions in one run: they share its figures (workbook::Figures), drawn once.
-    shell_output("MESA_SHADER_CACHE_DISABLE=true " + binary + " --quiet --both " + out.string() +
+    shell_output(binary + " --quiet --both " + out.string() +
                      " --student s1234567" + secret,
                  &rc);
     if (rc == 0) fs::rename(out / "workbook-instructor.pdf", out / "edition.pdf");

@@ -29,10 +29,7 @@ using dynlab::test::shell_output;
 namespace {
 
 figures::Context& export_context() {
-  static figures::Context* ctx = [] {
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return new figures::Context(0.3);
-  }();
+  static figures::Context* ctx = new figures::Context(0.3);
   return *ctx;
 }
 

@@ -23,10 +23,7 @@ using namespace dynlab;
 namespace {
 
 figures::Context& context() {
-  static figures::Context* ctx = [] {
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return new figures::Context(0.3);  // small 3D renders: the test stays fast
-  }();
+  static figures::Context* ctx = new figures::Context(0.3);  // small 3D renders: the test stays fast
   return *ctx;
 }
 
@@ -194,4 +191,33 @@ TEST_CASE("figures --list --json names every figure of the registry, in order") 
   // --json belongs to --list: alone it is a usage error (exit 2), and --list alone stays text.
   CHECK(WEXITSTATUS(std::system((exe.string() + " --json >/dev/null 2>&1").c_str())) == 2);
   CHECK(WEXITSTATUS(std::system((exe.string() + " --list | grep -q '^{' ").c_str())) == 1);
+}
+
+TEST_CASE("a 3D figure leaves no shader cache in the user's cache folder, and fills the one it is given") {
+  // render3d switches Mesa's shader cache off unless the environment names it: a lecturer's
+  // cache folder stays clean, and the suite's MESA_SHADER_CACHE_DIR is really used. Mesa puts its
+  // cache under $XDG_CACHE_HOME when set (else the passwd entry's home, not $HOME).
+  const fs::path exe = fs::path(DYNLAB_BINARY_DIR) / "bin" / "figures";
+  REQUIRE(fs::exists(exe));
+  const fs::path root = out_dir() / "shader-cache";
+  fs::remove_all(root);
+  fs::create_directories(root / "user-cache");
+  const std::string figure = " --only box-inertia --format png >/dev/null 2>&1";
+  const std::string clean = "env -u MESA_SHADER_CACHE_DIR -u MESA_SHADER_CACHE_DISABLE XDG_CACHE_HOME=" +
+                            (root / "user-cache").string() + " ";
+  CHECK(std::system((clean + exe.string() + " --out " + (root / "a").string() + figure).c_str()) == 0);
+  CHECK(fs::exists(root / "a" / "box-inertia.png"));
+  CHECK(fs::is_empty(root / "user-cache"));
+  // What the check above guards against: Mesa left to itself writes there.
+  CHECK(std::system(("env -u MESA_SHADER_CACHE_DIR MESA_SHADER_CACHE_DISABLE=false XDG_CACHE_HOME=" +
+                     (root / "user-cache").string() + " " + exe.string() + " --out " + (root / "b").string() + figure)
+                        .c_str()) == 0);
+  CHECK_FALSE(fs::is_empty(root / "user-cache"));
+  const fs::path cache = root / "suite-cache";
+  CHECK(std::system((clean + "MESA_SHADER_CACHE_DIR=" + cache.string() + " " + exe.string() + " --out " +
+                     (root / "c").string() + figure).c_str()) == 0);
+  std::size_t files = 0;
+  if (fs::exists(cache))
+    for (const auto& e : fs::recursive_directory_iterator(cache)) files += e.is_regular_file();
+  CHECK(files > 0);
 }

@@ -18,10 +18,7 @@ using namespace dynlab;
 namespace {
 
 figures::Context& layout_context() {
-  static figures::Context* ctx = [] {
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return new figures::Context(0.3);  // small renders: the layout scales with the page
-  }();
+  static figures::Context* ctx = new figures::Context(0.3);  // small renders: the layout scales with the page
   return *ctx;
 }
 

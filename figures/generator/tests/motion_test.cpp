@@ -29,10 +29,7 @@ using namespace dynlab;
 namespace {
 
 figures::Context& context() {
-  static figures::Context* ctx = [] {
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return new figures::Context(0.2);
-  }();
+  static figures::Context* ctx = new figures::Context(0.2);
   return *ctx;
 }
 

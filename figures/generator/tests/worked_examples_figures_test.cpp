@@ -53,7 +53,6 @@ std::string num(double value, const char* format) {
 }
 
 figures::Context& fresh_context() {
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   static figures::Context* ctx = nullptr;
   delete ctx;
   ctx = new figures::Context(0.3);

@@ -4,6 +4,7 @@
 
 #include "dynlab/render3d/renderer.hpp"
 #include "gl.hpp"
+#include "shader_cache.hpp"
 
 namespace dynlab::render3d {
 namespace {
@@ -11,6 +12,7 @@ constexpr int buffer_side = 16;
 }
 
 OffscreenContext::OffscreenContext() {
+  settle_shader_cache();
   const int attributes[] = {OSMESA_FORMAT,         OSMESA_RGBA,         OSMESA_DEPTH_BITS,   24,
                             OSMESA_STENCIL_BITS,   0,                   OSMESA_ACCUM_BITS,   0,
                             OSMESA_PROFILE,        OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,

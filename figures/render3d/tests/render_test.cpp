@@ -34,10 +34,7 @@ using namespace dynlab::render3d;
 namespace {
 
 Renderer& shared_renderer() {
-  static Renderer* renderer = [] {
-    ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return new Renderer();
-  }();
+  static Renderer* renderer = new Renderer();
   return *renderer;
 }
 

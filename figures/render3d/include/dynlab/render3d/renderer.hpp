@@ -12,8 +12,9 @@
 //   Image image = renderer.render(scene, RenderOptions{});
 //   image.write_png("/tmp/puma_qn.png");
 //
-// Mesa keeps a shader cache under ~/.cache: tools and tests that must leave no trace set
-// MESA_SHADER_CACHE_DISABLE=true (setenv) before the first Renderer is made.
+// Mesa would keep a shader cache under ~/.cache: the first context switches it off unless the
+// environment decides (MESA_SHADER_CACHE_DISABLE, or a folder in MESA_SHADER_CACHE_DIR, as the
+// test suite gives), so that no tool leaves a trace there.
 //
 // Cost (2 shared cores, llvmpipe): the first frame compiles the shaders (a few hundred ms); each
 // later 1024x768 4x MSAA frame of an arm takes well under a second (see tests/render_test.cpp).
