@@ -29,7 +29,10 @@ if(CCACHE_PROGRAM)
   # CCACHE_INODECACHE: a precompiled header is about 100 MB, and ccache hashed all of it again for
   # every compile that includes it, 0.5 s of each cache hit that otherwise takes 0.1 s (issue 20);
   # the inode cache keeps a file's hash while its inode, size and times stay, and changes no key.
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+  # The variables travel through coreutils' env, not `cmake -E env`: cmake starts in 30-40 ms,
+  # env in 1, and the Gradescope image's build alone makes 170 compiler calls (issue 20).
+  find_program(DYNLAB_ENV_PROGRAM env REQUIRED)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DYNLAB_ENV_PROGRAM}
       "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
       "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" "CCACHE_INODECACHE=true" ${CCACHE_PROGRAM})
 endif()
