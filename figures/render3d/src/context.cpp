@@ -5,6 +5,7 @@
 
 #include "dynlab/render3d/renderer.hpp"
 #include "gl.hpp"
+#include "shader_cache.hpp"
 
 namespace dynlab::render3d {
 namespace {
@@ -12,6 +13,7 @@ constexpr int buffer_side = 16;
 }
 
 OffscreenContext::OffscreenContext() {
+  settle_shader_cache();  // before Mesa is loaded and reads its environment
   load_gl();  // throws RenderError when libOSMesa cannot be loaded
   const int attributes[] = {OSMESA_FORMAT,         OSMESA_RGBA,         OSMESA_DEPTH_BITS,   24,
                             OSMESA_STENCIL_BITS,   0,                   OSMESA_ACCUM_BITS,   0,
