@@ -2,9 +2,15 @@
 // file:line:column errors, and a submission that calls lib's own version of the function its
 // assignment asks for (with_payload for payload(), jtraj for jtraj_seconds()) is refused before
 // it runs, naming the call; the model answers, which do not, are built as before.
+#include <stdio.h>
+
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,4 +92,76 @@ TEST_CASE("a submission that calls lib's with_payload or jtraj for its own paylo
   INFO(allowed.message);
   CHECK(allowed.ok);
   fs::remove_all(scratch);
+}
+
+namespace {
+
+/// A command's standard output (the test's own tools on the build's own archives).
+std::string output_of(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  char buffer[1 << 16];
+  for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, got);
+  REQUIRE(::pclose(pipe) == 0);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("lib's archives' defined symbols read by readelf are exactly nm's T W D B R V", "[autograder][forbidden]") {
+  // The symbol check once ran nm --defined-only --extern-only on lib's dynamics archive in every
+  // grading process; readelf gives the same set for a tenth of the time. Compared on every archive
+  // of lib a harness links with, each holding functions, weak inline ones and data.
+  std::vector<std::string> archives;
+  for (const std::string& l : toolchain().link_libraries)
+    if (l.size() > 2 && l.compare(l.size() - 2, 2, ".a") == 0 && fs::path(l).filename().string().rfind("libdynlab_", 0) == 0)
+      archives.push_back(l);
+  REQUIRE(std::find(archives.begin(), archives.end(), toolchain().dynamics_library) != archives.end());
+  std::size_t weak = 0;
+  for (const std::string& archive : archives) {
+    INFO(archive);
+    std::set<std::string> by_nm;
+    std::istringstream nm(output_of("nm --defined-only --extern-only --format=posix '" + archive + "'"));
+    for (std::string line; std::getline(nm, line);) {
+      std::istringstream fields(line);
+      std::string name, type;
+      fields >> name >> type;
+      if (type == "T" || type == "W" || type == "D" || type == "B" || type == "R" || type == "V") by_nm.insert(name);
+      weak += type == "W" || type == "V";
+    }
+    const std::set<std::string> by_readelf = archive_defined_symbols(output_of("readelf -SsW '" + archive + "'"));
+    std::vector<std::string> only_nm, only_readelf;
+    std::set_difference(by_nm.begin(), by_nm.end(), by_readelf.begin(), by_readelf.end(), std::back_inserter(only_nm));
+    std::set_difference(by_readelf.begin(), by_readelf.end(), by_nm.begin(), by_nm.end(), std::back_inserter(only_readelf));
+    for (const std::string& s : only_nm) UNSCOPED_INFO("nm only: " << s);
+    for (const std::string& s : only_readelf) UNSCOPED_INFO("readelf only: " << s);
+    CHECK(only_nm.empty());
+    CHECK(only_readelf.empty());
+    CHECK(by_nm.size() > 0);
+  }
+  CHECK(weak > 0);  // the weak symbols' rule was tried on real ones
+  // What nm leaves out even when defined and global: an ifunc (nm's i), a GNU unique object (u), a
+  // symbol in a section outside the program's image (no A flag), an absolute and a common one.
+  const std::string text =
+      "File: x.a(y.o)\n"
+      "  [Nr] Name Type Address Off Size ES Flg Lk Inf Al\n"
+      "  [ 0]                   NULL            0000000000000000 000000 000000 00      0   0  0\n"
+      "  [ 1] .text             PROGBITS        0000000000000000 000040 000010 00  AX  0   0 16\n"
+      "  [ 2] .note.x           NOTE            0000000000000000 000050 000010 00      0   0  4\n"
+      "  [ 3] .bss              NOBITS          0000000000000000 000060 000008 00  WA  0   0  8\n"
+      "     1: 0000000000000000    16 FUNC    GLOBAL DEFAULT    1 kept_function\n"
+      "     2: 0000000000000000    16 FUNC    WEAK   DEFAULT    1 kept_weak\n"
+      "     3: 0000000000000000     8 OBJECT  GLOBAL DEFAULT    3 kept_bss\n"
+      "     4: 0000000000000000    16 IFUNC   GLOBAL DEFAULT    1 an_ifunc\n"
+      "     5: 0000000000000000     8 OBJECT  UNIQUE DEFAULT    3 a_unique\n"
+      "     6: 0000000000000000     4 OBJECT  GLOBAL DEFAULT    2 in_a_note\n"
+      "     7: 0000000000000000     0 NOTYPE  GLOBAL DEFAULT  ABS an_absolute\n"
+      "     8: 0000000000000008     8 OBJECT  GLOBAL DEFAULT  COM a_common\n"
+      "     9: 0000000000000000     0 NOTYPE  GLOBAL DEFAULT  UND undefined\n"
+      "    10: 0000000000000000     0 FUNC    LOCAL  DEFAULT    1 a_local\n"
+      "File: x.a(z.o)\n"
+      "  [ 1] .text             PROGBITS        0000000000000000 000040 000010 00      0   0 16\n"
+      "     1: 0000000000000000    16 FUNC    GLOBAL DEFAULT    1 not_loaded_in_z\n";
+  CHECK(archive_defined_symbols(text) == std::set<std::string>{"kept_bss", "kept_function", "kept_weak"});
 }

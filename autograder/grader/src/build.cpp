@@ -15,6 +15,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "dynlab/grader/build_cache.hpp"
 #include "dynlab/grader/sandbox.hpp"
@@ -121,7 +122,7 @@ Limits tool_limits() {
   return limits;
 }
 
-/// Runs a build tool on files the grader made (nm on an object), output captured.
+/// Runs a build tool on files the grader made (readelf on an object), output captured.
 RunResult run_tool(const std::vector<std::string>& argv, const std::string& dir) {
   return run_sandboxed(argv, "", dir, tool_limits());
 }
@@ -251,23 +252,74 @@ std::string which(const std::string& tool) {
   return tool;
 }
 
+/// A flags column of readelf -SW's section headers, told from the entry size before it: entry
+/// sizes are lowercase hex digits, flags never are (W A X M S I L O G T C E D x o l p y).
+bool is_section_flags(const std::string& token) {
+  return !token.empty() && !std::all_of(token.begin(), token.end(), [](char c) {
+    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+  });
+}
+
+}  // namespace
+
+std::set<std::string> archive_defined_symbols(const std::string& readelf_text) {
+  std::set<std::string> symbols;
+  std::map<std::string, bool> allocated;  // the current member's sections by index: SHF_ALLOC?
+  std::istringstream in(readelf_text);
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("File: ", 0) == 0) {  // the next member of the archive
+      allocated.clear();
+      continue;
+    }
+    const std::size_t open = line.find_first_not_of(' ');
+    if (open != std::string::npos && line[open] == '[') {  // "[Nr] Name Type Address Off Size ES Flg Lk Inf Al"
+      const std::size_t close = line.find(']', open);
+      if (close == std::string::npos) continue;
+      std::string number = line.substr(open + 1, close - open - 1);
+      number.erase(0, number.find_first_not_of(' '));
+      if (!digits(number)) continue;
+      std::istringstream fields(line.substr(close + 1));
+      std::vector<std::string> t;
+      for (std::string f; fields >> f;) t.push_back(f);
+      // From the right: Al, Inf, Lk, then the flags when there are any (the name may be empty).
+      const bool alloc = t.size() >= 4 && is_section_flags(t[t.size() - 4]) && t[t.size() - 4].find('A') != std::string::npos;
+      allocated[number] = alloc;
+      continue;
+    }
+    std::istringstream fields(line);
+    std::string num, value, size, type, bind, vis, ndx, name;
+    fields >> num >> value >> size >> type >> bind >> vis >> ndx >> name;
+    if (num.size() < 2 || num.back() != ':' || !digits(num.substr(0, num.size() - 1)) || name.empty()) continue;
+    // nm --defined-only --extern-only's T W D B R V: global or weak, in a section of the program's
+    // image (not undefined, absolute, common or debugging), and not an ifunc (nm's i).
+    if (bind != "GLOBAL" && bind != "WEAK") continue;
+    if (type == "IFUNC" || !digits(ndx)) continue;
+    const auto section = allocated.find(ndx);
+    if (section != allocated.end() && section->second) symbols.insert(name);
+  }
+  return symbols;
+}
+
+namespace {
+
+/// The symbols an archive of lib defines (archive_defined_symbols), read by readelf once per
+/// process: readelf needs a tenth of nm's time, which loads binutils' plugins (LLVM's among them)
+/// on every start. Never a cut or failed list: that would let lib's dynamics through unseen.
 std::set<std::string> defined_symbols(const std::string& archive) {
   static std::map<std::string, std::set<std::string>> cache;
   static std::mutex cache_mutex;  // grading students on threads shares this cache
   const std::lock_guard<std::mutex> lock(cache_mutex);
   auto it = cache.find(archive);
   if (it != cache.end()) return it->second;
-  std::set<std::string> symbols;
-  const std::string dir = fs::temp_directory_path().string();
-  const RunResult r = run_tool({which("nm"), "--defined-only", "--extern-only", "--format=posix", archive}, dir);
-  std::istringstream in(r.output);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);
-    std::string name, type;
-    fields >> name >> type;
-    if (type == "T" || type == "W" || type == "D" || type == "B" || type == "R" || type == "V") symbols.insert(name);
-  }
-  return cache[archive] = symbols;
+  Limits limits = tool_limits();
+  limits.output_bytes = std::size_t(64) << 20;  // lib's own archive, all its members' tables
+  const RunResult r = run_sandboxed({which("readelf"), "-SsW", archive}, "", fs::temp_directory_path().string(), limits);
+  if (r.exit_code != 0 || r.output_truncated)
+    throw std::runtime_error("the grader cannot read the symbols of " + archive + " (readelf)");
+  return cache[archive] = archive_defined_symbols(r.output);
 }
 
 }  // namespace
@@ -319,7 +371,12 @@ std::vector<std::string> forbidden_undefined(const RunResult& elf, const std::ve
       {"renameat", "moves files"}, {"renameat2", "moves files"}, {"socketpair", "opens network connections"},
       {"_Fork", "starts processes"}};
   if (elf.exit_code != 0 || elf.output_truncated) return {"the object file has more symbols than the grader inspects"};  // never a cut list
-  const std::set<std::string> dynamics = defined_symbols(toolchain().dynamics_library);
+  std::set<std::string> dynamics;
+  try {
+    dynamics = defined_symbols(toolchain().dynamics_library);
+  } catch (const std::exception& e) {
+    return {e.what()};  // refused, never passed unchecked
+  }
   std::vector<std::string> raw, pretty;  // pretty: demangled here, not by a second tool run
   for (const ElfSymbol& sym : elf_symbols(elf.output)) {
     if (sym.ndx != "UND" || sym.name.empty() || (sym.bind != "GLOBAL" && sym.bind != "WEAK")) continue;
@@ -368,7 +425,13 @@ std::vector<std::string> forbidden_symbols(const std::string& object_file,
   return forbidden_undefined(read_elf(object_file), assignment_calls);
 }
 
-void read_symbol_checks() { defined_symbols(toolchain().dynamics_library); }
+void read_symbol_checks() {
+  try {
+    defined_symbols(toolchain().dynamics_library);
+  } catch (const std::exception&) {
+    // not kept: each grading tries again, and refuses the build with the reason if it fails too
+  }
+}
 
 std::string own_assembly(const std::string& assembly_file) {
   // gcc brackets every asm statement with #APP / #NO_APP; an empty one (Eigen's optimisation

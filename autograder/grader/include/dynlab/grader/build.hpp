@@ -4,6 +4,7 @@
 // then linked with the prebuilt harness. Compiler errors come back trimmed, with file:line.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct BuildResult {
   std::string binary;       ///< the harness executable when ok
   double seconds = 0;
   /// Of seconds (wall, each tool a sandboxed process): the compiler and assembler, the checks of
-  /// the objects (nm, readelf, the assembly scan), the link.
+  /// the objects (readelf, the assembly scan), the link.
   double compile_seconds = 0, check_seconds = 0, link_seconds = 0;
   /// Taken from the build cache (build_cache.hpp): built before from the very same files.
   bool from_cache = false;
@@ -72,8 +73,13 @@ std::vector<std::string> compile_dependencies(const std::string& deps_file);
 std::vector<std::string> forbidden_symbols(const std::string& object_file,
                                            const std::vector<ForbiddenCall>& assignment_calls = {});
 
-/// Reads what the symbol checks compare against (lib's dynamics archive, by nm) into this
-/// process: a batch calls it before it forks, so that no grading process runs nm on it again.
+/// The symbols an archive defines as nm --defined-only --extern-only lists them with the types
+/// T W D B R V (global or weak, in a section of the program's image, not an ifunc), from readelf
+/// -SsW's output for the archive (each member's section headers and symbol table).
+std::set<std::string> archive_defined_symbols(const std::string& readelf_text);
+
+/// Reads what the symbol checks compare against (lib's dynamics archive, by readelf) into this
+/// process: a batch calls it before it forks, so that no grading process runs readelf on it again.
 void read_symbol_checks();
 
 /// The submission's own assembly in gcc's output for it (asm statements, file-reading or
