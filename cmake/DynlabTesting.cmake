@@ -24,7 +24,21 @@ function(dynlab_add_tests name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              DYNLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense> <string> <vector>)
+  # One precompiled header for every test binary: the first one registered makes it, the others
+  # reuse it (each made its own: about 5.5 s of CPU and 110 MB apiece on a clean build, 20 of them
+  # with lib's). Their flags agree (-O1, -fPIE, the same definitions); a header gcc could not use
+  # would be a -Winvalid-pch warning, an error under the ci preset. -pthread on every test binary:
+  # the ones that link glib or cairo get it from pkg-config, and the _REENTRANT it defines must be
+  # the same for all of them.
+  target_compile_options(${name} PRIVATE -pthread)
+  target_link_options(${name} PRIVATE -pthread)
+  get_property(donor GLOBAL PROPERTY DYNLAB_TEST_PCH_DONOR)
+  if(donor)
+    target_precompile_headers(${name} REUSE_FROM ${donor})
+  else()
+    target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense> <string> <vector>)
+    set_property(GLOBAL PROPERTY DYNLAB_TEST_PCH_DONOR ${name})
+  endif()
   # Tests need correct code, not fast code: -O1 compiles the Catch2- and Eigen-heavy test files
   # markedly faster than Release's -O3 (the code under test is lib's, built as configured).
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)

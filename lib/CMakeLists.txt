@@ -81,8 +81,10 @@ if(NOT DYNLAB_ROOMS STREQUAL "lib")
   target_link_libraries(dynlab_examples PUBLIC dynlab_dynamics PRIVATE OpenSSL::Crypto fmt::fmt dynlab_warnings)
 endif()
 
-foreach(layer model kinematics dynamics)
-  target_precompile_headers(dynlab_${layer} PRIVATE <Eigen/Dense> <string> <vector>)
+# One precompiled header for lib's three layers (the same flags): model makes it, the others reuse it.
+target_precompile_headers(dynlab_model PRIVATE <Eigen/Dense> <string> <vector>)
+foreach(layer kinematics dynamics)
+  target_precompile_headers(dynlab_${layer} REUSE_FROM dynlab_model)
 endforeach()
 
 # dynlab::dynlab, the umbrella of the existing users (and of installed ones): all four layers.
