@@ -26,7 +26,8 @@ function(dynlab_add_tests name)
                                              DYNLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # One precompiled header for every test binary: the first one registered makes it, the others
   # reuse it (each made its own: about 5.5 s of CPU and 110 MB apiece on a clean build, 20 of them
-  # with lib's). Their flags agree (-O1, -fPIE, the same definitions); a header gcc could not use
+  # with lib's). Their flags agree (-O1, -fPIE; definitions such as FMT_SHARED differ only where
+  # the precompiled headers never read them); a header gcc could not use
   # would be a -Winvalid-pch warning, an error under the ci preset. -pthread on every test binary:
   # the ones that link glib or cairo get it from pkg-config, and the _REENTRANT it defines must be
   # the same for all of them.
