@@ -2,6 +2,7 @@
 
 #include "dynlab/grader/confinement.hpp"
 #include "dynlab/util/number_format.hpp"
+#include "spawn.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -11,6 +12,7 @@
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -52,9 +54,12 @@ const Ids& nobody_ids() {
   return ids;
 }
 
-/// setgroups/setgid/setuid to nobody (in a forked child: no lookups, system calls only).
+/// setgroups/setgid/setuid to nobody, in a child: no lookups, and the raw system calls, which
+/// change this process alone (glibc's wrappers would also signal the grader's threads from a
+/// child that shares its memory, see spawn.hpp).
 bool become_nobody(const Ids& ids) {
-  return ::setgroups(0, nullptr) == 0 && ::setgid(ids.gid) == 0 && ::setuid(ids.uid) == 0;
+  return ::syscall(SYS_setgroups, 0, nullptr) == 0 && ::syscall(SYS_setgid, ids.gid) == 0 &&
+         ::syscall(SYS_setuid, ids.uid) == 0;
 }
 
 // bubblewrap's inner process can outlive its monitor (our child) as a zombie. Left to the
@@ -70,6 +75,16 @@ pid_t fork_registered() {
   std::call_once(subreaper, [] { ::prctl(PR_SET_CHILD_SUBREAPER, 1); });
   const std::lock_guard<std::mutex> lock(children_mutex);
   const pid_t pid = ::fork();
+  if (pid > 0) in_flight.insert(pid);
+  return pid;
+}
+
+/// spawn_sharing_memory(body, arg) with the child registered as fork_registered's is.
+pid_t spawn_registered(int (*body)(void*), void* arg) {
+  static std::once_flag subreaper;
+  std::call_once(subreaper, [] { ::prctl(PR_SET_CHILD_SUBREAPER, 1); });
+  const std::lock_guard<std::mutex> lock(children_mutex);
+  const pid_t pid = spawn_sharing_memory(body, arg);
   if (pid > 0) in_flight.insert(pid);
   return pid;
 }
@@ -168,33 +183,49 @@ std::vector<std::string> landlock_readable(const Limits& limits) {
   return paths;
 }
 
-[[noreturn]] void child(const std::vector<std::string>& argv, const std::vector<std::string>& envp, int in_fd,
-                        int out_fd, int channel_fd, const std::string& dir, const Limits& limits, const Ids& ids,
-                        const std::vector<std::string>* landlock, int landlock_version) {
+/// Everything a sandbox's first process needs, made before it starts: it shares the grader's
+/// memory until execve (spawn.hpp), so it allocates nothing and reads only this.
+struct ChildPlan {
+  std::vector<char*> argv, envp;  // null-terminated, pointing into the run's own strings
+  int in_fd, out_fd, channel_fd;
+  const std::string* dir;
+  const Limits* limits;
+  Ids ids;
+  const std::vector<std::string>* landlock;
+  int landlock_version;
+};
+
+/// The sandbox's first process: its descriptors, folder, limits, user and wall, then execve.
+int child(void* p) {
+  const ChildPlan& c = *static_cast<const ChildPlan*>(p);
+  const Limits& limits = *c.limits;
   ::setsid();
-  ::dup2(in_fd, 0);
-  ::dup2(out_fd, 1);
-  ::dup2(out_fd, 2);
-  ::dup2(channel_fd, 3);
-  for (int fd = 4; fd < 1024; ++fd) ::close(fd);
-  if (::chdir(dir.c_str()) != 0) _exit(126);
+  ::dup2(c.in_fd, 0);
+  ::dup2(c.out_fd, 1);
+  ::dup2(c.out_fd, 2);
+  ::dup2(c.channel_fd, 3);
+  if (::syscall(SYS_close_range, 4U, ~0U, 0U) != 0)
+    for (int fd = 4; fd < 1024; ++fd) ::close(fd);
+  if (::chdir(c.dir->c_str()) != 0) return 126;
   // SIGXCPU at the soft limit (reported as such), SIGKILL one second later if it is ignored.
   set_limit(RLIMIT_CPU, static_cast<rlim_t>(limits.cpu_seconds + 0.999), 1);
   set_limit(RLIMIT_AS, limits.memory_bytes);
   set_limit(RLIMIT_FSIZE, limits.file_bytes);
   set_limit(RLIMIT_CORE, 0);
-  if (limits.drop_privileges && ::geteuid() == 0 && !become_nobody(ids)) _exit(126);
+  if (limits.drop_privileges && ::geteuid() == 0 && !become_nobody(c.ids)) return 126;
   set_limit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
   // Without bubblewrap: the Landlock wall, or nothing (the grader then refuses what it cannot hide).
-  if (landlock && !landlock_confine(*landlock, dir, landlock_version)) _exit(125);
-  // No lookups after the fork (see nobody_ids); glibc's malloc stays usable in a forked child.
-  std::vector<char*> args, env;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  for (const std::string& e : envp) env.push_back(const_cast<char*>(e.c_str()));
-  env.push_back(nullptr);
-  ::execve(args[0], args.data(), env.data());
-  _exit(127);
+  if (c.landlock && !landlock_confine(*c.landlock, *c.dir, c.landlock_version)) return 125;
+  ::execve(c.argv[0], c.argv.data(), c.envp.data());
+  return 127;
+}
+
+/// argv or envp as execve takes them, pointing into strings.
+std::vector<char*> pointers_to(const std::vector<std::string>& strings) {
+  std::vector<char*> out;
+  for (const std::string& s : strings) out.push_back(const_cast<char*>(s.c_str()));
+  out.push_back(nullptr);
+  return out;
 }
 
 }  // namespace
@@ -308,13 +339,14 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
   const int landlock_version = limits.isolate && !isolated ? landlock_abi() : 0;
   const std::vector<std::string> readable = landlock_readable(limits);
   const std::vector<std::string>* landlock = landlock_version > 0 ? &readable : nullptr;
+  const ChildPlan plan{pointers_to(command), pointers_to(envp), in[0], out[1], channel[1], &scratch_dir, &limits,
+                       ids, landlock, landlock_version};
   const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork_registered();
+  const pid_t pid = spawn_registered(child, const_cast<ChildPlan*>(&plan));
   if (pid < 0) {
     for (int fd : {in[0], in[1], out[0], out[1], channel[0], channel[1]}) ::close(fd);
     throw GraderOverloaded(std::string("could not run: grader overloaded (cannot fork: ") + std::strerror(errno) + ")");
   }
-  if (pid == 0) child(command, envp, in[0], out[1], channel[1], scratch_dir, limits, ids, landlock, landlock_version);
   ::close(in[0]);
   ::close(out[1]);
   ::close(channel[1]);
