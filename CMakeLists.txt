@@ -5,6 +5,14 @@ project(dynlab VERSION 0.1.0 DESCRIPTION "Courseware for manipulator dynamics an
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Archives through GCC's ar and ranlib wrappers, which name GCC's own LTO plugin: plain ar and
+# ranlib load every plugin in /usr/lib/bfd-plugins, and Debian's LLVMgold there brings in all of
+# libLLVM, 70-100 ms a call against 3-30 ms (issue 20: about 55 calls in the Gradescope image's
+# build and as many in the package test's). The archives are the same.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_AR AND CMAKE_CXX_COMPILER_RANLIB)
+  set(CMAKE_AR ${CMAKE_CXX_COMPILER_AR})
+  set(CMAKE_RANLIB ${CMAKE_CXX_COMPILER_RANLIB})
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
