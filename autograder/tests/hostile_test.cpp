@@ -151,7 +151,8 @@ TEST_CASE("a submission cannot compile the hidden cases into itself", "[hostile]
     // Assembled into the object, by an asm statement or smuggled in through a section name: where
     // the compiler's reads are confined the assembler finds nothing (compile), elsewhere the
     // submission's own assembly is refused before the assembler runs (symbols).
-    const std::string incbin = ".incbin \\\"" + hidden_cases + "\\\"\\n.byte 0\\n";
+    // The directive in two pieces: ccache caches no file whose text holds it whole.
+    const std::string incbin = std::string(".inc") + "bin \\\"" + hidden_cases + "\\\"\\n.byte 0\\n";
     const json by_asm = grade_statics(
         submission("incbin", "#include <cstring>\nasm(\".section .rodata\\n.globl dynlab_peek\\ndynlab_peek:\\n" +
                                  incbin + ".text\\n\");\nextern \"C\" const char dynlab_peek[];\n",

@@ -22,7 +22,7 @@
 #include "dynlab/grader/submission_files.hpp"
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
-#include "grader_config.hpp"
+#include "configured_toolchain.hpp"
 
 namespace fs = std::filesystem;
 
@@ -55,7 +55,7 @@ std::optional<Toolchain> bundled_toolchain() {
   c.cases_dir = (share / "cases").string();
   c.bin_dir = (root / "bin").string();
   c.library_dir = (share / "lib").string();
-  c.include_dirs = {c.exercises_dir + "/common", (share / "include").string(), DYNLAB_GRADER_EIGEN_INCLUDE};
+  c.include_dirs = {c.exercises_dir + "/common", (share / "include").string(), configured_eigen_include()};
   c.harness_main_library = c.library_dir + "/libdynlab_harness_main.a";
   c.dynamics_library = c.library_dir + "/libdynlab_dynamics.a";
   c.link_libraries = {c.library_dir + "/libdynlab_dynamics.a", c.library_dir + "/libdynlab_kinematics.a",
@@ -82,26 +82,7 @@ const Toolchain& toolchain() {
       bundled->link_flags = gold_if_there();
       return *bundled;
     }
-    Toolchain c;
-    c.compiler = DYNLAB_GRADER_COMPILER;
-    c.exercises_dir = DYNLAB_GRADER_EXERCISES_DIR;
-    c.cases_dir = DYNLAB_GRADER_CASES_DIR;
-    c.solutions_dir = DYNLAB_GRADER_SOLUTIONS_DIR;
-    c.bin_dir = DYNLAB_GRADER_BIN_DIR;
-    c.library_dir = DYNLAB_GRADER_LIBRARY_DIR;
-    c.include_dirs = {c.exercises_dir + "/common", DYNLAB_GRADER_LIB_INCLUDE, DYNLAB_GRADER_HARNESS_INCLUDE};
-    for (const char* d : {DYNLAB_GRADER_EIGEN_INCLUDE, DYNLAB_GRADER_JSON_INCLUDE})
-      if (std::string(d) != "/usr/include") c.include_dirs.push_back(d);  // already searched, and -isystem would break #include_next
-    std::istringstream flags(DYNLAB_GRADER_COMPILE_FLAGS);
-    for (std::string f; std::getline(flags, f, ';');)
-      if (!f.empty()) c.compile_flags.push_back(f);
-    std::error_code ec;
-    if (fs::exists(std::string(DYNLAB_GRADER_PCH) + ".gch", ec)) c.precompiled_header = DYNLAB_GRADER_PCH;
-    c.harness_main_library = c.library_dir + "/libdynlab_harness_main.a";
-    c.dynamics_library = c.library_dir + "/libdynlab_dynamics.a";
-    std::istringstream libs(DYNLAB_GRADER_LINK_LIBRARIES);
-    for (std::string l; std::getline(libs, l, ';');)
-      if (!l.empty()) c.link_libraries.push_back(l);
+    Toolchain c = configured_toolchain();
     c.link_flags = gold_if_there();
     return c;
   }();
@@ -143,7 +124,7 @@ std::vector<std::string> toolchain_folders(const Toolchain& t, const Assignment&
 
 /// How the compiler and linker run on a submission, decided once per toolchain: inside
 /// bubblewrap, seeing only the toolchain's folders and the work folder, where bubblewrap works
-/// (an #include "../../autograder/cases/..." or an asm(".incbin ...") then finds nothing); else as
+/// (an #include "../../autograder/cases/..." or an asm statement's incbin directive then finds nothing); else as
 /// nobody when nobody can read the toolchain (file permissions keep the cases away, as on a
 /// Gradescope image set up by setup.sh); else as the grader's own user.
 Limits compiler_limits(const std::vector<std::string>& folders) {
@@ -437,8 +418,9 @@ std::string own_assembly(const std::string& assembly_file) {
   // gcc brackets every asm statement with #APP / #NO_APP; an empty one (Eigen's optimisation
   // barrier) is harmless. Directives that read files or build text never come from the compiler
   // itself, so outside those brackets they mean something was smuggled in (a section name, an
-  // asm label).
-  static const char* const never_emitted[] = {".incbin", ".include", ".macro", ".irp", ".rept", ".altmacro"};
+  // asm label). The first is spelt in two pieces: ccache refuses to cache any file whose text holds
+  // the directive's name with its dot, and this file was compiled again in every tree (issue 20).
+  static const char* const never_emitted[] = {".inc" "bin", ".include", ".macro", ".irp", ".rept", ".altmacro"};
   std::istringstream in(read_file(assembly_file));
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
@@ -585,7 +567,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     const std::string copy = (fs::path(work_dir) / file).string();
     write_new_file(work_dir, file, sources[file], 0600);  // the work folder is 0700: no other user reads it
     share_with_compiler(copy, compiling);
-    // Where the compiler's reads are confined, the assembler cannot pull a secret in (.incbin,
+    // Where the compiler's reads are confined, the assembler cannot pull a secret in (incbin,
     // .include) and the harness's seccomp seal stops any system call an asm statement makes, so
     // the object is built in one step. Elsewhere the assembly is looked at before it is assembled.
     const bool via_assembly = !reads_confined(compiling);  // as in conditions
@@ -612,7 +594,7 @@ BuildResult build_submission(const Assignment& a, const std::string& submission_
     }
     if (via_assembly) {
       // Assembly of the student's own is refused before the assembler could read a file with it
-      // (.incbin, .include); then the compiler's assembly is assembled.
+      // (incbin, .include); then the compiler's assembly is assembled.
       stage_start = std::chrono::steady_clock::now();
       const std::string asm_use = own_assembly(assembly);
       b.check_seconds += since(stage_start);
