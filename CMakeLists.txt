@@ -130,6 +130,12 @@ if(DYNLAB_TESTS)
     set_tests_properties("pages in a browser" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
     set_tests_properties("fuzz inputs" "writers refuse what is not theirs" "pages in a browser"
                          PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}")
+    # Its batch grades newton-euler's samples and model answer, which the autograder's tests grade
+    # too: with the suite's build cache each is compiled once per run, not twice (issue 20).
+    if(DYNLAB_SUITE_BUILD_CACHE)
+      set_tests_properties("pages in a browser" PROPERTIES FIXTURES_REQUIRED grader-build-cache
+                           ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE};DYNLAB_GRADER_BUILD_CACHE=${DYNLAB_SUITE_BUILD_CACHE}")
+    endif()
   endif()
 endif()
 

@@ -132,6 +132,7 @@ if(autograder_tests AND DYNLAB_TESTS)
   # grades the model answers many times and compiles each distinct submission once. Each ctest run
   # starts it empty, so that it holds one run's builds, not every run's.
   set(suite_build_cache ${CMAKE_BINARY_DIR}/tests/grader-build-cache)
+  set(DYNLAB_SUITE_BUILD_CACHE ${suite_build_cache} CACHE INTERNAL "the grader build cache the suite's gradings share")
   add_test(NAME "setup: an empty grader build cache for the suite" COMMAND ${CMAKE_COMMAND} -E rm -rf ${suite_build_cache})
   set_tests_properties("setup: an empty grader build cache for the suite" PROPERTIES FIXTURES_SETUP grader-build-cache)
   dynlab_add_tests(autograder_tests SOURCES ${autograder_tests} tests/hostile_support.cpp tests/suite_build_cache.cpp
