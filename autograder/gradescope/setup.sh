@@ -35,9 +35,13 @@ check_cmake() {
 }
 check_cmake
 
+# One dpkg-query for all of them (a call costs about 30 ms; there are 20 packages). It fails when
+# one is unknown to dpkg, and still lists the others.
+installed=$'\n'$({ dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null || true; } |
+                 awk '$3 == "ok" && $4 == "installed" {print $1}')$'\n'
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [[ $installed == *$'\n'"$p"$'\n'* ]] || missing+=("$p")
 done
 render3d=ON
 if ((${#missing[@]})); then
