@@ -139,7 +139,10 @@ if(autograder_tests AND DYNLAB_TESTS)
                    ${PROJECT_SOURCE_DIR}/tools/tests/run_support.cpp
                    LIBS dynlab_grader TIMEOUT 1500  # the Gradescope test builds the grader anew
                    PROPERTIES FIXTURES_REQUIRED grader-build-cache)
-  target_compile_definitions(autograder_tests PRIVATE DYNLAB_SUITE_BUILD_CACHE="${suite_build_cache}")
+  # On its one file, not the target: a path on every test file's command line keeps ccache from
+  # answering another clone's compiles of them.
+  set_source_files_properties(tests/suite_build_cache.cpp PROPERTIES
+                              COMPILE_DEFINITIONS "DYNLAB_SUITE_BUILD_CACHE=\"${suite_build_cache}\"")
   target_include_directories(autograder_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/tests
                              ${PROJECT_SOURCE_DIR}/lib/tests/support)  # own_folder.hpp
   # The pages test compares stylesheets; the worked-example cases test reads the examples.

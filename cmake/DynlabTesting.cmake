@@ -18,12 +18,20 @@ function(dynlab_add_tests name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # The source and build trees' paths reach the tests through one small library
+  # (tests/test_paths.hpp), so that no test file's compile names them and ccache answers a clone's.
+  if(NOT TARGET dynlab_test_paths)
+    add_library(dynlab_test_paths STATIC ${PROJECT_SOURCE_DIR}/tests/test_paths.cpp)
+    target_compile_definitions(dynlab_test_paths PRIVATE DYNLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         DYNLAB_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    target_link_libraries(dynlab_test_paths PRIVATE dynlab_warnings)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain Eigen3::Eigen dynlab_warnings)
-  # tests/ holds the headers every test binary may share (fixture_folder.hpp, shell_output.hpp).
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain Eigen3::Eigen dynlab_warnings
+                        dynlab_test_paths)
+  # tests/ holds the headers every test binary may share (fixture_folder.hpp, shell_output.hpp,
+  # test_paths.hpp).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(${name} PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             DYNLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # One precompiled header for every test binary: the first one registered makes it, the others
   # reuse it (each made its own: about 5.5 s of CPU and 110 MB apiece on a clean build, 20 of them
   # with lib's). Their flags agree (-O1, -fPIE; definitions such as FMT_SHARED differ only where

@@ -17,6 +17,7 @@
 #include "dynlab/grader/variant_change.hpp"
 #include "dynlab/util/files.hpp"
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using dynlab::test::run;

@@ -14,6 +14,7 @@
 
 #include "dynlab/grader/fingerprints.hpp"
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using dynlab::test::run;

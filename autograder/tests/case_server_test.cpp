@@ -15,6 +15,7 @@
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "hostile_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab::grader;

@@ -12,6 +12,7 @@
 
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/cases.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using dynlab::test::run;

@@ -28,6 +28,7 @@
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/grade.hpp"
 #include "dynlab/util/files.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab::grader;
 namespace fs = std::filesystem;

@@ -19,6 +19,7 @@
 #include "dynlab/grader/forbidden_calls.hpp"
 #include "dynlab/util/files.hpp"
 #include "own_folder.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab::grader;
 namespace fs = std::filesystem;

@@ -21,6 +21,7 @@
 #include "dynlab/grader/assignment.hpp"
 #include "dynlab/grader/fingerprints.hpp"
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using dynlab::test::run;

@@ -20,6 +20,7 @@
 #include "dynlab/grader/fingerprints.hpp"
 #include "hostile_support.hpp"
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using dynlab::test::run;

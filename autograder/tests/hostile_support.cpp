@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "run_support.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 

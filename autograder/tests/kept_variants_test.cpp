@@ -22,6 +22,7 @@
 #include "dynlab/grader/fingerprints.hpp"
 #include "dynlab/grader/sandbox.hpp"
 #include "dynlab/util/files.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab::grader;
 namespace fs = std::filesystem;

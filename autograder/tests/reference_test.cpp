@@ -20,6 +20,7 @@
 #include "dynlab/kinematics/jacobian.hpp"
 #include "dynlab/kinematics/jtraj.hpp"
 #include "dynlab/model/robot_file.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab;
 using grader::json;

@@ -20,6 +20,7 @@
 #include "dynlab/grader/report.hpp"
 #include "run_support.hpp"
 #include "shell_output.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -21,6 +21,7 @@
 #include "dynlab/grader/student_cases.hpp"
 #include "dynlab/util/eigen_json.hpp"
 #include "dynlab/util/files.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab;
 using namespace dynlab::grader;

@@ -13,6 +13,7 @@
 
 #include "dynlab/ethics/reflection.hpp"
 #include "support.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab::ethics;
 using dynlab::ethics::test::catalogue;

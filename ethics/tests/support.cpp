@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+#include "test_paths.hpp"
 
 namespace dynlab::ethics::test {
 

@@ -17,6 +17,4 @@ target_link_libraries(dynlab_document PUBLIC dynlab_plot2d PkgConfig::CAIRO PkgC
 
 if(DYNLAB_TESTS)
   dynlab_add_tests(document_tests SOURCES tests/document_test.cpp tests/math_test.cpp LIBS dynlab_document)
-  # the one-definition test reads the sources
-  target_compile_definitions(document_tests PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -8,6 +8,4 @@ target_link_libraries(dynlab_html PUBLIC dynlab_support PRIVATE dynlab_warnings)
 
 if(DYNLAB_TESTS)
   dynlab_add_tests(html_tests SOURCES tests/page_test.cpp LIBS dynlab_html)
-  # the one-definition test reads the sources
-  target_compile_definitions(html_tests PRIVATE DYNLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

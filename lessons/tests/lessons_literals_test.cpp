@@ -16,6 +16,7 @@
 
 #include "dynlab/model/robot_file.hpp"
 #include "lesson_runs.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 

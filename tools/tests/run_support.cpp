@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include "test_paths.hpp"
 
 namespace dynlab::test {
 

@@ -24,6 +24,7 @@
 #include "fixture_folder.hpp"
 #include "shell_output.hpp"
 #include "student_edition.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 namespace examples = dynlab::examples;

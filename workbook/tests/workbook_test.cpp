@@ -37,6 +37,7 @@
 #include "fixture_folder.hpp"
 #include "shell_output.hpp"
 #include "student_edition.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 

@@ -14,6 +14,7 @@
 
 #include "dynlab/document/markup.hpp"
 #include "dynlab/document/pdf_output.hpp"
+#include "test_paths.hpp"
 
 using dynlab::document::Document;
 using dynlab::document::FigureArt;

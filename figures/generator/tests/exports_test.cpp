@@ -20,6 +20,7 @@
 #include "dynlab/figures/figures.hpp"
 #include "own_folder.hpp"
 #include "shell_output.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;

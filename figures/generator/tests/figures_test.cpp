@@ -16,6 +16,7 @@
 #include "dynlab/kinematics/fkine.hpp"
 #include "own_folder.hpp"
 #include "shell_output.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;

@@ -22,6 +22,7 @@
 #include "dynlab/render3d/apng.hpp"
 #include "fixture_folder.hpp"
 #include "own_folder.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;

@@ -26,6 +26,7 @@
 #include "dynlab/plot2d/ticks.hpp"
 #include "own_folder.hpp"
 #include "shell_output.hpp"
+#include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace dynlab;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "dynlab/util/base64.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab;
 

@@ -10,6 +10,7 @@
 #include "dynlab/model/robot_file.hpp"
 #include "numeric_jacobian.hpp"
 #include "test_support.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab;
 

@@ -10,6 +10,7 @@
 #include "dynlab/model/robot_file.hpp"
 #include "dynlab/util/files.hpp"
 #include "test_support.hpp"
+#include "test_paths.hpp"
 
 using namespace dynlab;
 
