@@ -19,7 +19,10 @@ target_include_directories(dynlab_ethics PUBLIC include PRIVATE src)
 target_link_libraries(dynlab_ethics PUBLIC dynlab::dynlab
                       PRIVATE dynlab_plot2d dynlab_document dynlab_html pugixml::pugixml fmt::fmt nlohmann_json::nlohmann_json
                               PkgConfig::CAIRO PkgConfig::PANGOCAIRO dynlab_warnings)
-target_compile_definitions(dynlab_ethics PRIVATE DYNLAB_ETHICS_DEFAULT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The source tree's path on the one file that reads it (catalogue.cpp): on the target it was on every
+# file's command line, and none of them was a ccache hit in another clone.
+set_source_files_properties(src/catalogue.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "DYNLAB_ETHICS_DEFAULT_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 
 add_executable(ethics-reflection tools/main.cpp)
 target_link_libraries(ethics-reflection PRIVATE dynlab_ethics dynlab_cli dynlab_warnings)
