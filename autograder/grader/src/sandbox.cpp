@@ -69,10 +69,15 @@ bool become_nobody(const Ids& ids) {
 std::mutex children_mutex;
 std::set<pid_t> in_flight;  // forked sandboxes whose own waitpid has not returned yet
 
-/// fork() with the child registered as in flight before any other thread can look.
-pid_t fork_registered() {
+/// The grader as its sandboxes' subreaper (see above), once, before the first child starts.
+void become_subreaper() {
   static std::once_flag subreaper;
   std::call_once(subreaper, [] { ::prctl(PR_SET_CHILD_SUBREAPER, 1); });
+}
+
+/// fork() with the child registered as in flight before any other thread can look.
+pid_t fork_registered() {
+  become_subreaper();
   const std::lock_guard<std::mutex> lock(children_mutex);
   const pid_t pid = ::fork();
   if (pid > 0) in_flight.insert(pid);
@@ -81,8 +86,7 @@ pid_t fork_registered() {
 
 /// spawn_sharing_memory(body, arg) with the child registered as fork_registered's is.
 pid_t spawn_registered(int (*body)(void*), void* arg) {
-  static std::once_flag subreaper;
-  std::call_once(subreaper, [] { ::prctl(PR_SET_CHILD_SUBREAPER, 1); });
+  become_subreaper();
   const std::lock_guard<std::mutex> lock(children_mutex);
   const pid_t pid = spawn_sharing_memory(body, arg);
   if (pid > 0) in_flight.insert(pid);
