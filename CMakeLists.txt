@@ -133,8 +133,8 @@ if(DYNLAB_TESTS)
     # Its batch grades newton-euler's samples and model answer, which the autograder's tests grade
     # too: with the suite's build cache each is compiled once per run, not twice (issue 20).
     if(DYNLAB_SUITE_BUILD_CACHE)
-      set_tests_properties("pages in a browser" PROPERTIES FIXTURES_REQUIRED grader-build-cache
-                           ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE};DYNLAB_GRADER_BUILD_CACHE=${DYNLAB_SUITE_BUILD_CACHE}")
+      set_property(TEST "pages in a browser" APPEND PROPERTY ENVIRONMENT "DYNLAB_GRADER_BUILD_CACHE=${DYNLAB_SUITE_BUILD_CACHE}")
+      set_property(TEST "pages in a browser" APPEND PROPERTY FIXTURES_REQUIRED grader-build-cache)
     endif()
   endif()
 endif()
