@@ -7,7 +7,7 @@
 //   grade/sleeping-submission — the sample that sleeps in every function (no CPU limit ends it,
 //                         only the wall clock): also under 30 s (issue 20)
 //   grade/cases-server-vs-process — the model answer's cases, one sandboxed process per case
-//                         against one case server per function (a fresh fork per case), same
+//                         against one case server for them all (a fresh fork per case), same
 //                         build, interleaved: server_vs_process is their ratio (issue 20)
 //   grade/slowest-model-case — every assignment's model answer on all its cases through the case
 //                         server: the slowest case, the evidence for the default wall limit
@@ -323,8 +323,8 @@ BENCHMARK(case_process)->Name("sandbox/case-process")->Unit(benchmark::kMillisec
 
 /// The model answer's visible and hidden cases, run with one build in two ways, interleaved in
 /// each iteration: a fresh sandboxed process per case (run_case, as the grader ran every case
-/// before the case server) and one case server per function (run_function_cases, as it grades
-/// now). Counters: seconds of each per iteration and server_vs_process, their ratio (issue 20).
+/// before the case server) and one case server for all of them (run_cases, as it grades now).
+/// Counters: seconds of each per iteration and server_vs_process, their ratio (issue 20).
 void cases_server_vs_process(benchmark::State& state) {
   using namespace dynlab::grader;
   const Assignment& a = find_assignment("newton-euler");
@@ -336,23 +336,23 @@ void cases_server_vs_process(benchmark::State& state) {
     return;
   }
   std::map<std::string, std::vector<const Case*>> by_function;
-  std::size_t n = 0;
   for (const CaseSet& s : sets)
-    for (const Case& c : s.cases) by_function[c.function].push_back(&c), ++n;
+    for (const Case& c : s.cases) by_function[c.function].push_back(&c);
+  std::vector<const Case*> grouped;  // by function, as grading serves them
+  for (const auto& [function, cases] : by_function) grouped.insert(grouped.end(), cases.begin(), cases.end());
+  const std::size_t n = grouped.size();
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
   const auto each_process = [&] {
     const auto t = std::chrono::steady_clock::now();
-    for (const auto& [function, cases] : by_function)
-      for (const Case* c : cases) benchmark::DoNotOptimize(run_case(b.binary, *c, Limits{}));
+    for (const Case* c : grouped) benchmark::DoNotOptimize(run_case(b.binary, *c, Limits{}));
     return since(t);
   };
   const auto one_server = [&] {
     const auto t = std::chrono::steady_clock::now();
-    for (const auto& [function, cases] : by_function)
-      for (const CaseOutcome& o : run_function_cases(b.binary, cases, Limits{}))
-        if (!o.has_outputs) state.SkipWithError(("a model answer's case failed: " + o.reason).c_str());
+    for (const CaseOutcome& o : run_cases(b.binary, grouped, Limits{}))
+      if (!o.has_outputs) state.SkipWithError(("a model answer's case failed: " + o.reason).c_str());
     return since(t);
   };
   double per_process = 0, served = 0;
@@ -366,7 +366,7 @@ void cases_server_vs_process(benchmark::State& state) {
   const double it = static_cast<double>(state.iterations());
   state.counters["cases"] = static_cast<double>(n);
   state.counters["process_per_case_s"] = per_process / it;
-  state.counters["server_per_function_s"] = served / it;
+  state.counters["one_server_s"] = served / it;
   state.counters["server_vs_process"] = served / per_process;
 }
 BENCHMARK(cases_server_vs_process)->Name("grade/cases-server-vs-process")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
@@ -399,7 +399,7 @@ void slowest_model_case(benchmark::State& state) {
       for (const CaseSet& s : sets)
         for (const Case& c : s.cases) by_function[c.function].push_back(&c);
       for (const auto& [function, cases] : by_function) {
-        const std::vector<CaseOutcome> served = run_function_cases(b.binary, cases, Limits{});
+        const std::vector<CaseOutcome> served = run_cases(b.binary, cases, Limits{});
         for (std::size_t k = 0; k < cases.size(); ++k, ++n) {
           if (!served[k].has_outputs) state.SkipWithError((a.name + ": a model answer's case failed: " + served[k].reason).c_str());
           if (served[k].seconds > slowest) slowest = served[k].seconds, which = a.name + " " + cases[k]->id;

@@ -1,6 +1,7 @@
-// `harness --cases`: the case server. The grader starts ONE sandboxed harness per function and
-// hands it all that function's cases; the server forks a fresh child per case. bubblewrap, the
-// case user and the dynamic loader's work are paid once per function instead of once per case.
+// `harness --cases`: the case server. The grader starts ONE sandboxed harness per grading and
+// hands it every function's cases; the server forks a fresh child per case. bubblewrap, the case
+// user and the dynamic loader's work are paid once per grading instead of once per case (a new
+// server only after a function that stopped one, below).
 //
 // It runs from seal.cpp's .preinit_array entry, before any constructor of the program: the server
 // itself never runs a line of the submission. Each child is forked from that pristine image, wipes
@@ -13,13 +14,17 @@
 // first case (the scratch folder as staged, a private /tmp empty). A file one case writes is never
 // seen by the next.
 //
-// Protocol. stdin: "<marker token>\n<wall ms>\n<private tmp: 0|1>\n", then per case
-// "<bytes>\n<request JSON>"; the server reads one case at a time, so a child never holds a later
-// case's request or token. After each case the server writes on fd 3 "#case <marker token> <index>
-// <exit|signal|timeout> <value> <microseconds>\n", and "#end <marker token> <cases run>\n" before
-// it exits. It stops after the first case that ran out of time (wall or CPU): the function's later
-// cases would too. When the state cannot be put back (a case changed what the harness was given),
-// it writes "#unclean <marker token> <index of the case that would be next>\n" and stops.
+// Protocol. stdin: "<marker token>\n<wall ms>\n<private tmp: 0|1>\n<budget ms>\n", then per case
+// "<bytes>\n<request JSON>", and "0\n" where one function's cases end and the next function's
+// begin; the server reads one frame at a time, so a child never holds a later case's request or
+// token. After each case the server writes on fd 3 "#case <marker token> <index> <exit|signal|timeout>
+// <value> <microseconds>\n", and "#end <marker token> <cases run>\n" before it exits. It stops after
+// the first case that ran out of time (wall or CPU): the function's later cases would too. When the
+// state cannot be put back (a case changed what the harness was given), it writes "#unclean <marker
+// token> <index of the case that would be next>\n" and stops. At a function's start, once <budget
+// ms> (0: none) have passed since the server started, it writes "#spent <marker token> <index of
+// the function's first case>\n" and stops: the submission's time budget is checked between
+// functions, as when each function had a server of its own.
 // "private tmp" = 1: the server has a pid namespace and a /tmp of its own (bubblewrap).
 #include <signal.h>
 #include <sys/mman.h>
@@ -137,11 +142,18 @@ namespace dynlab::harness {
 /// runs as a harness for that one case) and ends the server itself when the cases are done.
 bool serve_cases(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--cases") != 0) return false;
-  unsigned long wall_ms = 0, private_tmp = 0, bytes = 0, k = 0;
-  if (!read_token() || !read_number(wall_ms) || !read_number(private_tmp)) _exit(3);
+  unsigned long wall_ms = 0, private_tmp = 0, budget_ms = 0, bytes = 0, k = 0;
+  if (!read_token() || !read_number(wall_ms) || !read_number(private_tmp) || !read_number(budget_ms)) _exit(3);
+  const double started = now();
   const CaseState start = record_case_state();  // before any case: the state each case starts from
   char line[96];
-  for (; read_number(bytes); ++k) {
+  while (read_number(bytes)) {
+    if (bytes == 0) {  // the next function's cases begin: only while the submission's time budget lasts
+      if (budget_ms == 0 || (now() - started) * 1000 <= double(budget_ms)) continue;
+      std::snprintf(line, sizeof line, "#spent %s %lu\n", marker_token, k);
+      say(line);
+      break;
+    }
     if (k > 0 && !restore_case_state(start, private_tmp == 1)) {
       std::snprintf(line, sizeof line, "#unclean %s %lu\n", marker_token, k);
       say(line);
@@ -165,10 +177,7 @@ bool serve_cases(int argc, char** argv) {
     ::setpgid(pid, pid);
     const CaseEnd end = wait_for(pid, double(wall_ms) / 1000);
     ::kill(-pid, SIGKILL);  // anything left in the case's process group
-    if (report_end(k, end)) {
-      ++k;
-      break;
-    }
+    if (report_end(k++, end)) break;
   }
   std::snprintf(line, sizeof line, "#end %s %lu\n", marker_token, k);
   say(line);

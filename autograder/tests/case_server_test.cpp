@@ -1,11 +1,14 @@
-// The case server (issue 20): one sandboxed harness per function, a fresh fork per case. Each
-// case must stay as isolated as when it runs alone (static state, crashes), and a function that
-// runs out of time costs one full timeout, not one per case.
+// The case server (issue 20): one sandboxed harness per grading, a fresh fork per case. Each
+// case must stay as isolated as when it runs alone (static state, crashes), a function that runs
+// out of time costs one full timeout, not one per case, and every function is graded as if it had
+// a server of its own (a timeout, an unclean folder, a flood or the budget in one function never
+// takes another's cases).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 
 #include "dynlab/grader/assignment.hpp"
@@ -55,7 +58,7 @@ TEST_CASE("a submission that keeps static state gets in the case server what eac
   const CaseSet visible = statics_cases("visible");
   const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
   REQUIRE(cases.size() >= 2);
-  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  const std::vector<CaseOutcome> served = run_cases(b.result.binary, cases, Limits{});
   REQUIRE(served.size() == cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     INFO(cases[k]->id << ": " << served[k].reason);
@@ -80,7 +83,7 @@ TEST_CASE("a crash in one case of the case server leaves the next case untouched
   const Built b("crash-once", "#include <cstdlib>\n",
                 std::string("if (std::abs(l1 - ") + value + ") < 1e-12) std::abort(); return right();");
   REQUIRE(b.result.ok);
-  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  const std::vector<CaseOutcome> served = run_cases(b.result.binary, cases, Limits{});
   CHECK_THAT(served[0].reason, Catch::Contains("signal 6"));
   int others = 0;
   for (std::size_t k = 1; k < cases.size(); ++k) {
@@ -129,6 +132,49 @@ TEST_CASE("a sleeping submission costs one full timeout per function, and every 
     CHECK(not_run[function] == n - 1);
   }
   CHECK(g.timings.case_runs == 3);  // one case run per function: 3 s + 2 x after_timeout_seconds in all
+  CHECK(g.timings.case_servers == 3);  // each timeout ended its server; the next function got a new one
+}
+
+TEST_CASE("a grading's functions share one case server", "[case-server]") {
+  const Assignment& a = find_assignment("statics");
+  const std::vector<CaseSet> sets = {statics_cases("visible"), statics_cases("hidden")};
+  const GradeResult g = grade_submission(a, toolchain().solutions_dir + "/statics", sets, GradeOptions{});
+  REQUIRE(g.build.ok);
+  std::set<std::string> functions;
+  for (const CaseResult& r : g.cases) {
+    INFO(r.id << ": " << r.reason);
+    CHECK(r.passed);
+    functions.insert(r.function);
+  }
+  CHECK(functions.size() == 3);
+  CHECK(g.timings.case_runs == static_cast<int>(g.cases.size()));
+  CHECK(g.timings.case_servers == 1);
+}
+
+TEST_CASE("the time budget is checked as each function starts: the function under way ends, later ones are not run",
+          "[case-server]") {
+  // Each call of the first function takes 0.3 s; the budget is 0.4 s from the build on. Both of
+  // its cases run (a function under way is never cut), then the server stops before the next.
+  const Built b("slow-first", "#include <unistd.h>\n", "::usleep(300000); return right();");
+  REQUIRE(b.result.ok);
+  GradeOptions options;
+  options.prebuilt = &b.result;
+  options.budget_seconds = 0.4;
+  const GradeResult g = grade_submission(find_assignment("statics"), b.source, {statics_cases("visible")}, options);
+  int passed = 0, not_run = 0;
+  for (const CaseResult& r : g.cases) {
+    INFO(r.function << " " << r.id << ": " << r.reason);
+    if (r.function == "two_link_tip_torques") {
+      CHECK(r.passed);
+      passed += r.passed;
+    } else {
+      CHECK_THAT(r.reason, Catch::StartsWith("not run: the submission's time budget"));
+      ++not_run;
+    }
+  }
+  CHECK(passed == 2);
+  CHECK(not_run == 2);
+  CHECK(g.timings.case_servers == 1);
 }
 
 TEST_CASE("a file one case writes is gone in the next, and a thread it leaves is not running", "[case-server]") {
@@ -161,7 +207,7 @@ TEST_CASE("a file one case writes is gone in the next, and a thread it leaves is
   const CaseSet visible = statics_cases("visible");
   const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
   REQUIRE(cases.size() >= 2);
-  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  const std::vector<CaseOutcome> served = run_cases(b.result.binary, cases, Limits{});
   REQUIRE(served.size() == cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     INFO(cases[k]->id << ": " << served[k].reason);
@@ -184,17 +230,55 @@ TEST_CASE("a case that removes what the harness is given stops its function, and
     if (e.is_regular_file(ec)) std::filesystem::remove(e.path(), ec);
   return right();)");
   REQUIRE(b.result.ok);
+  // All the visible cases: the function's own, then the other functions', which do not remove
+  // anything and run in a server of their own.
   const CaseSet visible = statics_cases("visible");
-  const std::vector<const Case*> cases = cases_of(visible, "two_link_tip_torques");
-  REQUIRE(cases.size() >= 2);
-  const std::vector<CaseOutcome> served = run_function_cases(b.result.binary, cases, Limits{});
+  const std::vector<const Case*> own = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(own.size() >= 2);
+  std::vector<const Case*> cases = own;
+  for (const Case& c : visible.cases)
+    if (c.function != own[0]->function) cases.push_back(&c);
+  REQUIRE(cases.size() > own.size());
+  const std::vector<CaseOutcome> served = run_cases(b.result.binary, cases, Limits{});
   REQUIRE(served.size() == cases.size());
   INFO(served[0].reason);
   CHECK(served[0].has_outputs);  // the first case itself ran as usual
   for (std::size_t k = 1; k < cases.size(); ++k) {
-    INFO(cases[k]->id << ": " << served[k].reason);
-    CHECK_FALSE(served[k].has_outputs);
+    INFO(cases[k]->function << " " << cases[k]->id << ": " << served[k].reason);
     CHECK_FALSE(served[k].grader_failed);
-    CHECK_THAT(served[k].reason, Catch::StartsWith("not run: the earlier case " + cases[0]->id + " left its scratch"));
+    if (k < own.size()) {
+      CHECK_FALSE(served[k].has_outputs);
+      CHECK_THAT(served[k].reason, Catch::StartsWith("not run: the earlier case " + cases[0]->id + " left its scratch"));
+    } else {
+      CHECK(served[k].has_outputs);
+    }
+  }
+}
+
+TEST_CASE("a function's last case that leaves its folder unclean does not stop the next function", "[case-server]") {
+  // Only the function's last visible case removes the staged files: the server finds that out
+  // before the next function's first case, which then starts in a server of its own.
+  const CaseSet visible = statics_cases("visible");
+  const std::vector<const Case*> own = cases_of(visible, "two_link_tip_torques");
+  REQUIRE(own.size() >= 2);
+  const double l1 = own.back()->inputs.at("l1").get<double>();
+  REQUIRE(std::abs(own.front()->inputs.at("l1").get<double>() - l1) > 1e-9);
+  char value[40];
+  std::snprintf(value, sizeof value, "%.17g", l1);
+  const Built b("removes-last", "#include <cmath>\n#include <filesystem>\n#include <system_error>\n",
+                std::string("if (std::abs(l1 - ") + value + R"() < 1e-12) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(".", ec))
+      if (e.is_regular_file(ec)) std::filesystem::remove(e.path(), ec);
+  }
+  return right();)");
+  REQUIRE(b.result.ok);
+  const std::vector<const Case*> cases = {own.front(), own.back(), &visible.cases.back()};
+  REQUIRE(cases[2]->function != own[0]->function);
+  const std::vector<CaseOutcome> served = run_cases(b.result.binary, cases, Limits{});
+  REQUIRE(served.size() == 3);
+  for (const CaseOutcome& o : served) {
+    INFO(o.reason);
+    CHECK(o.has_outputs);
   }
 }

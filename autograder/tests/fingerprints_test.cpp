@@ -136,20 +136,20 @@ const GradeResult& course_grading(const Assignment& a, const Fingerprint& f) {
   return gradings[key] = diagnosed(a, f, case_set(a, "visible"), stored_visible(a));
 }
 
-/// The outputs of harness on each of cases (one case server per function, as a grading runs
-/// them), by function and case id; a case without outputs fails the test.
+/// The outputs of harness on each of cases (in one case server, as a grading runs them), by
+/// function and case id; a case without outputs fails the test.
 std::map<std::pair<std::string, std::string>, json> outputs_of(const std::string& harness, const CaseSet& cases) {
   std::map<std::string, std::vector<const Case*>> by_function;
   for (const Case& c : cases.cases) by_function[c.function].push_back(&c);
+  std::vector<const Case*> list;  // grouped by function
+  for (const auto& [function, of_function] : by_function) list.insert(list.end(), of_function.begin(), of_function.end());
+  const std::vector<CaseOutcome> served = run_cases(harness, list, test_limits());
+  REQUIRE(served.size() == list.size());
   std::map<std::pair<std::string, std::string>, json> out;
-  for (const auto& [function, list] : by_function) {
-    const std::vector<CaseOutcome> served = run_function_cases(harness, list, test_limits());
-    REQUIRE(served.size() == list.size());
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      INFO(harness << " " << function << ": " << list[k]->id << ": " << served[k].reason);
-      REQUIRE(served[k].has_outputs);
-      out[{function, list[k]->id}] = served[k].outputs;
-    }
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    INFO(harness << " " << list[k]->function << ": " << list[k]->id << ": " << served[k].reason);
+    REQUIRE(served[k].has_outputs);
+    out[{list[k]->function, list[k]->id}] = served[k].outputs;
   }
   return out;
 }

@@ -61,10 +61,12 @@ TEST_CASE("crashing submissions: segfault, abort, exceptions, NaN, endless outpu
                                       " std::fwrite(mb.data(), 1, mb.size(), stdout); return right();"));
   for (const json& t : flood["tests"]) {
     INFO(t["name"] << ": " << t["output"]);
-    if (t["name"].get<std::string>().rfind("two_link", 0) == 0)
+    if (t["name"].get<std::string>().rfind("two_link", 0) == 0) {
       CHECK_THAT(t["output"].get<std::string>(), Catch::Contains("output truncated"));
-    else
+    } else {  // the other functions' cases did not flood: their output is whole
       CHECK(t["status"] == "passed");
+      CHECK_THAT(t["output"].get<std::string>(), !Catch::Contains("truncated"));
+    }
   }
 }
 

@@ -136,7 +136,7 @@ TEST_CASE("a stale or missing kept variant build is never used: it is built agai
     const json stored = json::parse(dynlab::read_file(std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/" + a.name +
                                                       ".visible.json"));
     const CaseSet visible = read_cases(toolchain().cases_dir + "/" + a.name + "/visible.xml");
-    preferring.prepare({visible});  // one case server per function and variant, not one run per case
+    preferring.prepare({visible});  // one case server per variant, not one run per case
     FingerprintCache from_file(a, test_limits());
     from_file.load(std::string(DYNLAB_BINARY_DIR) + "/variant-outputs/" + a.name + ".visible.json");
     int told_apart = 0;

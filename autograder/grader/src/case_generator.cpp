@@ -498,27 +498,27 @@ std::vector<CaseSet> generate_case_inputs(const std::string& assignment, unsigne
 void fill_references(CaseSet& set, const std::string& solution_harness) {
   Limits limits;
   limits.drop_privileges = false;  // the solution is trusted
-  // One case server per function (case_server.hpp), as a grading runs a submission: the sandbox
-  // and the loader are paid once per function, not once per case (a student's own case sets, for
-  // make-cases --student, grade --student and the workbook's editions, are made this way), and
-  // each case is still a fresh fork of the pristine harness.
+  // One case server (case_server.hpp), as a grading runs a submission: the sandbox and the
+  // loader are paid once, not once per case (a student's own case sets, for make-cases
+  // --student, grade --student and the workbook's editions, are made this way), and each case is
+  // still a fresh fork of the pristine harness.
   std::vector<std::string> functions;
   std::map<std::string, std::vector<Case*>> by_function;
   for (Case& c : set.cases) {
     if (!by_function.count(c.function)) functions.push_back(c.function);
     by_function[c.function].push_back(&c);
   }
-  for (const std::string& function : functions) {
-    const std::vector<Case*>& cases = by_function[function];
-    const std::vector<CaseOutcome> outcomes =
-        run_function_cases(solution_harness, std::vector<const Case*>(cases.begin(), cases.end()), limits);
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      const CaseOutcome& o = outcomes[k];
-      if (!o.has_outputs || !o.reason.empty())
-        throw std::runtime_error("case " + function + ":" + cases[k]->id + ": the solution failed: " +
-                                 (o.reason.empty() ? "no outputs" : o.reason));
-      cases[k]->expected = o.outputs;
-    }
+  std::vector<Case*> cases;  // grouped by function, in the order their first case comes
+  for (const std::string& function : functions)
+    cases.insert(cases.end(), by_function[function].begin(), by_function[function].end());
+  const std::vector<CaseOutcome> outcomes =
+      run_cases(solution_harness, std::vector<const Case*>(cases.begin(), cases.end()), limits);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const CaseOutcome& o = outcomes[k];
+    if (!o.has_outputs || !o.reason.empty())
+      throw std::runtime_error("case " + cases[k]->function + ":" + cases[k]->id + ": the solution failed: " +
+                               (o.reason.empty() ? "no outputs" : o.reason));
+    cases[k]->expected = o.outputs;
   }
 }
 

@@ -189,24 +189,24 @@ struct FingerprintCache::State {
     return outputs[key] = std::move(out);
   }
 
-  /// Variant k's outputs on every case not known yet: one case server per function.
+  /// Variant k's outputs on every case not known yet, in one case server (run_cases).
   void serve_all(std::size_t k, const std::vector<CaseSet>& sets) {
     if (loaded || !builds[k].ok) return;
     std::map<std::string, std::vector<const Case*>> by_function;
     for (const CaseSet& set : sets)
       for (const Case& c : set.cases)
         if (!outputs.count(std::make_tuple(k, c.function, c.id))) by_function[c.function].push_back(&c);
-    for (const auto& [function, cases] : by_function) {
-      std::vector<CaseOutcome> served;
-      try {
-        served = run_function_cases(builds[k].binary, cases, limits);
-      } catch (const GraderOverloaded&) {
-        continue;  // outputs_of runs these cases one by one when they are asked for
-      }
-      for (std::size_t i = 0; i < cases.size(); ++i)
-        if (!served[i].grader_failed)
-          outputs[std::make_tuple(k, function, cases[i]->id)] = served[i].has_outputs ? served[i].outputs : json();
+    std::vector<const Case*> cases;  // grouped by function
+    for (const auto& [function, of_function] : by_function) cases.insert(cases.end(), of_function.begin(), of_function.end());
+    std::vector<CaseOutcome> served;
+    try {
+      served = run_cases(builds[k].binary, cases, limits);
+    } catch (const GraderOverloaded&) {
+      return;  // outputs_of runs these cases one by one when they are asked for
     }
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (!served[i].grader_failed)
+        outputs[std::make_tuple(k, cases[i]->function, cases[i]->id)] = served[i].has_outputs ? served[i].outputs : json();
   }
 };
 

@@ -284,8 +284,8 @@ std::vector<std::string> protections(const GradeOptions& options, bool sealed) {
                   whole(l.cpu_seconds), whole(l.wall_seconds), l.memory_bytes >> 20, l.file_bytes >> 20,
                   l.output_bytes >> 10, whole(std::min(l.wall_seconds, after_timeout_seconds)),
                   whole(options.budget_seconds)),
-      "one sandboxed process, process group and scratch folder per function (0700, removed after it); each "
-      "case a fresh fork of the harness as loaded, before any of the submission's code ran, from the same "
+      "one sandboxed process, process group and scratch folder for all cases (0700, removed after it; a new "
+      "one for the functions after one that ran out of time); each case a fresh fork of the harness as loaded, before any of the submission's code ran, from the same "
       "scratch folder (what an earlier case wrote or left running is gone)",
       l.drop_privileges ? describe_case_users() : "runs as the grader's user",
       bwrap ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases and solutions invisible"
@@ -324,32 +324,45 @@ bool secrets_closed(const Assignment& a, const Limits& limits) {
   return true;
 }
 
-/// Runs one function's cases (indices into g.cases) through the case server, retrying the
-/// grader's own trouble; fills their results. Whether any ran out of time.
-bool run_function(const std::string& binary, const Assignment& a, const std::vector<const Case*>& cases,
-                  const std::vector<std::size_t>& at, const Limits& limits, GradeResult& g) {
-  std::vector<CaseOutcome> outcomes;
+/// What one case server settled of a grading's cases (run_functions).
+struct Settled {
+  std::size_t cases = 0;      ///< how many, from the first: whole functions
+  bool timed_out = false;     ///< one of them ran out of time (the server stopped there)
+  bool budget_spent = false;  ///< the server did not start the next function: the budget was spent
+};
+
+/// Serves cases (indices into g.cases at `at`; grouped by function) in one case server,
+/// retrying the grader's own trouble, and fills the results of those it settled.
+Settled run_functions(const std::string& binary, const Assignment& a, const std::vector<const Case*>& cases,
+                      const std::vector<std::size_t>& at, const Limits& limits, double budget_seconds, GradeResult& g) {
+  ServedCases served;
   for (int attempt = 0;; ++attempt) {
     try {
-      outcomes = run_function_cases(binary, cases, limits);
+      served = serve_functions(binary, cases, limits, budget_seconds);
       break;
     } catch (const GraderOverloaded& e) {
       if (attempt < 3) {
         ::usleep(static_cast<useconds_t>(200000 * (attempt + 1)));
         continue;
       }
-      for (const std::size_t i : at) g.cases[i].reason = e.what(), g.cases[i].grader_failed = true;
+      Settled failed;  // the first function's cases; the next function tries a server again
+      while (failed.cases < cases.size() && cases[failed.cases]->function == cases[0]->function) {
+        CaseResult& r = g.cases[at[failed.cases++]];
+        r.reason = e.what();
+        r.grader_failed = true;
+      }
       g.grader_failed = true;
-      return false;
+      return failed;
     }
   }
-  bool timed_out = false;
-  for (std::size_t k = 0; k < cases.size(); ++k) {
+  ++g.timings.case_servers;
+  Settled settled{served.outcomes.size(), false, served.budget_spent};
+  for (std::size_t k = 0; k < served.outcomes.size(); ++k) {
     CaseResult& r = g.cases[at[k]];
-    const CaseOutcome& o = outcomes[k];
+    const CaseOutcome& o = served.outcomes[k];
     g.timings.case_runs += o.ran ? 1 : 0;
     r.timed_out = o.timed_out;
-    timed_out = timed_out || o.timed_out;
+    settled.timed_out = settled.timed_out || o.timed_out;
     r.grader_failed = o.grader_failed;
     g.grader_failed = g.grader_failed || o.grader_failed;
     if (!o.has_outputs) {
@@ -360,7 +373,13 @@ bool run_function(const std::string& binary, const Assignment& a, const std::vec
     compare_outputs(a.function(cases[k]->function), cases[k]->expected, r.actual, r);
     if (o.reason == "output truncated") r.details += "(output truncated)\n";
   }
-  return timed_out;
+  return settled;
+}
+
+/// v from index `from` on.
+template <typename T>
+std::vector<T> tail(const std::vector<T>& v, std::size_t from) {
+  return std::vector<T>(v.begin() + static_cast<std::ptrdiff_t>(from), v.end());
 }
 
 /// The functions of the case sets in the order their first case comes.
@@ -408,26 +427,28 @@ GradeResult grade_submission(const Assignment& a, const std::string& submission_
       flat.push_back(&c);
     }
   }
-  // One case server per function; once a function ran out of time, later functions get
-  // after_timeout_seconds per case (a looping submission must cost seconds, not minutes).
-  Limits limits = options.limits;
-  for (const std::string& function : functions_in_order(sets)) {
-    if (!g.build.ok || !sealed) break;
-    std::vector<const Case*> cases;
-    std::vector<std::size_t> at;
+  // One case server for all functions. A function that runs out of time ends it, and the later
+  // functions get after_timeout_seconds per case in a new one (a looping submission must cost
+  // seconds, not minutes); the budget is checked at each function's start.
+  std::vector<const Case*> cases;  // grouped by function
+  std::vector<std::size_t> at;     // their results in g.cases
+  for (const std::string& function : functions_in_order(sets))
     for (std::size_t i = 0; i < flat.size(); ++i)
       if (flat[i]->function == function) cases.push_back(flat[i]), at.push_back(i);
-    if (elapsed() > options.budget_seconds) {
-      for (const std::size_t i : at)
-        g.cases[i].reason = "not run: the submission's time budget (" + whole(options.budget_seconds) + " s) is spent";
-      continue;
-    }
-    const double cases_start = elapsed();
-    if (run_function(g.build.binary, a, cases, at, limits, g)) {
+  Limits limits = options.limits;
+  for (std::size_t done = 0; done < cases.size() && g.build.ok && sealed;) {
+    const double cases_start = elapsed(), left = options.budget_seconds - cases_start;
+    const Settled s = left > 0 ? run_functions(g.build.binary, a, tail(cases, done), tail(at, done), limits, left, g)
+                               : Settled{0, false, true};
+    done += s.cases;
+    g.timings.cases += elapsed() - cases_start;
+    if (s.timed_out) {
       limits.wall_seconds = std::min(limits.wall_seconds, after_timeout_seconds);
       limits.cpu_seconds = std::min(limits.cpu_seconds, after_timeout_seconds);
     }
-    g.timings.cases += elapsed() - cases_start;
+    if (!s.budget_spent) continue;
+    for (; done < cases.size(); ++done)
+      g.cases[at[done]].reason = "not run: the submission's time budget (" + whole(options.budget_seconds) + " s) is spent";
   }
   for (const CaseResult& r : g.cases) {
     g.score += r.score;

@@ -163,6 +163,7 @@ json gradescope_results(const GradeResult& g) {
   const json timings = {{"compile", g.build.compile_seconds}, {"checks", g.build.check_seconds},
                         {"link", g.build.link_seconds},       {"build", g.build.seconds},
                         {"cases", g.timings.cases},           {"case_runs", g.timings.case_runs},
+                        {"case_servers", g.timings.case_servers},
                         {"mistakes", g.timings.mistakes},     {"grading", g.timings.total}};
   return {{"score", g.score},    {"output", markdown_summary(g)}, {"output_format", "md"},
           {"tests", tests},      {"visibility", "visible"},       {"extra_data", {{"timings", timings}, {"build_from_cache", g.build.from_cache}}}};

@@ -383,7 +383,7 @@ RunResult run_once(const std::vector<std::string>& argv, const std::string& stdi
     const std::size_t cap = fd == out_fd ? limits.output_bytes : std::size_t(8) << 20;
     const std::size_t room = dest.size() < cap ? cap - dest.size() : 0;
     dest.append(buf, std::min(room, static_cast<std::size_t>(got)));
-    if (static_cast<std::size_t>(got) > room && fd == out_fd) r.output_truncated = true;
+    if (static_cast<std::size_t>(got) > room) (fd == out_fd ? r.output_truncated : r.channel_truncated) = true;
   };
   while (out_fd >= 0 || ch_fd >= 0) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

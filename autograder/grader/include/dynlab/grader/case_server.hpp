@@ -1,8 +1,10 @@
-// Running one function's cases through the harness's case server (harness/case_server.cpp): one
-// sandboxed process per function (bubblewrap, the case user and the loader paid once), a fresh fork
-// of the pristine harness per case (no state carried from case to case). Each case keeps its own
-// wall-clock and CPU limits and its own token; the server stops at the first case that runs out of
-// time, and the function's later cases are reported as not run, with that diagnosis.
+// Running a grading's cases through the harness's case server (harness/case_server.cpp): one
+// sandboxed process for all of them (bubblewrap, the case user and the loader paid once), a fresh
+// fork of the pristine harness per case (no state carried from case to case). Each case keeps its
+// own wall-clock and CPU limits and its own token; the server stops at the first case that runs out
+// of time, and that function's later cases are reported as not run, with that diagnosis. The
+// functions after it are served by a new server, so each function is graded as if it had a server
+// of its own.
 #pragma once
 
 #include <string>
@@ -28,10 +30,27 @@ struct CaseOutcome {
 /// timeout stops the server), plus a margin per case; it only ends a server that misbehaves.
 double server_wall_seconds(const Limits& per_case, std::size_t n);
 
-/// Runs `cases` (all of one function) with the built harness, one outcome per case in order.
-/// Throws GraderOverloaded when the sandbox could not start, Interrupted on a stop request.
-std::vector<CaseOutcome> run_function_cases(const std::string& harness, const std::vector<const Case*>& cases,
-                                            const Limits& per_case);
+/// What one case server did with cases grouped by function: the outcomes of the first
+/// outcomes.size() cases, which end with a whole function's.
+struct ServedCases {
+  std::vector<CaseOutcome> outcomes;
+  bool budget_spent = false;  ///< it stopped before the next function's first case: the budget was spent
+};
+
+/// Serves `cases` (grouped by function, in order) in one case server until a function stops it
+/// (a timeout, a case that left its folder unclean, a server that ended early) or, at a function's
+/// start, once budget_seconds (0: none) have passed: the outcomes up to the end of the function it
+/// was in, and the later functions' cases are the caller's to serve in a new server. When the output
+/// limit cut the server's output, only the first function's outcomes are kept, served again alone,
+/// so that no function reads as cut because another flooded. Throws GraderOverloaded when the
+/// sandbox could not start, Interrupted on a stop request.
+ServedCases serve_functions(const std::string& harness, const std::vector<const Case*>& cases, const Limits& per_case,
+                            double budget_seconds = 0);
+
+/// Every one of `cases` (grouped by function, in order), one outcome per case in order: as many
+/// case servers as the functions that stop one need (serve_functions), usually one.
+std::vector<CaseOutcome> run_cases(const std::string& harness, const std::vector<const Case*>& cases,
+                                   const Limits& per_case);
 
 // Shared with run_case (grade.cpp).
 

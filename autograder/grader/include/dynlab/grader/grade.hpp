@@ -32,8 +32,9 @@ struct CaseResult {
 /// Where one grading's wall time went (issue 20), in seconds; the build's stages are in
 /// GradeResult::build. Carried into results.json as extra_data.timings (report.cpp).
 struct GradeTimings {
-  double cases = 0;       ///< running the cases: one sandboxed case server per function (bubblewrap's start included)
-  int case_runs = 0;      ///< cases run (each a fresh fork in its function's server)
+  double cases = 0;       ///< running the cases in their case servers (bubblewrap's starts included)
+  int case_servers = 0;   ///< sandboxed case servers started: one, and one more after each function that stopped one
+  int case_runs = 0;      ///< cases run (each a fresh fork in a case server)
   double mistakes = 0;    ///< matching the known wrong variants (and building them, when not shared)
   double total = 0;       ///< grade_submission from start to end
 };

@@ -37,6 +37,7 @@ struct RunResult {
   bool timed_out = false;  ///< killed at the wall-clock limit
   bool cpu_exceeded = false;
   bool output_truncated = false;
+  bool channel_truncated = false;  ///< it wrote more than 8 MiB to fd 3: the rest was dropped
   std::string output;   ///< stdout and stderr, interleaved, at most output_bytes
   std::string channel;  ///< what it wrote to fd 3
   double seconds = 0;   ///< wall-clock time
