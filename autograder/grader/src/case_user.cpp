@@ -109,7 +109,7 @@ CaseUser::~CaseUser() {
 
 std::string describe_case_users() {
   if (usable_lock_dir())
-    return fmt::format("each function's case server, with the cases it forks, runs as a user of its own "
+    return fmt::format("each case server, with the cases it forks, runs as a user of its own "
                        "(ids {}–{}): its process limit, signals and files are its own",
                        first_id, first_id + id_count - 1);
   if (::geteuid() == 0) return "every case runs as nobody (per-case users unavailable here), process count limited";

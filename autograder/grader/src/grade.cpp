@@ -285,8 +285,9 @@ std::vector<std::string> protections(const GradeOptions& options, bool sealed) {
                   l.output_bytes >> 10, whole(std::min(l.wall_seconds, after_timeout_seconds)),
                   whole(options.budget_seconds)),
       "one sandboxed process, process group and scratch folder for all cases (0700, removed after it; a new "
-      "one for the functions after one that ran out of time); each case a fresh fork of the harness as loaded, before any of the submission's code ran, from the same "
-      "scratch folder (what an earlier case wrote or left running is gone)",
+      "one for the functions after one that stopped it); each case a fresh fork of the harness as loaded, "
+      "before any of the submission's code ran, from the same scratch folder (what an earlier case wrote or "
+      "left running is gone)",
       l.drop_privileges ? describe_case_users() : "runs as the grader's user",
       bwrap ? "bubblewrap: no network, private /tmp, only the scratch folder writable, cases and solutions invisible"
       : landlock_abi() > 0
