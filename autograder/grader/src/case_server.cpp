@@ -111,11 +111,10 @@ std::size_t first_function_size(const std::vector<const Case*>& cases) {
   return n;
 }
 
-/// One case's outcome from its end marker.
-CaseOutcome ended_case(const Marker& m, const RunResult& server, const ServerReport& report, const std::string& token) {
+/// One case's outcome from its run (case_run of its end marker).
+CaseOutcome ended_case(const RunResult& r, const ServerReport& report, const std::string& token) {
   CaseOutcome o;
   o.ran = true;
-  const RunResult r = case_run(m, server);
   o.seconds = r.seconds;
   o.timed_out = r.timed_out || r.cpu_exceeded;
   try {
@@ -167,10 +166,10 @@ ServedCases outcomes_of(const std::vector<const Case*>& cases, const std::vector
       }
       stopped_function = &function;
     } else {
-      o = ended_case(end->second, run, report, tokens[k]);
+      const RunResult r = case_run(end->second, run);
+      o = ended_case(r, report, tokens[k]);
       if (o.timed_out) {
-        stopped = "not run: earlier cases of this function timed out (" + cases[k]->id + ": " +
-                  case_run(end->second, run).describe() + ")";
+        stopped = "not run: earlier cases of this function timed out (" + cases[k]->id + ": " + r.describe() + ")";
         stopped_function = &function;
       }
     }
