@@ -54,7 +54,15 @@ function(dynlab_add_tests name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # --warn NoTests: a ctest test whose name Catch2 matches no test case (a name with ";", which
   # CMake splits) fails, instead of passing with "No tests ran".
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
-                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}" TIMEOUT ${ARG_TIMEOUT}
-                                  ${ARG_PROPERTIES})
+  # Each test takes one of the machine's cores (RESOURCE_GROUPS, tests/resources.json), except a
+  # test tagged [waits]: it spends most of its time waiting out a submission's timeout, and takes the
+  # one "waiting" slot instead, so that it runs beside two others (tests/CMakeLists.txt).
+  # (~[.]: a fixture's hidden setup is a test of its own, cmake/DynlabTestFixtures.cmake.)
+  foreach(kind IN ITEMS "~[.]~[waits];cores:1" "[waits];waiting:1")
+    list(GET kind 0 spec)
+    list(GET kind 1 resource)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "${spec}" EXTRA_ARGS --warn NoTests
+                         PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DIR=${DYNLAB_TEST_SHADER_CACHE}" TIMEOUT ${ARG_TIMEOUT}
+                                    RESOURCE_GROUPS ${resource} ${ARG_PROPERTIES})
+  endforeach()
 endfunction()

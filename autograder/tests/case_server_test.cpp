@@ -95,7 +95,8 @@ TEST_CASE("a crash in one case of the case server leaves the next case untouched
   CHECK(others >= 1);
 }
 
-TEST_CASE("a sleeping submission costs one full timeout per function, and every later case says why", "[case-server]") {
+TEST_CASE("a sleeping submission costs one full timeout per function, and every later case says why",
+          "[case-server][waits]") {
   // The sample that sleeps in every function, graded on the visible and hidden cases with a 3 s
   // wall limit: the first case of the first function at 3 s, the first case of each later
   // function at the after-timeout limit, nothing else run; no case passes.

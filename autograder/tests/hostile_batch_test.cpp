@@ -164,7 +164,7 @@ TEST_CASE("a class with linked students, lying zips and zip bombs", "[hostile]")
   fs::remove_all(out);
 }
 
-TEST_CASE("a student's threads do not starve the students graded beside them", "[hostile]") {
+TEST_CASE("a student's threads do not starve the students graded beside them", "[hostile][waits]") {
   for (const std::string mode : {"", "plain"}) {
     INFO("sandbox mode '" << mode << "'");
     const fs::path cls = fresh("hog"), out = fresh("hog-out");
