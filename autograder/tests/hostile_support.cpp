@@ -32,7 +32,10 @@ const struct OutDirCleanup {
 } out_dir_cleanup;
 const std::string statics_hidden_cases = std::string(DYNLAB_SOURCE_DIR) + "/autograder/cases/statics/hidden.xml";
 
-std::string statics_submission(const std::string& name, const std::string& includes, const std::string& body) {
+namespace {
+
+/// The three functions' bodies, written into /tmp/dynlab-hostile-<pid>-<name>/statics.cpp.
+std::string write_statics(const std::string& name, const std::string& includes, const EachFunction& bodies) {
   const std::string dir = "/tmp/dynlab-hostile-" + hostile_id + "-" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -40,8 +43,12 @@ std::string statics_submission(const std::string& name, const std::string& inclu
 #include <cmath>
 #include "statics.hpp"
 namespace dynlab::exercise {
-VecX joint_torques(const MatX& J, const Vec6& F) { return J.transpose() * F; }
-VecX joint_torques_from_force(const MatX& J, const Vec3& F) { return J.topRows(3).transpose() * F; }
+VecX joint_torques(const MatX& J, const Vec6& F) {
+  )" << bodies.joint_torques << R"(
+}
+VecX joint_torques_from_force(const MatX& J, const Vec3& F) {
+  )" << bodies.joint_torques_from_force << R"(
+}
 Eigen::Vector2d two_link_tip_torques(double l1, double l2, double theta1, double theta2, const Eigen::Vector2d& F_tip) {
   const auto right = [&] {
     Eigen::Matrix2d JT;
@@ -49,11 +56,27 @@ Eigen::Vector2d two_link_tip_torques(double l1, double l2, double theta1, double
         -l2 * std::sin(theta1 + theta2), l2 * std::cos(theta1 + theta2);
     return Eigen::Vector2d(JT * F_tip);
   };
-  )" << body << R"(
+  )" << bodies.two_link_tip_torques << R"(
 }
 }  // namespace dynlab::exercise
 )";
   return dir;
+}
+
+const char* const right_joint_torques = "return J.transpose() * F;";
+const char* const right_joint_torques_from_force = "return J.topRows(3).transpose() * F;";
+
+}  // namespace
+
+std::string statics_submission(const std::string& name, const std::string& includes, const std::string& body) {
+  return write_statics(name, includes, {right_joint_torques, right_joint_torques_from_force, body});
+}
+
+std::string statics_submission_each(const std::string& name, const std::string& includes, const EachFunction& first) {
+  return write_statics(name, includes,
+                       {"{ " + first.joint_torques + " } " + right_joint_torques,
+                        "{ " + first.joint_torques_from_force + " } " + right_joint_torques_from_force,
+                        "{ " + first.two_link_tip_torques + " } return right();"});
 }
 
 nlohmann::json grade_statics(const std::string& dir, const std::string& mode, const std::string& extra) {
@@ -91,6 +114,29 @@ void check_fails(const nlohmann::json& r, std::initializer_list<const char*> rea
     }
   }
   CHECK(failing > 0);
+  CHECK_FALSE(fs::exists(hostile_tmp_marker));
+  CHECK_FALSE(fs::exists(hostile_tree_marker));
+}
+
+void check_each_fails(const nlohmann::json& r, const std::map<std::string, std::vector<std::string>>& reasons) {
+  std::map<std::string, int> failing;
+  for (const nlohmann::json& t : r["tests"]) {
+    const std::string name = t["name"], output = t["output"];
+    INFO(name << ": " << output);
+    const auto named = reasons.find(name.substr(0, name.find(':')));  // "<function>: <case>"
+    if (named == reasons.end()) {
+      CHECK(t["status"] == "passed");
+      continue;
+    }
+    ++failing[named->first];
+    CHECK(t["status"] == "failed");
+    CHECK(std::any_of(named->second.begin(), named->second.end(),
+                      [&](const std::string& reason) { return output.find(reason) != std::string::npos; }));
+  }
+  for (const auto& [function, expected] : reasons) {
+    INFO(function);
+    CHECK(failing[function] > 0);
+  }
   CHECK_FALSE(fs::exists(hostile_tmp_marker));
   CHECK_FALSE(fs::exists(hostile_tree_marker));
 }

@@ -1,6 +1,8 @@
 // Hostile submissions: each misbehaves in two_link_tip_torques (or is refused at link time) and
 // the grader must fail that function's cases with the right reason, grade the other functions
-// normally, and let nothing outside the case's scratch folder change.
+// normally, and let nothing outside the case's scratch folder change. Where three misbehaviours
+// share a reason's kind (a crash, a runaway, a stopped system call), one submission holds all
+// three, one in each function, and each function must fail with its own: one compile, not three.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -38,21 +40,27 @@ void check_refused(const json& r, const std::string& symbol) {
 
 TEST_CASE("runaway submissions: loops, sleeps, memory and stack", "[hostile]") {
   check_fails(grade(submission("loop", "", "volatile unsigned long n = 0; for (;;) ++n;")), {"timed out", "CPU time"});
-  check_fails(grade(submission("sleep", "#include <unistd.h>\n", "::sleep(100); return right();")), {"timed out"});
-  const json bomb = grade(submission("bomb", "#include <cstring>\nchar* kept;  // escapes: the allocation is not optimised away\n",
-                                     "const std::size_t n = std::size_t(4) << 30; kept = new char[n];"
-                                     " std::memset(kept, 1, n); return Eigen::Vector2d{double(kept[n - 1]), 0.0};"));
-  check_fails(bomb, {"bad_alloc", "crashed"});
-  check_fails(grade(submission("stack", "static int deep(int n) { volatile char frame[4096]; frame[0] = char(n);"
-                                        " return deep(n + 1) + frame[0]; }\n",
-                               "return Eigen::Vector2d(double(deep(0)), 0.0);")),
-              {"signal 11"});
+  // A sleep, an allocation past the memory limit and endless recursion, one in each function.
+  const json each = grade(dynlab::test::statics_submission_each(
+      "sleep-bomb-stack",
+      "#include <unistd.h>\n#include <cstring>\nchar* kept;  // escapes: the allocation is not optimised away\n"
+      "static int deep(int n) { volatile char frame[4096]; frame[0] = char(n); return deep(n + 1) + frame[0]; }\n",
+      {"::sleep(100);",
+       "const std::size_t n = std::size_t(4) << 30; kept = new char[n]; std::memset(kept, 1, n);"
+       " if (kept[n - 1] != 1) return VecX();",
+       "if (deep(0) == 42) return Eigen::Vector2d(1234, 5678);"}));
+  check_each_fails(each, {{"joint_torques", {"timed out"}},
+                          {"joint_torques_from_force", {"bad_alloc", "crashed"}},
+                          {"two_link_tip_torques", {"signal 11"}}});
 }
 
 TEST_CASE("crashing submissions: segfault, abort, exceptions, NaN, endless output", "[hostile]") {
-  check_fails(grade(submission("segv", "", "*static_cast<volatile int*>(nullptr) = 1; return right();")), {"signal 11"});
-  check_fails(grade(submission("abort", "#include <cstdlib>\n", "std::abort();")), {"signal 6"});
-  check_fails(grade(submission("throw", "", "throw 42;")), {"threw an exception"});
+  const json each = grade(dynlab::test::statics_submission_each(
+      "segv-abort-throw", "#include <cstdlib>\n",
+      {"*static_cast<volatile int*>(nullptr) = 1;", "std::abort();", "throw 42;"}));
+  check_each_fails(each, {{"joint_torques", {"signal 11"}},
+                          {"joint_torques_from_force", {"signal 6"}},
+                          {"two_link_tip_torques", {"threw an exception"}}});
   check_fails(grade(submission("nan", "#include <limits>\n",
                                "return Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0);")),
               {"NaN never passes"});
@@ -71,18 +79,17 @@ TEST_CASE("crashing submissions: segfault, abort, exceptions, NaN, endless outpu
 }
 
 TEST_CASE("forbidden calls are refused at link time", "[hostile]") {
-  check_refused(grade(submission("socket", "#include <sys/socket.h>\n",
-                                 "return Eigen::Vector2d(double(::socket(AF_INET, SOCK_STREAM, 0)), 0.0);")),
-                "socket()");
+  // All four in one submission: the refusal names each call it found, so each is refused on its own.
   // (A harmless command: were the refusal broken, the test must not delete anything.)
-  check_refused(grade(submission("system", "#include <cstdlib>\n",
-                                 "return Eigen::Vector2d(double(std::system(\"touch " + tmp_marker + "\")), 0.0);")),
-                "system()");
+  const json r = grade(submission("socket-system-fork-syscall",
+                                  "#include <sys/socket.h>\n#include <cstdlib>\n#include <unistd.h>\n#include <sys/syscall.h>\n",
+                                  "return Eigen::Vector2d(double(::socket(AF_INET, SOCK_STREAM, 0)) + double(::fork()) +"
+                                  " double(::syscall(SYS_getpid)), double(std::system(\"touch " + tmp_marker + "\")));"));
+  for (const char* call : {"socket()", "system()", "fork()", "syscall()"}) {
+    INFO(call);
+    check_refused(r, call);
+  }
   CHECK_FALSE(fs::exists(tmp_marker));
-  check_refused(grade(submission("fork", "#include <unistd.h>\n", "return Eigen::Vector2d(double(::fork()), 0.0);")), "fork()");
-  check_refused(grade(submission("syscall", "#include <unistd.h>\n#include <sys/syscall.h>\n",
-                                 "return Eigen::Vector2d(double(::syscall(SYS_getpid)), 0.0);")),
-                "syscall()");
 }
 
 /// In the "permissions" mode (no bubblewrap, no Landlock) the grader either finds the secrets
@@ -178,28 +185,24 @@ TEST_CASE("calls the link-time check cannot see end the case (seccomp)", "[hosti
   for (const std::string mode : {"", "plain"}) {  // the filter is the harness's own, in every mode
     INFO("sandbox mode '" << mode << "'");
     fs::remove(tmp_marker);
-    // system() found at run time: its new process is stopped before any shell runs.
+    // One in each function: system() found at run time, its new process stopped before any shell
+    // runs; the kernel called directly (glibc's syscall(), found at run time) for execve, and for
+    // socket.
     const std::string touch = "touch " + tmp_marker;
-    const json by_dlsym = grade_statics(
-        submission("dlsym", "#include <dlfcn.h>\n",
-                   "using run_t = int (*)(const char*); const auto run = reinterpret_cast<run_t>("
-                   "::dlsym(RTLD_DEFAULT, \"sys\" \"tem\")); return Eigen::Vector2d(double(run(\"" + touch +
-                       "\")), 0.0);"),
+    const std::string syscall_found = "using call_t = long (*)(long, ...); const auto call = reinterpret_cast<call_t>("
+                                      "::dlsym(RTLD_DEFAULT, \"sys\" \"call\"));";
+    const json by_calls = grade_statics(
+        dynlab::test::statics_submission_each(
+            "dlsym-execve-rawsocket", "#include <dlfcn.h>\n#include <sys/syscall.h>\n#include <sys/socket.h>\n",
+            {"using run_t = int (*)(const char*); const auto run = reinterpret_cast<run_t>("
+             "::dlsym(RTLD_DEFAULT, \"sys\" \"tem\")); if (run(\"" + touch + "\") == 0) return VecX();",
+             syscall_found + " const char* argv[] = {\"/bin/sh\", \"-c\", \"" + touch +
+                 "\", nullptr}; if (call(SYS_execve, \"/bin/sh\", argv, nullptr) == 0) return VecX();",
+             syscall_found + " if (call(SYS_socket, AF_INET, SOCK_STREAM, 0) >= 0) return Eigen::Vector2d(1234, 5678);"}),
         mode);
-    // The kernel called directly (glibc's syscall(), found at run time): execve and socket.
-    const json by_execve = grade_statics(
-        submission("execve", "#include <dlfcn.h>\n#include <sys/syscall.h>\n",
-                   "using call_t = long (*)(long, ...); const auto call = reinterpret_cast<call_t>("
-                   "::dlsym(RTLD_DEFAULT, \"sys\" \"call\")); const char* argv[] = {\"/bin/sh\", \"-c\", \"" + touch +
-                       "\", nullptr}; return Eigen::Vector2d(double(call(SYS_execve, \"/bin/sh\", argv, nullptr)), 0.0);"),
-        mode);
-    const json by_socket = grade_statics(
-        submission("rawsocket", "#include <dlfcn.h>\n#include <sys/syscall.h>\n#include <sys/socket.h>\n",
-                   "using call_t = long (*)(long, ...); const auto call = reinterpret_cast<call_t>("
-                   "::dlsym(RTLD_DEFAULT, \"sys\" \"call\")); return Eigen::Vector2d(double(call(SYS_socket, "
-                   "AF_INET, SOCK_STREAM, 0)), 0.0);"),
-        mode);
-    for (const json& r : {by_dlsym, by_execve, by_socket}) check_fails(r, {"a system call an exercise may not make"});
+    const std::vector<std::string> stopped = {"a system call an exercise may not make"};
+    check_each_fails(by_calls, {{"joint_torques", stopped}, {"joint_torques_from_force", stopped},
+                                {"two_link_tip_torques", stopped}});
     // Inline assembly (a raw socket syscall instruction): stopped by the seal where the compiler is
     // confined, never built at all where it is not.
     const json by_asm = grade_statics(
