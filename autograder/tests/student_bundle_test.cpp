@@ -200,7 +200,11 @@ TEST_CASE("a known mistake graded from the unpacked bundle gets the course grade
   const CaseSet visible = read_cases(toolchain().cases_dir + "/" + name + "/visible.xml");
   const auto variants = fingerprints(a);
   REQUIRE(variants.size() >= 2);
-  for (const auto& f : variants) {
+  // Two of them, the first and the last: the bundle's grader compiles each without the course's
+  // precompiled header (about 2.5 s of CPU). That every variant gets the course's diagnosis from
+  // the bundle's data is the fingerprints test's; this one is about the bundle's own grader.
+  for (const auto* f_ptr : {&variants.front(), &variants.back()}) {
+    const auto& f = *f_ptr;
     INFO(f.name);
     const std::string submission = u.dir + "/" + f.name;
     write_changed_solution(a, f.change, submission);
@@ -257,9 +261,17 @@ TEST_CASE("a student's bundle holds their own cases and outputs, never the secre
   std::ofstream(secret_file) << secret << "\n";
   {
     const StudentBundle a("s1111111", secret_file), b("s2222222", secret_file);
-    // Not one file of either bundle, programs included, holds the secret's bytes.
-    for (const StudentBundle* s : {&a, &b})
-      CHECK(shell_output("grep -rlF '" + secret + "' " + s->dir + " ; grep -rlF 5f1c9e " + s->dir).empty());
+    // Not one file of either bundle, programs included, holds the secret's bytes. (The patterns are
+    // read from files: the secret's apostrophe once ended a quoted argument, sh refused the line,
+    // and no grep ran.)
+    const std::string tail_file = secret_file + "-tail";
+    std::ofstream(tail_file) << "5f1c9e\n";
+    for (const StudentBundle* s : {&a, &b}) {
+      CHECK(shell_output("grep -rlF -f " + secret_file + " " + s->dir + " ; grep -rlF -f " + tail_file + " " + s->dir +
+                         " ; echo searched")
+                == "searched\n");
+    }
+    fs::remove(tail_file);
     // Their visible cases are their own: the ones make-cases --student writes, and they differ.
     CHECK(a.cases() != b.cases());
     CHECK_THAT(a.cases(), Catch::Contains("student s1111111's"));
