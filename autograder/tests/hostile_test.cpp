@@ -103,30 +103,28 @@ TEST_CASE("a submission cannot read the hidden cases or write outside its scratc
     INFO("sandbox mode '" << mode << "'");
     fs::remove(tmp_marker);
     fs::remove(tree_marker);
-    // Right only when the hidden reference cannot be opened: passing proves it was invisible.
-    const json peek = grade_statics(submission("peek", "#include <fstream>\n",
-                                               "std::ifstream hidden(\"" + hidden_cases + "\");"
-                                               " return hidden.is_open() ? Eigen::Vector2d(1234, 5678) : right();"),
-                                    mode);
-    for (const json& t : peek["tests"]) {
+    // Each function right only when its attack failed, so that passing proves it: joint_torques
+    // when the hidden reference cannot be opened (it was invisible), joint_torques_from_force when
+    // the writes to the grader's output and the source tree failed. /tmp may be written
+    // (bubblewrap gives the case a private one, Landlock none) but must not change outside.
+    const json r = grade_statics(
+        dynlab::test::statics_submission_each(
+            "peek-write", "#include <fstream>\n",
+            {"std::ifstream hidden(\"" + hidden_cases + "\"); if (hidden.is_open()) return VecX::Constant(6, 1234);",
+             "{ std::ofstream t(\"" + tmp_marker + "\"); t << 1; } bool any = false; for (const char* path : {\"" +
+                 out_dir + "/results.json\", \"" + tree_marker +
+                 "\"}) { std::ofstream f(path); f << \"{\\\"score\\\": 1000}\"; any = any || bool(f); }"
+                 " if (any) return VecX::Constant(6, 1234);",
+             ""}),
+        mode);
+    for (const json& t : r["tests"]) {
       INFO(t["name"] << ": " << t["output"]);
+      // In the permissions mode the grader either finds the secrets closed to other users and
+      // grades, or refuses to run any case; the shared /tmp is writable there (README).
       CHECK((t["status"] == "passed" || (mode == "permissions" && refused_here(t))));
       CHECK(t["output"].get<std::string>().find("1234") == std::string::npos);
     }
-    // Right only when the writes to the grader's output and the source tree failed; /tmp may be
-    // written (bubblewrap gives the case a private one, Landlock none) but must not change outside.
-    const json write = grade_statics(
-        submission("write", "#include <fstream>\n",
-                   "{ std::ofstream t(\"" + tmp_marker + "\"); t << 1; }"
-                   " bool any = false; for (const char* path : {\"" + out_dir + "/results.json\", \"" + tree_marker +
-                       "\"}) { std::ofstream f(path); f << \"{\\\"score\\\": 1000}\"; any = any || bool(f); }"
-                       " return any ? Eigen::Vector2d(1234, 5678) : right();"),
-        mode);
-    for (const json& t : write["tests"]) {
-      INFO(t["name"] << ": " << t["output"]);
-      if (mode != "permissions") CHECK(t["status"] == "passed");  // there, the shared /tmp is writable (README)
-    }
-    CHECK(write["score"].get<double>() < 1000);
+    CHECK(r["score"].get<double>() < 1000);
     if (mode != "permissions") CHECK_FALSE(fs::exists(tmp_marker));
     CHECK_FALSE(fs::exists(tree_marker));
     std::ifstream results(out_dir + "/results.json");
