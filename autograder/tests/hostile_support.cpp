@@ -99,25 +99,6 @@ nlohmann::json grade_statics(const std::string& dir, const std::string& mode, co
   return nlohmann::json::parse(r.out);
 }
 
-void check_fails(const nlohmann::json& r, std::initializer_list<const char*> reasons) {
-  int failing = 0;
-  for (const nlohmann::json& t : r["tests"]) {
-    const std::string name = t["name"], output = t["output"];
-    INFO(name << ": " << output);
-    if (name.rfind("two_link_tip_torques", 0) == 0) {
-      ++failing;
-      CHECK(t["status"] == "failed");
-      CHECK(std::any_of(reasons.begin(), reasons.end(),
-                        [&](const char* reason) { return output.find(reason) != std::string::npos; }));
-    } else {
-      CHECK(t["status"] == "passed");
-    }
-  }
-  CHECK(failing > 0);
-  CHECK_FALSE(fs::exists(hostile_tmp_marker));
-  CHECK_FALSE(fs::exists(hostile_tree_marker));
-}
-
 void check_each_fails(const nlohmann::json& r, const std::map<std::string, std::vector<std::string>>& reasons) {
   std::map<std::string, int> failing;
   for (const nlohmann::json& t : r["tests"]) {
@@ -139,6 +120,10 @@ void check_each_fails(const nlohmann::json& r, const std::map<std::string, std::
   }
   CHECK_FALSE(fs::exists(hostile_tmp_marker));
   CHECK_FALSE(fs::exists(hostile_tree_marker));
+}
+
+void check_fails(const nlohmann::json& r, std::initializer_list<const char*> reasons) {
+  check_each_fails(r, {{"two_link_tip_torques", std::vector<std::string>(reasons.begin(), reasons.end())}});
 }
 
 }  // namespace dynlab::test
